@@ -1,0 +1,22 @@
+#pragma once
+#include <vector>
+
+#include "Command.hpp"
+
+namespace afm::cli {
+
+class ContourCommand final : public Command {
+ public:
+  [[nodiscard]] const char* name() const override { return "contour"; }
+  [[nodiscard]] const char* description() const override { return "Write the isobaths of a TIN"; }
+  void setup(CLI::App& app) override;
+  int run() override;
+
+ private:
+  std::string input_;
+  std::string output_;
+  std::vector<double> levels_;
+  double interval_ = 0;
+};
+
+}  // namespace afm::cli

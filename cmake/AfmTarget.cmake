@@ -1,0 +1,23 @@
+# Common compile settings for every afm target.
+add_library(afm_warnings INTERFACE)
+target_compile_options(afm_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(AFM_WARNINGS_AS_ERRORS)
+  target_compile_options(afm_warnings INTERFACE -Werror)
+endif()
+if(AFM_SANITIZERS)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# afm_module(NAME SOURCES ... [PUBLIC_DEPS ...] [PRIVATE_DEPS ...])
+function(afm_module name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(afm_${name} ${ARG_SOURCES})
+  add_library(afm::${name} ALIAS afm_${name})
+  set_target_properties(afm_${name} PROPERTIES EXPORT_NAME ${name} OUTPUT_NAME afm_${name} POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(afm_${name} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:include>)
+  target_link_libraries(afm_${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS} $<BUILD_INTERFACE:afm_warnings>)
+  set_property(GLOBAL APPEND PROPERTY AFM_MODULES afm_${name})
+endfunction()

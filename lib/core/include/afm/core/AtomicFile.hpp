@@ -1,0 +1,38 @@
+#pragma once
+//! Atomic output: write to a temporary name beside the target, then rename into place, so
+//! that a failed command leaves no partial file. Throws afm::IoError.
+
+#include <filesystem>
+#include <string>
+
+namespace afm {
+
+//! A temporary path beside `target` that keeps the target's extension (so GDAL/OGR pick the
+//! same driver), removed on destruction unless commit() renamed it onto the target.
+class AtomicOutput {
+ public:
+  explicit AtomicOutput(std::filesystem::path target);
+  ~AtomicOutput();
+  AtomicOutput(const AtomicOutput&) = delete;
+  AtomicOutput& operator=(const AtomicOutput&) = delete;
+
+  //! Where to write now.
+  [[nodiscard]] const std::filesystem::path& tempPath() const noexcept { return temp_; }
+  //! The final name.
+  [[nodiscard]] const std::filesystem::path& target() const noexcept { return target_; }
+  //! Renames the temporary file or directory onto the target (replacing it).
+  void commit();
+
+ private:
+  std::filesystem::path target_;
+  std::filesystem::path temp_;
+  bool committed_ = false;
+};
+
+//! Writes `bytes` to `target` atomically.
+void writeFileAtomically(const std::filesystem::path& target, const std::string& bytes);
+
+//! Reads a whole file; throws IoError naming the file when it cannot be read.
+std::string readFile(const std::filesystem::path& path);
+
+}  // namespace afm

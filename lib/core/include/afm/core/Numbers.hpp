@@ -1,0 +1,27 @@
+#pragma once
+//! Locale-independent number parsing and formatting: afm reads and writes '.' as the
+//! decimal point whatever the user's locale.
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace afm {
+
+//! Parses the whole of `text` (surrounding blanks allowed) as a decimal floating-point
+//! number; nullopt when it is not one. "nan" and "inf" are accepted and returned as such.
+std::optional<double> parseDouble(std::string_view text);
+
+//! Parses the whole of `text` as a base-10 integer; nullopt when it is not one.
+std::optional<long long> parseInteger(std::string_view text);
+
+//! Shortest round-trip representation of `v` ("1.5", "0.1", "1e+20").
+std::string formatDouble(double v);
+
+//! `v` with exactly `decimals` digits after the point.
+std::string formatFixed(double v, int decimals);
+
+//! Trims blanks (space, tab, CR, LF) from both ends.
+std::string_view trim(std::string_view s);
+
+}  // namespace afm

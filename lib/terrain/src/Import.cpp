@@ -1,0 +1,219 @@
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "PolygonMask.hpp"
+#include "afm/core/Error.hpp"
+#include "afm/core/Version.hpp"
+#include "afm/geo/Gdal.hpp"
+#include "afm/terrain/Import.hpp"
+
+namespace afm::terrain {
+namespace {
+
+nlohmann::json crsJson(const geo::Crs& c) {
+  nlohmann::json j = {{"name", c.name()}, {"wkt", c.wkt()}};
+  if (!c.authorityCode().empty()) j["code"] = c.authorityCode();
+  if (!c.verticalName().empty()) j["vertical"] = c.verticalName();
+  return j;
+}
+
+//! The working CRS: --t-srs, else the first input's projected CRS, else the UTM zone of the
+//! data when the input is geographic.
+geo::Crs workingCrs(const ImportOptions& options, const std::vector<RawPoints>& inputs) {
+  if (options.targetSrs) {
+    geo::Crs t = geo::Crs::fromUserText(*options.targetSrs, "--t-srs").horizontal();
+    if (!t.isProjected()) {
+      throw CrsError("--t-srs '" + *options.targetSrs +
+                     "' is not a projected CRS; afm works in metres, so give e.g. a UTM zone such as EPSG:32619");
+    }
+    return t;
+  }
+  const geo::Crs first = inputs.front().crs.horizontal();
+  if (first.isProjected()) return first;
+  if (!first.isGeographic()) {
+    throw CrsError("the CRS of " + inputs.front().info.value("path", std::string("the first input")) +
+                   " is neither projected nor geographic; give a projected working CRS with --t-srs");
+  }
+  // Centre of the first input in longitude and latitude (GIS order after normalisation).
+  std::vector<double> x = inputs.front().x;
+  std::vector<double> y = inputs.front().y;
+  std::sort(x.begin(), x.end());
+  std::sort(y.begin(), y.end());
+  const double lon = x[x.size() / 2];
+  const double lat = y[y.size() / 2];
+  if (std::abs(lat) > 84.0) {
+    throw CrsError("the data lie at latitude " + std::to_string(lat) + ", outside the UTM zones; give --t-srs");
+  }
+  return geo::Crs::utmFor(lon, lat);
+}
+
+}  // namespace
+
+ZPositive parseZPositive(const std::string& text) {
+  if (text == "auto") return ZPositive::Auto;
+  if (text == "up") return ZPositive::Up;
+  if (text == "down") return ZPositive::Down;
+  throw UsageError("value of --z-positive is '" + text + "', but should be up, down or auto");
+}
+
+ImportResult importTin(const ImportOptions& options) {
+  if (options.inputs.empty()) throw UsageError("no input given; name one or more files of soundings");
+  std::vector<RawPoints> inputs;
+  for (const auto& path : options.inputs) {
+    RawPoints pts = isTextInput(path) ? readTextPoints(path, options) : readGdalPoints(path, options);
+    if (pts.crs.empty()) {
+      throw CrsError(path + " carries no CRS; give its CRS with --s-srs (for example --s-srs EPSG:32619)");
+    }
+    pts.info["crs"] = {{"name", pts.crs.name()}};
+    if (!pts.crs.authorityCode().empty()) pts.info["crs"]["code"] = pts.crs.authorityCode();
+    if (!pts.crs.verticalName().empty()) pts.info["crs"]["vertical"] = pts.crs.verticalName();
+    inputs.push_back(std::move(pts));
+  }
+  const geo::Crs target = workingCrs(options, inputs);
+
+  // Reproject everything into the working CRS.
+  std::vector<double> X, Y, D;
+  for (auto& in : inputs) {
+    geo::Transformer tr(in.crs.horizontal(), target);
+    tr.transform(in.x, in.y, in.info.value("path", std::string("an input")));
+    X.insert(X.end(), in.x.begin(), in.x.end());
+    Y.insert(Y.end(), in.y.begin(), in.y.end());
+    D.insert(D.end(), in.depth.begin(), in.depth.end());
+    in.x.clear();
+    in.x.shrink_to_fit();
+    in.y.clear();
+    in.y.shrink_to_fit();
+  }
+  double minX = std::numeric_limits<double>::infinity(), minY = minX;
+  double maxX = -minX, maxY = -minX;
+  for (std::size_t i = 0; i < X.size(); ++i) {
+    minX = std::min(minX, X[i]);
+    maxX = std::max(maxX, X[i]);
+    minY = std::min(minY, Y[i]);
+    maxY = std::max(maxY, Y[i]);
+  }
+  Tin tin;
+  tin.frame.crs = target;
+  const auto& hint = inputs.front().originHint;
+  if (options.origin || hint) {
+    tin.frame.originX = options.origin ? options.origin->first : hint->first;
+    tin.frame.originY = options.origin ? options.origin->second : hint->second;
+  } else {
+    // The centre of the data rounded to 100 m, so UTM coordinates keep millimetre precision.
+    tin.frame.originX = std::round((minX + maxX) / 200.0) * 100.0;
+    tin.frame.originY = std::round((minY + maxY) / 200.0) * 100.0;
+  }
+  std::vector<Vertex> local(X.size());
+  for (std::size_t i = 0; i < X.size(); ++i) local[i] = {Y[i] - tin.frame.originY, X[i] - tin.frame.originX, D[i]};
+  X = {};
+  Y = {};
+  D = {};
+
+  BuildStats stats;
+  Tin built = triangulate(local, options.duplicates, &stats);
+  local = {};
+  tin.vertices = std::move(built.vertices);
+  tin.triangles = std::move(built.triangles);
+  tin.neighbors = std::move(built.neighbors);
+  tin.mask = std::move(built.mask);
+
+  // Masks: long edges, outside the water polygons, inside excluded (land) polygons.
+  std::uint64_t longEdge = 0, outsideClip = 0, excluded = 0;
+  if (options.maxEdgeM) {
+    if (!(*options.maxEdgeM > 0)) {
+      throw UsageError("value of --max-edge-m is " + std::to_string(*options.maxEdgeM) + ", but should be > 0");
+    }
+    const double lim2 = *options.maxEdgeM * *options.maxEdgeM;
+    for (std::size_t t = 0; t < tin.triangles.size(); ++t) {
+      const auto& tri = tin.triangles[t];
+      for (int i = 0; i < 3; ++i) {
+        const Vertex& a = tin.vertices[static_cast<std::size_t>(tri[static_cast<std::size_t>(i)])];
+        const Vertex& b = tin.vertices[static_cast<std::size_t>(tri[static_cast<std::size_t>((i + 1) % 3)])];
+        const double dn = a.north - b.north;
+        const double de = a.east - b.east;
+        if (dn * dn + de * de > lim2) {
+          tin.mask[t] |= kMaskLongEdge;
+          ++longEdge;
+          break;
+        }
+      }
+    }
+  }
+  auto toLocal = [&](std::vector<geo::Polygon> polys) {
+    for (auto& p : polys) {
+      for (auto& ring : p) {
+        for (auto& pt : ring) pt = {pt.x - tin.frame.originX, pt.y - tin.frame.originY};
+      }
+    }
+    return polys;
+  };
+  auto applyMask = [&](const std::vector<std::string>& specs, bool keepInside, std::uint8_t bit, std::uint64_t& count) {
+    if (specs.empty()) return;
+    std::vector<geo::Polygon> all;
+    for (const auto& spec : specs) {
+      auto polys = toLocal(geo::readPolygons(spec, target));
+      all.insert(all.end(), std::make_move_iterator(polys.begin()), std::make_move_iterator(polys.end()));
+    }
+    PolygonMask mask(all);
+    for (std::size_t t = 0; t < tin.triangles.size(); ++t) {
+      const auto& tri = tin.triangles[t];
+      const Vertex& a = tin.vertices[static_cast<std::size_t>(tri[0])];
+      const Vertex& b = tin.vertices[static_cast<std::size_t>(tri[1])];
+      const Vertex& c = tin.vertices[static_cast<std::size_t>(tri[2])];
+      const bool in = mask.contains((a.east + b.east + c.east) / 3.0, (a.north + b.north + c.north) / 3.0);
+      if (in != keepInside) {
+        tin.mask[t] |= bit;
+        ++count;
+      }
+    }
+  };
+  applyMask(options.clip, true, kMaskOutsideClip, outsideClip);
+  applyMask(options.exclude, false, kMaskExcluded, excluded);
+  const std::size_t masked = tin.maskedCount();
+  if (masked == tin.triangles.size()) {
+    throw GeometryError("every one of the " + std::to_string(masked) +
+                        " triangles is masked; check --max-edge-m, --clip and --exclude");
+  }
+
+  double minD = std::numeric_limits<double>::infinity(), maxD = -minD;
+  double minN = minD, maxN = -minD, minE = minD, maxE = -minD;
+  for (const auto& v : tin.vertices) {
+    minD = std::min(minD, v.depth);
+    maxD = std::max(maxD, v.depth);
+    minN = std::min(minN, v.north);
+    maxN = std::max(maxN, v.north);
+    minE = std::min(minE, v.east);
+    maxE = std::max(maxE, v.east);
+  }
+  nlohmann::json report;
+  report["afm_version"] = version();
+  nlohmann::json ins = nlohmann::json::array();
+  for (auto& in : inputs) ins.push_back(std::move(in.info));
+  report["inputs"] = ins;
+  report["crs"] = crsJson(target);
+  report["origin"] = {{"x", tin.frame.originX},
+                      {"y", tin.frame.originY},
+                      {"from", options.origin ? "--origin" : hint ? "input" : "centre of the data"}};
+  report["points"] = stats.inputPoints;
+  report["merged_duplicates"] = {{"count", stats.mergedDuplicates}, {"rule", toString(options.duplicates)}};
+  report["vertices"] = tin.vertices.size();
+  report["triangles"] = tin.triangles.size();
+  report["masked_triangles"] = {{"total", masked},
+                                {"long_edge", longEdge},
+                                {"outside_clip", outsideClip},
+                                {"excluded", excluded}};
+  if (options.maxEdgeM) report["max_edge_m"] = *options.maxEdgeM;
+  if (!options.clip.empty()) report["clip"] = options.clip;
+  if (!options.exclude.empty()) report["exclude"] = options.exclude;
+  report["bounds_local"] = {{"north", {minN, maxN}}, {"east", {minE, maxE}}};
+  report["bounds_map"] = {{"x", {minE + tin.frame.originX, maxE + tin.frame.originX}},
+                          {"y", {minN + tin.frame.originY, maxN + tin.frame.originY}}};
+  report["depth_range_m"] = {minD, maxD};
+  nlohmann::json meta = report;
+  meta.erase("crs");  // the file holds the CRS itself
+  tin.metadata = meta.dump();
+  return {std::move(tin), std::move(report)};
+}
+
+}  // namespace afm::terrain

@@ -1,0 +1,198 @@
+#include "afm/terrain/Isolines.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "afm/core/Error.hpp"
+#include "afm/core/Numbers.hpp"
+
+namespace afm::terrain {
+namespace {
+
+struct Tracer {
+  const Tin& tin;
+  std::vector<std::int32_t>& stamp;
+  double level;
+  std::int32_t levelIndex;
+
+  [[nodiscard]] bool deep(std::int32_t v) const { return tin.vertices[static_cast<std::size_t>(v)].depth >= level; }
+
+  //! The entry and exit edges of a crossing triangle, chosen so the deep side is on the right.
+  //! Returns false when the level does not cross the triangle.
+  bool edges(std::int32_t t, int& entry, int& exit) const {
+    const auto& tri = tin.triangles[static_cast<std::size_t>(t)];
+    const int code = (deep(tri[0]) ? 1 : 0) | (deep(tri[1]) ? 2 : 0) | (deep(tri[2]) ? 4 : 0);
+    // The vertex that differs from the other two, and whether it is the deep one.
+    int k = 0;
+    bool isolatedDeep = false;
+    switch (code) {
+      case 1: k = 0; isolatedDeep = true; break;
+      case 2: k = 1; isolatedDeep = true; break;
+      case 4: k = 2; isolatedDeep = true; break;
+      case 6: k = 0; break;
+      case 5: k = 1; break;
+      case 3: k = 2; break;
+      default: return false;
+    }
+    entry = isolatedDeep ? (k + 1) % 3 : (k + 2) % 3;
+    exit = isolatedDeep ? (k + 2) % 3 : (k + 1) % 3;
+    return true;
+  }
+
+  [[nodiscard]] bool usable(std::int32_t t) const {
+    return t != kNoNeighbor && tin.mask[static_cast<std::size_t>(t)] == 0;
+  }
+
+  //! The crossing on edge `e` of triangle `t`, computed from the lower vertex index so that
+  //! both triangles sharing the edge give bit-identical points.
+  [[nodiscard]] PointNE crossing(std::int32_t t, int e) const {
+    const auto& tri = tin.triangles[static_cast<std::size_t>(t)];
+    std::int32_t a = tri[static_cast<std::size_t>((e + 1) % 3)];
+    std::int32_t b = tri[static_cast<std::size_t>((e + 2) % 3)];
+    if (a > b) std::swap(a, b);
+    const Vertex& va = tin.vertices[static_cast<std::size_t>(a)];
+    const Vertex& vb = tin.vertices[static_cast<std::size_t>(b)];
+    const double f = (level - va.depth) / (vb.depth - va.depth);
+    return {va.north + f * (vb.north - va.north), va.east + f * (vb.east - va.east)};
+  }
+
+  static void append(std::vector<PointNE>& pts, PointNE p) {
+    if (pts.empty() || pts.back().north != p.north || pts.back().east != p.east) pts.push_back(p);
+  }
+
+  Isoline trace(std::int32_t start) {
+    Isoline line;
+    line.level = level;
+    int entry = 0;
+    int exit = 0;
+    edges(start, entry, exit);
+    const int startEntry = entry;
+    append(line.points, crossing(start, entry));
+    std::int32_t t = start;
+    bool closed = false;
+    for (;;) {
+      stamp[static_cast<std::size_t>(t)] = levelIndex;
+      edges(t, entry, exit);
+      append(line.points, crossing(t, exit));
+      const std::int32_t n = tin.neighbors[static_cast<std::size_t>(t)][static_cast<std::size_t>(exit)];
+      if (n == start) {
+        closed = true;
+        break;
+      }
+      if (!usable(n) || stamp[static_cast<std::size_t>(n)] == levelIndex) break;
+      t = n;
+    }
+    if (!closed) {
+      // Extend backwards from the start through its entry edge.
+      std::vector<PointNE> back;
+      std::int32_t n = tin.neighbors[static_cast<std::size_t>(start)][static_cast<std::size_t>(startEntry)];
+      while (usable(n) && stamp[static_cast<std::size_t>(n)] != levelIndex) {
+        stamp[static_cast<std::size_t>(n)] = levelIndex;
+        edges(n, entry, exit);
+        back.push_back(crossing(n, entry));
+        n = tin.neighbors[static_cast<std::size_t>(n)][static_cast<std::size_t>(entry)];
+      }
+      if (!back.empty()) {
+        std::vector<PointNE> all;
+        all.reserve(back.size() + line.points.size());
+        for (auto it = back.rbegin(); it != back.rend(); ++it) append(all, *it);
+        for (const auto& p : line.points) append(all, p);
+        line.points = std::move(all);
+      }
+    } else {
+      // A ring: the last point equals the first.
+      if (line.points.size() > 1) {
+        const auto& f = line.points.front();
+        const auto& l = line.points.back();
+        if (f.north != l.north || f.east != l.east) line.points.push_back(f);
+      }
+    }
+    line.closed = closed;
+    for (std::size_t i = 1; i < line.points.size(); ++i) {
+      line.lengthM += std::hypot(line.points[i].north - line.points[i - 1].north,
+                                 line.points[i].east - line.points[i - 1].east);
+    }
+    return line;
+  }
+};
+
+}  // namespace
+
+std::vector<Isoline> isolines(const Tin& tin, std::vector<double> levels) {
+  std::sort(levels.begin(), levels.end());
+  levels.erase(std::unique(levels.begin(), levels.end()), levels.end());
+  const std::size_t nt = tin.triangles.size();
+  // One pass over the triangles buckets each one under the levels it crosses:
+  // level L crosses a triangle when min depth < L <= max depth.
+  std::vector<std::vector<std::int32_t>> crossing(levels.size());
+  for (std::size_t t = 0; t < nt; ++t) {
+    if (tin.mask[t] != 0) continue;
+    const auto& tri = tin.triangles[t];
+    const double d0 = tin.vertices[static_cast<std::size_t>(tri[0])].depth;
+    const double d1 = tin.vertices[static_cast<std::size_t>(tri[1])].depth;
+    const double d2 = tin.vertices[static_cast<std::size_t>(tri[2])].depth;
+    const double lo = std::min({d0, d1, d2});
+    const double hi = std::max({d0, d1, d2});
+    auto it = std::upper_bound(levels.begin(), levels.end(), lo);
+    for (; it != levels.end() && *it <= hi; ++it) {
+      crossing[static_cast<std::size_t>(it - levels.begin())].push_back(static_cast<std::int32_t>(t));
+    }
+  }
+  std::vector<std::int32_t> stamp(nt, -1);
+  std::vector<Isoline> out;
+  for (std::size_t l = 0; l < levels.size(); ++l) {
+    Tracer tracer{tin, stamp, levels[l], static_cast<std::int32_t>(l)};
+    for (std::int32_t t : crossing[l]) {
+      if (stamp[static_cast<std::size_t>(t)] == static_cast<std::int32_t>(l)) continue;
+      Isoline line = tracer.trace(t);
+      if (line.points.size() >= 2) out.push_back(std::move(line));
+    }
+  }
+  return out;
+}
+
+std::vector<double> contourLevels(const Tin& tin, const std::vector<double>& explicitLevels,
+                                  std::optional<double> intervalM, bool requireInside) {
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -lo;
+  for (std::size_t t = 0; t < tin.triangles.size(); ++t) {
+    if (tin.mask[t] != 0) continue;
+    for (std::int32_t v : tin.triangles[t]) {
+      lo = std::min(lo, tin.vertices[static_cast<std::size_t>(v)].depth);
+      hi = std::max(hi, tin.vertices[static_cast<std::size_t>(v)].depth);
+    }
+  }
+  std::vector<double> levels;
+  for (double l : explicitLevels) {
+    if (!std::isfinite(l)) throw UsageError("contour level '" + formatDouble(l) + "' is not a number");
+    levels.push_back(l);
+  }
+  if (intervalM) {
+    if (!(*intervalM > 0)) {
+      throw UsageError("value of --interval is " + formatDouble(*intervalM) + ", but should be > 0");
+    }
+    if (std::isfinite(lo)) {
+      const double first = std::floor(lo / *intervalM) + 1.0;  // strictly inside the data
+      const double last = std::floor(hi / *intervalM);
+      if (last - first > 100000) {
+        throw UsageError("--interval " + formatDouble(*intervalM) + " gives more than 100000 levels; use a larger interval");
+      }
+      for (double k = first; k <= last; k += 1.0) levels.push_back(k * *intervalM);
+    }
+  }
+  std::sort(levels.begin(), levels.end());
+  levels.erase(std::unique(levels.begin(), levels.end()), levels.end());
+  if (requireInside) {
+    if (levels.empty()) throw UsageError("no contour level given; use --levels or --interval");
+    for (double l : levels) {
+      if (!(l > lo && l <= hi)) {
+        throw GeometryError("contour level " + formatDouble(l) + " m lies outside the depth range of the TIN, " +
+                            formatFixed(lo, 2) + " to " + formatFixed(hi, 2) + " m");
+      }
+    }
+  }
+  return levels;
+}
+
+}  // namespace afm::terrain
