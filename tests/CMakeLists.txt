@@ -1,1 +1,26 @@
-# placeholder, filled below
+# The GoogleTest suite. Each folder holds the tests of one module or command
+# group; afm_test() builds one test program and registers its tests with CTest.
+include(GoogleTest)
+
+# afm_test(NAME SOURCES ... LIBS ...)
+function(afm_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} afm_test_support GTest::gtest GTest::gtest_main afm_warnings)
+  gtest_discover_tests(${name}
+    DISCOVERY_MODE PRE_TEST
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+    PROPERTIES ENVIRONMENT "AFM_NO_PROGRESS=1")
+endfunction()
+
+# Paths every test may need: the bundled data and the afm binary.
+add_library(afm_test_support INTERFACE)
+target_include_directories(afm_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_compile_definitions(afm_test_support INTERFACE
+  AFM_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  AFM_BINARY="$<TARGET_FILE:afm>")
+
+add_subdirectory(core)
+add_subdirectory(terrain)
+add_subdirectory(import)
+add_subdirectory(cli)

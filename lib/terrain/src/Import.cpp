@@ -1,3 +1,4 @@
+#include "afm/core/Numbers.hpp"
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -9,6 +10,10 @@
 #include "afm/terrain/Import.hpp"
 
 namespace afm::terrain {
+namespace {
+double mm(double v) { return roundDecimals(v, 3); }
+}  // namespace
+
 namespace {
 
 nlohmann::json crsJson(const geo::Crs& c) {
@@ -206,10 +211,10 @@ ImportResult importTin(const ImportOptions& options) {
   if (options.maxEdgeM) report["max_edge_m"] = *options.maxEdgeM;
   if (!options.clip.empty()) report["clip"] = options.clip;
   if (!options.exclude.empty()) report["exclude"] = options.exclude;
-  report["bounds_local"] = {{"north", {minN, maxN}}, {"east", {minE, maxE}}};
-  report["bounds_map"] = {{"x", {minE + tin.frame.originX, maxE + tin.frame.originX}},
-                          {"y", {minN + tin.frame.originY, maxN + tin.frame.originY}}};
-  report["depth_range_m"] = {minD, maxD};
+  report["bounds_local"] = {{"north", {mm(minN), mm(maxN)}}, {"east", {mm(minE), mm(maxE)}}};
+  report["bounds_map"] = {{"x", {mm(minE + tin.frame.originX), mm(maxE + tin.frame.originX)}},
+                          {"y", {mm(minN + tin.frame.originY), mm(maxN + tin.frame.originY)}}};
+  report["depth_range_m"] = {mm(minD), mm(maxD)};
   nlohmann::json meta = report;
   meta.erase("crs");  // the file holds the CRS itself
   tin.metadata = meta.dump();

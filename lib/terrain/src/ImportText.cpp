@@ -188,9 +188,12 @@ RawPoints readTextPoints(const std::string& path, const ImportOptions& options) 
     if (!decided) {
       delim = detectDelimiter(line);
       split(line, delim, fields);
-      // A first line whose fields are not all numbers is a header.
-      bool numeric = true;
-      for (auto f : fields) numeric = numeric && parseDouble(f).has_value();
+      // The first line is data when its first three fields are numbers (further
+      // columns may hold text, such as a sounding's kind); otherwise it is a header.
+      bool numeric = fields.size() >= 3;
+      for (std::size_t k = 0; k < std::min<std::size_t>(3, fields.size()); ++k) {
+        numeric = numeric && parseDouble(fields[k]).has_value();
+      }
       decided = true;
       if (!numeric) {
         for (auto f : fields) header.push_back(lower(f));

@@ -1,3 +1,4 @@
+#include "afm/core/Numbers.hpp"
 #include "afm/terrain/TinReport.hpp"
 
 #include <algorithm>
@@ -8,6 +9,10 @@
 #include "afm/terrain/TinFile.hpp"
 
 namespace afm::terrain {
+namespace {
+double mm(double v) { return roundDecimals(v, 3); }
+}  // namespace
+
 
 nlohmann::json describeTin(const Tin& tin, const std::string& path) {
   double minD = std::numeric_limits<double>::infinity(), maxD = -minD;
@@ -37,10 +42,10 @@ nlohmann::json describeTin(const Tin& tin, const std::string& path) {
   j["triangles"] = tin.triangles.size();
   j["masked_triangles"] = {
       {"total", tin.maskedCount()}, {"long_edge", counts[0]}, {"outside_clip", counts[1]}, {"excluded", counts[2]}};
-  j["bounds_local"] = {{"north", {minN, maxN}}, {"east", {minE, maxE}}};
-  j["bounds_map"] = {{"x", {minE + tin.frame.originX, maxE + tin.frame.originX}},
-                     {"y", {minN + tin.frame.originY, maxN + tin.frame.originY}}};
-  j["depth_range_m"] = {minD, maxD};
+  j["bounds_local"] = {{"north", {mm(minN), mm(maxN)}}, {"east", {mm(minE), mm(maxE)}}};
+  j["bounds_map"] = {{"x", {mm(minE + tin.frame.originX), mm(maxE + tin.frame.originX)}},
+                     {"y", {mm(minN + tin.frame.originY), mm(maxN + tin.frame.originY)}}};
+  j["depth_range_m"] = {mm(minD), mm(maxD)};
   if (!tin.metadata.empty()) {
     auto meta = nlohmann::json::parse(tin.metadata, nullptr, false);
     if (!meta.is_discarded()) j["import"] = meta;

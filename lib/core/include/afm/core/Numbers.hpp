@@ -2,6 +2,7 @@
 //! Locale-independent number parsing and formatting: afm reads and writes '.' as the
 //! decimal point whatever the user's locale.
 
+#include <cmath>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -23,5 +24,13 @@ std::string formatFixed(double v, int decimals);
 
 //! Trims blanks (space, tab, CR, LF) from both ends.
 std::string_view trim(std::string_view s);
+
+/// Rounds to `decimals` decimal places for reports (3 gives millimetres), so that
+/// 2199.9400000000023 reads 2199.94: dividing by the power of ten yields the
+/// double nearest to the decimal value.
+inline double roundDecimals(double v, int decimals) {
+  const double scale = std::pow(10.0, decimals);
+  return std::round(v * scale) / scale;
+}
 
 }  // namespace afm

@@ -1,0 +1,1 @@
+# Tests of cli: see afm_test() in tests/CMakeLists.txt.

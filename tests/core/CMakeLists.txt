@@ -1,0 +1,1 @@
+afm_test(afm_core_tests SOURCES NumbersTest.cpp LIBS afm::core)

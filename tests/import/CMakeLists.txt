@@ -1,0 +1,1 @@
+# Tests of import: see afm_test() in tests/CMakeLists.txt.

@@ -1,0 +1,1 @@
+# Tests of terrain: see afm_test() in tests/CMakeLists.txt.
