@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Installs the dependencies, builds afm with warnings as errors, and runs every
+# test twice: in a Release build and in an AddressSanitizer + UBSan build.
+# Idempotent: the build directories are reused and rebuilt incrementally.
+#
+#   scripts/test.sh            both builds
+#   AFM_TEST_SANITIZERS=0 scripts/test.sh   the Release build only
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$(pwd)
+jobs=${AFM_JOBS:-$(nproc)}
+
+scripts/install-deps.sh
+
+run_suite() {
+  local dir=$1
+  shift
+  echo "== configure $dir ($*)" >&2
+  cmake -S "$root" -B "$dir" -G Ninja -DAFM_WARNINGS_AS_ERRORS=ON -DAFM_BUILD_BENCHMARKS=OFF "$@" >/dev/null
+  echo "== build $dir" >&2
+  cmake --build "$dir" -j "$jobs"
+  echo "== test $dir" >&2
+  (cd "$dir" && ctest --output-on-failure -j "$jobs")
+}
+
+run_suite build-ci -DCMAKE_BUILD_TYPE=Release
+
+# afm reads and writes numbers the same whatever the user's locale: run the
+# command-line tests again under a decimal-comma locale.
+if locale -a 2>/dev/null | grep -qi '^de_DE\.utf-\?8$'; then
+  echo "== test build-ci under LC_ALL=de_DE.UTF-8" >&2
+  (cd build-ci && LC_ALL=de_DE.UTF-8 ctest --output-on-failure -j "$jobs" -R 'Cli|Import')
+fi
+
+if [ "${AFM_TEST_SANITIZERS:-1}" != 0 ]; then
+  export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
+  export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+  run_suite build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAFM_SANITIZERS=ON
+fi
+echo "test.sh: all tests passed" >&2
