@@ -28,6 +28,7 @@ include(cmake/AfmTarget.cmake)
 add_subdirectory(lib/core)
 add_subdirectory(lib/geo)
 add_subdirectory(lib/terrain)
+add_subdirectory(lib/mission)
 add_subdirectory(apps/afm)
 
 if(AFM_BUILD_TESTS)

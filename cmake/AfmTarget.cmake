@@ -1,6 +1,11 @@
 # Common compile settings for every afm target.
 add_library(afm_warnings INTERFACE)
 target_compile_options(afm_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+# GCC 12 reports -Wrestrict inside libstdc++'s std::string concatenation at -O2/-O3
+# (GCC bug 105329, a false positive); it is not about afm's code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(afm_warnings INTERFACE -Wno-restrict)
+endif()
 if(AFM_WARNINGS_AS_ERRORS)
   target_compile_options(afm_warnings INTERFACE -Werror)
 endif()

@@ -1,0 +1,76 @@
+#pragma once
+//! The validated mission: what a mission script (.msn) says, with every value
+//! converted to the unit its key names, checked against its range, and tied to
+//! the line it came from. Parsing throws afm::ParseError naming file and line;
+//! overrides (`--set`) throw afm::UsageError naming the override.
+
+#include <array>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "afm/mission/Schema.hpp"
+
+namespace afm::mission {
+
+//! One value as given in the script (or by an override), in the key's canonical unit.
+struct Value {
+  double number = 0.0;                           //!< Real, Integer, Bool; Choice: its code
+  std::string choice;                            //!< Choice: the option's name
+  std::vector<std::array<double, 2>> points;     //!< Points: (north, east) pairs
+  int line = 0;                                  //!< line in the script; 0 for an override
+  std::string asWritten;                         //!< "real_u(m/s) 1.4", for messages
+};
+
+using ValueMap = std::map<std::string, Value, std::less<>>;
+
+//! A behavior of the script: type, priority (lower number = higher priority) and arguments.
+struct Behavior {
+  const BehaviorSpec* spec = nullptr;
+  std::string type;
+  int priority = 0;
+  int line = 0;
+  ValueMap args;
+
+  //! The argument in its canonical unit, or its default (NaN when it has none).
+  [[nodiscard]] double number(std::string_view name) const;
+  //! A Choice argument's name, or its default's.
+  [[nodiscard]] std::string choice(std::string_view name) const;
+  [[nodiscard]] bool has(std::string_view name) const { return args.find(name) != args.end(); }
+  [[nodiscard]] const std::vector<std::array<double, 2>>& points(std::string_view name) const;
+};
+
+class Mission {
+ public:
+  std::string source;   //!< file name for messages
+  std::string name;     //!< the mission's name: the file's stem
+  std::string pState;   //!< the P_state line's value ("one")
+  ValueMap sensors;     //!< the sensor: keys the script gives
+  std::vector<Behavior> behaviors;  //!< in script order
+
+  //! A sensor key's value in its canonical unit, or its default (NaN when it has none).
+  [[nodiscard]] double sensor(std::string_view key) const;
+  [[nodiscard]] std::string sensorChoice(std::string_view key) const;
+  [[nodiscard]] bool has(std::string_view key) const { return sensors.find(key) != sensors.end(); }
+  //! The line a key came from, for messages ("mission.msn:12"); the file alone when it is a default.
+  [[nodiscard]] std::string where(std::string_view key) const;
+  //! Keys given in the script that afm accepts but does not simulate.
+  [[nodiscard]] std::vector<std::string> unmodelledKeys() const;
+  //! The mission as a script, after overrides, every value in its canonical unit.
+  [[nodiscard]] std::string toScript() const;
+  //! The first behavior of a type, or nullptr.
+  [[nodiscard]] const Behavior* behavior(std::string_view type) const;
+};
+
+//! Parses a mission script. `source` names it in messages.
+Mission parseMission(std::string_view text, const std::string& source);
+//! Reads and parses a mission file.
+Mission loadMission(const std::filesystem::path& path);
+
+//! Applies one override "KEY[(UNIT)]=VALUE" (a sensor key) or "BEHAVIOR.ARG[(UNIT)]=VALUE"
+//! (an argument of the first behavior of that type), as `--set` gives it.
+void applyOverride(Mission& mission, std::string_view assignment);
+
+}  // namespace afm::mission

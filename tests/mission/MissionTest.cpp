@@ -1,0 +1,216 @@
+#include "afm/mission/Mission.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "TestSupport.hpp"
+#include "afm/core/AtomicFile.hpp"
+#include "afm/core/Error.hpp"
+
+namespace afm::mission {
+namespace {
+
+const std::string kMinimal =
+    "P_state: one\n"
+    "sensor: real_u(m/s) 1.4\n"
+    "behavior: mission_timer 1\n"
+    "b_arg: time(s) 600\n"
+    "behavior: setpoint 2\n"
+    "b_arg: heading(deg) 90\n"
+    "b_arg: depth(m) 2\n";
+
+std::string errorOf(const std::string& text) {
+  try {
+    parseMission(text, "m.msn");
+  } catch (const ParseError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(Mission, ParsesTheAppendixAScriptAsPrinted) {
+  const auto path = std::filesystem::path(AFM_TEST_DATA_DIR).parent_path() / "examples" / "thesis_appendix_a.msn";
+  const Mission m = loadMission(path);
+  EXPECT_EQ(m.pState, "one");
+  EXPECT_EQ(m.name, "thesis_appendix_a");
+  EXPECT_DOUBLE_EQ(m.sensor("real_x"), 600.0);
+  EXPECT_DOUBLE_EQ(m.sensor("real_y"), 1000.0);
+  EXPECT_DOUBLE_EQ(m.sensor("real_lbl_timing_noise"), 3.0);  // ms, its own unit
+  EXPECT_DOUBLE_EQ(m.sensor("u_lbl_beacon_number"), 4.0);
+  EXPECT_DOUBLE_EQ(m.sensor("u_lbl_3north"), 200.0);
+  ASSERT_EQ(m.behaviors.size(), 3U);
+  EXPECT_EQ(m.behaviors[1].type, "trench_finder");
+  EXPECT_EQ(m.behaviors[1].choice("search_mode"), "spiral");  // code 333
+  EXPECT_EQ(m.behaviors[1].choice("detect_type"), "contour");  // code 2
+  EXPECT_DOUBLE_EQ(m.behaviors[1].number("cell_size"), 10.0);  // table A.1 default
+  EXPECT_DOUBLE_EQ(m.behaviors[1].number("adjacency_radius"), 2.0);
+  EXPECT_DOUBLE_EQ(m.behaviors[2].number("speed"), 1.0);
+  const auto unmodelled = m.unmodelledKeys();
+  EXPECT_NE(std::find(unmodelled.begin(), unmodelled.end(), "c_modem_active"), unmodelled.end());
+  EXPECT_NE(std::find(unmodelled.begin(), unmodelled.end(), "real_veh_w"), unmodelled.end());
+  EXPECT_EQ(std::find(unmodelled.begin(), unmodelled.end(), "real_u"), unmodelled.end());
+}
+
+TEST(Mission, ConvertsUnitsToEachKeysOwn) {
+  const Mission m = parseMission(
+      "sensor: real_current_east(cm/s) 15\n"
+      "sensor: compass_bias_noise(rad) 0.01\n"
+      "sensor: real_lbl_timing_noise(s) 0.003\n"
+      "behavior: mission_timer 1\nb_arg: time(min) 10\n"
+      "behavior: setpoint 2\nb_arg: speed(kn) 2\n",
+      "m.msn");
+  EXPECT_NEAR(m.sensor("real_current_east"), 0.15, 1e-12);
+  EXPECT_NEAR(m.sensor("compass_bias_noise"), 0.01 * 180 / 3.14159265358979323846, 1e-9);
+  EXPECT_NEAR(m.sensor("real_lbl_timing_noise"), 3.0, 1e-12);
+  EXPECT_NEAR(m.behaviors[0].number("time"), 600.0, 1e-12);
+  EXPECT_NEAR(m.behaviors[1].number("speed"), 2 * 1852.0 / 3600.0, 1e-12);
+}
+
+TEST(Mission, DefaultsComeFromTheSchema) {
+  const Mission m = parseMission(kMinimal, "m.msn");
+  EXPECT_DOUBLE_EQ(m.sensor("sonar_cone"), 20.0);
+  EXPECT_DOUBLE_EQ(m.sensor("sonar_max_range"), 40.0);
+  EXPECT_DOUBLE_EQ(m.sensor("sonar_rate"), 5.0);
+  EXPECT_TRUE(std::isnan(m.sensor("real_x")));
+  EXPECT_EQ(m.sensorChoice("nav_mode"), "auto");
+}
+
+TEST(Mission, MisspeltKeyNamesTheClosestKnownKey) {
+  EXPECT_EQ(errorOf("sensor: real_current_eats(m/s) 0.1\n"),
+            "m.msn:1: sensor 'real_current_eats' is not a key afm knows; did you mean 'real_current_east'?");
+  EXPECT_EQ(errorOf("behavior: mission_timer 1\nb_arg: time(s) 10\nbehavior: spiral 2\nb_arg: intervl(m) 3\n"),
+            "m.msn:4: b_arg 'intervl' is not an argument of spiral; did you mean 'interval'?");
+  EXPECT_EQ(errorOf("behavior: mision_timer 1\n"),
+            "m.msn:1: behavior 'mision_timer' is not one afm knows; did you mean 'mission_timer'?");
+}
+
+TEST(Mission, MissingValueIsAnError) {
+  EXPECT_EQ(errorOf("sensor: real_u(m/s)\n"), "m.msn:1: real_u(m/s) has no value; write 'real_u(m/s) VALUE'");
+}
+
+TEST(Mission, NegativeSpeedIsOutOfRange) {
+  EXPECT_EQ(errorOf("behavior: mission_timer 1\nb_arg: time(s) 10\nbehavior: setpoint 2\nb_arg: speed(m/s) -1\n"),
+            "m.msn:4: speed(m/s) is -1, but should be between 0 and 5 m/s");
+}
+
+TEST(Mission, AConeOf200DegreesIsOutOfRange) {
+  EXPECT_EQ(errorOf("sensor: sonar_cone(deg) 200\n"),
+            "m.msn:1: sonar_cone(deg) is 200, but should be greater than 0 and at most 90 deg");
+}
+
+TEST(Mission, BehaviorWithoutPriorityIsAnError) {
+  EXPECT_EQ(errorOf("behavior: setpoint\n"),
+            "m.msn:1: behavior setpoint has no priority; write 'behavior: setpoint PRIORITY' (a whole number, lower is "
+            "stronger)");
+}
+
+TEST(Mission, UnitOfAnotherDimensionIsRejected) {
+  EXPECT_EQ(errorOf("sensor: real_u(m) 1.4\n"),
+            "m.msn:1: real_u is a speed in m/s, but '(m)' is a length; write real_u(m/s)");
+  EXPECT_EQ(errorOf("sensor: real_u(furlong) 1.4\n"),
+            "m.msn:1: real_u(furlong) has the unit 'furlong', which afm does not know; write it in m/s");
+}
+
+TEST(Mission, DecimalCommaIsNotANumber) {
+  EXPECT_EQ(errorOf("sensor: real_u(m/s) 1,4\n"), "m.msn:1: real_u(m/s) has 2 values; it takes one");
+}
+
+TEST(Mission, DuplicatePrioritiesAndKeysAreErrors) {
+  EXPECT_EQ(errorOf("behavior: mission_timer 1\nb_arg: time(s) 10\nbehavior: setpoint 1\nb_arg: depth(m) 2\n"),
+            "m.msn:3: behavior setpoint has priority 1, the same as mission_timer at line 1; give each behavior its "
+            "own priority");
+  EXPECT_EQ(errorOf("sensor: real_u(m/s) 1\nsensor: real_u(m/s) 1.2\n"),
+            "m.msn:2: sensor real_u is given twice (first at line 1)");
+}
+
+TEST(Mission, MissingTimerAndRequiredArgsAreErrors) {
+  EXPECT_EQ(errorOf("behavior: setpoint 2\nb_arg: depth(m) 2\n"),
+            "m.msn has no mission_timer; add 'behavior: mission_timer 1' and 'b_arg: time(s) SECONDS'");
+  EXPECT_EQ(errorOf("behavior: mission_timer 1\n"), "m.msn:1: behavior mission_timer needs 'b_arg: time(s) VALUE'");
+  EXPECT_EQ(errorOf("behavior: mission_timer 1\nb_arg: time(s) 9\nbehavior: lawnmower 2\nb_arg: north_lim(m) 10\n"),
+            "m.msn:3: behavior lawnmower needs 'b_arg: south_lim(m) VALUE'");
+}
+
+TEST(Mission, BeaconsMustAllBeGiven) {
+  EXPECT_EQ(errorOf("sensor: u_lbl_beacon_number(#) 3\nsensor: u_lbl_1north(m) 0\n" + kMinimal.substr(13)),
+            "m.msn:1: u_lbl_beacon_number is 3, but beacon 1 has no u_lbl_1east(m)");
+}
+
+TEST(Mission, ChoicesByNameOrCode) {
+  const Mission m = parseMission(
+      "behavior: mission_timer 1\nb_arg: time(s) 9\n"
+      "behavior: trench_finder 2\nb_arg: north_lim(m) 10\nb_arg: south_lim(m) 0\nb_arg: east_lim(m) 10\n"
+      "b_arg: west_lim(m) 0\nb_arg: detect_thresh(m) 7\nb_arg: search_mode lawnmower\nb_arg: waypoint_method(int) 2\n",
+      "m.msn");
+  EXPECT_EQ(m.behaviors[1].choice("search_mode"), "lawnmower");
+  EXPECT_EQ(m.behaviors[1].choice("waypoint_method"), "cost");
+  EXPECT_EQ(errorOf("sensor: nav_mode gps\n"),
+            "m.msn:1: nav_mode is 'gps', but should be one of auto (0), lbl (1), dead_reckoning (2)");
+}
+
+TEST(Mission, WaypointListsAccumulate) {
+  const Mission m = parseMission(
+      "behavior: mission_timer 1\nb_arg: time(s) 9\nbehavior: waypoint 2\nb_arg: point(m) 1 2 3 4\nb_arg: point(m) 5 6\n",
+      "m.msn");
+  ASSERT_EQ(m.behaviors[1].points("point").size(), 3U);
+  EXPECT_DOUBLE_EQ(m.behaviors[1].points("point")[2][1], 6.0);
+  EXPECT_EQ(errorOf("behavior: mission_timer 1\nb_arg: time(s) 9\nbehavior: waypoint 2\nb_arg: point(m) 1 2 3\n"),
+            "m.msn:4: point(m) has 3 numbers; give NORTH EAST pairs");
+}
+
+TEST(Mission, OverridesReplaceValuesAndCheckThem) {
+  Mission m = parseMission(kMinimal, "m.msn");
+  applyOverride(m, "real_current_east=0.15");
+  applyOverride(m, "setpoint.depth(cm)=250");
+  EXPECT_DOUBLE_EQ(m.sensor("real_current_east"), 0.15);
+  EXPECT_DOUBLE_EQ(m.behaviors[1].number("depth"), 2.5);
+  try {
+    applyOverride(m, "real_curent_east=0.1");
+    FAIL() << "no error";
+  } catch (const UsageError& e) {
+    EXPECT_STREQ(e.what(), "--set 'real_curent_east=0.1': 'real_curent_east' is not a sensor key; did you mean "
+                           "'real_current_east'?");
+  }
+  EXPECT_THROW(applyOverride(m, "setpoint.speed=-2"), UsageError);
+  EXPECT_THROW(applyOverride(m, "lawnmower.lane_spacing=5"), UsageError);
+  EXPECT_THROW(applyOverride(m, "real_u"), UsageError);
+}
+
+TEST(Mission, ScriptRoundTripsThroughToScript) {
+  Mission m = parseMission(kMinimal + "sensor: real_current_east(cm/s) 15\n", "m.msn");
+  const Mission again = parseMission(m.toScript(), "again.msn");
+  EXPECT_EQ(again.toScript().substr(again.toScript().find('\n')), m.toScript().substr(m.toScript().find('\n')));
+  EXPECT_DOUBLE_EQ(again.sensor("real_current_east"), 0.15);
+}
+
+TEST(Mission, CommentsAndBlankLinesAreIgnoredButCountForLines) {
+  EXPECT_EQ(errorOf("# a comment\n\nsensor: real_u(m/s) 9 # too fast\n"),
+            "m.msn:3: real_u(m/s) is 9, but should be between 0 and 3 m/s");
+}
+
+TEST(Mission, MissingFileIsAnIoError) { EXPECT_THROW(loadMission("/nonexistent/m.msn"), IoError); }
+
+}  // namespace
+}  // namespace afm::mission
+
+namespace afm::mission {
+namespace {
+
+// docs/mission-format.md carries the key tables generated from the schema; this keeps
+// the reference true. When it fails, the expected text is written next to the test
+// binary as mission-keys.md: paste it over the tables in the doc.
+TEST(MissionSchema, DocsListEveryKeyAsTheSchemaDefinesIt) {
+  const auto doc = std::filesystem::path(AFM_TEST_DATA_DIR).parent_path() / "docs" / "mission-format.md";
+  const std::string text = readFile(doc);
+  const std::string tables = schemaMarkdown();
+  if (text.find(tables) == std::string::npos) {
+    writeFileAtomically("mission-keys.md", tables);
+    FAIL() << doc << " does not hold the key tables of the schema; the current tables are in "
+           << std::filesystem::absolute("mission-keys.md");
+  }
+}
+
+}  // namespace
+}  // namespace afm::mission
