@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 jobs=${AFM_JOBS:-$(nproc)}
 
 scripts/install-deps.sh
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DAFM_BUILD_TESTS=OFF -DAFM_BUILD_BENCHMARKS=OFF >/dev/null
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DAFM_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build build -j "$jobs" --target afm
 afm=build/apps/afm/afm
 out=out/demo

@@ -29,7 +29,7 @@ run_suite build-ci -DCMAKE_BUILD_TYPE=Release
 # command-line tests again under a decimal-comma locale.
 if locale -a 2>/dev/null | grep -qi '^de_DE\.utf-\?8$'; then
   echo "== test build-ci under LC_ALL=de_DE.UTF-8" >&2
-  (cd build-ci && LC_ALL=de_DE.UTF-8 ctest --output-on-failure -j "$jobs" -R 'Cli|Import')
+  (cd build-ci && LC_ALL=de_DE.UTF-8 ctest --output-on-failure -j "$jobs" -R 'cli|import|mission')
 fi
 
 if [ "${AFM_TEST_SANITIZERS:-1}" != 0 ]; then

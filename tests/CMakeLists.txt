@@ -1,16 +1,15 @@
 # The GoogleTest suite. Each folder holds the tests of one module or command
 # group; afm_test() builds one test program and registers its tests with CTest.
-include(GoogleTest)
 
 # afm_test(NAME SOURCES ... LIBS ...)
 function(afm_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} afm_test_support GTest::gtest GTest::gtest_main afm_warnings)
-  gtest_discover_tests(${name}
-    DISCOVERY_MODE PRE_TEST
-    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-    PROPERTIES ENVIRONMENT "AFM_NO_PROGRESS=1")
+  # One CTest test per program: each process start loads GDAL's ~100 shared
+  # libraries, so a process per GoogleTest case would cost minutes under ASan.
+  add_test(NAME ${name} COMMAND ${name} --gtest_brief=1 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "AFM_NO_PROGRESS=1")
 endfunction()
 
 # Paths every test may need: the bundled data and the afm binary.

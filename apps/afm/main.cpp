@@ -1,5 +1,6 @@
 // afm: one binary, one command class per subcommand, one place where errors become exit codes.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <clocale>
 #include <iostream>
 #include <memory>
@@ -53,12 +54,33 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
+    // One line on stderr, as for every other error (docs/errors.md).
     std::string where = "afm";
+    bool inCommand = false;
     for (auto& [sub, cmd] : subs) {
-      if (sub->parsed()) where += std::string(" ") + cmd->name();
+      if (sub->parsed()) {
+        where += std::string(" ") + cmd->name();
+        inCommand = true;
+      }
     }
-    std::cerr << where << ": error: " << e.what() << "\n"
-              << "Run '" << where << " --help' for the options.\n";
+    std::string what = e.what();
+    if (!inCommand) {
+      // "afm frobnicate": CLI11 says only that a subcommand is required; name the stranger.
+      for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        if (arg.empty() || arg.front() == '-') continue;
+        std::string names;
+        bool known = false;
+        for (auto& c : commands) {
+          names += (names.empty() ? "" : ", ") + std::string(c->name());
+          known = known || arg == c->name();
+        }
+        if (!known) what = "unknown command '" + arg + "'; the commands are: " + names;
+        break;
+      }
+    }
+    std::replace(what.begin(), what.end(), '\n', ' ');
+    std::cerr << where << ": error: " << what << "; run '" << where << " --help' for the options\n";
     return static_cast<int>(afm::ExitCode::Usage);
   }
 

@@ -1,1 +1,7 @@
-afm_test(afm_core_tests SOURCES NumbersTest.cpp LIBS afm::core)
+afm_test(afm_core_tests
+  SOURCES
+    NumbersTest.cpp
+    AtomicFileTest.cpp
+    RandomTest.cpp
+    ErrorTest.cpp
+  LIBS afm::core)

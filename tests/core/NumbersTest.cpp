@@ -2,6 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <clocale>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <locale>
+#include <string>
+
+#include "afm/core/Random.hpp"
+
 namespace afm {
 namespace {
 
@@ -20,6 +29,122 @@ TEST(Numbers, RejectsDecimalCommaAndTrailingText) {
 TEST(Numbers, RoundsReportFiguresToTheNearestDecimal) {
   EXPECT_EQ(roundDecimals(2199.9400000000023, 3), 2199.94);
   EXPECT_EQ(roundDecimals(-0.0004, 3), -0.0);
+}
+
+// The checks every locale must agree on; run once in the C locale and once in a locale whose
+// decimal separator is a comma.
+void expectLocaleIndependentResults() {
+  // parseDouble
+  EXPECT_EQ(parseDouble("3.25"), 3.25);
+  EXPECT_EQ(parseDouble("  3.25\t\r\n"), 3.25);
+  EXPECT_EQ(parseDouble("+1.5"), 1.5);
+  EXPECT_EQ(parseDouble("-1.5e-3"), -1.5e-3);
+  EXPECT_EQ(parseDouble("1E+2"), 100.0);
+  EXPECT_EQ(parseDouble(".5"), 0.5);
+  EXPECT_EQ(parseDouble("0.1"), 0.1);
+  EXPECT_EQ(parseDouble("4690400.25"), 4690400.25);
+  EXPECT_FALSE(parseDouble("3,25").has_value());
+  EXPECT_FALSE(parseDouble("1.000,5").has_value());
+  EXPECT_FALSE(parseDouble("1 2").has_value());
+  EXPECT_FALSE(parseDouble("   ").has_value());
+  EXPECT_FALSE(parseDouble("+").has_value());
+  EXPECT_FALSE(parseDouble("++1").has_value());
+  EXPECT_FALSE(parseDouble("+-1").has_value());
+  EXPECT_FALSE(parseDouble("-+1").has_value());
+  EXPECT_FALSE(parseDouble("0x10").has_value());
+  EXPECT_FALSE(parseDouble("1e400").has_value());
+  EXPECT_FALSE(parseDouble("abc").has_value());
+  const auto nan = parseDouble("nan");
+  ASSERT_TRUE(nan.has_value());
+  EXPECT_TRUE(std::isnan(*nan));
+  EXPECT_EQ(parseDouble("inf"), std::numeric_limits<double>::infinity());
+  EXPECT_EQ(parseDouble("-inf"), -std::numeric_limits<double>::infinity());
+
+  // parseInteger
+  EXPECT_EQ(parseInteger("42"), 42LL);
+  EXPECT_EQ(parseInteger(" -7 "), -7LL);
+  EXPECT_EQ(parseInteger("+8"), 8LL);
+  EXPECT_EQ(parseInteger("9223372036854775807"), std::numeric_limits<long long>::max());
+  EXPECT_FALSE(parseInteger("9223372036854775808").has_value());
+  EXPECT_FALSE(parseInteger("4.0").has_value());
+  EXPECT_FALSE(parseInteger("1e3").has_value());
+  EXPECT_FALSE(parseInteger("1.000").has_value());
+  EXPECT_FALSE(parseInteger("").has_value());
+  EXPECT_FALSE(parseInteger("+").has_value());
+  EXPECT_FALSE(parseInteger("+-3").has_value());
+  EXPECT_FALSE(parseInteger("12abc").has_value());
+
+  // formatDouble: shortest round-trip text with a '.'
+  EXPECT_EQ(formatDouble(1.5), "1.5");
+  EXPECT_EQ(formatDouble(0.1), "0.1");
+  EXPECT_EQ(formatDouble(1e20), "1e+20");
+  EXPECT_EQ(formatDouble(-2.0), "-2");
+  EXPECT_EQ(formatDouble(4690400.25), "4690400.25");
+  EXPECT_EQ(formatDouble(0.30000000000000004), "0.30000000000000004");
+
+  // formatFixed: exactly `decimals` digits, correctly rounded, never "-0.000"
+  EXPECT_EQ(formatFixed(2.5, 2), "2.50");
+  EXPECT_EQ(formatFixed(1234.5678, 1), "1234.6");
+  EXPECT_EQ(formatFixed(2.675, 2), "2.67");  // 2.675 is 2.67499999... in binary
+  EXPECT_EQ(formatFixed(-1.75, 1), "-1.8");
+  EXPECT_EQ(formatFixed(-0.0004, 3), "0.000");
+  EXPECT_EQ(formatFixed(-0.0, 2), "0.00");
+  EXPECT_EQ(formatFixed(-0.004, 2), "0.00");
+  EXPECT_EQ(formatFixed(-0.006, 2), "-0.01");
+  EXPECT_EQ(formatFixed(327600.0, 2), "327600.00");
+  EXPECT_EQ(formatFixed(7.0, 0), "7");
+
+  // trim
+  EXPECT_EQ(trim("  a b \t\r\n"), "a b");
+  EXPECT_EQ(trim("x"), "x");
+  EXPECT_EQ(trim(""), "");
+  EXPECT_EQ(trim(" \t\r\n "), "");
+  EXPECT_EQ(trim("\tleft"), "left");
+  EXPECT_EQ(trim("right\n"), "right");
+
+  // Round trip of formatDouble through parseDouble, bit for bit.
+  RandomStream rng(7);
+  for (int i = 0; i < 2000; ++i) {
+    const double v = (rng.uniform() - 0.5) * std::pow(10.0, rng.uniform(-12.0, 12.0));
+    const auto back = parseDouble(formatDouble(v));
+    ASSERT_TRUE(back.has_value()) << formatDouble(v);
+    EXPECT_EQ(*back, v) << formatDouble(v);
+  }
+}
+
+TEST(Numbers, ParsesFormatsAndTrimsInTheCLocale) {
+  expectLocaleIndependentResults();
+}
+
+// Restores the C and C++ global locales at the end of a test.
+class LocaleGuard {
+ public:
+  LocaleGuard() : c_(std::setlocale(LC_ALL, nullptr)), cpp_() {}
+  ~LocaleGuard() {
+    std::locale::global(cpp_);
+    std::setlocale(LC_ALL, c_.c_str());
+  }
+  LocaleGuard(const LocaleGuard&) = delete;
+  LocaleGuard& operator=(const LocaleGuard&) = delete;
+
+ private:
+  std::string c_;
+  std::locale cpp_;
+};
+
+TEST(Numbers, GivesTheSameResultsUnderAGermanLocale) {
+  LocaleGuard guard;
+  if (std::setlocale(LC_ALL, "de_DE.UTF-8") == nullptr) GTEST_SKIP() << "the de_DE.UTF-8 locale is not installed";
+  try {
+    std::locale::global(std::locale("de_DE.UTF-8"));
+  } catch (const std::exception&) {
+    GTEST_SKIP() << "the C++ library cannot make the de_DE.UTF-8 locale";
+  }
+  // The locale really is in force: the C library now writes a decimal comma.
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f", 1.5);
+  ASSERT_STREQ(buf, "1,5");
+  expectLocaleIndependentResults();
 }
 
 }  // namespace

@@ -1,1 +1,9 @@
 # Tests of terrain: see afm_test() in tests/CMakeLists.txt.
+afm_test(afm_terrain_tests
+  SOURCES
+    TinBuilderTest.cpp
+    TinTerrainTest.cpp
+    IsolinesTest.cpp
+    GdalContourTest.cpp
+    TinFileTest.cpp
+  LIBS afm::terrain GDAL::GDAL ZLIB::ZLIB)

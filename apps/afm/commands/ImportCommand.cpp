@@ -17,13 +17,16 @@ void ImportCommand::setup(CLI::App& app) {
   app.add_option("--s-srs", options_.sourceSrs, "CRS of inputs that carry none (e.g. EPSG:32619)");
   app.add_option("--t-srs", options_.targetSrs, "Projected working CRS (default: the input's, or its UTM zone)");
   app.add_option("--band", options_.band, "Raster band to read (1-based)")->check(CLI::PositiveNumber);
-  app.add_option("--layer", options_.layers, "Vector layers to read (default: every layer with depths)");
+  app.add_option("--layer", options_.layers, "Vector layers to read (default: every layer with depths)")
+      ->allow_extra_args(false);
   app.add_option("--depth-field", options_.depthField, "Vector attribute holding the depth (default: DEPTH, VALDCO)");
   app.add_option("--origin", origin_, "Local origin X,Y in the working CRS (default: the data's centre, rounded)");
   app.add_option("--max-edge-m", maxEdge_, "Mask triangles with an edge longer than this (m)")
       ->check(CLI::PositiveNumber);
-  app.add_option("--clip", options_.clip, "Keep only triangles inside these polygons (FILE[:LAYER], e.g. DEPARE)");
-  app.add_option("--exclude", options_.exclude, "Mask triangles inside these polygons (FILE[:LAYER], e.g. LNDARE)");
+  app.add_option("--clip", options_.clip, "Keep only triangles inside these polygons (FILE[:LAYER], e.g. DEPARE)")
+      ->allow_extra_args(false);
+  app.add_option("--exclude", options_.exclude, "Mask triangles inside these polygons (FILE[:LAYER], e.g. LNDARE)")
+      ->allow_extra_args(false);
   app.add_option("--duplicates", duplicates_, "Rule for soundings at the same position: shoalest, mean or first")
       ->check(CLI::IsMember({"shoalest", "mean", "first"}));
   addJsonOption(app);

@@ -5,6 +5,17 @@
 #include <cmath>
 
 namespace afm {
+namespace {
+
+//! Drops one leading '+' (std::from_chars accepts only '-'); false when a second sign follows
+//! it, so that "+-1" is rejected rather than read as -1.
+bool stripPlus(std::string_view& text) {
+  if (text.front() != '+') return true;
+  text.remove_prefix(1);
+  return text.empty() || (text.front() != '-' && text.front() != '+');
+}
+
+}  // namespace
 
 std::string_view trim(std::string_view s) {
   const char* blanks = " \t\r\n";
@@ -17,7 +28,7 @@ std::string_view trim(std::string_view s) {
 std::optional<double> parseDouble(std::string_view text) {
   text = trim(text);
   if (text.empty()) return std::nullopt;
-  if (text.front() == '+') text.remove_prefix(1);
+  if (!stripPlus(text)) return std::nullopt;
   double v = 0;
   auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
   if (ec == std::errc::result_out_of_range) return std::nullopt;
@@ -28,7 +39,7 @@ std::optional<double> parseDouble(std::string_view text) {
 std::optional<long long> parseInteger(std::string_view text) {
   text = trim(text);
   if (text.empty()) return std::nullopt;
-  if (text.front() == '+') text.remove_prefix(1);
+  if (!stripPlus(text)) return std::nullopt;
   long long v = 0;
   auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
   if (ec != std::errc() || ptr != text.data() + text.size()) return std::nullopt;

@@ -29,8 +29,8 @@ geo::Crs workingCrs(const ImportOptions& options, const std::vector<RawPoints>& 
   if (options.targetSrs) {
     geo::Crs t = geo::Crs::fromUserText(*options.targetSrs, "--t-srs").horizontal();
     if (!t.isProjected()) {
-      throw CrsError("--t-srs '" + *options.targetSrs +
-                     "' is not a projected CRS; afm works in metres, so give e.g. a UTM zone such as EPSG:32619");
+      throw UsageError("--t-srs '" + *options.targetSrs +
+                       "' is not a projected CRS; afm works in metres, so give e.g. a UTM zone such as EPSG:32619");
     }
     return t;
   }
@@ -48,7 +48,7 @@ geo::Crs workingCrs(const ImportOptions& options, const std::vector<RawPoints>& 
   const double lon = x[x.size() / 2];
   const double lat = y[y.size() / 2];
   if (std::abs(lat) > 84.0) {
-    throw CrsError("the data lie at latitude " + std::to_string(lat) + ", outside the UTM zones; give --t-srs");
+    throw CrsError("the data lie at latitude " + formatDouble(lat) + ", outside the UTM zones; give --t-srs");
   }
   return geo::Crs::utmFor(lon, lat);
 }
@@ -64,6 +64,9 @@ ZPositive parseZPositive(const std::string& text) {
 
 ImportResult importTin(const ImportOptions& options) {
   if (options.inputs.empty()) throw UsageError("no input given; name one or more files of soundings");
+  if (options.maxEdgeM && !(*options.maxEdgeM > 0)) {
+    throw UsageError("value of --max-edge-m is " + formatDouble(*options.maxEdgeM) + ", but should be > 0");
+  }
   std::vector<RawPoints> inputs;
   for (const auto& path : options.inputs) {
     RawPoints pts = isTextInput(path) ? readTextPoints(path, options) : readGdalPoints(path, options);
@@ -116,7 +119,15 @@ ImportResult importTin(const ImportOptions& options) {
   D = {};
 
   BuildStats stats;
-  Tin built = triangulate(local, options.duplicates, &stats);
+  Tin built;
+  try {
+    built = triangulate(local, options.duplicates, &stats);
+  } catch (const GeometryError& e) {
+    // Name the inputs: "all 3 distinct points lie on one line" alone does not say of which file.
+    std::string names;
+    for (const auto& path : options.inputs) names += (names.empty() ? "" : ", ") + path;
+    throw GeometryError("the points of " + names + " cannot be triangulated: " + e.what());
+  }
   local = {};
   tin.vertices = std::move(built.vertices);
   tin.triangles = std::move(built.triangles);
@@ -126,9 +137,6 @@ ImportResult importTin(const ImportOptions& options) {
   // Masks: long edges, outside the water polygons, inside excluded (land) polygons.
   std::uint64_t longEdge = 0, outsideClip = 0, excluded = 0;
   if (options.maxEdgeM) {
-    if (!(*options.maxEdgeM > 0)) {
-      throw UsageError("value of --max-edge-m is " + std::to_string(*options.maxEdgeM) + ", but should be > 0");
-    }
     const double lim2 = *options.maxEdgeM * *options.maxEdgeM;
     for (std::size_t t = 0; t < tin.triangles.size(); ++t) {
       const auto& tri = tin.triangles[t];

@@ -89,6 +89,44 @@ int findColumn(const std::vector<std::string>& header, std::initializer_list<con
   return -1;
 }
 
+//! Whether `f` is a number, or would be one with '.' for ',' (a decimal comma).
+bool numberLike(std::string_view f) {
+  if (parseDouble(f)) return true;
+  if (f.find(',') == std::string_view::npos) return false;
+  std::string fixed(f);
+  std::replace(fixed.begin(), fixed.end(), ',', '.');
+  return parseDouble(fixed).has_value();
+}
+
+//! Whether the first non-comment line, split into `fields`, is data rather than a header.
+bool dataLike(const std::vector<std::string_view>& fields, const std::optional<std::string>& columns) {
+  std::vector<std::size_t> checked = {0, 1, 2};
+  if (columns) {
+    // Indices say where the numbers are; names need a header, which a line of numbers is not.
+    std::vector<std::string_view> parts;
+    split(*columns, Delimiter::Comma, parts);
+    std::vector<std::size_t> indices;
+    for (auto part : parts) {
+      auto idx = parseInteger(part);
+      if (!idx) {
+        indices.clear();
+        break;
+      }
+      if (*idx >= 1) indices.push_back(static_cast<std::size_t>(*idx - 1));
+    }
+    if (!indices.empty()) checked = indices;
+  }
+  bool any = false;
+  for (std::size_t k : checked) {
+    if (k >= fields.size()) continue;
+    if (!numberLike(fields[k])) return false;
+    any = true;
+  }
+  if (any) return true;
+  // None of those columns exists on this line: data if it is all numbers (its length is the error).
+  return !fields.empty() && std::all_of(fields.begin(), fields.end(), numberLike);
+}
+
 }  // namespace
 
 bool isTextInput(const std::string& path) {
@@ -163,6 +201,8 @@ RawPoints readTextPoints(const std::string& path, const ImportOptions& options) 
     }
   };
 
+  // A UTF-8 byte order mark (as spreadsheets write) is not part of the first header name.
+  if (text.rfind("\xEF\xBB\xBF", 0) == 0) pos = 3;
   while (pos < text.size()) {
     std::size_t end = text.find('\n', pos);
     if (end == std::string::npos) end = text.size();
@@ -188,12 +228,11 @@ RawPoints readTextPoints(const std::string& path, const ImportOptions& options) 
     if (!decided) {
       delim = detectDelimiter(line);
       split(line, delim, fields);
-      // The first line is data when its first three fields are numbers (further
-      // columns may hold text, such as a sounding's kind); otherwise it is a header.
-      bool numeric = fields.size() >= 3;
-      for (std::size_t k = 0; k < std::min<std::size_t>(3, fields.size()); ++k) {
-        numeric = numeric && parseDouble(fields[k]).has_value();
-      }
+      // The first line is data when the fields holding x, y and z (the first three, or those
+      // --columns gives by index) look like numbers; further columns may hold text, such as a
+      // sounding's kind. Otherwise it is a header. A number with a decimal comma, or a line
+      // with fewer fields, is data too, so that its error names the real fault.
+      const bool numeric = dataLike(fields, options.columns);
       decided = true;
       if (!numeric) {
         for (auto f : fields) header.push_back(lower(f));

@@ -3,12 +3,25 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "afm/core/Error.hpp"
 #include "afm/core/Numbers.hpp"
 
 namespace afm::terrain {
 namespace {
+
+//! The digits after the decimal point of the shortest text of `v` ("0.05" has 2, "1e-07" 7,
+//! "2.5e-05" 6), or 99 when it has too many for decimal snapping to mean anything.
+int decimalPlaces(double v) {
+  const std::string s = formatDouble(v);
+  const auto e = s.find_first_of("eE");
+  const std::string mantissa = s.substr(0, e);
+  const auto dot = mantissa.find('.');
+  int places = dot == std::string::npos ? 0 : static_cast<int>(mantissa.size() - dot - 1);
+  if (e != std::string::npos) places -= std::stoi(s.substr(e + 1));
+  return std::clamp(places, 0, 99);
+}
 
 struct Tracer {
   const Tin& tin;
@@ -54,7 +67,45 @@ struct Tracer {
     const Vertex& va = tin.vertices[static_cast<std::size_t>(a)];
     const Vertex& vb = tin.vertices[static_cast<std::size_t>(b)];
     const double f = (level - va.depth) / (vb.depth - va.depth);
+    // A vertex at the level is the crossing itself: va + 1 * (vb - va) may miss vb by a
+    // rounding, which would put a second, almost equal point into the line.
+    if (f <= 0.0) return {va.north, va.east};
+    if (f >= 1.0) return {vb.north, vb.east};
     return {va.north + f * (vb.north - va.north), va.east + f * (vb.east - va.east)};
+  }
+
+  static bool same(const PointNE& a, const PointNE& b) { return a.north == b.north && a.east == b.east; }
+
+  //! Removes the spikes a line makes out along an edge whose two ends lie exactly at the level
+  //! and back (A, B, A becomes A): such an edge bounds no deeper water, and the spike would
+  //! repeat a point. A ring that is all spike (an isolated edge at the level) becomes empty.
+  static void removeSpikes(std::vector<PointNE>& pts, bool closed) {
+    std::vector<PointNE> out;
+    out.reserve(pts.size());
+    for (const auto& p : pts) {
+      if (!out.empty() && same(out.back(), p)) continue;
+      if (out.size() >= 2 && same(out[out.size() - 2], p)) {
+        out.pop_back();
+        continue;
+      }
+      out.push_back(p);
+    }
+    if (closed) {
+      // The ring out[0], ..., out[m-1] = out[0] may turn back at its first point as well.
+      std::size_t b = 0;
+      std::size_t e = out.size();  // the ring is out[b .. e-1], with out[e-1] == out[b]
+      while (e - b >= 4 && same(out[e - 2], out[b + 1])) {
+        ++b;
+        --e;
+      }
+      if (e - b < 4) {
+        out.clear();
+      } else {
+        out.erase(out.begin() + static_cast<std::ptrdiff_t>(e), out.end());
+        out.erase(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(b));
+      }
+    }
+    pts = std::move(out);
   }
 
   static void append(std::vector<PointNE>& pts, PointNE p) {
@@ -109,6 +160,7 @@ struct Tracer {
       }
     }
     line.closed = closed;
+    removeSpikes(line.points, closed);
     for (std::size_t i = 1; i < line.points.size(); ++i) {
       line.lengthM += std::hypot(line.points[i].north - line.points[i - 1].north,
                                  line.points[i].east - line.points[i - 1].east);
@@ -173,18 +225,35 @@ std::vector<double> contourLevels(const Tin& tin, const std::vector<double>& exp
       throw UsageError("value of --interval is " + formatDouble(*intervalM) + ", but should be > 0");
     }
     if (std::isfinite(lo)) {
-      const double first = std::floor(lo / *intervalM) + 1.0;  // strictly inside the data
-      const double last = std::floor(hi / *intervalM);
+      const double step = *intervalM;
+      // One multiple more on each side than the quotients promise: lo / step and hi / step
+      // may round across an integer. The filter below keeps those strictly above lo and up
+      // to hi, the levels that cross the data.
+      const double first = std::floor(lo / step);
+      const double last = std::floor(hi / step) + 1.0;
       if (last - first > 100000) {
-        throw UsageError("--interval " + formatDouble(*intervalM) + " gives more than 100000 levels; use a larger interval");
+        throw UsageError("--interval " + formatDouble(step) + " gives more than 100000 levels; use a larger interval");
       }
-      for (double k = first; k <= last; k += 1.0) levels.push_back(k * *intervalM);
+      const int decimals = decimalPlaces(step);
+      for (double k = first; k <= last; k += 1.0) {
+        // k * 0.1 is 0.30000000000000004 for k = 3: snap to the decimal multiple, 0.3.
+        double level = k * step;
+        if (decimals <= 15 && std::abs(level) * std::pow(10.0, decimals) < 0x1p52) {
+          level = roundDecimals(level, decimals);
+        }
+        if (level > lo && level <= hi) levels.push_back(level);
+      }
     }
   }
   std::sort(levels.begin(), levels.end());
   levels.erase(std::unique(levels.begin(), levels.end()), levels.end());
   if (requireInside) {
-    if (levels.empty()) throw UsageError("no contour level given; use --levels or --interval");
+    if (levels.empty() && !intervalM) throw UsageError("no contour level given; use --levels or --interval");
+    if (levels.empty()) {
+      throw GeometryError("no multiple of --interval " + formatDouble(*intervalM) +
+                          " m lies inside the depth range of the TIN, " + formatFixed(lo, 2) + " to " +
+                          formatFixed(hi, 2) + " m");
+    }
     for (double l : levels) {
       if (!(l > lo && l <= hi)) {
         throw GeometryError("contour level " + formatDouble(l) + " m lies outside the depth range of the TIN, " +

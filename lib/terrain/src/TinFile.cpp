@@ -78,7 +78,10 @@ void writeTin(const std::filesystem::path& path, const Tin& tin) {
 }
 
 Tin readTin(const std::filesystem::path& path) {
-  const std::string name = "'" + path.string() + "'";
+  // Built by appending: GCC 12 at -O3 warns falsely (-Wrestrict) about "'" + std::string.
+  std::string name(1, '\'');
+  name += path.string();
+  name += '\'';
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw IoError("cannot open " + name + ": no such file");
   std::ifstream f(path, std::ios::binary);

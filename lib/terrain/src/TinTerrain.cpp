@@ -120,11 +120,17 @@ double TinTerrain::interpolate(std::int32_t t, double north, double east) const 
   const Vertex& a = tin_.vertices[static_cast<std::size_t>(tri[0])];
   const Vertex& b = tin_.vertices[static_cast<std::size_t>(tri[1])];
   const Vertex& c = tin_.vertices[static_cast<std::size_t>(tri[2])];
-  const double area = orient(a, b, c.north, c.east);
-  const double wa = orient(b, c, north, east) / area;
-  const double wb = orient(c, a, north, east) / area;
-  const double wc = 1.0 - wa - wb;
-  return wa * a.depth + wb * b.depth + wc * c.depth;
+  // Barycentric weights from the three sub-triangles, normalised by their sum, and the depth
+  // as the nearest vertex's plus the weighted differences: at a vertex the other two weights
+  // vanish exactly, so its own depth comes back unchanged, and a flat triangle gives its depth.
+  const double oa = orient(b, c, north, east);
+  const double ob = orient(c, a, north, east);
+  const double oc = orient(a, b, north, east);
+  const double area = oa + ob + oc;
+  const double wa = oa / area, wb = ob / area, wc = oc / area;
+  if (wa >= wb && wa >= wc) return a.depth + wb * (b.depth - a.depth) + wc * (c.depth - a.depth);
+  if (wb >= wc) return b.depth + wa * (a.depth - b.depth) + wc * (c.depth - b.depth);
+  return c.depth + wa * (a.depth - c.depth) + wb * (b.depth - c.depth);
 }
 
 Ned TinTerrain::normalOf(std::int32_t t) const {
