@@ -30,6 +30,7 @@ add_subdirectory(lib/geo)
 add_subdirectory(lib/terrain)
 add_subdirectory(lib/mission)
 add_subdirectory(lib/behavior)
+add_subdirectory(lib/sim)
 add_subdirectory(apps/afm)
 
 if(AFM_BUILD_TESTS)

@@ -1,0 +1,141 @@
+#pragma once
+//! The mission simulator: a validated mission flown over a terrain, with the vehicle,
+//! the environment, the sensors, the navigator and the layered-control behaviors, at a
+//! fixed step. The truth stays here; the behaviors see only the navigator's estimate.
+//! Same mission, terrain and seed ⇒ the same run, bit for bit.
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "afm/mission/Mission.hpp"
+#include "afm/sim/Altimeter.hpp"
+#include "afm/sim/Lbl.hpp"
+#include "afm/sim/Vehicle.hpp"
+#include "afm/terrain/Terrain.hpp"
+
+namespace afm::sim {
+
+//! Everything the loop needs, read from a mission (units converted to SI and radians).
+struct SimConfig {
+  double dtS = 0.1;
+  double durationS = 0;
+  VehicleParams vehicle;
+  VehicleState start;
+  double navNorth = 0, navEast = 0, navHeadingRad = 0;  //!< what the vehicle is told at launch
+  double startDepthCmd = 1.5, startSpeedCmd = 1.4;
+  double currentNorthMps = 0, currentEastMps = 0, currentNoiseMps = 0, currentNoiseTauS = 600;
+  double surgeNoise = 0;
+  double driftNorthMps = 0, driftEastMps = 0;
+  double depthNoiseM = 0;
+  double compassBiasRad = 0, compassNoiseRad = 0;
+  double speedBiasMps = 0, speedNoiseMps = 0;
+  AltimeterParams altimeter;
+  double sonarRateHz = 5;
+  int filterWindow = 5;
+  bool useLbl = false;
+  LblParams lbl;
+  std::vector<Beacon> beacons;
+  double lblIntervalS = 3;
+  double lblGateSigma = 3.7;
+  double navDriftMps = 0.2;
+  double gpsNoiseM = 3;
+  double trackIntervalS = 1;
+};
+
+//! Reads the configuration from a mission; throws SimulationError (with the script line)
+//! when the mission cannot be flown over this terrain, e.g. a start position off the TIN.
+SimConfig configure(const mission::Mission& mission, const terrain::TinTerrain& terrain);
+
+struct TrackRow {
+  double t, north, east, depth, headingRad, pitchRad, speedMps;
+  double navNorth, navEast, navHeadingRad;
+  double altitudeM;      //!< true altitude over the bottom (NaN off the terrain)
+  double bottomDepthM;   //!< true bottom depth below the vehicle
+  std::uint16_t state;   //!< index into RunResult::states
+  bool grounded;
+};
+
+struct PingRow {
+  double t, north, east, navNorth, navEast, depthM, pitchRad;
+  PingStatus status;
+  double slantRangeM;     //!< measured (NaN without a return)
+  double bottomDepthM;    //!< rebuilt from this ping (NaN without a return)
+  double filteredDepthM;  //!< moving-window bottom depth after this ping (NaN before any)
+};
+
+struct FixRow {
+  double t;
+  std::string kind;      //!< "lbl", "gps_launch", "gps_recovery"
+  std::string status;    //!< FixStatus name, or "ok"
+  double north, east;    //!< the fix
+  double trueNorth, trueEast;
+  double priorNorth, priorEast;  //!< the estimate before the fix
+  double residualM;
+  int beacons;
+};
+
+struct RunEvent {
+  double t;
+  std::string source;   //!< "sim" or a behavior's name
+  std::string kind;
+  std::string detail;
+};
+
+struct RunResult {
+  SimConfig config;
+  std::vector<TrackRow> track;
+  std::vector<PingRow> pings;
+  std::vector<FixRow> fixes;
+  std::vector<RunEvent> events;
+  std::vector<std::string> states;   //!< "behavior:state" names that TrackRow::state indexes
+  nlohmann::json metrics;            //!< path length, duration, navigation error, pings, fixes, …
+  double endTimeS = 0;
+};
+
+//! Cost of each part of the loop, for the benchmark (seconds of CPU, summed over the run).
+struct StepTimings {
+  double dynamics = 0, altimeter = 0, navigation = 0, behaviors = 0, recording = 0;
+};
+
+//! Flies the mission. `progress` (optional) is called with the simulated time now and then.
+RunResult simulate(const mission::Mission& mission, const terrain::TinTerrain& terrain, std::uint64_t seed,
+                   const std::function<void(double)>& progress = {}, StepTimings* timings = nullptr);
+
+//! What summary.json records about the inputs.
+struct RunInputs {
+  std::string missionPath, missionHash;
+  std::string terrainPath, terrainHash;
+  std::uint64_t seed = 0;
+  std::vector<std::string> overrides;
+};
+
+//! Writes the run directory (docs/formats.md): mission.msn, summary.json, track.csv, pings.csv,
+//! fixes.csv, events.jsonl; atomically (a temporary directory renamed into place). An
+//! existing run directory at `dir` is replaced; any other existing path is an error.
+//! Returns the summary.
+nlohmann::json writeRunDirectory(const std::filesystem::path& dir, const mission::Mission& mission,
+                                 const RunResult& run, const RunInputs& inputs, const terrain::TinTerrain& terrain);
+
+}  // namespace afm::sim
+
+namespace afm::sim {
+
+//! What `afm simulate` is asked to do.
+struct SimulateOptions {
+  std::filesystem::path missionPath;
+  std::filesystem::path terrainPath;
+  std::filesystem::path outputDir;
+  std::uint64_t seed = 1;
+  std::vector<std::string> overrides;   //!< "KEY=VALUE", applied in order
+};
+
+//! Loads the mission and the terrain, applies the overrides, flies the mission and writes
+//! the run directory. Returns summary.json. Nothing is written when anything fails.
+nlohmann::json simulateToDirectory(const SimulateOptions& options, const std::function<void(double, double)>& progress = {});
+
+}  // namespace afm::sim

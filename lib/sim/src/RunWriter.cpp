@@ -1,0 +1,179 @@
+// The run directory: every post-processing command reads only these files (docs/formats.md).
+#include <charconv>
+#include <cmath>
+#include <fstream>
+
+#include "afm/core/AtomicFile.hpp"
+#include "afm/core/Error.hpp"
+#include "afm/core/Numbers.hpp"
+#include "afm/core/Units.hpp"
+#include "afm/core/Version.hpp"
+#include "afm/sim/Simulation.hpp"
+
+namespace afm::sim {
+namespace {
+namespace fs = std::filesystem;
+
+//! A CSV writer appending fixed-point numbers to a buffer (NaN → empty field).
+class Csv {
+ public:
+  explicit Csv(const char* header) : buf_(header) { buf_ += '\n'; }
+  Csv& num(double v, int decimals) {
+    sep();
+    if (std::isfinite(v)) {
+      if (v == 0.0) v = 0.0;
+      char tmp[64];
+      auto [ptr, ec] = std::to_chars(tmp, tmp + sizeof tmp, v, std::chars_format::fixed, decimals);
+      if (ec == std::errc()) {
+        std::string_view s(tmp, static_cast<std::size_t>(ptr - tmp));
+        if (s.front() == '-' && s.find_first_not_of("-0.") == std::string_view::npos) s.remove_prefix(1);
+        buf_.append(s);
+      }
+    }
+    return *this;
+  }
+  Csv& integer(long long v) {
+    sep();
+    buf_ += std::to_string(v);
+    return *this;
+  }
+  Csv& text(std::string_view s) {
+    sep();
+    buf_.append(s);
+    return *this;
+  }
+  void end() {
+    buf_ += '\n';
+    first_ = true;
+  }
+  [[nodiscard]] const std::string& str() const { return buf_; }
+  void reserve(std::size_t n) { buf_.reserve(n); }
+
+ private:
+  void sep() {
+    if (!first_) buf_ += ',';
+    first_ = false;
+  }
+  std::string buf_;
+  bool first_ = true;
+};
+
+void writeText(const fs::path& p, const std::string& s) {
+  std::ofstream f(p, std::ios::binary | std::ios::trunc);
+  if (!f) throw IoError("cannot create '" + p.string() + "'");
+  f.write(s.data(), static_cast<std::streamsize>(s.size()));
+  if (!f) throw IoError("cannot write '" + p.string() + "': the disk may be full");
+}
+
+}  // namespace
+
+nlohmann::json writeRunDirectory(const fs::path& dir, const mission::Mission& mission, const RunResult& run,
+                                 const RunInputs& inputs, const terrain::TinTerrain& terrain) {
+  std::error_code ec;
+  if (fs::exists(dir, ec)) {
+    const bool isRun = fs::is_directory(dir, ec) && fs::exists(dir / "summary.json", ec);
+    const bool isEmptyDir = fs::is_directory(dir, ec) && fs::is_empty(dir, ec);
+    if (!isRun && !isEmptyDir) {
+      throw UsageError("'" + dir.string() +
+                       "' exists and is not an afm run directory; give a new path, or remove it first");
+    }
+  }
+  AtomicOutput out(dir);
+  fs::create_directories(out.tempPath(), ec);
+  if (ec) throw IoError("cannot create the run directory '" + dir.string() + "': " + ec.message());
+  const fs::path tmp = out.tempPath();
+
+  writeText(tmp / "mission.msn", mission.toScript());
+
+  Csv track(
+      "t,north,east,depth,heading_deg,pitch_deg,speed_mps,nav_north,nav_east,nav_heading_deg,nav_error_m,altitude_m,"
+      "bottom_depth_m,grounded,state");
+  track.reserve(run.track.size() * 120);
+  for (const auto& r : run.track) {
+    track.num(r.t, 1)
+        .num(r.north, 3)
+        .num(r.east, 3)
+        .num(r.depth, 3)
+        .num(radToDeg(r.headingRad), 2)
+        .num(radToDeg(r.pitchRad), 2)
+        .num(r.speedMps, 3)
+        .num(r.navNorth, 3)
+        .num(r.navEast, 3)
+        .num(radToDeg(r.navHeadingRad), 2)
+        .num(std::hypot(r.north - r.navNorth, r.east - r.navEast), 3)
+        .num(r.altitudeM, 3)
+        .num(r.bottomDepthM, 3)
+        .integer(r.grounded ? 1 : 0)
+        .text(run.states[r.state]);
+    track.end();
+  }
+  writeText(tmp / "track.csv", track.str());
+
+  Csv pings("t,north,east,nav_north,nav_east,depth,pitch_deg,status,slant_range_m,bottom_depth_m,filtered_depth_m");
+  pings.reserve(run.pings.size() * 100);
+  for (const auto& r : run.pings) {
+    pings.num(r.t, 1)
+        .num(r.north, 3)
+        .num(r.east, 3)
+        .num(r.navNorth, 3)
+        .num(r.navEast, 3)
+        .num(r.depthM, 3)
+        .num(radToDeg(r.pitchRad), 2)
+        .text(toString(r.status))
+        .num(r.slantRangeM, 3)
+        .num(r.bottomDepthM, 3)
+        .num(r.filteredDepthM, 3);
+    pings.end();
+  }
+  writeText(tmp / "pings.csv", pings.str());
+
+  Csv fixes("t,kind,status,north,east,true_north,true_east,prior_north,prior_east,error_m,prior_error_m,residual_m,beacons");
+  for (const auto& r : run.fixes) {
+    fixes.num(r.t, 1)
+        .text(r.kind)
+        .text(r.status)
+        .num(r.north, 3)
+        .num(r.east, 3)
+        .num(r.trueNorth, 3)
+        .num(r.trueEast, 3)
+        .num(r.priorNorth, 3)
+        .num(r.priorEast, 3)
+        .num(std::hypot(r.north - r.trueNorth, r.east - r.trueEast), 3)
+        .num(std::hypot(r.priorNorth - r.trueNorth, r.priorEast - r.trueEast), 3)
+        .num(r.residualM, 3)
+        .integer(r.beacons);
+    fixes.end();
+  }
+  writeText(tmp / "fixes.csv", fixes.str());
+
+  std::string ev;
+  for (const auto& e : run.events) {
+    nlohmann::json j = {{"t", roundDecimals(e.t, 3)}, {"source", e.source}, {"kind", e.kind}, {"detail", e.detail}};
+    ev += j.dump();
+    ev += '\n';
+  }
+  writeText(tmp / "events.jsonl", ev);
+
+  const auto& frame = terrain.tin().frame;
+  nlohmann::json summary;
+  summary["afm_version"] = version();
+  summary["mission"] = {{"name", mission.name}, {"path", inputs.missionPath}, {"hash", inputs.missionHash}};
+  summary["terrain"] = {{"path", inputs.terrainPath}, {"hash", inputs.terrainHash}};
+  summary["frame"] = {{"crs", frame.crs.name()},
+                      {"crs_wkt", frame.crs.wkt()},
+                      {"origin", {{"x", frame.originX}, {"y", frame.originY}}},
+                      {"axes", "north = Y - origin.y, east = X - origin.x, depth positive down (m)"}};
+  if (!frame.crs.authorityCode().empty()) summary["frame"]["crs_code"] = frame.crs.authorityCode();
+  summary["seed"] = inputs.seed;
+  summary["overrides"] = inputs.overrides;
+  summary["unmodelled_keys"] = mission.unmodelledKeys();
+  summary["behaviors"] = nlohmann::json::array();
+  for (const auto& b : mission.behaviors) summary["behaviors"].push_back({{"type", b.type}, {"priority", b.priority}});
+  summary["metrics"] = run.metrics;
+  summary["files"] = {"mission.msn", "summary.json", "track.csv", "pings.csv", "fixes.csv", "events.jsonl"};
+  writeText(tmp / "summary.json", summary.dump(2) + "\n");
+  out.commit();
+  return summary;
+}
+
+}  // namespace afm::sim

@@ -1,0 +1,1 @@
+afm_test(afm_sim_tests SOURCES LblTest.cpp AltimeterTest.cpp SimulationTest.cpp LIBS afm::sim afm::terrain)

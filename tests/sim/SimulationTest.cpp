@@ -1,0 +1,163 @@
+// The simulator against closed forms: the turning circle, dead-reckoning error from a
+// heading bias and from an unmodelled current, LBL accuracy, determinism, bad missions.
+#include "afm/sim/Simulation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "TestSupport.hpp"
+#include "afm/core/AtomicFile.hpp"
+#include "afm/core/Error.hpp"
+#include "afm/core/Units.hpp"
+#include "afm/sim/Vehicle.hpp"
+#include "afm/terrain/TinBuilder.hpp"
+
+namespace afm::sim {
+namespace {
+
+//! A flat bottom `depth` deep over north, east in [-3000, 3000] m.
+const terrain::TinTerrain& flatTerrain() {
+  static const terrain::TinTerrain t = [] {
+    std::vector<terrain::Vertex> pts;
+    for (int i = -30; i <= 30; ++i) {
+      for (int j = -30; j <= 30; ++j) pts.push_back({i * 100.0, j * 100.0, 20.0});
+    }
+    return terrain::TinTerrain(terrain::triangulate(pts, terrain::DuplicateRule::Shoalest));
+  }();
+  return t;
+}
+
+const std::string kLeg =
+    "sensor: real_x(m) 0\nsensor: real_y(m) 0\nsensor: real_psi(rad) 1.5707963267948966\n"
+    "sensor: real_u(m/s) 1.4\nsensor: real_z(m) 2\n"
+    "behavior: mission_timer 1\nb_arg: time(s) 714.2857142857143\n"
+    "behavior: setpoint 2\nb_arg: heading(deg) 90\nb_arg: depth(m) 2\nb_arg: speed(m/s) 1.4\n";
+
+RunResult fly(const std::string& script, std::uint64_t seed = 1) {
+  return simulate(mission::parseMission(script, "test.msn"), flatTerrain(), seed);
+}
+
+TEST(Vehicle, TightestTurnHasTheTurningRadius) {
+  VehicleParams p;
+  VehicleState s;
+  s.speedMps = 1.4;
+  Vehicle v(p, s);
+  // Always ask for a heading a quarter turn to starboard: full rudder, a steady turn.
+  for (int k = 0; k < 600; ++k) v.step(0.1, {v.state().headingRad + 1.5, 0, 1.4}, 0, 0, 0, NAN);
+  // Fit the circle through three points a third of a turn apart.
+  std::vector<std::array<double, 2>> pts;
+  for (int k = 0; k < 3; ++k) {
+    for (int j = 0; j < 100; ++j) v.step(0.1, {v.state().headingRad + 1.5, 0, 1.4}, 0, 0, 0, NAN);
+    pts.push_back({v.state().north, v.state().east});
+  }
+  const double ax = pts[0][0], ay = pts[0][1], bx = pts[1][0], by = pts[1][1], cx = pts[2][0], cy = pts[2][1];
+  const double d = 2 * (ax * (by - cy) + bx * (cy - ay) + cx * (ay - by));
+  const double ux = ((ax * ax + ay * ay) * (by - cy) + (bx * bx + by * by) * (cy - ay) + (cx * cx + cy * cy) * (ay - by)) / d;
+  const double uy = ((ax * ax + ay * ay) * (cx - bx) + (bx * bx + by * by) * (ax - cx) + (cx * cx + cy * cy) * (bx - ax)) / d;
+  EXPECT_NEAR(std::hypot(ax - ux, ay - uy), p.turnRadiusM, 0.01 * p.turnRadiusM);
+  // The turn costs speed: the share turnSpeedLoss at full rudder.
+  EXPECT_NEAR(v.state().speedMps, 1.4 * (1 - p.turnSpeedLoss), 0.01);
+}
+
+TEST(Vehicle, HoldsACommandedDepthAndStopsAtTheBottom) {
+  VehicleParams p;
+  VehicleState s;
+  s.speedMps = 1.4;
+  Vehicle v(p, s);
+  for (int k = 0; k < 1200; ++k) v.step(0.1, {0, 5, 1.4}, 0, 0, 0, NAN);
+  EXPECT_NEAR(v.state().depth, 5.0, 0.05);
+  for (int k = 0; k < 600; ++k) v.step(0.1, {0, 12, 1.4}, 0, 0, 0, 8.0);
+  EXPECT_TRUE(v.grounded());
+  EXPECT_DOUBLE_EQ(v.state().depth, 8.0);
+}
+
+TEST(DeadReckoning, HeadingBiasGivesCrossTrackErrorDSinB) {
+  // Thesis §4.2: a compass bias of -1.88° over a straight leg of D = 1 km.
+  const RunResult run = fly(kLeg + "sensor: compass_bias_noise(deg) -1.88\nsensor: u_lbl_beacon_number(#) 0\n");
+  const auto& last = run.track.back();
+  const double travelled = std::hypot(last.north, last.east);
+  const double crossTrack = std::abs(last.north - last.navNorth);
+  EXPECT_NEAR(travelled, 1000.0, 10.0);
+  EXPECT_NEAR(crossTrack, travelled * std::sin(degToRad(1.88)), 0.01 * travelled * std::sin(degToRad(1.88)));
+}
+
+TEST(DeadReckoning, UnmodelledCurrentMovesTheVehicleAwayFromItsEstimate) {
+  // 15 cm/s to the south for 714 s: the estimate is off by 0.15 m/s × t.
+  const RunResult run = fly(kLeg + "sensor: real_current_north(m/s) -0.15\n");
+  const auto& last = run.track.back();
+  const double err = std::hypot(last.north - last.navNorth, last.east - last.navEast);
+  EXPECT_NEAR(err, 0.15 * last.t, 0.01 * 0.15 * last.t);
+  EXPECT_LT(last.north - last.navNorth, 0.0);  // the truth lies south of the estimate
+}
+
+TEST(DeadReckoning, SpeedBiasGivesAlongTrackError) {
+  const RunResult run = fly(kLeg + "sensor: speed_bias_noise(m/s) 0.17\n");
+  const auto& last = run.track.back();
+  // The log reads 17 cm/s fast, so the estimate runs ahead along the leg (east).
+  EXPECT_NEAR(last.navEast - last.east, 0.17 * last.t, 0.02 * 0.17 * last.t);
+}
+
+const std::string kLbl =
+    "sensor: real_lbl_timing_noise(mSec) 3\nsensor: u_lbl_beacon_number(#) 4\n"
+    "sensor: u_lbl_1north(m) 500\nsensor: u_lbl_1east(m) 500\nsensor: u_lbl_1depth(m) 10\n"
+    "sensor: u_lbl_2north(m) 350\nsensor: u_lbl_2east(m) 600\nsensor: u_lbl_2depth(m) 10\n"
+    "sensor: u_lbl_3north(m) 200\nsensor: u_lbl_3east(m) 500\nsensor: u_lbl_3depth(m) 10\n"
+    "sensor: u_lbl_4north(m) 350\nsensor: u_lbl_4east(m) 400\nsensor: u_lbl_4depth(m) 10\n";
+
+TEST(LblNavigation, KeepsTheErrorWithinAFewMetresDespiteACurrent) {
+  // Laps around the inside of the thesis' beacon array with a 10 cm/s current the
+  // vehicle is not told about: dead reckoning alone would drift 60 m in 600 s.
+  const std::string script =
+      kLbl + "sensor: real_x(m) 350\nsensor: real_y(m) 450\nsensor: real_current_east(m/s) 0.10\n"
+             "behavior: mission_timer 1\nb_arg: time(s) 600\n"
+             "behavior: waypoint 2\nb_arg: point(m) 450 450 450 550 250 550 250 450\nb_arg: repeat(bool) 1\n"
+             "behavior: setpoint 3\nb_arg: depth(m) 2\nb_arg: speed(m/s) 1.4\n";
+  const RunResult run = fly(script);
+  EXPECT_LT(run.metrics["navigation_error_m"]["rms"].get<double>(), 4.0);
+  EXPECT_LT(run.metrics["navigation_error_m"]["max"].get<double>(), 10.0);
+  EXPECT_GT(run.metrics["lbl"]["accepted"].get<int>(), 150);
+  const RunResult dr = fly(script + "sensor: nav_mode dead_reckoning\n");
+  EXPECT_GT(dr.metrics["navigation_error_m"]["final"].get<double>(), 50.0);
+}
+
+TEST(Run, SameMissionAndSeedGiveAByteIdenticalRunDirectory) {
+  afm::test::ScratchDir dir;
+  const auto mission = mission::parseMission(kLeg + "sensor: compass_noise(deg) 0.5\nsensor: u_bottom_noise(m) 0.1\n",
+                                             "test.msn");
+  RunInputs in;
+  in.seed = 7;
+  for (const char* name : {"a", "b"}) {
+    const RunResult run = simulate(mission, flatTerrain(), 7);
+    writeRunDirectory(dir / name, mission, run, in, flatTerrain());
+  }
+  for (const char* f : {"mission.msn", "summary.json", "track.csv", "pings.csv", "fixes.csv", "events.jsonl"}) {
+    EXPECT_EQ(readFile(dir / "a" / f), readFile(dir / "b" / f)) << f;
+  }
+  const RunResult other = simulate(mission, flatTerrain(), 8);
+  EXPECT_NE(other.track.back().navNorth, simulate(mission, flatTerrain(), 7).track.back().navNorth);
+}
+
+TEST(Run, StartOffTheTerrainIsASimulationErrorNamingTheLine) {
+  try {
+    fly("sensor: real_x(m) 9000\nsensor: real_y(m) 0\nbehavior: mission_timer 1\nb_arg: time(s) 10\n");
+    FAIL() << "no error";
+  } catch (const SimulationError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("test.msn:1: the start position (north 9000.0 m, east 0.0 m) is off the terrain", 0),
+              0U)
+        << e.what();
+  }
+}
+
+TEST(Run, RefusesToReplaceADirectoryThatIsNotARun) {
+  afm::test::ScratchDir dir;
+  std::filesystem::create_directories(dir / "precious");
+  writeFileAtomically(dir / "precious" / "notes.txt", "keep me");
+  const auto mission = mission::parseMission(kLeg, "test.msn");
+  const RunResult run = fly(kLeg);
+  EXPECT_THROW(writeRunDirectory(dir / "precious", mission, run, {}, flatTerrain()), UsageError);
+  EXPECT_EQ(readFile(dir / "precious" / "notes.txt"), "keep me");
+}
+
+}  // namespace
+}  // namespace afm::sim
