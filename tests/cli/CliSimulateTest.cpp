@@ -1,0 +1,154 @@
+// afm simulate as a user runs it: the run directory, its byte-identical repeat, --set,
+// and one-line errors with no run directory for bad mission scripts.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "CliTestUtil.hpp"
+
+namespace afm::test {
+namespace {
+
+const std::string kMission =
+    "P_state: one\n"
+    "sensor: real_x(m) 600\nsensor: real_y(m) 1000\nsensor: real_u(m/s) 1.4\n"
+    "behavior: mission_timer 1\nb_arg: time(s) 300\n"
+    "behavior: lawnmower 2\nb_arg: north_lim(m) 800\nb_arg: south_lim(m) 500\nb_arg: east_lim(m) 1300\n"
+    "b_arg: west_lim(m) 900\nb_arg: lane_spacing(m) 10\n"
+    "behavior: setpoint 3\nb_arg: depth(m) 1.5\nb_arg: speed(m/s) 1.2\n";
+
+class CliSimulate : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = std::filesystem::temp_directory_path() / "afm-cli-simulate";
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+    const auto r = runAfm(dir_, "import",
+                          "import " + shellQuote((dataDir() / "synthetic" / "charles_basin.xyz").string()) +
+                              " -o basin.afmtin",
+                          dir_);
+    ASSERT_EQ(r.code, 0) << r.err;
+    writeText(dir_ / "m.msn", kMission);
+  }
+  static void TearDownTestSuite() { std::filesystem::remove_all(dir_); }
+  //! Runs a mission text; returns the result and checks no run directory was left on failure.
+  RunResult simulateText(const std::string& tag, const std::string& text, const std::string& extra = "") {
+    writeText(dir_ / (tag + ".msn"), text);
+    auto r = runAfm(dir_, tag, "simulate " + tag + ".msn --terrain basin.afmtin -o run_" + tag + " " + extra, dir_);
+    if (r.code != 0) {
+      EXPECT_FALSE(std::filesystem::exists(dir_ / ("run_" + tag))) << tag;
+      for (const auto& f : filesIn(dir_)) EXPECT_EQ(f.find(".afmtmp-"), std::string::npos) << f;
+    }
+    return r;
+  }
+  static std::filesystem::path dir_;
+};
+std::filesystem::path CliSimulate::dir_;
+
+TEST_F(CliSimulate, WritesTheRunDirectoryAndItsSummary) {
+  const auto r = runAfm(dir_, "ok", "simulate m.msn --terrain basin.afmtin -o run_ok --seed 3", dir_);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  for (const char* f : {"mission.msn", "summary.json", "track.csv", "pings.csv", "fixes.csv", "events.jsonl"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir_ / "run_ok" / f)) << f;
+  }
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["afm_version"], "0.1.0");
+  EXPECT_EQ(j["seed"], 3);
+  EXPECT_EQ(j["frame"]["crs_code"], "EPSG:32619");
+  EXPECT_DOUBLE_EQ(j["metrics"]["duration_s"].get<double>(), 300.0);
+  EXPECT_GT(j["metrics"]["path_length_m"].get<double>(), 250.0);
+  EXPECT_EQ(j["metrics"]["pings"]["total"], 1501);
+  EXPECT_EQ(nlohmann::json::parse(slurp(dir_ / "run_ok" / "summary.json")), j.contains("output") ? [&] {
+    auto k = j;
+    k.erase("output");
+    return k;
+  }()
+                                                                                                  : j);
+}
+
+TEST_F(CliSimulate, SameSeedGivesAByteIdenticalRunDirectory) {
+  const std::string noisy = kMission + "sensor: compass_noise(deg) 1\nsensor: u_bottom_noise(m) 0.05\n";
+  ASSERT_EQ(simulateText("a", noisy, "--seed 9").code, 0);
+  ASSERT_EQ(runAfm(dir_, "b", "simulate a.msn --terrain basin.afmtin -o run_b --seed 9", dir_).code, 0);
+  for (const char* f : {"track.csv", "pings.csv", "fixes.csv", "events.jsonl", "mission.msn"}) {
+    EXPECT_EQ(slurp(dir_ / "run_a" / f), slurp(dir_ / "run_b" / f)) << f;
+  }
+}
+
+TEST_F(CliSimulate, SetOverridesAKeyAndIsRecorded) {
+  const auto r = runAfm(dir_, "set", "simulate m.msn --terrain basin.afmtin -o run_set --set 'real_current_east(cm/s)=15' --set lawnmower.lane_spacing=20", dir_);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["overrides"].size(), 2U);
+  const std::string script = slurp(dir_ / "run_set" / "mission.msn");
+  EXPECT_NE(script.find("sensor: real_current_east(m/s) 0.15\n"), std::string::npos) << script;
+  EXPECT_NE(script.find("b_arg: lane_spacing(m) 20\n"), std::string::npos) << script;
+}
+
+std::string replaced(const std::string& from, const std::string& to) {
+  std::string s = kMission;
+  s.replace(s.find(from), from.size(), to);
+  return s;
+}
+
+TEST_F(CliSimulate, BadMissionScriptsGiveOneLineAndNoRunDirectory) {
+  struct Case {
+    const char* tag;
+    std::string text;
+    int code;
+    std::string line;
+  };
+  const std::vector<Case> cases = {
+      {"misspelt", "sensor: real_curent_east(m/s) 0.1\n" + kMission, 4,
+       "afm simulate: error: misspelt.msn:1: sensor 'real_curent_east' is not a key afm knows; did you mean "
+       "'real_current_east'?"},
+      {"novalue", "sensor: real_z(m)\n" + kMission, 4,
+       "afm simulate: error: novalue.msn:1: real_z(m) has no value; write 'real_z(m) VALUE'"},
+      {"negspeed", replaced("sensor: real_u(m/s) 1.4", "sensor: real_u(m/s) -1"), 4,
+       "afm simulate: error: negspeed.msn:4: real_u(m/s) is -1, but should be between 0 and 3 m/s"},
+      {"negsetspeed", replaced("b_arg: speed(m/s) 1.2", "b_arg: speed(m/s) -1.2"), 4,
+       "afm simulate: error: negsetspeed.msn:15: speed(m/s) is -1.2, but should be between 0 and 5 m/s"},
+      {"cone", "sensor: sonar_cone(deg) 200\n" + kMission, 4,
+       "afm simulate: error: cone.msn:1: sonar_cone(deg) is 200, but should be greater than 0 and at most 90 deg"},
+      {"noprio", kMission + "behavior: waypoint\n", 4,
+       "afm simulate: error: noprio.msn:16: behavior waypoint has no priority; write 'behavior: waypoint PRIORITY' (a "
+       "whole number, lower is stronger)"},
+      {"offtin", "sensor: real_x(m) 9000\n" + kMission.substr(kMission.find("sensor: real_y")), 7, ""},
+  };
+  for (const auto& c : cases) {
+    const auto r = simulateText(c.tag, c.text);
+    EXPECT_EQ(r.code, c.code) << c.tag << ": " << r.err;
+    ASSERT_EQ(r.errLines().size(), 1U) << c.tag << ": " << r.err;
+    if (!c.line.empty()) {
+      EXPECT_EQ(r.errLines()[0], c.line) << c.tag;
+    } else {
+      EXPECT_EQ(r.errLines()[0].rfind("afm simulate: error: offtin.msn:1: the start position (north 9000.0 m", 0), 0U)
+          << r.err;
+    }
+    EXPECT_TRUE(r.out.empty()) << c.tag;
+  }
+}
+
+TEST_F(CliSimulate, RefusesToOverwriteSomethingThatIsNotARun) {
+  std::filesystem::create_directories(dir_ / "precious");
+  writeText(dir_ / "precious" / "keep.txt", "mine");
+  const auto r = runAfm(dir_, "precious", "simulate m.msn --terrain basin.afmtin -o precious", dir_);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.errLines().at(0),
+            "afm simulate: error: 'precious' exists and is not an afm run directory; give a new path, or remove it "
+            "first");
+  EXPECT_EQ(slurp(dir_ / "precious" / "keep.txt"), "mine");
+}
+
+TEST_F(CliSimulate, TrenchFinderIsNotYetSupported) {
+  const auto path = dataDir().parent_path() / "examples" / "thesis_appendix_a.msn";
+  const auto r = runAfm(dir_, "tf", "simulate " + shellQuote(path.string()) + " --terrain basin.afmtin -o run_tf", dir_);
+  EXPECT_EQ(r.code, 7);
+  ASSERT_EQ(r.errLines().size(), 1U);
+  EXPECT_NE(r.errLines()[0].find(":56: behavior trench_finder is not yet supported"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "run_tf"));
+}
+
+}  // namespace
+}  // namespace afm::test
