@@ -3,4 +3,5 @@ afm_module(behavior
     src/Arbiter.cpp
     src/Basic.cpp
     src/Patterns.cpp
-  PUBLIC_DEPS afm::core)
+    src/TrenchFinder.cpp
+  PUBLIC_DEPS afm::core afm::mapping)

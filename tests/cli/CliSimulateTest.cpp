@@ -141,13 +141,19 @@ TEST_F(CliSimulate, RefusesToOverwriteSomethingThatIsNotARun) {
   EXPECT_EQ(slurp(dir_ / "precious" / "keep.txt"), "mine");
 }
 
-TEST_F(CliSimulate, TrenchFinderIsNotYetSupported) {
+TEST_F(CliSimulate, TheAppendixAScriptRunsAsPrinted) {
   const auto path = dataDir().parent_path() / "examples" / "thesis_appendix_a.msn";
   const auto r = runAfm(dir_, "tf", "simulate " + shellQuote(path.string()) + " --terrain basin.afmtin -o run_tf", dir_);
-  EXPECT_EQ(r.code, 7);
-  ASSERT_EQ(r.errLines().size(), 1U);
-  EXPECT_NE(r.errLines()[0].find(":56: behavior trench_finder is not yet supported"), std::string::npos) << r.err;
-  EXPECT_FALSE(std::filesystem::exists(dir_ / "run_tf"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["mapping"]["behavior"], "trench_finder");
+  EXPECT_EQ(j["mapping"]["rows"], 140);  // north 200-1600 m in 10 m cells
+  EXPECT_EQ(j["mapping"]["cols"], 180);  // east 200-2000 m
+  EXPECT_GT(j["mapping"]["feature_cells"].get<int>(), 100);
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "run_tf" / "hits.csv"));
+  const std::string events = slurp(dir_ / "run_tf" / "events.jsonl");
+  EXPECT_NE(events.find("delay -> transit: to the search start (700.0, 800.0)"), std::string::npos);
+  EXPECT_NE(events.find("\"kind\":\"state\""), std::string::npos);
 }
 
 }  // namespace

@@ -207,7 +207,7 @@ constexpr std::array kTrenchFinderArgs = {
     K{"cost_alpha", "", R, 1, 0, 1e6, true, "cost ranking: weight of the squared distance"},
     K{"cost_beta", "", R, 1, 0, 1e6, true, "cost ranking: weight of the heading change (rad)"},
     K{"survey_interval", "m", R, kReq, 0, 1e5, true, "optional coarse survey first, at this lane spacing"},
-    K{"trap_time", "s", R, 300, 0, 1e6, true, "a waypoint not approached for this long is dropped"},
+    K{"trap_time", "s", R, 60, 0, 1e6, true, "a waypoint not approached by 1 m for this long is dropped (trapping, figure 3-16)"},
     K{"delay", "s", R, 0, 0, 1e6, true, "wait this long after launch before starting"},
 };
 #undef AFM_ZONE
@@ -222,7 +222,7 @@ constexpr std::array kBehaviors = {
     BehaviorSpec{"expanding_box", "expanding box search", kBoxArgs, true},
     BehaviorSpec{"wagon_wheel", "wagon wheel search: spokes out and back from a hub", kWheelArgs, true},
     BehaviorSpec{"reactive", "a random heading until the zone boundary, then a new one", kReactiveArgs, true},
-    BehaviorSpec{"trench_finder", "the adaptive feature mapper (thesis §3.7-3.8)", kTrenchFinderArgs, false},
+    BehaviorSpec{"trench_finder", "the adaptive feature mapper (thesis §3.7-3.8)", kTrenchFinderArgs, true},
 };
 
 std::size_t editDistance(std::string_view a, std::string_view b) {

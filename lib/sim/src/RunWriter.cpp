@@ -146,6 +146,30 @@ nlohmann::json writeRunDirectory(const fs::path& dir, const mission::Mission& mi
   }
   writeText(tmp / "fixes.csv", fixes.str());
 
+  if (run.maps) {
+    Csv hits("t,feature_cells");
+    for (const auto& h : run.hits) {
+      hits.num(h[0], 1).integer(static_cast<long long>(h[1]));
+      hits.end();
+    }
+    writeText(tmp / "hits.csv", hits.str());
+    // The maps as plain CSV grids for now (row 0 = south); GeoTIFF export follows.
+    const auto& spec = run.maps->spec();
+    Csv cells("row,col,north,east,visits,first_visit_s,feature_count,feature_mean_depth_m,first_feature_s,mean_depth_m");
+    for (int r = 0; r < spec.rows; ++r) {
+      for (int c = 0; c < spec.cols; ++c) {
+        const mapping::Cell cell{r, c};
+        if (run.maps->visits(cell) == 0) continue;
+        const auto ctr = spec.centre(cell);
+        cells.integer(r).integer(c).num(ctr.north, 2).num(ctr.east, 2).integer(run.maps->visits(cell));
+        cells.num(run.maps->firstVisitS(cell), 1).integer(run.maps->featureCount(cell));
+        cells.num(run.maps->featureMeanDepth(cell), 3).num(run.maps->firstFeatureS(cell), 1).num(run.maps->meanDepth(cell), 3);
+        cells.end();
+      }
+    }
+    writeText(tmp / "cells.csv", cells.str());
+  }
+
   std::string ev;
   for (const auto& e : run.events) {
     nlohmann::json j = {{"t", roundDecimals(e.t, 3)}, {"source", e.source}, {"kind", e.kind}, {"detail", e.detail}};
@@ -171,6 +195,19 @@ nlohmann::json writeRunDirectory(const fs::path& dir, const mission::Mission& mi
   for (const auto& b : mission.behaviors) summary["behaviors"].push_back({{"type", b.type}, {"priority", b.priority}});
   summary["metrics"] = run.metrics;
   summary["files"] = {"mission.msn", "summary.json", "track.csv", "pings.csv", "fixes.csv", "events.jsonl"};
+  if (run.maps) {
+    const auto& spec = run.maps->spec();
+    summary["mapping"] = {{"behavior", run.mapBehavior},
+                          {"cell_size_m", spec.cellM},
+                          {"rows", spec.rows},
+                          {"cols", spec.cols},
+                          {"south_m", spec.southM},
+                          {"west_m", spec.westM},
+                          {"cells_visited", run.maps->visitedCount()},
+                          {"feature_cells", run.maps->featureCellCount()}};
+    summary["files"].push_back("hits.csv");
+    summary["files"].push_back("cells.csv");
+  }
   writeText(tmp / "summary.json", summary.dump(2) + "\n");
   out.commit();
   return summary;

@@ -7,6 +7,7 @@
 
 #include "afm/behavior/Basic.hpp"
 #include "afm/behavior/Patterns.hpp"
+#include "afm/behavior/TrenchFinder.hpp"
 #include "afm/core/Error.hpp"
 #include "afm/core/Numbers.hpp"
 #include "afm/core/Random.hpp"
@@ -104,6 +105,29 @@ std::vector<std::unique_ptr<behavior::Behavior>> makeBehaviors(const mission::Mi
     } else if (b.type == "reactive") {
       out.push_back(std::make_unique<behavior::ReactiveBehavior>("reactive", b.priority, zoneOf(b),
                                                                  RandomStream::derive(seed, "reactive")));
+    } else if (b.type == "trench_finder") {
+      behavior::TrenchFinderParams tp;
+      tp.zone = zoneOf(b);
+      tp.cellM = b.number("cell_size");
+      tp.adjacencyRadius = static_cast<int>(b.number("adjacency_radius"));
+      tp.detect.type = mapping::parseDetectType(b.choice("detect_type"));
+      tp.detect.threshM = b.number("detect_thresh");
+      tp.detect.thresh2M = b.number("detect_thresh2");
+      tp.detect.deadBandM = b.number("dead_band");
+      tp.detect.slopeThreshRad = degToRad(b.number("slope_thresh"));
+      tp.detect.follow = mapping::parseFollowMode(b.choice("follow_mode"));
+      tp.ranking = mapping::parseRankMethod(b.choice("waypoint_method"));
+      tp.costAlpha = b.number("cost_alpha");
+      tp.costBeta = b.number("cost_beta");
+      tp.searchMode = b.choice("search_mode");
+      if (b.has("search_center_north") || b.has("search_center_east")) tp.searchStart = centre("search_center_north", "search_center_east");
+      tp.searchIntervalM = b.number("search_interval");
+      if (b.has("survey_interval")) tp.surveyIntervalM = b.number("survey_interval");
+      tp.trapTimeS = b.number("trap_time");
+      tp.delayS = b.number("delay");
+      tp.lookaheadM = lookaheadFor(c);
+      out.push_back(std::make_unique<behavior::TrenchFinder>(b.priority, std::move(tp),
+                                                             RandomStream::derive(seed, "trench_finder")));
     } else {
       throw SimulationError(at + "behavior " + b.type +
                             " is not yet supported by this afm; the other behaviors of the script run without it "
@@ -418,6 +442,14 @@ RunResult simulate(const mission::Mission& m, const terrain::TinTerrain& terrain
     if (progress && (k % 4096) == 0) progress(t);
   }
   run.endTimeS = t;
+  for (const auto& b : behaviors) {
+    if (const auto* tf = dynamic_cast<const behavior::TrenchFinder*>(b.get())) {
+      run.maps = tf->maps();
+      run.hits = tf->hits();
+      run.mapBehavior = tf->name();
+      break;
+    }
+  }
   const VehicleState& s = vehicle.state();
   const double finalErr = std::hypot(s.north - nav.north(), s.east - nav.east());
   // Recovery: the vehicle surfaces and takes a GPS fix, which shows how far off it was.

@@ -6,12 +6,15 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <array>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "afm/mapping/GridMaps.hpp"
 #include "afm/mission/Mission.hpp"
 #include "afm/sim/Altimeter.hpp"
 #include "afm/sim/Lbl.hpp"
@@ -95,6 +98,9 @@ struct RunResult {
   std::vector<std::string> states;   //!< "behavior:state" names that TrackRow::state indexes
   nlohmann::json metrics;            //!< path length, duration, navigation error, pings, fixes, …
   double endTimeS = 0;
+  std::optional<mapping::GridMaps> maps;         //!< trench_finder's maps at the end of the run
+  std::vector<std::array<double, 2>> hits;        //!< (t, feature cells mapped), one point per new cell
+  std::string mapBehavior;                        //!< the behavior that kept the maps
 };
 
 //! Cost of each part of the loop, for the benchmark (seconds of CPU, summed over the run).

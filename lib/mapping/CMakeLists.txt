@@ -1,0 +1,8 @@
+afm_module(mapping
+  SOURCES
+    src/Candidates.cpp
+    src/Detector.cpp
+    src/GridMaps.cpp
+    src/Ranking.cpp
+    src/Unmapped.cpp
+  PUBLIC_DEPS afm::core)

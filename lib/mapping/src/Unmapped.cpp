@@ -1,0 +1,123 @@
+#include "afm/mapping/Unmapped.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+
+#include "afm/core/Error.hpp"
+
+namespace afm::mapping {
+
+namespace {
+
+constexpr long long kNone = -1;
+
+// 1-D squared distance transform of f (kNone = no site there) by the lower envelope of
+// the parabolas y = (x − q)² + f[q] of the sites (Felzenszwalb & Huttenlocher 2012).
+// Writes d[i] = min_q (i − q)² + f[q], or kNone when f has no site. O(n).
+void transform1d(const long long* f, long long* d, int n, std::vector<int>& v, std::vector<double>& z) {
+  v.resize(static_cast<std::size_t>(n));
+  z.resize(static_cast<std::size_t>(n) + 1);
+  int k = -1;
+  const auto height = [&](int q) { return static_cast<double>(f[q]) + static_cast<double>(q) * q; };
+  for (int q = 0; q < n; ++q) {
+    if (f[q] == kNone) continue;
+    if (k < 0) {
+      k = 0;
+      v[0] = q;
+      z[0] = -HUGE_VAL;
+      z[1] = HUGE_VAL;
+      continue;
+    }
+    // z[0] = −∞, so the loop stops at k = 0 at the latest.
+    double s = (height(q) - height(v[static_cast<std::size_t>(k)])) / (2.0 * (q - v[static_cast<std::size_t>(k)]));
+    while (s <= z[static_cast<std::size_t>(k)]) {
+      --k;
+      s = (height(q) - height(v[static_cast<std::size_t>(k)])) / (2.0 * (q - v[static_cast<std::size_t>(k)]));
+    }
+    ++k;
+    v[static_cast<std::size_t>(k)] = q;
+    z[static_cast<std::size_t>(k)] = s;
+    z[static_cast<std::size_t>(k) + 1] = HUGE_VAL;
+  }
+  if (k < 0) {
+    std::fill(d, d + n, kNone);
+    return;
+  }
+  int j = 0;
+  for (int q = 0; q < n; ++q) {
+    while (z[static_cast<std::size_t>(j) + 1] < q) ++j;
+    const int p = v[static_cast<std::size_t>(j)];
+    const long long dq = q - p;
+    d[q] = dq * dq + f[p];
+  }
+}
+
+}  // namespace
+
+std::vector<long long> squaredDistanceTransform(const std::vector<unsigned char>& site, int rows, int cols) {
+  if (rows < 0 || cols < 0 || site.size() != static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols)) {
+    throw Error("squaredDistanceTransform: the mask does not hold rows·cols cells");
+  }
+  const auto R = static_cast<std::size_t>(rows), C = static_cast<std::size_t>(cols);
+  std::vector<long long> out(R * C, kNone);
+  if (R == 0 || C == 0) return out;
+  std::vector<int> v;
+  std::vector<double> z;
+  // Pass 1, along the columns: the distance (in rows) to the nearest site of the same
+  // column, by a sweep north and a sweep south over whole rows (cache-friendly); its
+  // square is the 1-D transform of the column. kNone where the column has no site.
+  constexpr int kFar = std::numeric_limits<int>::max() / 2;  // "no site": kFar + rows cannot overflow
+  std::vector<int> up(R * C);
+  for (std::size_t c = 0; c < C; ++c) up[c] = site[c] != 0 ? 0 : kFar;
+  for (std::size_t i = C; i < R * C; ++i) up[i] = site[i] != 0 ? 0 : up[i - C] + 1;
+  std::vector<int> down(C, kFar);
+  for (std::size_t r = R; r-- > 0;) {
+    for (std::size_t c = 0; c < C; ++c) {
+      const std::size_t i = r * C + c;
+      down[c] = site[i] != 0 ? 0 : down[c] + 1;
+      const long long d = std::min(up[i], down[c]);
+      out[i] = d >= kFar ? kNone : d * d;
+    }
+  }
+  // Pass 2, along each row (over columns), in place through a copy of the row.
+  std::vector<long long> g(C);
+  for (std::size_t r = 0; r < R; ++r) {
+    std::copy(out.begin() + static_cast<std::ptrdiff_t>(r * C), out.begin() + static_cast<std::ptrdiff_t>((r + 1) * C),
+              g.begin());
+    transform1d(g.data(), out.data() + r * C, cols, v, z);
+  }
+  return out;
+}
+
+std::optional<Circle> largestUnmappedRegion(const GridMaps& maps, const std::vector<Cell>& alsoExcluded) {
+  const GridSpec& spec = maps.spec();
+  const std::vector<int>& visits = maps.visitCounts();
+  std::vector<unsigned char> site(visits.size());
+  for (std::size_t i = 0; i < visits.size(); ++i) site[i] = visits[i] > 0 ? 1 : 0;
+  for (const Cell& c : alsoExcluded) {
+    if (spec.contains(c)) site[static_cast<std::size_t>(spec.index(c))] = 1;
+  }
+  const std::vector<long long> d2 = squaredDistanceTransform(site, spec.rows, spec.cols);
+
+  std::optional<Circle> best;
+  double bestR = -1;  // in cells
+  for (int r = 0; r < spec.rows; ++r) {
+    const double edgeRow = std::min(r + 0.5, spec.rows - r - 0.5);
+    for (int c = 0; c < spec.cols; ++c) {
+      const auto i = static_cast<std::size_t>(spec.index({r, c}));
+      if (site[i] != 0) continue;
+      const double edge = std::min(edgeRow, std::min(c + 0.5, spec.cols - c - 0.5));
+      const double radius = d2[i] < 0 ? edge : std::min(std::sqrt(static_cast<double>(d2[i])), edge);
+      if (radius > bestR) {
+        bestR = radius;
+        const MapPoint p = spec.centre({r, c});
+        best = Circle{p.north, p.east, radius * spec.cellM, Cell{r, c}};
+      }
+    }
+  }
+  return best;
+}
+
+}  // namespace afm::mapping
