@@ -200,3 +200,22 @@ TEST(Detector, Combinations) {
   FeatureDetector bothOutside(p);
   EXPECT_EQ(fired(bothOutside, d), (std::vector<int>{3, 7, 8}));
 }
+
+TEST(Detector, HistoryStaysBounded) {
+  FeatureDetector still(params(DetectType::Slope, 0));
+  for (int i = 0; i < 10000; ++i) still.update(3, 4, 5.0 + (i % 7));
+  EXPECT_EQ(still.historySize(), 1u);
+  EXPECT_FALSE(still.lastSlopeRad().has_value());
+  FeatureDetector dense(params(DetectType::Slope, 0));  // 0.125 m spacing, 5 m baseline
+  for (int i = 0; i < 2000; ++i) {
+    dense.update(0.125 * i, 0, 5.0);
+    ASSERT_LE(dense.historySize(), 41u);
+  }
+  EXPECT_EQ(dense.historySize(), 41u);  // 40 within the baseline and the base
+  // Standing still keeps the latest sample of the spot as the base.
+  FeatureDetector det(params(DetectType::Slope, 0));
+  det.update(0, 0, 1);
+  det.update(0, 0, 2);
+  det.update(4, 3, 4);
+  EXPECT_DOUBLE_EQ(*det.lastSlopeRad(), std::atan(2.0 / 5.0));
+}
