@@ -3,6 +3,7 @@ afm_module(core
   SOURCES
     src/AtomicFile.cpp
     src/Hash.cpp
+    src/Memory.cpp
     src/Numbers.cpp
     src/Progress.cpp
     src/Random.cpp

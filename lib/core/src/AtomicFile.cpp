@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "afm/core/Error.hpp"
+#include "afm/core/Memory.hpp"
 
 namespace afm {
 namespace fs = std::filesystem;
@@ -73,6 +74,8 @@ std::string readFile(const fs::path& path) {
   f.seekg(0, std::ios::end);
   auto n = f.tellg();
   if (n < 0) throw IoError("cannot read '" + path.string() + "'");
+  s.reserve(static_cast<size_t>(n));
+  adviseHugePages(s.data(), static_cast<size_t>(n));
   s.resize(static_cast<size_t>(n));
   f.seekg(0);
   f.read(s.data(), n);

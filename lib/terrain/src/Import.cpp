@@ -1,3 +1,4 @@
+#include "afm/core/Memory.hpp"
 #include "afm/core/Numbers.hpp"
 #include <algorithm>
 #include <cmath>
@@ -82,6 +83,12 @@ ImportResult importTin(const ImportOptions& options) {
 
   // Reproject everything into the working CRS.
   std::vector<double> X, Y, D;
+  std::size_t total = 0;
+  for (const auto& in : inputs) total += in.x.size();
+  for (auto* v : {&X, &Y, &D}) {
+    v->reserve(total);
+    adviseHugePages(v->data(), total * sizeof(double));
+  }
   for (auto& in : inputs) {
     geo::Transformer tr(in.crs.horizontal(), target);
     tr.transform(in.x, in.y, in.info.value("path", std::string("an input")));
@@ -112,7 +119,8 @@ ImportResult importTin(const ImportOptions& options) {
     tin.frame.originX = std::round((minX + maxX) / 200.0) * 100.0;
     tin.frame.originY = std::round((minY + maxY) / 200.0) * 100.0;
   }
-  std::vector<Vertex> local(X.size());
+  std::vector<Vertex> local;
+  resizeHuge(local, X.size());
   for (std::size_t i = 0; i < X.size(); ++i) local[i] = {Y[i] - tin.frame.originY, X[i] - tin.frame.originX, D[i]};
   X = {};
   Y = {};

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "afm/core/AtomicFile.hpp"
+#include "afm/core/Memory.hpp"
 #include "afm/core/Error.hpp"
 #include "afm/core/Numbers.hpp"
 #include "afm/terrain/Import.hpp"
@@ -139,6 +140,15 @@ bool isTextInput(const std::string& path) {
 RawPoints readTextPoints(const std::string& path, const ImportOptions& options) {
   const std::string text = readFile(path);
   RawPoints pts;
+  {
+    // Room for the points without reallocation (a line is rarely under 16 bytes), on
+    // huge pages: a million soundings would otherwise fault 70 000 fresh pages.
+    const std::size_t guess = text.size() / 16 + 16;
+    for (auto* v : {&pts.x, &pts.y, &pts.depth}) {
+      v->reserve(guess);
+      adviseHugePages(v->data(), guess * sizeof(double));
+    }
+  }
   std::string crsText;
   std::size_t lineNo = 0;
   std::size_t pos = 0;

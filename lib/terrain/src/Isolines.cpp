@@ -1,5 +1,7 @@
 #include "afm/terrain/Isolines.hpp"
 
+#include "afm/core/Memory.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -25,11 +27,12 @@ int decimalPlaces(double v) {
 
 struct Tracer {
   const Tin& tin;
+  const std::vector<double>& depth;  // the vertices' depths, contiguous (a third of the bytes to fetch)
   std::vector<std::int32_t>& stamp;
   double level;
   std::int32_t levelIndex;
 
-  [[nodiscard]] bool deep(std::int32_t v) const { return tin.vertices[static_cast<std::size_t>(v)].depth >= level; }
+  [[nodiscard]] bool deep(std::int32_t v) const { return depth[static_cast<std::size_t>(v)] >= level; }
 
   //! The entry and exit edges of a crossing triangle, chosen so the deep side is on the right.
   //! Returns false when the level does not cross the triangle.
@@ -80,6 +83,12 @@ struct Tracer {
   //! and back (A, B, A becomes A): such an edge bounds no deeper water, and the spike would
   //! repeat a point. A ring that is all spike (an isolated edge at the level) becomes empty.
   static void removeSpikes(std::vector<PointNE>& pts, bool closed) {
+    // Most lines have no spike: check first, so that they are not copied.
+    bool any = closed && (pts.size() < 4 || same(pts[pts.size() - 2], pts[1]));
+    for (std::size_t i = 1; i < pts.size() && !any; ++i) {
+      any = same(pts[i], pts[i - 1]) || (i >= 2 && same(pts[i], pts[i - 2]));
+    }
+    if (!any) return;
     std::vector<PointNE> out;
     out.reserve(pts.size());
     for (const auto& p : pts) {
@@ -162,8 +171,11 @@ struct Tracer {
     line.closed = closed;
     removeSpikes(line.points, closed);
     for (std::size_t i = 1; i < line.points.size(); ++i) {
-      line.lengthM += std::hypot(line.points[i].north - line.points[i - 1].north,
-                                 line.points[i].east - line.points[i - 1].east);
+      // sqrt, not std::hypot: no overflow is possible at map scales, and hypot costs
+      // several times more (a third of the whole tracing time).
+      const double dn = line.points[i].north - line.points[i - 1].north;
+      const double de = line.points[i].east - line.points[i - 1].east;
+      line.lengthM += std::sqrt(dn * dn + de * de);
     }
     return line;
   }
@@ -177,13 +189,18 @@ std::vector<Isoline> isolines(const Tin& tin, std::vector<double> levels) {
   const std::size_t nt = tin.triangles.size();
   // One pass over the triangles buckets each one under the levels it crosses:
   // level L crosses a triangle when min depth < L <= max depth.
+  // The pass is bound by memory: read the depths from a contiguous copy.
+  std::vector<double> depth;
+  depth.reserve(tin.vertices.size());
+  adviseHugePages(depth.data(), tin.vertices.size() * sizeof(double));
+  for (const auto& v : tin.vertices) depth.push_back(v.depth);
   std::vector<std::vector<std::int32_t>> crossing(levels.size());
   for (std::size_t t = 0; t < nt; ++t) {
     if (tin.mask[t] != 0) continue;
     const auto& tri = tin.triangles[t];
-    const double d0 = tin.vertices[static_cast<std::size_t>(tri[0])].depth;
-    const double d1 = tin.vertices[static_cast<std::size_t>(tri[1])].depth;
-    const double d2 = tin.vertices[static_cast<std::size_t>(tri[2])].depth;
+    const double d0 = depth[static_cast<std::size_t>(tri[0])];
+    const double d1 = depth[static_cast<std::size_t>(tri[1])];
+    const double d2 = depth[static_cast<std::size_t>(tri[2])];
     const double lo = std::min({d0, d1, d2});
     const double hi = std::max({d0, d1, d2});
     auto it = std::upper_bound(levels.begin(), levels.end(), lo);
@@ -191,10 +208,13 @@ std::vector<Isoline> isolines(const Tin& tin, std::vector<double> levels) {
       crossing[static_cast<std::size_t>(it - levels.begin())].push_back(static_cast<std::int32_t>(t));
     }
   }
-  std::vector<std::int32_t> stamp(nt, -1);
+  std::vector<std::int32_t> stamp;
+  stamp.reserve(nt);
+  adviseHugePages(stamp.data(), nt * sizeof(std::int32_t));
+  stamp.assign(nt, -1);
   std::vector<Isoline> out;
   for (std::size_t l = 0; l < levels.size(); ++l) {
-    Tracer tracer{tin, stamp, levels[l], static_cast<std::int32_t>(l)};
+    Tracer tracer{tin, depth, stamp, levels[l], static_cast<std::int32_t>(l)};
     for (std::int32_t t : crossing[l]) {
       if (stamp[static_cast<std::size_t>(t)] == static_cast<std::int32_t>(l)) continue;
       Isoline line = tracer.trace(t);

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "afm/core/AtomicFile.hpp"
+#include "afm/core/Memory.hpp"
 #include "afm/core/Error.hpp"
 
 static_assert(std::endian::native == std::endian::little, "the .afmtin reader assumes a little-endian machine");
@@ -122,10 +123,10 @@ Tin readTin(const std::filesystem::path& path) {
   Tin tin;
   std::string wkt(h.wktBytes, '\0');
   tin.metadata.assign(h.metadataBytes, '\0');
-  tin.vertices.resize(h.vertexCount);
-  tin.triangles.resize(h.triangleCount);
-  tin.neighbors.resize(h.triangleCount);
-  tin.mask.resize(h.triangleCount);
+  resizeHuge(tin.vertices, h.vertexCount);
+  resizeHuge(tin.triangles, h.triangleCount);
+  resizeHuge(tin.neighbors, h.triangleCount);
+  resizeHuge(tin.mask, h.triangleCount);
   std::uint32_t c = crc(reinterpret_cast<const char*>(&h), sizeof h);
   auto get = [&](void* p, std::size_t n) {
     f.read(static_cast<char*>(p), static_cast<std::streamsize>(n));
