@@ -34,6 +34,11 @@ const std::string kLeg =
     "behavior: mission_timer 1\nb_arg: time(s) 714.2857142857143\n"
     "behavior: setpoint 2\nb_arg: heading(deg) 90\nb_arg: depth(m) 2\nb_arg: speed(m/s) 1.4\n";
 
+double errorAtTime(const RunResult& r, double t) {
+  const auto& row = r.track.at(static_cast<std::size_t>(t));
+  return std::hypot(row.north - row.navNorth, row.east - row.navEast);
+}
+
 RunResult fly(const std::string& script, std::uint64_t seed = 1) {
   return simulate(mission::parseMission(script, "test.msn"), flatTerrain(), seed);
 }
@@ -157,6 +162,27 @@ TEST(Run, RefusesToReplaceADirectoryThatIsNotARun) {
   const RunResult run = fly(kLeg);
   EXPECT_THROW(writeRunDirectory(dir / "precious", mission, run, {}, flatTerrain()), UsageError);
   EXPECT_EQ(readFile(dir / "precious" / "notes.txt"), "keep me");
+}
+
+}  // namespace
+}  // namespace afm::sim
+
+namespace afm::sim {
+namespace {
+
+TEST(Gps, FixesAtTheSurfaceResetTheDeadReckonedError) {
+  // An unmodelled 15 cm/s current for 10 minutes at 2 m depth, then 5 minutes at the surface.
+  const std::string script =
+      "sensor: real_x(m) 0\nsensor: real_y(m) 0\nsensor: real_z(m) 2\nsensor: real_current_north(m/s) 0.15\n"
+      "sensor: gps_noise(m) 0.5\n"
+      "behavior: mission_timer 1\nb_arg: time(s) 900\n"
+      "behavior: setpoint 2\nb_arg: depth(m) 2\nb_arg: time(s) 600\n"
+      "behavior: setpoint 3\nb_arg: heading(deg) 90\nb_arg: depth(m) 0\nb_arg: speed(m/s) 1.4\n";
+  const RunResult run = simulate(mission::parseMission(script, "gps.msn"), flatTerrain(), 1);
+  EXPECT_GT(errorAtTime(run, 590), 80.0);  // 0.15 m/s × 590 s
+  // Fixes every 30 s at the surface: between them the current adds at most 0.15 × 30 m.
+  for (double t = 700; t < 900; t += 1) EXPECT_LT(errorAtTime(run, t), 0.15 * 30 + 3 * 0.5 * 1.5) << t;
+  EXPECT_GT(run.metrics["gps_surface_fixes"].get<int>(), 3);
 }
 
 }  // namespace

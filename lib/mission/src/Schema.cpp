@@ -81,6 +81,8 @@ constexpr std::array kSensorKeys = {
     K{"nav_drift", "m/s", R, 0.2, 0, 5, true,
       "the drift rate the navigator allows dead reckoning between fixes (its process noise)"},
     K{"gps_noise", "m", R, 3, 0, 100, true, "surface GPS fix noise, standard deviation per axis"},
+    K{"gps_surface_depth", "m", R, 0.3, 0, 5, true, "the vehicle gets GPS fixes while shallower than this (at the surface)"},
+    K{"gps_fix_interval", "s", R, 30, 0, 1e5, true, "time between GPS fixes while at the surface", {}, true},
     K{"compass_noise", "deg", R, 0, 0, 45, true, "compass noise, standard deviation"},
     K{"speed_noise", "m/s", R, 0, 0, 1, true, "speed log noise, standard deviation"},
     K{"sonar_cone", "deg", R, 20, 0, 90, true, "altimeter beam, full cone angle", {}, true},

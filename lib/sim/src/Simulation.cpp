@@ -244,6 +244,8 @@ SimConfig configure(const mission::Mission& m, const terrain::TinTerrain& terrai
   c.navDriftMps = m.sensor("nav_drift");
   c.lblIntervalS = m.sensor("lbl_ping_interval");
   c.gpsNoiseM = m.sensor("gps_noise");
+  c.gpsSurfaceDepthM = m.sensor("gps_surface_depth");
+  c.gpsFixIntervalS = m.sensor("gps_fix_interval");
   return c;
 }
 
@@ -299,7 +301,9 @@ RunResult simulate(const mission::Mission& m, const terrain::TinTerrain& terrain
   double errSum2 = 0, errMax = 0;
   std::uint64_t errCount = 0;
   std::array<std::uint64_t, 5> pingCounts{};
-  std::uint64_t lblOk = 0, lblGated = 0, lblFailed = 0;
+  std::uint64_t lblOk = 0, lblGated = 0, lblFailed = 0, gpsFixes = 0;
+  double lastGps = 0;
+  double depthCommand = c.startDepthCmd;
   double lblResidualSum = 0;
   std::vector<std::uint64_t> headingSteps(behaviors.size() + 1, 0);
   std::optional<double> lastAltitude, lastRawBottom;
@@ -375,6 +379,16 @@ RunResult simulate(const mission::Mission& m, const terrain::TinTerrain& terrain
     }
     clock.lap(local.navigation);
 
+    // At the surface the vehicle hears GPS: a fix replaces the estimate.
+    // Only a surfacing the mission asked for counts: a hull pushed onto a bank is not at the surface.
+    if (depthCommand <= c.gpsSurfaceDepthM && s.depth <= c.gpsSurfaceDepthM && !vehicle.grounded() && t > 0 &&
+        t + 1e-9 >= lastGps + c.gpsFixIntervalS) {
+      lastGps = t;
+      const double gn = s.north + rGps.normal(0, c.gpsNoiseM), ge = s.east + rGps.normal(0, c.gpsNoiseM);
+      run.fixes.push_back({t, "gps_surface", "ok", gn, ge, s.north, s.east, nav.north(), nav.east(), 0, 0});
+      nav.gpsFix(gn, ge, c.gpsNoiseM);
+      ++gpsFixes;
+    }
     const double compass = measureCompass(s.headingRad);
     const double speedLog = measureSpeed(vehicle.surgeMps());
     p.north = nav.north();
@@ -387,6 +401,7 @@ RunResult simulate(const mission::Mission& m, const terrain::TinTerrain& terrain
     if (!filter.empty()) p.bottomDepthM = filter.mean();
     events.clear();
     const behavior::Decision d = arbiter.step(p, events);
+    depthCommand = d.depthM;
     for (auto& e : events) run.events.push_back({e.timeS, e.behavior, e.kind, e.detail});
     headingSteps[static_cast<std::size_t>(d.headingOwner + 1)]++;
     clock.lap(local.behaviors);
@@ -484,6 +499,7 @@ RunResult simulate(const mission::Mission& m, const terrain::TinTerrain& terrain
         {"gated", lblGated},
         {"failed", lblFailed},
         {"mean_residual_m", roundDecimals(lblOk > 0 ? lblResidualSum / static_cast<double>(lblOk) : 0.0, 4)}}},
+      {"gps_surface_fixes", gpsFixes},
       {"groundings", {{"count", groundings}, {"time_on_bottom_s", roundDecimals(groundedTime, 3)}}},
       {"heading_control_share", control},
   };

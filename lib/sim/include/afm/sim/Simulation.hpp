@@ -47,6 +47,8 @@ struct SimConfig {
   double lblGateSigma = 3.7;
   double navDriftMps = 0.2;
   double gpsNoiseM = 3;
+  double gpsSurfaceDepthM = 0.3;
+  double gpsFixIntervalS = 30;
   double trackIntervalS = 1;
 };
 
@@ -73,7 +75,7 @@ struct PingRow {
 
 struct FixRow {
   double t;
-  std::string kind;      //!< "lbl", "gps_launch", "gps_recovery"
+  std::string kind;      //!< "lbl", "gps_launch", "gps_surface", "gps_recovery"
   std::string status;    //!< FixStatus name, or "ok"
   double north, east;    //!< the fix
   double trueNorth, trueEast;
