@@ -49,7 +49,7 @@ TEST(Waypoint, GoesToEachPointInTurn) {
   EXPECT_NEAR(*wp.step(at(0, 0, 0), ev).headingRad, 0.0, 1e-12);
   EXPECT_NEAR(*wp.step(at(1, 97, 0), ev).headingRad, std::atan2(100.0, 3.0), 1e-12);  // captured: on to the second
   EXPECT_EQ(wp.state(), "to waypoint 2");
-  EXPECT_FALSE(wp.step(at(2, 100, 96), ev).headingRad);                 // last reached: stops asking
+  EXPECT_FALSE(wp.step(at(2, 100, 96), ev).headingRad);  // last reached: stops asking
   EXPECT_EQ(wp.state(), "done");
   EXPECT_EQ(ev.size(), 3U);  // two reached, one "no longer asking"
 }

@@ -16,8 +16,12 @@ namespace {
 
 constexpr double kStep = 1.4;  // the kinematic point vehicle's move per control step, m
 
-double dist(Point2 a, Point2 b) { return std::hypot(a.north - b.north, a.east - b.east); }
-double bearingOf(Point2 from, Point2 to) { return wrapTwoPi(std::atan2(to.east - from.east, to.north - from.north)); }
+double dist(Point2 a, Point2 b) {
+  return std::hypot(a.north - b.north, a.east - b.east);
+}
+double bearingOf(Point2 from, Point2 to) {
+  return wrapTwoPi(std::atan2(to.east - from.east, to.north - from.north));
+}
 Point2 move(Point2 p, double heading, double d = kStep) {
   return {p.north + d * std::cos(heading), p.east + d * std::sin(heading)};
 }
@@ -53,7 +57,7 @@ TEST(Path, ArcLengthParametrisationOfAnLShape) {
   expectAt(10, 0, 10);
   expectAt(15, 5, 10);
   expectAt(20, 10, 10);
-  expectAt(-3, 0, 0);   // clamped
+  expectAt(-3, 0, 0);    // clamped
   expectAt(99, 10, 10);  // clamped
 }
 
@@ -214,9 +218,9 @@ TEST(Lawnmower, StartsAtTheCornerNearestTheStart) {
     Point2 start;
     double firstNorth, firstEast, secondEast;
   };
-  for (const Case& c : {Case{{0, 0}, 205, 200, 2000}, Case{{0, 5000}, 205, 2000, 200},
-                        Case{{1700, 2100}, 1595, 2000, 200}, Case{{1500, 300}, 1595, 200, 2000},
-                        Case{{900, 1100}, 205, 200, 2000} /* the centre: ties go south-west */}) {
+  for (const Case& c :
+       {Case{{0, 0}, 205, 200, 2000}, Case{{0, 5000}, 205, 2000, 200}, Case{{1700, 2100}, 1595, 2000, 200},
+        Case{{1500, 300}, 1595, 200, 2000}, Case{{900, 1100}, 205, 200, 2000} /* the centre: ties go south-west */}) {
     const Path path = lawnmowerPath(kThesisZone, 10, 0, c.start);
     const auto& p = path.points();
     ASSERT_EQ(p.size(), 280u);
@@ -519,7 +523,7 @@ TEST(ReactiveBehavior, DrawsAgainWhenTheHeldHeadingMissesTheZone) {
   ReactiveBehavior b("reactive", 2, zone, RandomStream(3));
   std::vector<Event> events;
   ASSERT_TRUE(b.step(at({50, 50}, 0), events).headingRad.has_value());  // launched inside
-  const double h1 = *b.step(at({50, 110}, 1), events).headingRad;      // out over the east edge
+  const double h1 = *b.step(at({50, 110}, 1), events).headingRad;       // out over the east edge
   EXPECT_EQ(b.state(), "turning back");
   ASSERT_EQ(events.size(), 2u);
   EXPECT_LE(std::abs(wrapPi(h1 - bearingOf({50, 110}, zone.centre()))), degToRad(60));

@@ -27,7 +27,9 @@ BareCgalPoints::BareCgalPoints(const std::vector<terrain::Vertex>& points) : imp
 
 BareCgalPoints::~BareCgalPoints() = default;
 
-std::size_t BareCgalPoints::size() const { return impl_->points.size(); }
+std::size_t BareCgalPoints::size() const {
+  return impl_->points.size();
+}
 
 std::size_t BareCgalPoints::triangulate() const {
   Delaunay dt;

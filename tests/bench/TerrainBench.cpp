@@ -82,11 +82,11 @@ bool setMemoryMode() {
 // ---------------------------------------------------------------------------------------------
 // The data set.
 
-constexpr int kGrid = 1000;             // 1000 x 1000 = 1 M soundings
-constexpr double kCellM = 2.0;          // 2 km square
-constexpr double kJitterM = 0.9;        // each sounding within +-0.9 m of its cell centre
-constexpr double kNoiseM = 0.03;        // sounding noise (1 sigma)
-constexpr double kOriginX = 327600.0;   // UTM 19N, the south-west corner of afm synth's basin
+constexpr int kGrid = 1000;            // 1000 x 1000 = 1 M soundings
+constexpr double kCellM = 2.0;         // 2 km square
+constexpr double kJitterM = 0.9;       // each sounding within +-0.9 m of its cell centre
+constexpr double kNoiseM = 0.03;       // sounding noise (1 sigma)
+constexpr double kOriginX = 327600.0;  // UTM 19N, the south-west corner of afm synth's basin
 constexpr double kOriginY = 4690400.0;
 constexpr std::uint64_t kSeed = 20240601;
 constexpr int kLevels = 20;
@@ -116,14 +116,14 @@ void appendFixed2(std::string& s, double v) {
 struct Data {
   fs::path dir;
   bool keepDir = false;
-  fs::path xyz;                  //!< the 1 M-point XYZ file
-  fs::path xyzGeographic;        //!< the same points in longitude and latitude (WGS 84)
-  fs::path tinPath;              //!< the 1 M-vertex .afmtin written from it
+  fs::path xyz;            //!< the 1 M-point XYZ file
+  fs::path xyzGeographic;  //!< the same points in longitude and latitude (WGS 84)
+  fs::path tinPath;        //!< the 1 M-vertex .afmtin written from it
   afm::terrain::ImportOptions importOptions;
-  std::vector<Vertex> local;     //!< the points exactly as the import hands them to the TIN builder
+  std::vector<Vertex> local;  //!< the points exactly as the import hands them to the TIN builder
   std::unique_ptr<afm::bench::BareCgalPoints> cgal;
-  Tin tin;                       //!< the imported TIN (1 M vertices, ~2 M triangles)
-  std::vector<double> levels;    //!< 20 levels inside its depth range
+  Tin tin;                     //!< the imported TIN (1 M vertices, ~2 M triangles)
+  std::vector<double> levels;  //!< 20 levels inside its depth range
 };
 
 Data* g = nullptr;
@@ -223,8 +223,7 @@ Data makeData() {
                "(%.1f MB); %zu levels from %.2f to %.2f m\n",
                d.local.size(), d.xyz.string().c_str(), static_cast<double>(fs::file_size(d.xyz)) / 1e6,
                d.tin.vertices.size(), d.tin.triangles.size(), d.tinPath.string().c_str(),
-               static_cast<double>(fs::file_size(d.tinPath)) / 1e6, d.levels.size(), d.levels.front(),
-               d.levels.back());
+               static_cast<double>(fs::file_size(d.tinPath)) / 1e6, d.levels.size(), d.levels.front(), d.levels.back());
   return d;
 }
 
@@ -236,7 +235,9 @@ using Clock = std::chrono::steady_clock;
 std::vector<double> gImportMs, gImportCpuMs;  // wall-clock and CPU time of each iteration
 std::vector<double> gCgalMs, gCgalCpuMs;
 
-double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+double seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
 
 //! Minor page faults of the process so far: each is a fresh 4 KiB page handed over by the kernel.
 double pageFaults() {
@@ -486,7 +487,8 @@ class BudgetReporter : public benchmark::ConsoleReporter {
     if (imp.first > 0 && bare.first > 0) {
       std::snprintf(line, sizeof line, "    %-40s %9.0f %9.0f\n", "import of the XYZ file (ms)", imp.first, imp.second);
       os << line;
-      std::snprintf(line, sizeof line, "    %-40s %9.0f %9.0f\n", "bare CGAL range insert (ms)", bare.first, bare.second);
+      std::snprintf(line, sizeof line, "    %-40s %9.0f %9.0f\n", "bare CGAL range insert (ms)", bare.first,
+                    bare.second);
       os << line;
     }
     const auto read = time("TinFile/Read1M");
@@ -494,8 +496,9 @@ class BudgetReporter : public benchmark::ConsoleReporter {
     const auto iso = time("Isolines/20Levels2MTriangles");
     row("isolines, 20 levels, 2 M-triangle TIN", iso.first, iso.second, "ms", kIsolinesBudgetMs);
     if (usPerPage_ > 0) {
-      std::snprintf(line, sizeof line, "  fresh memory from the kernel: %.2f us of CPU per 4 KiB page (%.0f ms per 100 MB)\n",
-                    usPerPage_, usPerPage_ * 1e-3 * (100e6 / 4096.0));
+      std::snprintf(line, sizeof line,
+                    "  fresh memory from the kernel: %.2f us of CPU per 4 KiB page (%.0f ms per 100 MB)\n", usPerPage_,
+                    usPerPage_ * 1e-3 * (100e6 / 4096.0));
       os << line;
     }
     if (busy) {
@@ -525,32 +528,62 @@ void registerBenchmarks() {
   // The heavy import pair: single iterations, repeated, so the ratio compares medians of the
   // same run. Keep these three in this order: the ratio reads the samples of the two before it.
   benchmark::RegisterBenchmark("Import/Xyz1M", BM_ImportXyz)
-      ->Unit(kMillisecond)->Iterations(1)->Repetitions(reps)->UseManualTime()->DisplayAggregatesOnly();
+      ->Unit(kMillisecond)
+      ->Iterations(1)
+      ->Repetitions(reps)
+      ->UseManualTime()
+      ->DisplayAggregatesOnly();
   benchmark::RegisterBenchmark("BareCgal/Insert1M", BM_BareCgalInsert)
-      ->Unit(kMillisecond)->Iterations(1)->Repetitions(reps)->UseManualTime()->DisplayAggregatesOnly();
+      ->Unit(kMillisecond)
+      ->Iterations(1)
+      ->Repetitions(reps)
+      ->UseManualTime()
+      ->DisplayAggregatesOnly();
   benchmark::RegisterBenchmark("Import/OverBareCgal", BM_ImportOverCgal)->Unit(kMillisecond)->Iterations(1);
 
   // Where the import's time goes, and an import that reprojects.
   benchmark::RegisterBenchmark("Import/ReadText1M", BM_ReadTextPoints)
-      ->Unit(kMillisecond)->Iterations(1)->Repetitions(reps)->DisplayAggregatesOnly();
+      ->Unit(kMillisecond)
+      ->Iterations(1)
+      ->Repetitions(reps)
+      ->DisplayAggregatesOnly();
   benchmark::RegisterBenchmark("Import/Triangulate1M", BM_Triangulate)
-      ->Unit(kMillisecond)->Iterations(1)->Repetitions(reps)->DisplayAggregatesOnly();
+      ->Unit(kMillisecond)
+      ->Iterations(1)
+      ->Repetitions(reps)
+      ->DisplayAggregatesOnly();
   benchmark::RegisterBenchmark("Import/Xyz1MGeographic", BM_ImportXyzGeographic)
-      ->Unit(kMillisecond)->Iterations(1)->Repetitions(reps)->DisplayAggregatesOnly();
+      ->Unit(kMillisecond)
+      ->Iterations(1)
+      ->Repetitions(reps)
+      ->DisplayAggregatesOnly();
 
   // The TIN file and the isolines.
   benchmark::RegisterBenchmark("TinFile/Write1M", BM_WriteTin)
-      ->Unit(kMillisecond)->Iterations(3)->Repetitions(reps)->DisplayAggregatesOnly();
+      ->Unit(kMillisecond)
+      ->Iterations(3)
+      ->Repetitions(reps)
+      ->DisplayAggregatesOnly();
   benchmark::RegisterBenchmark("TinFile/Read1M", BM_ReadTin)
-      ->Unit(kMillisecond)->MinTime(1.0)->Repetitions(reps)->DisplayAggregatesOnly();
+      ->Unit(kMillisecond)
+      ->MinTime(1.0)
+      ->Repetitions(reps)
+      ->DisplayAggregatesOnly();
   benchmark::RegisterBenchmark("TinFile/Validate2MTriangles", BM_ValidateTin)
-      ->Unit(kMillisecond)->Repetitions(reps)->DisplayAggregatesOnly();
+      ->Unit(kMillisecond)
+      ->Repetitions(reps)
+      ->DisplayAggregatesOnly();
   benchmark::RegisterBenchmark("Isolines/20Levels2MTriangles", BM_Isolines)
-      ->Unit(kMillisecond)->MinTime(1.0)->Repetitions(reps)->DisplayAggregatesOnly();
+      ->Unit(kMillisecond)
+      ->MinTime(1.0)
+      ->Repetitions(reps)
+      ->DisplayAggregatesOnly();
 
   // The machine.
   benchmark::RegisterBenchmark("Machine/FreshMemory256MiB", BM_FreshMemory)
-      ->Unit(kMillisecond)->Repetitions(reps)->DisplayAggregatesOnly();
+      ->Unit(kMillisecond)
+      ->Repetitions(reps)
+      ->DisplayAggregatesOnly();
 }
 
 }  // namespace

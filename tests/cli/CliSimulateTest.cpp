@@ -23,10 +23,9 @@ class CliSimulate : public ::testing::Test {
     dir_ = std::filesystem::temp_directory_path() / "afm-cli-simulate";
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
-    const auto r = runAfm(dir_, "import",
-                          "import " + shellQuote((dataDir() / "synthetic" / "charles_basin.xyz").string()) +
-                              " -o basin.afmtin",
-                          dir_);
+    const auto r = runAfm(
+        dir_, "import",
+        "import " + shellQuote((dataDir() / "synthetic" / "charles_basin.xyz").string()) + " -o basin.afmtin", dir_);
     ASSERT_EQ(r.code, 0) << r.err;
     writeText(dir_ / "m.msn", kMission);
   }
@@ -77,7 +76,10 @@ TEST_F(CliSimulate, SameSeedGivesAByteIdenticalRunDirectory) {
 }
 
 TEST_F(CliSimulate, SetOverridesAKeyAndIsRecorded) {
-  const auto r = runAfm(dir_, "set", "simulate m.msn --terrain basin.afmtin -o run_set --set 'real_current_east(cm/s)=15' --set lawnmower.lane_spacing=20", dir_);
+  const auto r = runAfm(dir_, "set",
+                        "simulate m.msn --terrain basin.afmtin -o run_set --set 'real_current_east(cm/s)=15' --set "
+                        "lawnmower.lane_spacing=20",
+                        dir_);
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["overrides"].size(), 2U);
@@ -143,7 +145,8 @@ TEST_F(CliSimulate, RefusesToOverwriteSomethingThatIsNotARun) {
 
 TEST_F(CliSimulate, TheAppendixAScriptRunsAsPrinted) {
   const auto path = dataDir().parent_path() / "examples" / "thesis_appendix_a.msn";
-  const auto r = runAfm(dir_, "tf", "simulate " + shellQuote(path.string()) + " --terrain basin.afmtin -o run_tf", dir_);
+  const auto r =
+      runAfm(dir_, "tf", "simulate " + shellQuote(path.string()) + " --terrain basin.afmtin -o run_tf", dir_);
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["mapping"]["behavior"], "trench_finder");

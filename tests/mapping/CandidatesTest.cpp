@@ -16,7 +16,9 @@ using afm::mapping::GridSpec;
 
 namespace {
 
-GridMaps grid(int rows, int cols) { return GridMaps(GridSpec{0, 0, 10, rows, cols}); }
+GridMaps grid(int rows, int cols) {
+  return GridMaps(GridSpec{0, 0, 10, rows, cols});
+}
 
 std::vector<Cell> block(int r0, int r1, int c0, int c1) {
   std::vector<Cell> out;
@@ -89,8 +91,21 @@ TEST(Candidates, RadiusTwoIsClippedAtTheGridEdge) {
   EXPECT_TRUE(cs.contains({3, 4}));
   EXPECT_TRUE(cs.contains({1, 2}));
   // Rows 1..3 × cols 2..4 join rows 0..2 × cols 0..2 (sharing (1,2) and (2,2)).
-  EXPECT_EQ(cs.cells(), (std::vector<Cell>{{0, 1}, {0, 2}, {1, 0}, {1, 1}, {1, 2}, {1, 3}, {1, 4}, {2, 0},
-                                           {2, 1}, {2, 2}, {2, 3}, {2, 4}, {3, 2}, {3, 3}, {3, 4}}));
+  EXPECT_EQ(cs.cells(), (std::vector<Cell>{{0, 1},
+                                           {0, 2},
+                                           {1, 0},
+                                           {1, 1},
+                                           {1, 2},
+                                           {1, 3},
+                                           {1, 4},
+                                           {2, 0},
+                                           {2, 1},
+                                           {2, 2},
+                                           {2, 3},
+                                           {2, 4},
+                                           {3, 2},
+                                           {3, 3},
+                                           {3, 4}}));
 }
 
 TEST(Candidates, ExcludedCellsNeverComeBack) {

@@ -138,7 +138,7 @@ TEST(Detector, ResetAndGapsForgetThePreviousSample) {
 
 TEST(Detector, SlopeOverTheBaseline) {
   auto p = params(DetectType::Slope, 0);  // threshold unused
-  FeatureDetector det(p);                // 10°, 5 m
+  FeatureDetector det(p);                 // 10°, 5 m
   // Slope at sample i: atan(|d_i − d_{i−5}| / 5): 0, 0.1 (5.7°), 0.2 (11.3°), 0.3, 0.3, 0.3, 0.2, 0.1, 0.
   const std::vector<double> d{5, 5, 5, 5, 5, 5, 5.5, 6, 6.5, 6.5, 6.5, 6.5, 6.5, 6.5};
   EXPECT_EQ(fired(det, d), (std::vector<int>{7, 8, 9, 10, 11}));

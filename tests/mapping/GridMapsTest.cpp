@@ -56,9 +56,9 @@ TEST(GridSpec, IndexCentreContains) {
 
 TEST(GridSpec, CellAtEdges) {
   const GridSpec s = GridSpec::forZone(100, 130, 50, 90, 10);
-  EXPECT_EQ(s.cellAt(100, 50), (Cell{0, 0}));   // south-west corner
-  EXPECT_EQ(s.cellAt(130, 90), (Cell{2, 3}));   // north-east corner: closed grid
-  EXPECT_EQ(s.cellAt(110, 60), (Cell{1, 1}));   // an interior boundary goes north/east
+  EXPECT_EQ(s.cellAt(100, 50), (Cell{0, 0}));  // south-west corner
+  EXPECT_EQ(s.cellAt(130, 90), (Cell{2, 3}));  // north-east corner: closed grid
+  EXPECT_EQ(s.cellAt(110, 60), (Cell{1, 1}));  // an interior boundary goes north/east
   EXPECT_EQ(s.cellAt(109.999, 59.999), (Cell{0, 0}));
   EXPECT_EQ(s.cellAt(125, 51), (Cell{2, 0}));
   EXPECT_EQ(s.cellAt(130, 50), (Cell{2, 0}));

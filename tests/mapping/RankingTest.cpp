@@ -37,11 +37,7 @@ void makeCandidates(GridMaps& m, CandidateSet& cs, const std::vector<Cell>& want
 
 // The 5×5 rank block of figure 3-18 as printed (top row = north, X = 0).
 constexpr int kFigure318[5][5] = {
-    {15, 23, 10, 18, 14},
-    {19, 7, 2, 6, 22},
-    {12, 4, 0, 3, 11},
-    {24, 8, 1, 5, 17},
-    {16, 20, 9, 21, 13},
+    {15, 23, 10, 18, 14}, {19, 7, 2, 6, 22}, {12, 4, 0, 3, 11}, {24, 8, 1, 5, 17}, {16, 20, 9, 21, 13},
 };
 
 CellOffset offsetOfRank(const int (&fig)[5][5], int rank) {
@@ -52,7 +48,9 @@ CellOffset offsetOfRank(const int (&fig)[5][5], int rank) {
 }
 
 // Exact clockwise rotation by 90°: north → east → south → west.
-CellOffset rot90(CellOffset o) { return {-o.dCol, o.dRow}; }
+CellOffset rot90(CellOffset o) {
+  return {-o.dCol, o.dRow};
+}
 
 // For each rank k, the candidates are the table cells of rank ≥ k around the vehicle's
 // cell (plus one far decoy), and the choice must be the rank-k cell.
@@ -64,7 +62,8 @@ void expectTableOrder(RankMethod method, double headingRad, const std::array<Cel
     m.visit(here, 0);
     cs.onVisit(here);
     std::vector<Cell> wanted{{0, 10}};  // a decoy outside the 5×5 block
-    for (std::size_t j = k; j < expected.size(); ++j) wanted.push_back({here.row + expected[j].dRow, here.col + expected[j].dCol});
+    for (std::size_t j = k; j < expected.size(); ++j)
+      wanted.push_back({here.row + expected[j].dRow, here.col + expected[j].dCol});
     makeCandidates(m, cs, wanted);
     const auto got = chooseCandidate(cs, m, method, 55.0, 55.0, headingRad, 1, 1);
     ASSERT_TRUE(got.has_value());
@@ -129,9 +128,8 @@ TEST(Ranking, DirectionalAtTheCardinalHeadings) {
   expectTableOrder(RankMethod::Directional, 0.0, t);
   // Heading east, written out: ahead (0,1), ahead-right = south-east, ahead-left = north-east, …
   const std::array<CellOffset, 24> east{{
-      {0, 1},  {-1, 1},  {1, 1},   {-1, 0},  {1, 0},   {-1, -1}, {1, -1},  {0, -1},
-      {0, 2},  {-1, 2},  {1, 2},   {-2, 2},  {2, 2},   {-2, 1},  {2, 1},   {-2, 0},
-      {2, 0},  {-2, -1}, {2, -1},  {-2, -2}, {2, -2},  {-1, -2}, {1, -2},  {0, -2},
+      {0, 1}, {-1, 1}, {1, 1}, {-1, 0}, {1, 0}, {-1, -1}, {1, -1}, {0, -1},  {0, 2},  {-1, 2},  {1, 2},  {-2, 2},
+      {2, 2}, {-2, 1}, {2, 1}, {-2, 0}, {2, 0}, {-2, -1}, {2, -1}, {-2, -2}, {2, -2}, {-1, -2}, {1, -2}, {0, -2},
   }};
   for (std::size_t i = 0; i < 24; ++i) EXPECT_EQ(rot90(t[i]), east[i]) << i;
   expectTableOrder(RankMethod::Directional, degToRad(90), east);
@@ -145,9 +143,8 @@ TEST(Ranking, DirectionalAtTheCardinalHeadings) {
 
 TEST(Ranking, DirectionalAt45Degrees) {
   const std::array<CellOffset, 24> ne{{
-      {1, 1},  {0, 1},   {1, 0},   {-1, 1},  {1, -1},  {-1, 0},  {0, -1},  {-1, -1},
-      {2, 2},  {1, 2},   {2, 1},   {0, 2},   {2, 0},   {-1, 2},  {2, -1},  {-2, 2},
-      {2, -2}, {-2, 1},  {1, -2},  {-2, 0},  {0, -2},  {-2, -1}, {-1, -2}, {-2, -2},
+      {1, 1}, {0, 1},  {1, 0},  {-1, 1}, {1, -1}, {-1, 0}, {0, -1}, {-1, -1}, {2, 2},  {1, 2},   {2, 1},   {0, 2},
+      {2, 0}, {-1, 2}, {2, -1}, {-2, 2}, {2, -2}, {-2, 1}, {1, -2}, {-2, 0},  {0, -2}, {-2, -1}, {-1, -2}, {-2, -2},
   }};
   EXPECT_EQ(afm::mapping::directionalTable(degToRad(45)), ne);
   expectTableOrder(RankMethod::Directional, degToRad(45), ne);
@@ -217,10 +214,10 @@ TEST(Ranking, CostWrapsTheTurnAndBreaksTiesRowMajor) {
   CandidateSet cs(m, 1);
   const Cell left{5, 3}, right{5, 5};  // bearings 315° and 45° from (4.5, 4.5)
   makeCandidates(m, cs, {left, right});
-  EXPECT_EQ(chooseCandidate(cs, m, RankMethod::Cost, 4.5, 4.5, 0, 1, 1), left);  // exact tie
-  EXPECT_EQ(chooseCandidate(cs, m, RankMethod::Cost, 4.5, 4.5, degToRad(350), 0, 1), left);   // 35° vs 55°
-  EXPECT_EQ(chooseCandidate(cs, m, RankMethod::Cost, 4.5, 4.5, degToRad(10), 0, 1), right);   // 55° vs 35°
-  EXPECT_EQ(chooseCandidate(cs, m, RankMethod::Cost, 4.5, 4.5, degToRad(-190), 0, 1), right); // = 170°: 125° vs 145°
+  EXPECT_EQ(chooseCandidate(cs, m, RankMethod::Cost, 4.5, 4.5, 0, 1, 1), left);                // exact tie
+  EXPECT_EQ(chooseCandidate(cs, m, RankMethod::Cost, 4.5, 4.5, degToRad(350), 0, 1), left);    // 35° vs 55°
+  EXPECT_EQ(chooseCandidate(cs, m, RankMethod::Cost, 4.5, 4.5, degToRad(10), 0, 1), right);    // 55° vs 35°
+  EXPECT_EQ(chooseCandidate(cs, m, RankMethod::Cost, 4.5, 4.5, degToRad(-190), 0, 1), right);  // = 170°: 125° vs 145°
   // Distance from the position itself, not the cell centre: nearer the right-hand cell.
   EXPECT_EQ(chooseCandidate(cs, m, RankMethod::Cost, 4.5, 4.9, 0, 1, 0), right);
 }

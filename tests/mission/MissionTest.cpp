@@ -42,7 +42,7 @@ TEST(Mission, ParsesTheAppendixAScriptAsPrinted) {
   EXPECT_DOUBLE_EQ(m.sensor("u_lbl_3north"), 200.0);
   ASSERT_EQ(m.behaviors.size(), 3U);
   EXPECT_EQ(m.behaviors[1].type, "trench_finder");
-  EXPECT_EQ(m.behaviors[1].choice("search_mode"), "spiral");  // code 333
+  EXPECT_EQ(m.behaviors[1].choice("search_mode"), "spiral");   // code 333
   EXPECT_EQ(m.behaviors[1].choice("detect_type"), "contour");  // code 2
   EXPECT_DOUBLE_EQ(m.behaviors[1].number("cell_size"), 10.0);  // table A.1 default
   EXPECT_DOUBLE_EQ(m.behaviors[1].number("adjacency_radius"), 2.0);
@@ -152,7 +152,8 @@ TEST(Mission, ChoicesByNameOrCode) {
 
 TEST(Mission, WaypointListsAccumulate) {
   const Mission m = parseMission(
-      "behavior: mission_timer 1\nb_arg: time(s) 9\nbehavior: waypoint 2\nb_arg: point(m) 1 2 3 4\nb_arg: point(m) 5 6\n",
+      "behavior: mission_timer 1\nb_arg: time(s) 9\nbehavior: waypoint 2\nb_arg: point(m) 1 2 3 4\nb_arg: point(m) 5 "
+      "6\n",
       "m.msn");
   ASSERT_EQ(m.behaviors[1].points("point").size(), 3U);
   EXPECT_DOUBLE_EQ(m.behaviors[1].points("point")[2][1], 6.0);
@@ -170,8 +171,9 @@ TEST(Mission, OverridesReplaceValuesAndCheckThem) {
     applyOverride(m, "real_curent_east=0.1");
     FAIL() << "no error";
   } catch (const UsageError& e) {
-    EXPECT_STREQ(e.what(), "--set 'real_curent_east=0.1': 'real_curent_east' is not a sensor key; did you mean "
-                           "'real_current_east'?");
+    EXPECT_STREQ(e.what(),
+                 "--set 'real_curent_east=0.1': 'real_curent_east' is not a sensor key; did you mean "
+                 "'real_current_east'?");
   }
   EXPECT_THROW(applyOverride(m, "setpoint.speed=-2"), UsageError);
   EXPECT_THROW(applyOverride(m, "lawnmower.lane_spacing=5"), UsageError);
@@ -190,7 +192,9 @@ TEST(Mission, CommentsAndBlankLinesAreIgnoredButCountForLines) {
             "m.msn:3: real_u(m/s) is 9, but should be between 0 and 3 m/s");
 }
 
-TEST(Mission, MissingFileIsAnIoError) { EXPECT_THROW(loadMission("/nonexistent/m.msn"), IoError); }
+TEST(Mission, MissingFileIsAnIoError) {
+  EXPECT_THROW(loadMission("/nonexistent/m.msn"), IoError);
+}
 
 }  // namespace
 }  // namespace afm::mission

@@ -32,14 +32,15 @@ struct Point {
 //! Positions inside the diamond (|n − 350|/150 + |e − 500|/100 ≤ 0.8), centre included.
 const std::vector<Point> kInside = {{350, 500}, {400, 530}, {300, 460}, {440, 500}, {260, 520}};
 
-std::vector<double> exactTimes(const Point& v, double depth, const std::vector<Beacon>& beacons,
-                               const LblParams& p) {
+std::vector<double> exactTimes(const Point& v, double depth, const std::vector<Beacon>& beacons, const LblParams& p) {
   std::vector<double> t;
   for (const Beacon& b : beacons) t.push_back(twoWayTravelTime(v.north, v.east, depth, b, p));
   return t;
 }
 
-double distance(const LblFix& f, const Point& v) { return std::hypot(f.north - v.north, f.east - v.east); }
+double distance(const LblFix& f, const Point& v) {
+  return std::hypot(f.north - v.north, f.east - v.east);
+}
 
 TEST(Lbl, TwoWayTravelTimeIsTheRoundTripPlusTurnaround) {
   // A 3-4-12 offset is 13 m away: 2·13 m / 1300 m/s = 20 ms, plus the 10 ms turnaround.
@@ -48,14 +49,14 @@ TEST(Lbl, TwoWayTravelTimeIsTheRoundTripPlusTurnaround) {
   p.turnaroundS = 0.010;
   const Beacon b{100, -50, 40};
   EXPECT_DOUBLE_EQ(twoWayTravelTime(103, -46, 52, b, p), 0.030);
-  EXPECT_DOUBLE_EQ(twoWayTravelTime(97, -54, 28, b, p), 0.030);  // the mirror offset
+  EXPECT_DOUBLE_EQ(twoWayTravelTime(97, -54, 28, b, p), 0.030);   // the mirror offset
   EXPECT_DOUBLE_EQ(twoWayTravelTime(100, -50, 40, b, p), 0.010);  // at the beacon: turnaround only
 }
 
 TEST(Lbl, StatusNamesAreDistinct) {
   std::set<std::string> names;
-  for (FixStatus s : {FixStatus::Ok, FixStatus::TooFewBeacons, FixStatus::NoConvergence, FixStatus::Gated,
-                      FixStatus::BadGeometry})
+  for (FixStatus s :
+       {FixStatus::Ok, FixStatus::TooFewBeacons, FixStatus::NoConvergence, FixStatus::Gated, FixStatus::BadGeometry})
     names.insert(toString(s));
   EXPECT_EQ(names.size(), 5U);
   EXPECT_STREQ(toString(FixStatus::Ok), "ok");
@@ -290,8 +291,8 @@ TEST(Lbl, NoisyFixesMatchThePredictedRms) {
       std::vector<double> t = exactTimes(v, kVehicleDepthM, kThesisArray, truth);
       for (double& ti : t) ti += rng.normal(0, truth.timingNoiseS);
       // A dead-reckoned prior a few metres off, as in a mission.
-      const LblFix f = solveLblFix(t, kThesisArray, kVehicleDepthM, v.north + rng.normal(0, 3),
-                                   v.east + rng.normal(0, 3), solver);
+      const LblFix f =
+          solveLblFix(t, kThesisArray, kVehicleDepthM, v.north + rng.normal(0, 3), v.east + rng.normal(0, 3), solver);
       ASSERT_EQ(f.status, FixStatus::Ok) << toString(f.status);
       sumSq += std::pow(distance(f, v), 2);
     }
@@ -317,8 +318,8 @@ TEST(Lbl, NoisyFixesWithDefaultChecksStayNearThePrediction) {
   for (int k = 0; k < kFixes; ++k) {
     std::vector<double> t = exactTimes(v, kVehicleDepthM, kThesisArray, p);
     for (double& ti : t) ti += rng.normal(0, p.timingNoiseS);
-    const LblFix f = solveLblFix(t, kThesisArray, kVehicleDepthM, v.north + rng.normal(0, 3),
-                                 v.east + rng.normal(0, 3), p);
+    const LblFix f =
+        solveLblFix(t, kThesisArray, kVehicleDepthM, v.north + rng.normal(0, 3), v.east + rng.normal(0, 3), p);
     if (!f.ok()) continue;
     ++accepted;
     if (f.beaconsUsed == 3) ++dropped;

@@ -47,7 +47,8 @@ TEST(NavErrorCases, LblWithThreeMillisecondNoiseStaysWithinAFewMetres) {
 TEST(NavErrorCases, UnmodelledCurrentsGrowAsSpeedTimesTime) {
   for (const char* name : {"nav_current_south", "nav_current_east"}) {
     const RunResult r = runExample(name);
-    for (double t : {3600.0, 7200.0, 10800.0}) EXPECT_NEAR(errorAt(r, t), 0.15 * t, 0.01 * 0.15 * t) << name << " " << t;
+    for (double t : {3600.0, 7200.0, 10800.0})
+      EXPECT_NEAR(errorAt(r, t), 0.15 * t, 0.01 * 0.15 * t) << name << " " << t;
   }
 }
 
@@ -61,7 +62,9 @@ std::array<double, 3> errorPerDistance(const RunResult& r) {
     if (d > 500) ratios.push_back(std::hypot(row.north - row.navNorth, row.east - row.navEast) / d);
   }
   std::sort(ratios.begin(), ratios.end());
-  const auto q = [&](double f) { return ratios.at(static_cast<std::size_t>(f * static_cast<double>(ratios.size() - 1))); };
+  const auto q = [&](double f) {
+    return ratios.at(static_cast<std::size_t>(f * static_cast<double>(ratios.size() - 1)));
+  };
   return {q(0.05), q(0.5), q(0.95)};
 }
 

@@ -58,8 +58,10 @@ TEST(Vehicle, TightestTurnHasTheTurningRadius) {
   }
   const double ax = pts[0][0], ay = pts[0][1], bx = pts[1][0], by = pts[1][1], cx = pts[2][0], cy = pts[2][1];
   const double d = 2 * (ax * (by - cy) + bx * (cy - ay) + cx * (ay - by));
-  const double ux = ((ax * ax + ay * ay) * (by - cy) + (bx * bx + by * by) * (cy - ay) + (cx * cx + cy * cy) * (ay - by)) / d;
-  const double uy = ((ax * ax + ay * ay) * (cx - bx) + (bx * bx + by * by) * (ax - cx) + (cx * cx + cy * cy) * (bx - ax)) / d;
+  const double ux =
+      ((ax * ax + ay * ay) * (by - cy) + (bx * bx + by * by) * (cy - ay) + (cx * cx + cy * cy) * (ay - by)) / d;
+  const double uy =
+      ((ax * ax + ay * ay) * (cx - bx) + (bx * bx + by * by) * (ax - cx) + (cx * cx + cy * cy) * (bx - ax)) / d;
   EXPECT_NEAR(std::hypot(ax - ux, ay - uy), p.turnRadiusM, 0.01 * p.turnRadiusM);
   // The turn costs speed: the share turnSpeedLoss at full rudder.
   EXPECT_NEAR(v.state().speedMps, 1.4 * (1 - p.turnSpeedLoss), 0.01);
@@ -114,10 +116,11 @@ TEST(LblNavigation, KeepsTheErrorWithinAFewMetresDespiteACurrent) {
   // Laps around the inside of the thesis' beacon array with a 10 cm/s current the
   // vehicle is not told about: dead reckoning alone would drift 60 m in 600 s.
   const std::string script =
-      kLbl + "sensor: real_x(m) 350\nsensor: real_y(m) 450\nsensor: real_current_east(m/s) 0.10\n"
-             "behavior: mission_timer 1\nb_arg: time(s) 600\n"
-             "behavior: waypoint 2\nb_arg: point(m) 450 450 450 550 250 550 250 450\nb_arg: repeat(bool) 1\n"
-             "behavior: setpoint 3\nb_arg: depth(m) 2\nb_arg: speed(m/s) 1.4\n";
+      kLbl +
+      "sensor: real_x(m) 350\nsensor: real_y(m) 450\nsensor: real_current_east(m/s) 0.10\n"
+      "behavior: mission_timer 1\nb_arg: time(s) 600\n"
+      "behavior: waypoint 2\nb_arg: point(m) 450 450 450 550 250 550 250 450\nb_arg: repeat(bool) 1\n"
+      "behavior: setpoint 3\nb_arg: depth(m) 2\nb_arg: speed(m/s) 1.4\n";
   const RunResult run = fly(script);
   EXPECT_LT(run.metrics["navigation_error_m"]["rms"].get<double>(), 4.0);
   EXPECT_LT(run.metrics["navigation_error_m"]["max"].get<double>(), 10.0);
@@ -128,8 +131,8 @@ TEST(LblNavigation, KeepsTheErrorWithinAFewMetresDespiteACurrent) {
 
 TEST(Run, SameMissionAndSeedGiveAByteIdenticalRunDirectory) {
   afm::test::ScratchDir dir;
-  const auto mission = mission::parseMission(kLeg + "sensor: compass_noise(deg) 0.5\nsensor: u_bottom_noise(m) 0.1\n",
-                                             "test.msn");
+  const auto mission =
+      mission::parseMission(kLeg + "sensor: compass_noise(deg) 0.5\nsensor: u_bottom_noise(m) 0.1\n", "test.msn");
   RunInputs in;
   in.seed = 7;
   for (const char* name : {"a", "b"}) {
@@ -148,7 +151,8 @@ TEST(Run, StartOffTheTerrainIsASimulationErrorNamingTheLine) {
     fly("sensor: real_x(m) 9000\nsensor: real_y(m) 0\nbehavior: mission_timer 1\nb_arg: time(s) 10\n");
     FAIL() << "no error";
   } catch (const SimulationError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("test.msn:1: the start position (north 9000.0 m, east 0.0 m) is off the terrain", 0),
+    EXPECT_EQ(std::string(e.what()).rfind(
+                  "test.msn:1: the start position (north 9000.0 m, east 0.0 m) is off the terrain", 0),
               0U)
         << e.what();
   }

@@ -10,8 +10,12 @@
 
 namespace afm::test {
 
-inline std::filesystem::path dataDir() { return AFM_TEST_DATA_DIR; }
-inline std::filesystem::path afmBinary() { return AFM_BINARY; }
+inline std::filesystem::path dataDir() {
+  return AFM_TEST_DATA_DIR;
+}
+inline std::filesystem::path afmBinary() {
+  return AFM_BINARY;
+}
 
 /// A fresh, empty directory named after the running test, removed at the end.
 class ScratchDir {

@@ -23,7 +23,8 @@ void ContourCommand::setup(CLI::App& app) {
 int ContourCommand::run() {
   geo::vectorDriverFor(output_);  // reject an unsupported extension before any work
   if (std::filesystem::is_directory(input_)) {
-    throw UsageError("'" + input_ + "' is a directory; contouring a run directory is not yet supported, give a .afmtin");
+    throw UsageError("'" + input_ +
+                     "' is a directory; contouring a run directory is not yet supported, give a .afmtin");
   }
   const auto tin = terrain::readTin(input_);
   std::optional<double> interval;

@@ -24,9 +24,8 @@ int SimulateCommand::run() {
   o.seed = seed_;
   o.overrides = overrides_;
   Progress bar("simulate", 1000);
-  auto summary = sim::simulateToDirectory(o, [&](double t, double total) {
-    bar.update(static_cast<std::uint64_t>(1000.0 * t / std::max(total, 1e-9)));
-  });
+  auto summary = sim::simulateToDirectory(
+      o, [&](double t, double total) { bar.update(static_cast<std::uint64_t>(1000.0 * t / std::max(total, 1e-9))); });
   bar.finish();
   summary["output"] = output_;
   emit(summary);

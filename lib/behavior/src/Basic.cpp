@@ -78,9 +78,10 @@ Request BoundaryBehavior::step(const Perception& p, std::vector<Event>& events) 
                           "); heading back to its centre"});
   } else if (returning_) {
     Zone inner{zone_.south + margin_, zone_.north - margin_, zone_.west + margin_, zone_.east - margin_};
-    if (inner.north < inner.south || inner.east < inner.west) inner = Zone{zone_.centre().north, zone_.centre().north,
-                                                                            zone_.centre().east, zone_.centre().east};
-    if (inner.contains(p.north, p.east) || std::hypot(p.north - zone_.centre().north, p.east - zone_.centre().east) < 1.0) {
+    if (inner.north < inner.south || inner.east < inner.west)
+      inner = Zone{zone_.centre().north, zone_.centre().north, zone_.centre().east, zone_.centre().east};
+    if (inner.contains(p.north, p.east) ||
+        std::hypot(p.north - zone_.centre().north, p.east - zone_.centre().east) < 1.0) {
       returning_ = false;
       events.push_back({p.timeS, name(), "boundary", "back inside the zone by the margin"});
     }

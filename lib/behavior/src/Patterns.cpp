@@ -15,7 +15,9 @@ namespace {
 
 constexpr double kTwoPi = 2.0 * kPi;
 
-double distance(Point2 a, Point2 b) { return std::hypot(a.north - b.north, a.east - b.east); }
+double distance(Point2 a, Point2 b) {
+  return std::hypot(a.north - b.north, a.east - b.east);
+}
 
 //! An angle wrapped to [0, 2π) strictly (wrapTwoPi(−tiny) rounds to 2π).
 double wrapHeading(double a) {
@@ -253,8 +255,8 @@ Request PatternBehavior::step(const Perception& p, std::vector<Event>& events) {
   double h = follower_.heading(p.north, p.east);
   if (follower_.done()) {
     if (repeat_) {
-      events.push_back({p.timeS, name(), "pattern_done",
-                        fmt("flew the %.0f m pattern; starting again", original_.length())});
+      events.push_back(
+          {p.timeS, name(), "pattern_done", fmt("flew the %.0f m pattern; starting again", original_.length())});
       follower_ = PathFollower(original_, lookahead_);
       h = follower_.heading(p.north, p.east);
     } else {

@@ -10,7 +10,9 @@
 namespace afm::behavior {
 namespace {
 
-std::string at(double n, double e) { return "(" + formatFixed(n, 1) + ", " + formatFixed(e, 1) + ")"; }
+std::string at(double n, double e) {
+  return "(" + formatFixed(n, 1) + ", " + formatFixed(e, 1) + ")";
+}
 
 //! Drops the vertices outside the zone. The zone is convex, so the chords that join the
 //! remaining runs stay inside it: a spiral larger than the zone is flown inside it.
@@ -34,14 +36,22 @@ double farthestCorner(const Zone& z, Point2 c) {
 
 const char* toString(TfState s) {
   switch (s) {
-    case TfState::Initialize: return "initialize";
-    case TfState::Delay: return "delay";
-    case TfState::Transit: return "transit";
-    case TfState::Survey: return "survey";
-    case TfState::Search: return "search";
-    case TfState::Follow: return "follow";
-    case TfState::Waypoint: return "waypoint";
-    case TfState::Boundary: return "boundary";
+    case TfState::Initialize:
+      return "initialize";
+    case TfState::Delay:
+      return "delay";
+    case TfState::Transit:
+      return "transit";
+    case TfState::Survey:
+      return "survey";
+    case TfState::Search:
+      return "search";
+    case TfState::Follow:
+      return "follow";
+    case TfState::Waypoint:
+      return "waypoint";
+    case TfState::Boundary:
+      return "boundary";
   }
   return "unknown";
 }
@@ -61,7 +71,8 @@ TrenchFinder::TrenchFinder(int priority, TrenchFinderParams params, RandomStream
       candidates_(maps_, p_.adjacencyRadius) {}
 
 void TrenchFinder::enter(TfState s, double t, const std::string& why, std::vector<Event>& events) {
-  if (s != state_) events.push_back({t, name(), "state", std::string(toString(state_)) + " -> " + toString(s) + ": " + why});
+  if (s != state_)
+    events.push_back({t, name(), "state", std::string(toString(state_)) + " -> " + toString(s) + ": " + why});
   state_ = s;
 }
 
@@ -110,8 +121,8 @@ void TrenchFinder::startSearch(Point2 centre, double radiusM, double t, std::vec
     pattern_ = std::make_unique<PathFollower>(std::move(path), p_.lookaheadM);
   }
   searchRadius_ = radiusM;
-  enter(TfState::Search, t, why + "; " + m + " search about " + at(centre.north, centre.east) + " out to " +
-                                formatFixed(radiusM, 0) + " m",
+  enter(TfState::Search, t,
+        why + "; " + m + " search about " + at(centre.north, centre.east) + " out to " + formatFixed(radiusM, 0) + " m",
         events);
 }
 
@@ -185,7 +196,8 @@ Request TrenchFinder::step(const Perception& p, std::vector<Event>& events) {
         enter(TfState::Follow, t, "feature detected in transit at " + at(p.north, p.east), events);
         break;
       }
-      if (std::hypot(transitTarget_.north - p.north, transitTarget_.east - p.east) < std::max(p_.cellM, p_.lookaheadM)) {
+      if (std::hypot(transitTarget_.north - p.north, transitTarget_.east - p.east) <
+          std::max(p_.cellM, p_.lookaheadM)) {
         startSearch(transitTarget_, searchRadius_, t, events, "arrived");
         break;
       }
@@ -197,7 +209,8 @@ Request TrenchFinder::step(const Perception& p, std::vector<Event>& events) {
       if (pattern_->done()) {
         pattern_.reset();
         if (!candidates_.empty() && chooseWaypoint(p, events)) {
-          enter(TfState::Waypoint, t, "coarse survey done; " + std::to_string(candidates_.size()) + " candidates", events);
+          enter(TfState::Waypoint, t, "coarse survey done; " + std::to_string(candidates_.size()) + " candidates",
+                events);
         } else {
           seekNewFeatures(p, events);
         }

@@ -25,7 +25,9 @@ std::string hex(std::uint64_t h) {
 }
 }  // namespace
 
-std::string hashText(std::string_view bytes) { return hex(fnv1a64(bytes)); }
+std::string hashText(std::string_view bytes) {
+  return hex(fnv1a64(bytes));
+}
 
 std::string hashFile(const std::filesystem::path& path) {
   std::ifstream f(path, std::ios::binary);

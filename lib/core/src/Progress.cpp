@@ -8,7 +8,8 @@
 namespace afm {
 
 Progress::Progress(std::string label, std::uint64_t total)
-    : label_(std::move(label)), total_(total == 0 ? 1 : total),
+    : label_(std::move(label)),
+      total_(total == 0 ? 1 : total),
       enabled_(::isatty(STDERR_FILENO) == 1 && std::getenv("AFM_NO_PROGRESS") == nullptr) {}
 
 Progress::~Progress() {

@@ -79,16 +79,26 @@ std::optional<double> convert(double value, const Unit& from, const Unit& to) {
 
 const char* dimensionName(Dimension d) {
   switch (d) {
-    case Dimension::None: return "a plain number";
-    case Dimension::Length: return "a length";
-    case Dimension::Time: return "a time";
-    case Dimension::Speed: return "a speed";
-    case Dimension::Angle: return "an angle";
-    case Dimension::Acceleration: return "an acceleration";
-    case Dimension::Force: return "a force";
-    case Dimension::Frequency: return "a frequency";
-    case Dimension::Fraction: return "a fraction";
-    case Dimension::Count: return "a count";
+    case Dimension::None:
+      return "a plain number";
+    case Dimension::Length:
+      return "a length";
+    case Dimension::Time:
+      return "a time";
+    case Dimension::Speed:
+      return "a speed";
+    case Dimension::Angle:
+      return "an angle";
+    case Dimension::Acceleration:
+      return "an acceleration";
+    case Dimension::Force:
+      return "a force";
+    case Dimension::Frequency:
+      return "a frequency";
+    case Dimension::Fraction:
+      return "a fraction";
+    case Dimension::Count:
+      return "a count";
   }
   return "a quantity";
 }

@@ -100,8 +100,9 @@ Crs Crs::fromUserText(const std::string& text, const std::string& what) {
   }
   PjPtr obj(proj_create(context(), def.c_str()));
   if (!obj || !isCrsType(proj_get_type(obj.get()))) {
-    throw CrsError(what + " '" + text +
-                   "' is not a known coordinate reference system; give e.g. 'EPSG:32619', a WKT string or a PROJ string");
+    throw CrsError(
+        what + " '" + text +
+        "' is not a known coordinate reference system; give e.g. 'EPSG:32619', a WKT string or a PROJ string");
   }
   return fromPj(obj.get(), what);
 }

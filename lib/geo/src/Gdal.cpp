@@ -63,7 +63,8 @@ std::vector<std::string> takeGdalWarnings() {
 
 std::string vectorDriverFor(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ext == ".gpkg") return "GPKG";
   if (ext == ".geojson" || ext == ".json") return "GeoJSON";
   throw UsageError("cannot write vector file '" + path.string() + "': the extension '" + ext +
@@ -135,7 +136,8 @@ std::vector<Polygon> readPolygons(const std::string& spec, const Crs& target) {
       }
     }
   }
-  if (out.empty()) throw GeometryError("'" + spec + "' holds no polygon; give a polygon layer such as DEPARE or LNDARE");
+  if (out.empty())
+    throw GeometryError("'" + spec + "' holds no polygon; give a polygon layer such as DEPARE or LNDARE");
   return out;
 }
 
@@ -154,7 +156,9 @@ void writeLineLayer(const std::filesystem::path& path, const Crs& crs, const std
     OGRLayer* layer = ds->CreateLayer(layerName.c_str(), crs.empty() ? nullptr : &srs, wkbLineString, nullptr);
     if (layer == nullptr) throw IoError("cannot create layer '" + layerName + "' in '" + path.string() + "'");
     for (const auto& f : fields) {
-      OGRFieldType t = f.type == FieldDef::Type::Real ? OFTReal : f.type == FieldDef::Type::Integer ? OFTInteger : OFTString;
+      OGRFieldType t = f.type == FieldDef::Type::Real      ? OFTReal
+                       : f.type == FieldDef::Type::Integer ? OFTInteger
+                                                           : OFTString;
       OGRFieldDefn defn(f.name.c_str(), t);
       if (layer->CreateField(&defn) != OGRERR_NONE) throw IoError("cannot create field '" + f.name + "'");
     }

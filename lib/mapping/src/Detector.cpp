@@ -1,6 +1,8 @@
 #include "afm/mapping/Detector.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <string>
 
 #include "afm/core/Error.hpp"
@@ -21,12 +23,18 @@ DetectType parseDetectType(std::string_view name) {
 
 const char* detectTypeName(DetectType t) {
   switch (t) {
-    case DetectType::Depth: return "depth";
-    case DetectType::Slope: return "slope";
-    case DetectType::Contour: return "contour";
-    case DetectType::DepthRange: return "depth_range";
-    case DetectType::ContourOrSlope: return "contour_or_slope";
-    case DetectType::DepthAndSlope: return "depth_and_slope";
+    case DetectType::Depth:
+      return "depth";
+    case DetectType::Slope:
+      return "slope";
+    case DetectType::Contour:
+      return "contour";
+    case DetectType::DepthRange:
+      return "depth_range";
+    case DetectType::ContourOrSlope:
+      return "contour_or_slope";
+    case DetectType::DepthAndSlope:
+      return "depth_and_slope";
   }
   return "?";
 }
@@ -40,9 +48,12 @@ FollowMode parseFollowMode(std::string_view name) {
 
 const char* followModeName(FollowMode m) {
   switch (m) {
-    case FollowMode::Contour: return "contour";
-    case FollowMode::Region: return "region";
-    case FollowMode::RegionOutside: return "region_outside";
+    case FollowMode::Contour:
+      return "contour";
+    case FollowMode::Region:
+      return "region";
+    case FollowMode::RegionOutside:
+      return "region_outside";
   }
   return "?";
 }
@@ -54,8 +65,7 @@ FeatureDetector::FeatureDetector(DetectParams params) : params_(params) {
     throw SimulationError("the dead band must be a finite length ≥ 0, not " + formatDouble(p.deadBandM) + " m");
   }
   if (!(p.slopeBaselineM > 0) || !std::isfinite(p.slopeBaselineM)) {
-    throw SimulationError("the slope baseline must be a positive length, not " + formatDouble(p.slopeBaselineM) +
-                          " m");
+    throw SimulationError("the slope baseline must be a positive length, not " + formatDouble(p.slopeBaselineM) + " m");
   }
   if (!(p.slopeThreshRad > 0 && p.slopeThreshRad < kPi / 2)) {
     throw SimulationError("the slope threshold must lie strictly between 0 and 90°, not " +
@@ -84,9 +94,12 @@ bool FeatureDetector::contourTest(double d) const {
   const double t = params_.threshM;
   const double band = params_.deadBandM;
   switch (params_.follow) {
-    case FollowMode::Region: return d >= t - band;
-    case FollowMode::RegionOutside: return d <= t + band;
-    case FollowMode::Contour: break;
+    case FollowMode::Region:
+      return d >= t - band;
+    case FollowMode::RegionOutside:
+      return d <= t + band;
+    case FollowMode::Contour:
+      break;
   }
   if (std::abs(d - t) <= band) return true;
   if (history_.empty()) return false;
@@ -102,35 +115,49 @@ bool FeatureDetector::update(double north, double east, double filteredDepthM) {
   const double d = filteredDepthM;
 
   // Along-track slope over the baseline (uses the history before this sample is added).
-  const double along =
-      history_.empty() ? 0.0 : history_.back().alongM + std::hypot(north - history_.back().north, east - history_.back().east);
+  const double along = history_.empty() ? 0.0
+                                        : history_.back().alongM +
+                                              std::hypot(north - history_.back().north, east - history_.back().east);
   lastSlope_.reset();
-  {
-    // The latest earlier sample at least a baseline behind.
-    const Sample* base = nullptr;
-    for (auto it = history_.rbegin(); it != history_.rend(); ++it) {
-      if (along - it->alongM >= params_.slopeBaselineM) {
-        base = &*it;
-        break;
-      }
-    }
-    if (base != nullptr) lastSlope_ = std::atan(std::abs(d - base->depthM) / (along - base->alongM));
+  // The base of the slope: the latest earlier sample at least a baseline behind. The
+  // history is sorted by distance run, so "at least a baseline behind" holds for a prefix.
+  const double baseline = params_.slopeBaselineM;
+  const auto behind = [&](const Sample& x) { return along - x.alongM >= baseline; };
+  const auto firstNear = std::partition_point(history_.begin(), history_.end(), behind);
+  if (firstNear != history_.begin()) {
+    const Sample& base = *std::prev(firstNear);
+    lastSlope_ = std::atan(std::abs(d - base.depthM) / (along - base.alongM));
   }
   const bool slope = lastSlope_ && *lastSlope_ > params_.slopeThreshRad;
 
   bool feature = false;
   switch (params_.type) {
-    case DetectType::Depth: feature = depthTest(d); break;
-    case DetectType::DepthRange: feature = d >= params_.threshM && d <= params_.thresh2M; break;
-    case DetectType::Contour: feature = contourTest(d); break;
-    case DetectType::Slope: feature = slope; break;
-    case DetectType::ContourOrSlope: feature = contourTest(d) || slope; break;
-    case DetectType::DepthAndSlope: feature = depthTest(d) && slope; break;
+    case DetectType::Depth:
+      feature = depthTest(d);
+      break;
+    case DetectType::DepthRange:
+      feature = d >= params_.threshM && d <= params_.thresh2M;
+      break;
+    case DetectType::Contour:
+      feature = contourTest(d);
+      break;
+    case DetectType::Slope:
+      feature = slope;
+      break;
+    case DetectType::ContourOrSlope:
+      feature = contourTest(d) || slope;
+      break;
+    case DetectType::DepthAndSlope:
+      feature = depthTest(d) && slope;
+      break;
   }
 
+  // A sample at the same distance run as a later one can never be the latest base: drop
+  // it (this bounds the history while the vehicle stands still).
+  if (!history_.empty() && history_.back().alongM == along) history_.pop_back();
   history_.push_back({north, east, d, along});
   // Keep only one sample at least a baseline behind the newest (the latest such).
-  while (history_.size() >= 2 && along - history_[1].alongM >= params_.slopeBaselineM) history_.pop_front();
+  while (history_.size() >= 2 && behind(history_[1])) history_.pop_front();
   return feature;
 }
 

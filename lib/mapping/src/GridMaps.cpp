@@ -167,9 +167,9 @@ double GridMaps::meanDepth(Cell c) const {
 }
 
 const std::vector<std::string>& GridMaps::builtinLayerNames() {
-  static const std::vector<std::string> names{"visits",          "first_visit_s", "last_visit_s", "features",
-                                              "feature_mean_depth_m", "first_feature_s", "depth_count",
-                                              "mean_depth_m"};
+  static const std::vector<std::string> names{"visits",      "first_visit_s",        "last_visit_s",
+                                              "features",    "feature_mean_depth_m", "first_feature_s",
+                                              "depth_count", "mean_depth_m"};
   return names;
 }
 

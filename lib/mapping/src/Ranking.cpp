@@ -19,9 +19,12 @@ RankMethod parseRankMethod(std::string_view name) {
 
 const char* rankMethodName(RankMethod m) {
   switch (m) {
-    case RankMethod::Lookup: return "lookup";
-    case RankMethod::Directional: return "directional";
-    case RankMethod::Cost: return "cost";
+    case RankMethod::Lookup:
+      return "lookup";
+    case RankMethod::Directional:
+      return "directional";
+    case RankMethod::Cost:
+      return "cost";
   }
   return "?";
 }
@@ -38,11 +41,11 @@ namespace {
 // straight north (r, 0).
 int ringPosition(CellOffset o, int r) {
   const int dr = o.dRow, dc = o.dCol;
-  if (dr == r && dc >= 0) return dc;                 // top edge, east half: 0..r
-  if (dc == r) return r + (r - dr);                   // east edge: r..3r
-  if (dr == -r) return 3 * r + (r - dc);              // bottom edge: 3r..5r
-  if (dc == -r) return 5 * r + (dr + r);              // west edge: 5r..7r
-  return 7 * r + (dc + r);                            // top edge, west half: 7r..8r−1
+  if (dr == r && dc >= 0) return dc;      // top edge, east half: 0..r
+  if (dc == r) return r + (r - dr);       // east edge: r..3r
+  if (dr == -r) return 3 * r + (r - dc);  // bottom edge: 3r..5r
+  if (dc == -r) return 5 * r + (dr + r);  // west edge: 5r..7r
+  return 7 * r + (dc + r);                // top edge, west half: 7r..8r−1
 }
 
 CellOffset ringOffset(int pos, int r) {
@@ -85,8 +88,7 @@ std::optional<Cell> nearestCandidate(const CandidateSet& candidates, const GridM
 }
 
 std::optional<Cell> chooseCandidate(const CandidateSet& candidates, const GridMaps& maps, RankMethod method,
-                                    double north, double east, double headingRad, double costAlpha,
-                                    double costBeta) {
+                                    double north, double east, double headingRad, double costAlpha, double costBeta) {
   if (candidates.empty()) return std::nullopt;
   const GridSpec& spec = maps.spec();
   if (method == RankMethod::Cost) {

@@ -105,10 +105,12 @@ std::optional<Circle> largestUnmappedRegion(const GridMaps& maps, const std::vec
   double bestR = -1;  // in cells
   for (int r = 0; r < spec.rows; ++r) {
     const double edgeRow = std::min(r + 0.5, spec.rows - r - 0.5);
+    if (edgeRow <= bestR) continue;
     for (int c = 0; c < spec.cols; ++c) {
       const auto i = static_cast<std::size_t>(spec.index({r, c}));
       if (site[i] != 0) continue;
       const double edge = std::min(edgeRow, std::min(c + 0.5, spec.cols - c - 0.5));
+      if (edge <= bestR) continue;  // cannot beat the best (strictly), skip the square root
       const double radius = d2[i] < 0 ? edge : std::min(std::sqrt(static_cast<double>(d2[i])), edge);
       if (radius > bestR) {
         bestR = radius;

@@ -56,7 +56,9 @@ std::string didYouMean(std::string_view name, const std::vector<std::string_view
   return c.empty() ? std::string() : "; did you mean '" + c + "'?";
 }
 
-std::string unitSuffix(const KeySpec& k) { return k.unit[0] != '\0' ? std::string("(") + k.unit + ")" : std::string(); }
+std::string unitSuffix(const KeySpec& k) {
+  return k.unit[0] != '\0' ? std::string("(") + k.unit + ")" : std::string();
+}
 
 std::string rangeText(const KeySpec& k) {
   const std::string u = k.unit[0] != '\0' && std::string_view(k.unit) != "#" && std::string_view(k.unit) != "int"
@@ -88,13 +90,15 @@ Value parseValue(const KeySpec& k, std::optional<std::string_view> unitText, con
            (k.unit[0] != '\0' ? std::string(k.unit) : std::string("no unit")));
     }
     if (k.unit[0] == '\0') {
-      fail(where + k.name + " takes no unit, but '(" + std::string(*unitText) + ")' is given; write '" + k.name + " VALUE'");
+      fail(where + k.name + " takes no unit, but '(" + std::string(*unitText) + ")' is given; write '" + k.name +
+           " VALUE'");
     }
     const auto own = parseUnit(k.unit);
     const auto factor = convert(1.0, *given, *own);
     if (!factor) {
-      fail(where + k.name + " is " + dimensionName(own->dimension) + " in " + k.unit + ", but '(" + std::string(*unitText) +
-           ")' is " + dimensionName(given->dimension) + "; write " + k.name + "(" + k.unit + ")");
+      fail(where + k.name + " is " + dimensionName(own->dimension) + " in " + k.unit + ", but '(" +
+           std::string(*unitText) + ")' is " + dimensionName(given->dimension) + "; write " + k.name + "(" + k.unit +
+           ")");
     }
     scale = *factor;
   } else if (unitText && !unitText->empty() && k.kind == ValueKind::Choice) {
@@ -164,7 +168,8 @@ Value parseValue(const KeySpec& k, std::optional<std::string_view> unitText, con
       }
       if (found == nullptr) {
         std::string list;
-        for (const auto& c : k.choices) list += (list.empty() ? "" : ", ") + std::string(c.name) + " (" + std::to_string(c.code) + ")";
+        for (const auto& c : k.choices)
+          list += (list.empty() ? "" : ", ") + std::string(c.name) + " (" + std::to_string(c.code) + ")";
         fail(where + keyText + " is '" + w + "', but should be one of " + list);
       }
       v.number = found->code;
@@ -200,7 +205,8 @@ void checkBehavior(const Behavior& b, const std::string& source) {
     }
   }
   if (b.type == "setpoint" && !b.has("heading") && !b.has("depth") && !b.has("speed")) {
-    throw ParseError(where + "behavior setpoint asks for nothing; give at least one of heading(deg), depth(m), speed(m/s)");
+    throw ParseError(where +
+                     "behavior setpoint asks for nothing; give at least one of heading(deg), depth(m), speed(m/s)");
   }
   if (b.has("north_lim") && b.has("south_lim") && !(b.number("north_lim") > b.number("south_lim"))) {
     throw ParseError(where + "behavior " + b.type + " has north_lim " + formatDouble(b.number("north_lim")) +
@@ -231,8 +237,9 @@ void checkMission(const Mission& m) {
                      std::to_string(beacons));
   }
   if (m.sensor("vehicle_min_speed") > m.sensor("vehicle_max_speed")) {
-    throw ParseError(m.where("vehicle_min_speed") + ": vehicle_min_speed(m/s) " + formatDouble(m.sensor("vehicle_min_speed")) +
-                     " is above vehicle_max_speed(m/s) " + formatDouble(m.sensor("vehicle_max_speed")));
+    throw ParseError(m.where("vehicle_min_speed") + ": vehicle_min_speed(m/s) " +
+                     formatDouble(m.sensor("vehicle_min_speed")) + " is above vehicle_max_speed(m/s) " +
+                     formatDouble(m.sensor("vehicle_max_speed")));
   }
   for (std::size_t i = 0; i < m.behaviors.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j) {
@@ -318,7 +325,8 @@ const Behavior* Mission::behavior(std::string_view type) const {
 std::string Mission::toScript() const {
   auto valueText = [](const KeySpec& k, const Value& v) {
     switch (k.kind) {
-      case ValueKind::Choice: return v.choice;
+      case ValueKind::Choice:
+        return v.choice;
       case ValueKind::Points: {
         std::string s;
         for (const auto& p : v.points) {
@@ -328,20 +336,23 @@ std::string Mission::toScript() const {
         }
         return s;
       }
-      default: return formatDouble(v.number);
+      default:
+        return formatDouble(v.number);
     }
   };
   std::string out = "# " + name + ", as run by afm (values in each key's own unit)\n";
   out += "P_state: " + (pState.empty() ? std::string("one") : pState) + "\n";
   for (const auto& k : sensorKeys()) {
     auto it = sensors.find(k.name);
-    if (it != sensors.end()) out += "sensor: " + std::string(k.name) + unitSuffix(k) + " " + valueText(k, it->second) + "\n";
+    if (it != sensors.end())
+      out += "sensor: " + std::string(k.name) + unitSuffix(k) + " " + valueText(k, it->second) + "\n";
   }
   for (const auto& b : behaviors) {
     out += "behavior: " + b.type + " " + std::to_string(b.priority) + "\n";
     for (const auto& k : b.spec->args) {
       auto it = b.args.find(k.name);
-      if (it != b.args.end()) out += "b_arg: " + std::string(k.name) + unitSuffix(k) + " " + valueText(k, it->second) + "\n";
+      if (it != b.args.end())
+        out += "b_arg: " + std::string(k.name) + unitSuffix(k) + " " + valueText(k, it->second) + "\n";
     }
   }
   return out;
@@ -377,8 +388,9 @@ Mission parseMission(std::string_view text, const std::string& source) {
     const std::string where = source + ":" + std::to_string(lineNo) + ": ";
     const auto colon = line.find(':');
     if (colon == std::string_view::npos) {
-      fail(where + "'" + std::string(line) + "' is not a statement; write 'sensor: KEY(UNIT) VALUE', "
-                   "'behavior: NAME PRIORITY' or 'b_arg: KEY(UNIT) VALUE'");
+      fail(where + "'" + std::string(line) +
+           "' is not a statement; write 'sensor: KEY(UNIT) VALUE', "
+           "'behavior: NAME PRIORITY' or 'b_arg: KEY(UNIT) VALUE'");
     }
     const std::string statement(trim(line.substr(0, colon)));
     const auto rest = words(line.substr(colon + 1));
@@ -430,7 +442,8 @@ Mission parseMission(std::string_view text, const std::string& source) {
         fail(where + "behavior " + spec->name + " has the priority '" + std::string(rest[1]) +
              "', but a priority is a whole number (lower is stronger)");
       }
-      if (rest.size() > 2) fail(where + "behavior " + spec->name + " takes a priority only; put arguments on b_arg: lines");
+      if (rest.size() > 2)
+        fail(where + "behavior " + spec->name + " takes a priority only; put arguments on b_arg: lines");
       Behavior b;
       b.spec = spec;
       b.type = spec->name;
@@ -438,7 +451,8 @@ Mission parseMission(std::string_view text, const std::string& source) {
       b.line = lineNo;
       m.behaviors.push_back(std::move(b));
     } else if (statement == "b_arg") {
-      if (m.behaviors.empty()) fail(where + "b_arg: comes before any behavior; put it after the 'behavior:' line it belongs to");
+      if (m.behaviors.empty())
+        fail(where + "b_arg: comes before any behavior; put it after the 'behavior:' line it belongs to");
       Behavior& b = m.behaviors.back();
       if (rest.empty()) fail(where + "b_arg: needs a key and a value, as in 'b_arg: time(s) 600'");
       const auto [key, unit] = splitKey(rest[0]);
@@ -483,7 +497,8 @@ Mission parseMission(std::string_view text, const std::string& source) {
 Mission loadMission(const std::filesystem::path& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw IoError("cannot open '" + path.string() + "': no such file");
-  if (std::filesystem::is_directory(path, ec)) throw IoError("'" + path.string() + "' is a directory, not a mission script");
+  if (std::filesystem::is_directory(path, ec))
+    throw IoError("'" + path.string() + "' is a directory, not a mission script");
   return parseMission(readFile(path), path.string());
 }
 
@@ -509,7 +524,8 @@ void applyOverride(Mission& mission, std::string_view assignment) {
     mission.sensors.insert_or_assign(k->name, std::move(v));
   } else {
     const std::string_view type = lhs.substr(0, dot);
-    auto it = std::find_if(mission.behaviors.begin(), mission.behaviors.end(), [&](const Behavior& b) { return b.type == type; });
+    auto it = std::find_if(mission.behaviors.begin(), mission.behaviors.end(),
+                           [&](const Behavior& b) { return b.type == type; });
     if (it == mission.behaviors.end()) {
       std::string names;
       for (const auto& b : mission.behaviors) names += (names.empty() ? "" : ", ") + b.type;

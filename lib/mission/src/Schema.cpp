@@ -31,7 +31,8 @@ constexpr std::array kNavModes = {
 constexpr std::array kSensorKeys = {
     K{"speed_bias_noise", "m/s", R, 0, -2, 2, true, "constant bias of the speed log (the thesis' speed error)"},
     K{"compass_bias_noise", "deg", R, 0, -45, 45, true, "constant bias of the compass (the thesis' heading error)"},
-    K{"real_current_north", "m/s", R, 0, -3, 3, true, "water current, north component (truth; the vehicle is not told)"},
+    K{"real_current_north", "m/s", R, 0, -3, 3, true,
+      "water current, north component (truth; the vehicle is not told)"},
     K{"real_current_east", "m/s", R, 0, -3, 3, true, "water current, east component"},
     K{"current_noise", "m/s", R, 0, 0, 1, true,
       "standard deviation of a slowly varying (Gauss-Markov, 600 s) perturbation of each current component"},
@@ -43,7 +44,8 @@ constexpr std::array kSensorKeys = {
     K{"real_veh_w", "N", R, 1173, 0, 1e5, false, "vehicle weight in air (not simulated: trimmed neutral)"},
     K{"real_veh_b", "N", R, 1173, 0, 1e5, false, "vehicle buoyancy (not simulated: trimmed neutral)"},
     K{"c_modem_active", "bool", B, 1, 0, 1, false, "acoustic modem on (not simulated)"},
-    K{"uo_depth_map_k", "", R, 0.5, 0, 100, false, "gain of the on-board depth map of the original code (not simulated)"},
+    K{"uo_depth_map_k", "", R, 0.5, 0, 100, false,
+      "gain of the on-board depth map of the original code (not simulated)"},
     K{"real_depth_noise", "m", R, 0, 0, 10, true, "depth sensor noise, standard deviation"},
     K{"real_sonar_frac_dropout", "0-1", R, 0, 0, 1, true, "share of altimeter pings that return nothing"},
     K{"real_z", "m", R, 1.5, 0, 1000, true, "true depth at launch"},
@@ -51,37 +53,56 @@ constexpr std::array kSensorKeys = {
     K{"uo_control_kpp", "", R, 1, 0, 100, true, "depth loop: proportional gain (rad of pitch per m of depth error)"},
     K{"uo_control_kdp", "", R, 0.9, 0, 100, true, "depth loop: derivative gain (rad per m/s of depth rate)"},
     K{"uo_control_kip", "", R, 0.2, 0, 100, true, "depth loop: integral gain (rad per m·s)"},
-    K{"uo_control_kph", "", R, 0.5, 0, 100, true, "heading loop: proportional gain (rad/s of yaw rate per rad of error)"},
+    K{"uo_control_kph", "", R, 0.5, 0, 100, true,
+      "heading loop: proportional gain (rad/s of yaw rate per rad of error)"},
     K{"uo_control_kdh", "", R, 1.5, 0, 100, true, "heading loop: derivative gain (on the yaw rate)"},
     K{"uo_control_kih", "", R, 0, 0, 100, true, "heading loop: integral gain"},
     K{"u_bottom_noise", "m", R, 0, 0, 10, true, "altimeter range noise, standard deviation"},
     K{"u_bottom_type", "int", I, 7, 0, 100, false, "bottom type code of the original code (not simulated)"},
-    K{"real_x", "m", R, kReq, -kBig, kBig, true, "true north at launch (local frame; default: the centre of the terrain)"},
+    K{"real_x", "m", R, kReq, -kBig, kBig, true,
+      "true north at launch (local frame; default: the centre of the terrain)"},
     K{"real_y", "m", R, kReq, -kBig, kBig, true, "true east at launch (default: the centre of the terrain)"},
     K{"u_veh_init_north", "m", R, kReq, -kBig, kBig, true, "north the vehicle believes at launch (default: real_x)"},
     K{"u_veh_init_east", "m", R, kReq, -kBig, kBig, true, "east the vehicle believes at launch (default: real_y)"},
     K{"real_psi", "rad", R, 0, -7, 7, true, "true heading at launch, clockwise from north"},
     K{"u_veh_init_heading", "rad", R, kReq, -7, 7, true, "heading the vehicle believes at launch (default: real_psi)"},
     K{"real_lbl_timing_noise", "ms", R, 0, 0, 1000, true, "LBL two-way travel time noise, standard deviation"},
-    K{"u_lbl_beacon_number", "#", I, 0, 0, 8, true, "number of LBL beacons (their positions: u_lbl_<i>north/east/depth)"},
-#define AFM_BEACON(i)                                                                               \
-  K{"u_lbl_" #i "north", "m", R, kReq, -kBig, kBig, true, "LBL beacon " #i ": north"},               \
-      K{"u_lbl_" #i "east", "m", R, kReq, -kBig, kBig, true, "LBL beacon " #i ": east"},             \
-      K{"u_lbl_" #i "depth", "m", R, kReq, 0, 1e4, true, "LBL beacon " #i ": depth"}
-    AFM_BEACON(1), AFM_BEACON(2), AFM_BEACON(3), AFM_BEACON(4),
-    AFM_BEACON(5), AFM_BEACON(6), AFM_BEACON(7), AFM_BEACON(8),
+    K{"u_lbl_beacon_number", "#", I, 0, 0, 8, true,
+      "number of LBL beacons (their positions: u_lbl_<i>north/east/depth)"},
+#define AFM_BEACON(i)                                                                        \
+  K{"u_lbl_" #i "north", "m", R, kReq, -kBig, kBig, true, "LBL beacon " #i ": north"},       \
+      K{"u_lbl_" #i "east", "m", R, kReq, -kBig, kBig, true, "LBL beacon " #i ": east"}, K { \
+    "u_lbl_" #i "depth", "m", R, kReq, 0, 1e4, true, "LBL beacon " #i ": depth"              \
+  }
+    AFM_BEACON(1),
+    AFM_BEACON(2),
+    AFM_BEACON(3),
+    AFM_BEACON(4),
+    AFM_BEACON(5),
+    AFM_BEACON(6),
+    AFM_BEACON(7),
+    AFM_BEACON(8),
 #undef AFM_BEACON
     // afm's own keys.
     K{"nav_mode", "", C, 0, 0, 0, true, "navigation", kNavModes},
     K{"lbl_sound_speed", "m/s", R, 1480, 1300, 1700, true, "speed of sound used to turn travel times into ranges"},
     K{"lbl_ping_interval", "s", R, 3, 0.2, 600, true, "time between LBL interrogations"},
     K{"lbl_turnaround", "ms", R, 10, 0, 1000, true, "beacon turn-around delay (known to the navigator and subtracted)"},
-    K{"lbl_gate", "", R, 3.7, 0, 100, true,
-      "an LBL fix whose innovation exceeds this many standard deviations is rejected as an outlier", {}, true},
+    K{"lbl_gate",
+      "",
+      R,
+      3.7,
+      0,
+      100,
+      true,
+      "an LBL fix whose innovation exceeds this many standard deviations is rejected as an outlier",
+      {},
+      true},
     K{"nav_drift", "m/s", R, 0.2, 0, 5, true,
       "the drift rate the navigator allows dead reckoning between fixes (its process noise)"},
     K{"gps_noise", "m", R, 3, 0, 100, true, "surface GPS fix noise, standard deviation per axis"},
-    K{"gps_surface_depth", "m", R, 0.3, 0, 5, true, "the vehicle gets GPS fixes while shallower than this (at the surface)"},
+    K{"gps_surface_depth", "m", R, 0.3, 0, 5, true,
+      "the vehicle gets GPS fixes while shallower than this (at the surface)"},
     K{"gps_fix_interval", "s", R, 30, 0, 1e5, true, "time between GPS fixes while at the surface", {}, true},
     K{"compass_noise", "deg", R, 0, 0, 45, true, "compass noise, standard deviation"},
     K{"speed_noise", "m/s", R, 0, 0, 1, true, "speed log noise, standard deviation"},
@@ -92,7 +113,8 @@ constexpr std::array kSensorKeys = {
     K{"sonar_specular", "bool", B, 1, 0, 1, true,
       "lose the return when the bottom normal is farther from the beam axis than the half cone (specular bottom)"},
     K{"sonar_filter_window", "#", I, 5, 1, 200, true, "moving-window filter of the bottom depth: pings averaged"},
-    K{"vehicle_min_speed", "m/s", R, 0.5, 0, 3, true, "lowest speed with fin authority; commands below are raised to it"},
+    K{"vehicle_min_speed", "m/s", R, 0.5, 0, 3, true,
+      "lowest speed with fin authority; commands below are raised to it"},
     K{"vehicle_max_speed", "m/s", R, 2.0, 0, 5, true, "highest speed", {}, true},
     K{"vehicle_turn_radius", "m", R, 8, 0, 1000, true, "tightest turning radius at any speed", {}, true},
     K{"vehicle_surge_tau", "s", R, 5, 0, 1000, true, "time constant of the speed response", {}, true},
@@ -100,8 +122,10 @@ constexpr std::array kSensorKeys = {
     K{"vehicle_pitch_tau", "s", R, 1.5, 0, 100, true, "time constant of the pitch response", {}, true},
     K{"vehicle_max_pitch", "deg", R, 25, 0, 80, true, "largest pitch angle", {}, true},
     K{"vehicle_turn_speed_loss", "0-1", R, 0.2, 0, 0.9, true, "share of speed lost in the tightest turn"},
-    K{"vehicle_sideslip", "deg", R, 4, 0, 30, true, "side-slip angle in the tightest turn (the speed log does not see it)"},
-    K{"feature_drift_north", "m/s", R, 0, -3, 3, true, "the whole terrain drifts at this velocity, north (thesis §5.1.1)"},
+    K{"vehicle_sideslip", "deg", R, 4, 0, 30, true,
+      "side-slip angle in the tightest turn (the speed log does not see it)"},
+    K{"feature_drift_north", "m/s", R, 0, -3, 3, true,
+      "the whole terrain drifts at this velocity, north (thesis §5.1.1)"},
     K{"feature_drift_east", "m/s", R, 0, -3, 3, true, "terrain drift, east"},
     K{"sim_dt", "s", R, 0.1, 0, 1, true, "simulation step", {}, true},
 };
@@ -116,17 +140,19 @@ constexpr std::array kSetpointArgs = {
     K{"time", "s", R, kReq, 0, 1e7, true, "stop asking after this time (not set: for the whole mission)", {}, true},
 };
 constexpr std::array kWaypointArgs = {
-    K{"point", "m", P, kReq, -kBig, kBig, true, "waypoints as NORTH EAST pairs, in order (repeat the line or list pairs)"},
+    K{"point", "m", P, kReq, -kBig, kBig, true,
+      "waypoints as NORTH EAST pairs, in order (repeat the line or list pairs)"},
     K{"capture_radius", "m", R, 5, 0, 1e4, true, "a waypoint is reached within this distance", {}, true},
     K{"speed", "m/s", R, kReq, 0, 5, true, "speed to ask for (not set: leave speed to others)"},
     K{"depth", "m", R, kReq, 0, 1e4, true, "depth to ask for"},
     K{"repeat", "bool", B, 0, 0, 1, true, "start again from the first waypoint after the last"},
 };
-#define AFM_ZONE(req)                                                                                        \
-  K{"north_lim", "m", R, req, -kBig, kBig, true, "search zone: northern limit (local north)"},              \
-      K{"south_lim", "m", R, req, -kBig, kBig, true, "search zone: southern limit"},                         \
-      K{"east_lim", "m", R, req, -kBig, kBig, true, "search zone: eastern limit"},                           \
-      K{"west_lim", "m", R, req, -kBig, kBig, true, "search zone: western limit"}
+#define AFM_ZONE(req)                                                                          \
+  K{"north_lim", "m", R, req, -kBig, kBig, true, "search zone: northern limit (local north)"}, \
+      K{"south_lim", "m", R, req, -kBig, kBig, true, "search zone: southern limit"},           \
+      K{"east_lim", "m", R, req, -kBig, kBig, true, "search zone: eastern limit"}, K {         \
+    "west_lim", "m", R, req, -kBig, kBig, true, "search zone: western limit"                   \
+  }
 constexpr std::array kBoundaryArgs = {
     AFM_ZONE(kReq),
     K{"margin", "m", R, 10, 0, 1e4, true, "once outside, head for the zone centre until this far inside"},
@@ -195,8 +221,16 @@ constexpr std::array kTrenchFinderArgs = {
     K{"search_center_north", "m", R, kReq, -kBig, kBig, true,
       "where the first search starts (default: the start point of figure 3-21)"},
     K{"search_center_east", "m", R, kReq, -kBig, kBig, true, "where the first search starts, east"},
-    K{"search_interval", "m", R, 2.5, 0, 1e4, true,
-      "search interval: lawnmower lane spacing; the spiral's lap spacing is 2π times it", {}, true},
+    K{"search_interval",
+      "m",
+      R,
+      2.5,
+      0,
+      1e4,
+      true,
+      "search interval: lawnmower lane spacing; the spiral's lap spacing is 2π times it",
+      {},
+      true},
     K{"detect_thresh", "m", R, kReq, 0, 1e4, true, "depth of the feature (the contour's depth)"},
     K{"detect_thresh2", "m", R, kReq, 0, 1e4, true, "depth_range: the deeper limit"},
     K{"detect_type", "int", C, 2, 0, 0, true, "what counts as a feature", kDetectTypes},
@@ -209,7 +243,8 @@ constexpr std::array kTrenchFinderArgs = {
     K{"cost_alpha", "", R, 1, 0, 1e6, true, "cost ranking: weight of the squared distance"},
     K{"cost_beta", "", R, 1, 0, 1e6, true, "cost ranking: weight of the heading change (rad)"},
     K{"survey_interval", "m", R, kReq, 0, 1e5, true, "optional coarse survey first, at this lane spacing"},
-    K{"trap_time", "s", R, 60, 0, 1e6, true, "a waypoint not approached by 1 m for this long is dropped (trapping, figure 3-16)"},
+    K{"trap_time", "s", R, 60, 0, 1e6, true,
+      "a waypoint not approached by 1 m for this long is dropped (trapping, figure 3-16)"},
     K{"delay", "s", R, 0, 0, 1e6, true, "wait this long after launch before starting"},
 };
 #undef AFM_ZONE
@@ -252,13 +287,16 @@ std::string describeDefault(const KeySpec& k) {
 
 std::string describeRange(const KeySpec& k) {
   switch (k.kind) {
-    case ValueKind::Bool: return "0 or 1";
+    case ValueKind::Bool:
+      return "0 or 1";
     case ValueKind::Choice: {
       std::string s;
-      for (const auto& c : k.choices) s += (s.empty() ? "" : ", ") + std::string(c.name) + " (" + std::to_string(c.code) + ")";
+      for (const auto& c : k.choices)
+        s += (s.empty() ? "" : ", ") + std::string(c.name) + " (" + std::to_string(c.code) + ")";
       return s;
     }
-    default: break;
+    default:
+      break;
   }
   if (k.min <= -kBig && k.max >= kBig) return "any";
   return std::string(k.minExclusive ? "(" : "[") + formatDouble(k.min) + ", " + formatDouble(k.max) + "]";
@@ -274,8 +312,12 @@ void tableOf(std::ostringstream& out, std::span<const KeySpec> keys) {
 
 }  // namespace
 
-std::span<const KeySpec> sensorKeys() { return kSensorKeys; }
-std::span<const BehaviorSpec> behaviorTypes() { return kBehaviors; }
+std::span<const KeySpec> sensorKeys() {
+  return kSensorKeys;
+}
+std::span<const BehaviorSpec> behaviorTypes() {
+  return kBehaviors;
+}
 
 const KeySpec* findSensorKey(std::string_view name) {
   for (const auto& k : kSensorKeys) {

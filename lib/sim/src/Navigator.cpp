@@ -35,7 +35,9 @@ Navigator::Navigator(double north, double east, NavigatorParams params)
   cov_ = {s2, 0, s2};
 }
 
-double Navigator::sigmaM() const { return std::sqrt(cov_[0] + cov_[2]); }
+double Navigator::sigmaM() const {
+  return std::sqrt(cov_[0] + cov_[2]);
+}
 
 void Navigator::deadReckon(double dt, double compassHeadingRad, double speedLogMps) {
   north_ += speedLogMps * std::cos(compassHeadingRad) * dt;

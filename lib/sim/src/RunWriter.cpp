@@ -127,7 +127,8 @@ nlohmann::json writeRunDirectory(const fs::path& dir, const mission::Mission& mi
   }
   writeText(tmp / "pings.csv", pings.str());
 
-  Csv fixes("t,kind,status,north,east,true_north,true_east,prior_north,prior_east,error_m,prior_error_m,residual_m,beacons");
+  Csv fixes(
+      "t,kind,status,north,east,true_north,true_east,prior_north,prior_east,error_m,prior_error_m,residual_m,beacons");
   for (const auto& r : run.fixes) {
     fixes.num(r.t, 1)
         .text(r.kind)
@@ -155,7 +156,8 @@ nlohmann::json writeRunDirectory(const fs::path& dir, const mission::Mission& mi
     writeText(tmp / "hits.csv", hits.str());
     // The maps as plain CSV grids for now (row 0 = south); GeoTIFF export follows.
     const auto& spec = run.maps->spec();
-    Csv cells("row,col,north,east,visits,first_visit_s,feature_count,feature_mean_depth_m,first_feature_s,mean_depth_m");
+    Csv cells(
+        "row,col,north,east,visits,first_visit_s,feature_count,feature_mean_depth_m,first_feature_s,mean_depth_m");
     for (int r = 0; r < spec.rows; ++r) {
       for (int c = 0; c < spec.cols; ++c) {
         const mapping::Cell cell{r, c};
@@ -163,7 +165,9 @@ nlohmann::json writeRunDirectory(const fs::path& dir, const mission::Mission& mi
         const auto ctr = spec.centre(cell);
         cells.integer(r).integer(c).num(ctr.north, 2).num(ctr.east, 2).integer(run.maps->visits(cell));
         cells.num(run.maps->firstVisitS(cell), 1).integer(run.maps->featureCount(cell));
-        cells.num(run.maps->featureMeanDepth(cell), 3).num(run.maps->firstFeatureS(cell), 1).num(run.maps->meanDepth(cell), 3);
+        cells.num(run.maps->featureMeanDepth(cell), 3)
+            .num(run.maps->firstFeatureS(cell), 1)
+            .num(run.maps->meanDepth(cell), 3);
         cells.end();
       }
     }

@@ -17,8 +17,8 @@ nlohmann::json simulateToDirectory(const SimulateOptions& o, const std::function
   }
   const terrain::TinTerrain terrain(terrain::readTin(o.terrainPath));
   const double duration = mission.behavior("mission_timer")->number("time");
-  RunResult run = simulate(mission, terrain, o.seed, progress ? [&](double t) { progress(t, duration); }
-                                                              : std::function<void(double)>{});
+  RunResult run = simulate(mission, terrain, o.seed,
+                           progress ? [&](double t) { progress(t, duration); } : std::function<void(double)>{});
   RunInputs inputs;
   inputs.missionPath = o.missionPath.string();
   inputs.missionHash = hashFile(o.missionPath);

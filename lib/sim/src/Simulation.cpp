@@ -36,7 +36,9 @@ Extent extentOf(const terrain::Tin& tin) {
   return x;
 }
 
-std::optional<double> opt(double v) { return std::isnan(v) ? std::nullopt : std::optional<double>(v); }
+std::optional<double> opt(double v) {
+  return std::isnan(v) ? std::nullopt : std::optional<double>(v);
+}
 
 behavior::Zone zoneOf(const mission::Behavior& b) {
   return {b.number("south_lim"), b.number("north_lim"), b.number("west_lim"), b.number("east_lim")};
@@ -51,7 +53,9 @@ double farthestCorner(const behavior::Zone& z, behavior::Point2 c) {
 }
 
 //! The look-ahead of the pattern follower: about a turning diameter, so lane ends are flown smoothly.
-double lookaheadFor(const SimConfig& c) { return std::max(5.0, 1.0 * c.vehicle.turnRadiusM); }
+double lookaheadFor(const SimConfig& c) {
+  return std::max(5.0, 1.0 * c.vehicle.turnRadiusM);
+}
 
 std::vector<std::unique_ptr<behavior::Behavior>> makeBehaviors(const mission::Mission& m, const SimConfig& c,
                                                                std::uint64_t seed) {
@@ -68,8 +72,8 @@ std::vector<std::unique_ptr<behavior::Behavior>> makeBehaviors(const mission::Mi
     } else if (b.type == "setpoint") {
       const double h = b.number("heading");
       out.push_back(std::make_unique<behavior::Setpoint>(
-          b.priority, std::isnan(h) ? std::nullopt : std::optional<double>(wrapTwoPi(degToRad(h))), opt(b.number("depth")),
-          opt(b.number("speed")), opt(b.number("time"))));
+          b.priority, std::isnan(h) ? std::nullopt : std::optional<double>(wrapTwoPi(degToRad(h))),
+          opt(b.number("depth")), opt(b.number("speed")), opt(b.number("time"))));
     } else if (b.type == "waypoint") {
       std::vector<behavior::Point2> pts;
       for (const auto& p : b.points("point")) pts.push_back({p[0], p[1]});
@@ -82,8 +86,8 @@ std::vector<std::unique_ptr<behavior::Behavior>> makeBehaviors(const mission::Mi
       const auto z = zoneOf(b);
       const auto ctr = centre("center_north", "center_east");
       out.push_back(std::make_unique<behavior::PatternBehavior>(
-          "spiral", b.priority, behavior::spiralPath(ctr, b.number("interval"), farthestCorner(z, ctr)), lookaheadFor(c),
-          false));
+          "spiral", b.priority, behavior::spiralPath(ctr, b.number("interval"), farthestCorner(z, ctr)),
+          lookaheadFor(c), false));
     } else if (b.type == "lawnmower") {
       const auto axis = b.choice("lane_axis");
       const int a = axis == "north_south" ? 1 : axis == "east_west" ? 2 : 0;
@@ -120,7 +124,8 @@ std::vector<std::unique_ptr<behavior::Behavior>> makeBehaviors(const mission::Mi
       tp.costAlpha = b.number("cost_alpha");
       tp.costBeta = b.number("cost_beta");
       tp.searchMode = b.choice("search_mode");
-      if (b.has("search_center_north") || b.has("search_center_east")) tp.searchStart = centre("search_center_north", "search_center_east");
+      if (b.has("search_center_north") || b.has("search_center_east"))
+        tp.searchStart = centre("search_center_north", "search_center_east");
       tp.searchIntervalM = b.number("search_interval");
       if (b.has("survey_interval")) tp.surveyIntervalM = b.number("survey_interval");
       tp.trapTimeS = b.number("trap_time");
@@ -137,7 +142,9 @@ std::vector<std::unique_ptr<behavior::Behavior>> makeBehaviors(const mission::Mi
   return out;
 }
 
-const char* fixStatusName(FixStatus s) { return toString(s); }
+const char* fixStatusName(FixStatus s) {
+  return toString(s);
+}
 
 class Clock {
  public:
@@ -190,7 +197,8 @@ SimConfig configure(const mission::Mission& m, const terrain::TinTerrain& terrai
     throw SimulationError(where + ": the start position (north " + formatFixed(startN, 1) + " m, east " +
                           formatFixed(startE, 1) + " m) is off the terrain, whose data span north " +
                           formatFixed(x.minN, 0) + " to " + formatFixed(x.maxN, 0) + " m and east " +
-                          formatFixed(x.minE, 0) + " to " + formatFixed(x.maxE, 0) + " m; move real_x and real_y onto it");
+                          formatFixed(x.minE, 0) + " to " + formatFixed(x.maxE, 0) +
+                          " m; move real_x and real_y onto it");
   }
   c.start.north = startN;
   c.start.east = startE;
@@ -280,11 +288,12 @@ RunResult simulate(const mission::Mission& m, const terrain::TinTerrain& terrain
   MovingWindow filter(static_cast<std::size_t>(c.filterWindow));
 
   run.events.push_back({0, "sim", "launch",
-                        "launched at north " + formatFixed(c.start.north, 2) + " m, east " + formatFixed(c.start.east, 2) +
-                            " m, told north " + formatFixed(c.navNorth, 2) + " m, east " + formatFixed(c.navEast, 2) +
-                            " m; navigation " + (c.useLbl ? "LBL" : "dead reckoning")});
-  run.fixes.push_back({0, "gps_launch", "ok", c.navNorth, c.navEast, c.start.north, c.start.east, c.navNorth,
-                       c.navEast, 0, 0});
+                        "launched at north " + formatFixed(c.start.north, 2) + " m, east " +
+                            formatFixed(c.start.east, 2) + " m, told north " + formatFixed(c.navNorth, 2) +
+                            " m, east " + formatFixed(c.navEast, 2) + " m; navigation " +
+                            (c.useLbl ? "LBL" : "dead reckoning")});
+  run.fixes.push_back(
+      {0, "gps_launch", "ok", c.navNorth, c.navEast, c.start.north, c.start.east, c.navNorth, c.navEast, 0, 0});
 
   terrain::TerrainHint hintTruth, hintPing;
   const double dt = c.dtS;
@@ -310,14 +319,13 @@ RunResult simulate(const mission::Mission& m, const terrain::TinTerrain& terrain
 
   // Measurements of the current step (the navigator integrates them over the step).
   auto measureCompass = [&](double heading) {
-    return wrapTwoPi(heading + c.compassBiasRad + (c.compassNoiseRad > 0 ? rCompass.normal(0, c.compassNoiseRad) : 0.0));
+    return wrapTwoPi(heading + c.compassBiasRad +
+                     (c.compassNoiseRad > 0 ? rCompass.normal(0, c.compassNoiseRad) : 0.0));
   };
   auto measureSpeed = [&](double surge) {
     return surge + c.speedBiasMps + (c.speedNoiseMps > 0 ? rSpeed.normal(0, c.speedNoiseMps) : 0.0);
   };
-  auto measureDepth = [&](double depth) {
-    return depth + (c.depthNoiseM > 0 ? rDepth.normal(0, c.depthNoiseM) : 0.0);
-  };
+  auto measureDepth = [&](double depth) { return depth + (c.depthNoiseM > 0 ? rDepth.normal(0, c.depthNoiseM) : 0.0); };
   StepTimings local;
   Clock clock(timings != nullptr);
 

@@ -11,7 +11,9 @@ Vehicle::Vehicle(const VehicleParams& params, const VehicleState& initial) : p_(
   s_.speedMps = std::clamp(s_.speedMps, 0.0, p_.maxSpeedMps);
 }
 
-double Vehicle::surgeMps() const { return s_.speedMps * std::cos(s_.sideslipRad); }
+double Vehicle::surgeMps() const {
+  return s_.speedMps * std::cos(s_.sideslipRad);
+}
 
 void Vehicle::step(double dt, const Command& cmd, double currentNorthMps, double currentEastMps,
                    double surgeDisturbance, double bottomDepthM) {

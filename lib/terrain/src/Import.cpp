@@ -1,8 +1,8 @@
-#include "afm/core/Memory.hpp"
-#include "afm/core/Numbers.hpp"
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include "afm/core/Memory.hpp"
+#include "afm/core/Numbers.hpp"
 
 #include "PolygonMask.hpp"
 #include "afm/core/Error.hpp"
@@ -12,7 +12,9 @@
 
 namespace afm::terrain {
 namespace {
-double mm(double v) { return roundDecimals(v, 3); }
+double mm(double v) {
+  return roundDecimals(v, 3);
+}
 }  // namespace
 
 namespace {
@@ -215,15 +217,15 @@ ImportResult importTin(const ImportOptions& options) {
   report["crs"] = crsJson(target);
   report["origin"] = {{"x", tin.frame.originX},
                       {"y", tin.frame.originY},
-                      {"from", options.origin ? "--origin" : hint ? "input" : "centre of the data"}};
+                      {"from", options.origin ? "--origin"
+                               : hint         ? "input"
+                                              : "centre of the data"}};
   report["points"] = stats.inputPoints;
   report["merged_duplicates"] = {{"count", stats.mergedDuplicates}, {"rule", toString(options.duplicates)}};
   report["vertices"] = tin.vertices.size();
   report["triangles"] = tin.triangles.size();
-  report["masked_triangles"] = {{"total", masked},
-                                {"long_edge", longEdge},
-                                {"outside_clip", outsideClip},
-                                {"excluded", excluded}};
+  report["masked_triangles"] = {
+      {"total", masked}, {"long_edge", longEdge}, {"outside_clip", outsideClip}, {"excluded", excluded}};
   if (options.maxEdgeM) report["max_edge_m"] = *options.maxEdgeM;
   if (!options.clip.empty()) report["clip"] = options.clip;
   if (!options.exclude.empty()) report["exclude"] = options.exclude;

@@ -85,8 +85,8 @@ void readRaster(GDALDataset& ds, const std::string& path, const ImportOptions& o
   pts.info["z_positive"] = flip ? "up" : "down";
 }
 
-void readVector(GDALDataset& ds, const std::string& path, const std::string& layerFromPath, const ImportOptions& options,
-                RawPoints& pts) {
+void readVector(GDALDataset& ds, const std::string& path, const std::string& layerFromPath,
+                const ImportOptions& options, RawPoints& pts) {
   std::vector<OGRLayer*> layers;
   std::vector<std::string> wanted = options.layers;
   if (!layerFromPath.empty()) wanted = {layerFromPath};
@@ -196,8 +196,9 @@ void readVector(GDALDataset& ds, const std::string& path, const std::string& lay
                          {"rejected", {{"no_depth", noDepth}, {"other_geometry", skippedGeometry}}}});
   }
   if (pts.x.empty()) {
-    throw ParseError(path + " has no point or line with a depth in any layer; choose a layer with --layer and its "
-                            "depth attribute with --depth-field");
+    throw ParseError(path +
+                     " has no point or line with a depth in any layer; choose a layer with --layer and its "
+                     "depth attribute with --depth-field");
   }
   pts.crs = layerCrs;
   pts.info["format"] = "vector";
@@ -230,7 +231,8 @@ RawPoints readGdalPoints(const std::string& spec, const ImportOptions& options) 
     CPLSetConfigOption("OGR_S57_OPTIONS", "SPLIT_MULTIPOINT=ON,ADD_SOUNDG_DEPTH=ON,UPDATES=APPLY");
   }
   const unsigned kind = layer.empty() ? (GDAL_OF_RASTER | GDAL_OF_VECTOR) : GDAL_OF_VECTOR;
-  DatasetPtr ds(static_cast<GDALDataset*>(GDALOpenEx(path.c_str(), kind | GDAL_OF_READONLY, nullptr, nullptr, nullptr)));
+  DatasetPtr ds(
+      static_cast<GDALDataset*>(GDALOpenEx(path.c_str(), kind | GDAL_OF_READONLY, nullptr, nullptr, nullptr)));
   if (!ds) {
     throw ParseError("'" + path + "' is not a raster or vector format GDAL can read" +
                      std::string(layer.empty() ? "" : " with layers") +

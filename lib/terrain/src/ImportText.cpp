@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "afm/core/AtomicFile.hpp"
-#include "afm/core/Memory.hpp"
 #include "afm/core/Error.hpp"
+#include "afm/core/Memory.hpp"
 #include "afm/core/Numbers.hpp"
 #include "afm/terrain/Import.hpp"
 
@@ -18,7 +18,8 @@ enum class Delimiter { Comma, Semicolon, Tab, Blank };
 
 std::string lower(std::string_view s) {
   std::string out(s);
-  std::transform(out.begin(), out.end(), out.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(out.begin(), out.end(), out.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return out;
 }
 
@@ -30,7 +31,8 @@ Delimiter detectDelimiter(std::string_view line) {
     std::size_t start = 0;
     while (start <= line.size()) {
       std::size_t end = line.find(',', start);
-      std::string_view field = trim(line.substr(start, end == std::string_view::npos ? std::string_view::npos : end - start));
+      std::string_view field =
+          trim(line.substr(start, end == std::string_view::npos ? std::string_view::npos : end - start));
       if (field.find_first_of(" \t") != std::string_view::npos) return Delimiter::Blank;
       if (end == std::string_view::npos) break;
       start = end + 1;
@@ -189,9 +191,9 @@ RawPoints readTextPoints(const std::string& path, const ImportOptions& options) 
           if (it == header.end()) {
             std::string names;
             for (const auto& h : header) names += (names.empty() ? "" : ", ") + h;
-            throw UsageError("--columns names '" + std::string(parts[static_cast<std::size_t>(k)]) + "', but " + path +
-                             (header.empty() ? " has no header line; give 1-based indices"
-                                             : " has the columns: " + names));
+            throw UsageError(
+                "--columns names '" + std::string(parts[static_cast<std::size_t>(k)]) + "', but " + path +
+                (header.empty() ? " has no header line; give 1-based indices" : " has the columns: " + names));
           }
           col[static_cast<std::size_t>(k)] = static_cast<int>(it - header.begin());
         }
@@ -204,8 +206,8 @@ RawPoints readTextPoints(const std::string& path, const ImportOptions& options) 
         if (col[static_cast<std::size_t>(k)] < 0) {
           std::string names;
           for (const auto& h : header) names += (names.empty() ? "" : ", ") + h;
-          throw ParseError(path + ":" + std::to_string(lineNo) + ": no column of the header (" + names +
-                           ") is the " + axisName[k] + " coordinate; choose the columns with --columns x,y,z");
+          throw ParseError(path + ":" + std::to_string(lineNo) + ": no column of the header (" + names + ") is the " +
+                           axisName[k] + " coordinate; choose the columns with --columns x,y,z");
         }
       }
     }
@@ -255,9 +257,8 @@ RawPoints readTextPoints(const std::string& path, const ImportOptions& options) 
     split(line, delim, fields);
     const int need = std::max({col[0], col[1], col[2]}) + 1;
     if (static_cast<int>(fields.size()) < need) {
-      fail("the line has " + std::to_string(fields.size()) + " " + delimiterName(delim) +
-           "-separated column" + (fields.size() == 1 ? "" : "s") + ", but column " + std::to_string(need) +
-           " is needed for x, y and z");
+      fail("the line has " + std::to_string(fields.size()) + " " + delimiterName(delim) + "-separated column" +
+           (fields.size() == 1 ? "" : "s") + ", but column " + std::to_string(need) + " is needed for x, y and z");
       continue;
     }
     double v[3];

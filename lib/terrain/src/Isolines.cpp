@@ -43,13 +43,29 @@ struct Tracer {
     int k = 0;
     bool isolatedDeep = false;
     switch (code) {
-      case 1: k = 0; isolatedDeep = true; break;
-      case 2: k = 1; isolatedDeep = true; break;
-      case 4: k = 2; isolatedDeep = true; break;
-      case 6: k = 0; break;
-      case 5: k = 1; break;
-      case 3: k = 2; break;
-      default: return false;
+      case 1:
+        k = 0;
+        isolatedDeep = true;
+        break;
+      case 2:
+        k = 1;
+        isolatedDeep = true;
+        break;
+      case 4:
+        k = 2;
+        isolatedDeep = true;
+        break;
+      case 6:
+        k = 0;
+        break;
+      case 5:
+        k = 1;
+        break;
+      case 3:
+        k = 2;
+        break;
+      default:
+        return false;
     }
     entry = isolatedDeep ? (k + 1) % 3 : (k + 2) % 3;
     exit = isolatedDeep ? (k + 2) % 3 : (k + 1) % 3;

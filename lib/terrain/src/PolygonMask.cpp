@@ -32,7 +32,8 @@ PolygonMask::PolygonMask(const std::vector<geo::Polygon>& polygons) {
         if (a.y == b.y) continue;  // horizontal edges never cross a horizontal ray
         const int s0 = std::clamp(static_cast<int>((std::min(a.y, b.y) - minY_) / stripM_), 0, strips_ - 1);
         const int s1 = std::clamp(static_cast<int>((std::max(a.y, b.y) - minY_) / stripM_), 0, strips_ - 1);
-        for (int s = s0; s <= s1; ++s) buckets_[static_cast<std::size_t>(s)].push_back({a.x, a.y, b.x, b.y, static_cast<int>(pi)});
+        for (int s = s0; s <= s1; ++s)
+          buckets_[static_cast<std::size_t>(s)].push_back({a.x, a.y, b.x, b.y, static_cast<int>(pi)});
       }
     }
   }

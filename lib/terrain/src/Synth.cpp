@@ -67,8 +67,8 @@ double SynthBasin::depth(double north, double east) const {
   // Floor 3-6 m, varying over kilometres.
   const double floor = 4.5 + 1.5 * noise(north, east, 700.0, 1);
   // Main trench: a winding channel running east-west through the middle of the basin.
-  const double centre = 640.0 + 140.0 * std::sin(2.0 * kPi * (east - 250.0) / 950.0) +
-                        30.0 * std::sin(2.0 * kPi * east / 330.0);
+  const double centre =
+      640.0 + 140.0 * std::sin(2.0 * kPi * (east - 250.0) / 950.0) + 30.0 * std::sin(2.0 * kPi * east / 330.0);
   const double slope = 140.0 * 2.0 * kPi / 950.0 * std::cos(2.0 * kPi * (east - 250.0) / 950.0);
   const double across = (north - centre) / std::sqrt(1.0 + slope * slope);
   const double taper = smoothstep(300.0, 520.0, east) * (1.0 - smoothstep(1380.0, 1560.0, east));

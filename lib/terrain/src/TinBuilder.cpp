@@ -107,7 +107,8 @@ Tin triangulate(const std::vector<Vertex>& points, DuplicateRule rule, BuildStat
   std::vector<Key> keys;
   keys.reserve(points.size());
   adviseHugePages(keys.data(), points.size() * sizeof(Key));
-  for (std::size_t i = 0; i < points.size(); ++i) keys.push_back({points[i].east, points[i].north, static_cast<std::int32_t>(i)});
+  for (std::size_t i = 0; i < points.size(); ++i)
+    keys.push_back({points[i].east, points[i].north, static_cast<std::int32_t>(i)});
   std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
     if (a.east != b.east) return a.east < b.east;
     if (a.north != b.north) return a.north < b.north;

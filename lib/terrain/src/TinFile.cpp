@@ -7,8 +7,8 @@
 #include <fstream>
 
 #include "afm/core/AtomicFile.hpp"
-#include "afm/core/Memory.hpp"
 #include "afm/core/Error.hpp"
+#include "afm/core/Memory.hpp"
 
 static_assert(std::endian::native == std::endian::little, "the .afmtin reader assumes a little-endian machine");
 
@@ -112,13 +112,14 @@ Tin readTin(const std::filesystem::path& path) {
   if (h.vertexCount > limit || h.triangleCount > limit || h.wktBytes > (1ULL << 24) || h.metadataBytes > (1ULL << 30)) {
     throw ParseError(name + " is corrupt: its header gives impossible sizes");
   }
-  const std::uint64_t expected = sizeof h + h.wktBytes + h.metadataBytes + h.vertexCount * sizeof(Vertex) +
-                                 h.triangleCount * (12 + 12 + 1) + 4;
+  const std::uint64_t expected =
+      sizeof h + h.wktBytes + h.metadataBytes + h.vertexCount * sizeof(Vertex) + h.triangleCount * (12 + 12 + 1) + 4;
   if (size < expected) {
     throw ParseError(name + " is truncated: " + std::to_string(size) + " bytes of the " + std::to_string(expected) +
                      " its header announces");
   }
-  if (size > expected) throw ParseError(name + " is corrupt: " + std::to_string(size - expected) + " bytes past its end");
+  if (size > expected)
+    throw ParseError(name + " is corrupt: " + std::to_string(size - expected) + " bytes past its end");
 
   Tin tin;
   std::string wkt(h.wktBytes, '\0');
@@ -141,7 +142,8 @@ Tin readTin(const std::filesystem::path& path) {
   std::uint32_t stored = 0;
   f.read(reinterpret_cast<char*>(&stored), sizeof stored);
   if (!f) throw IoError("cannot read " + name);
-  if (stored != c) throw ParseError(name + " is corrupt: its checksum does not match its contents; re-run 'afm import'");
+  if (stored != c)
+    throw ParseError(name + " is corrupt: its checksum does not match its contents; re-run 'afm import'");
   tin.frame.originX = h.originX;
   tin.frame.originY = h.originY;
   if (!wkt.empty()) tin.frame.crs = geo::Crs::fromWkt(wkt, name);

@@ -1,5 +1,5 @@
-#include "afm/core/Numbers.hpp"
 #include "afm/terrain/TinReport.hpp"
+#include "afm/core/Numbers.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -10,9 +10,10 @@
 
 namespace afm::terrain {
 namespace {
-double mm(double v) { return roundDecimals(v, 3); }
+double mm(double v) {
+  return roundDecimals(v, 3);
+}
 }  // namespace
-
 
 nlohmann::json describeTin(const Tin& tin, const std::string& path) {
   double minD = std::numeric_limits<double>::infinity(), maxD = -minD;

@@ -61,7 +61,8 @@ TinTerrain::TinTerrain(Tin tin) : tin_(std::move(tin)) {
       const int rr = r + dr[k];
       const int cc = c + dc[k];
       if (rr < 0 || cc < 0 || rr >= rows_ || cc >= cols_) continue;
-      const std::size_t j = static_cast<std::size_t>(rr) * static_cast<std::size_t>(cols_) + static_cast<std::size_t>(cc);
+      const std::size_t j =
+          static_cast<std::size_t>(rr) * static_cast<std::size_t>(cols_) + static_cast<std::size_t>(cc);
       if (buckets_[j] < 0) {
         buckets_[j] = buckets_[i];
         queue.push_back(j);
@@ -91,7 +92,7 @@ std::int32_t TinTerrain::locate(double north, double east, TerrainHint& hint) co
     const auto& nb = tin_.neighbors[static_cast<std::size_t>(t)];
     int exitEdge = -1;
     for (std::size_t k = 0; k < 3; ++k) {
-      const std::size_t i = (k + step) % 3;  // rotate the first edge tried, so no cycle can persist
+      const std::size_t i = (k + step) % 3;              // rotate the first edge tried, so no cycle can persist
       if (previous >= 0 && nb[i] == previous) continue;  // the point is inside the edge we came through
       const Vertex& a = tin_.vertices[static_cast<std::size_t>(tri[(i + 1) % 3])];
       const Vertex& b = tin_.vertices[static_cast<std::size_t>(tri[(i + 2) % 3])];

@@ -26,8 +26,8 @@ class MissionTimer final : public Behavior {
 //! Holds a heading, depth and/or speed, until `untilS` (or for the whole mission).
 class Setpoint final : public Behavior {
  public:
-  Setpoint(int priority, std::optional<double> headingRad, std::optional<double> depthM,
-           std::optional<double> speedMps, std::optional<double> untilS);
+  Setpoint(int priority, std::optional<double> headingRad, std::optional<double> depthM, std::optional<double> speedMps,
+           std::optional<double> untilS);
   Request step(const Perception& p, std::vector<Event>& events) override;
   [[nodiscard]] std::string state() const override { return expired_ ? "done" : "holding"; }
 

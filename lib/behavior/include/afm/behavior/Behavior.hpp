@@ -14,15 +14,15 @@ namespace afm::behavior {
 //! What the vehicle knows at one control step.
 struct Perception {
   double timeS = 0;
-  double north = 0;          //!< navigated position
+  double north = 0;  //!< navigated position
   double east = 0;
-  double depthM = 0;         //!< depth sensor
-  double headingRad = 0;     //!< compass
-  double speedMps = 0;       //!< speed log (through the water)
-  bool newPing = false;      //!< an altimeter ping arrived at this step
-  std::optional<double> altitudeM;       //!< the last ping's vertical range, if it had a return
-  std::optional<double> bottomDepthM;    //!< filtered bottom depth (moving window), if any
-  std::optional<double> rawBottomDepthM; //!< this ping's bottom depth, if it had a return
+  double depthM = 0;                      //!< depth sensor
+  double headingRad = 0;                  //!< compass
+  double speedMps = 0;                    //!< speed log (through the water)
+  bool newPing = false;                   //!< an altimeter ping arrived at this step
+  std::optional<double> altitudeM;        //!< the last ping's vertical range, if it had a return
+  std::optional<double> bottomDepthM;     //!< filtered bottom depth (moving window), if any
+  std::optional<double> rawBottomDepthM;  //!< this ping's bottom depth, if it had a return
 };
 
 //! What one behavior asks for at one step; unset channels are left to others.
@@ -36,8 +36,8 @@ struct Request {
 struct Event {
   double timeS = 0;
   std::string behavior;
-  std::string kind;     //!< e.g. "state", "waypoint_reached", "pattern_done"
-  std::string detail;   //!< one line: what and why
+  std::string kind;    //!< e.g. "state", "waypoint_reached", "pattern_done"
+  std::string detail;  //!< one line: what and why
 };
 
 class Behavior {
@@ -67,7 +67,7 @@ struct Decision {
   double headingRad = 0;
   double depthM = 0;
   double speedMps = 0;
-  int headingOwner = -1;   //!< index into the behavior list, or -1 when no one asked (the last command holds)
+  int headingOwner = -1;  //!< index into the behavior list, or -1 when no one asked (the last command holds)
   int depthOwner = -1;
   int speedOwner = -1;
   bool endMission = false;

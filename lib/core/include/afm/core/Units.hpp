@@ -14,9 +14,9 @@ enum class Dimension { None, Length, Time, Speed, Angle, Acceleration, Force, Fr
 
 //! A unit as parsed from text such as "m/s", "mSec", "deg", "(0-1)".
 struct Unit {
-  std::string symbol;      //!< the canonical spelling: "m", "ms", "deg", "0-1", …
-  Dimension dimension;     //!< what it measures
-  double toBase;           //!< multiply by this to get the dimension's base unit (m, s, m/s, rad, …)
+  std::string symbol;   //!< the canonical spelling: "m", "ms", "deg", "0-1", …
+  Dimension dimension;  //!< what it measures
+  double toBase;        //!< multiply by this to get the dimension's base unit (m, s, m/s, rad, …)
 };
 
 //! Parses a unit (case-insensitive aliases: "msec", "mSec" → ms; "degrees" → deg; "#", "int", "bool" → count).
@@ -30,8 +30,12 @@ std::optional<double> convert(double value, const Unit& from, const Unit& to);
 const char* dimensionName(Dimension d);
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double degToRad(double deg) { return deg * kPi / 180.0; }
-constexpr double radToDeg(double rad) { return rad * 180.0 / kPi; }
+constexpr double degToRad(double deg) {
+  return deg * kPi / 180.0;
+}
+constexpr double radToDeg(double rad) {
+  return rad * 180.0 / kPi;
+}
 //! Wraps an angle to (−π, π].
 double wrapPi(double a);
 //! Wraps an angle to [0, 2π).

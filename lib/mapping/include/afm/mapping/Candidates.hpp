@@ -14,9 +14,10 @@
 
 namespace afm::mapping {
 
-//! The candidate set, kept up to date incrementally: call onFeature(c) whenever a cell
+//! The candidate set, kept up to date incrementally: call onFeature(f) whenever a cell
 //! becomes (or is again found to be) a feature cell and onVisit(c) whenever a cell is
-//! visited (before or after GridMaps::visit: both orders work). Then the set equals
+//! visited, each right after the GridMaps update (onFeature reads maps.visited(), so a
+//! visit must reach the maps before the next onFeature). Then the set equals
 //! {c ∈ grid : ¬visited(c), ¬excluded(c), ∃ f fed to onFeature with max(|Δrow|,|Δcol|) ≤ r}.
 //! Each update costs O(r² log n) for n candidates; contains() is O(1).
 //! The set keeps a reference to `maps`, which must outlive it.

@@ -50,7 +50,7 @@ struct DetectParams {
   double thresh2M = std::numeric_limits<double>::quiet_NaN();  //!< upper bound of DepthRange (m); NaN otherwise
   double deadBandM = 0.02;                                     //!< contour dead band δ (m), ≥ 0 (thesis: ±2 cm)
   double slopeThreshRad = degToRad(10.0);                      //!< slope threshold (rad), in (0, π/2)
-  double slopeBaselineM = 5.0;                                 //!< along-track distance the slope is measured over (m), > 0
+  double slopeBaselineM = 5.0;  //!< along-track distance the slope is measured over (m), > 0
   FollowMode follow = FollowMode::Contour;
 };
 
@@ -68,7 +68,7 @@ struct DetectParams {
 //!    is the distance run along the track (the sum of the horizontal distances between
 //!    successive samples) and b is the latest earlier sample with s − s_b ≥
 //!    slopeBaselineM. Until the track since the last reset covers the baseline there is
-//!    no slope and the test is false.
+//!    no slope and the test is false. Cost per sample: O(log h) for h = historySize().
 //!  - ContourOrSlope: Contour (with the follow mode) or Slope.
 //!  - DepthAndSlope: Depth (with the follow mode) and Slope.
 //! A non-finite depth or position counts as a gap: the sample is not a feature and the
@@ -90,6 +90,10 @@ class FeatureDetector {
   //! The along-track slope (rad) computed at the latest update, if the baseline was
   //! covered (computed whatever the type, for logging).
   [[nodiscard]] std::optional<double> lastSlopeRad() const { return lastSlope_; }
+  //! The number of samples kept for the slope: those less than a baseline behind the
+  //! newest, plus one, with a run of samples at one spot (zero distance run) kept as its
+  //! latest only. Bounded by the baseline over the sample spacing, also when standing still.
+  [[nodiscard]] std::size_t historySize() const { return history_.size(); }
 
  private:
   struct Sample {

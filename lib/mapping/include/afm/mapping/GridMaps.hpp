@@ -58,7 +58,9 @@ struct GridSpec {
   //! East coordinate of the grid's east edge: westM + cols·cellM (m).
   [[nodiscard]] double eastM() const { return westM + cols * cellM; }
   //! rows·cols.
-  [[nodiscard]] std::size_t cellCount() const { return static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols); }
+  [[nodiscard]] std::size_t cellCount() const {
+    return static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols);
+  }
   //! True when 0 ≤ row < rows and 0 ≤ col < cols.
   [[nodiscard]] bool contains(Cell c) const { return c.row >= 0 && c.row < rows && c.col >= 0 && c.col < cols; }
   //! The cell holding the point (north, east) in metres; nullopt outside the grid. The
@@ -161,8 +163,8 @@ class GridMaps {
   [[nodiscard]] const std::vector<double>& firstVisitTimes() const { return firstVisit_; }  //!< s, NaN = never
   [[nodiscard]] const std::vector<double>& lastVisitTimes() const { return lastVisit_; }    //!< s, NaN = never
   [[nodiscard]] const std::vector<int>& featureCounts() const { return featureCounts_; }
-  [[nodiscard]] const std::vector<double>& featureMeanDepths() const { return featureMean_; }  //!< m, NaN = none
-  [[nodiscard]] const std::vector<double>& firstFeatureTimes() const { return featureFirst_; } //!< s, NaN = none
+  [[nodiscard]] const std::vector<double>& featureMeanDepths() const { return featureMean_; }   //!< m, NaN = none
+  [[nodiscard]] const std::vector<double>& firstFeatureTimes() const { return featureFirst_; }  //!< s, NaN = none
   [[nodiscard]] const std::vector<int>& depthCounts() const { return depthCounts_; }
   [[nodiscard]] const std::vector<double>& meanDepths() const { return depthMean_; }  //!< m, NaN = none
 

@@ -38,9 +38,9 @@ struct CellOffset {
 //!     16 20  9 21 13
 //! as offsets in rank order (element 0 = rank 1 = the cell south of X).
 inline constexpr std::array<CellOffset, 24> kLookupTable{{
-    {-1, 0}, {1, 0},  {0, 1},   {0, -1},  {-1, 1},  {1, 1},  {1, -1},  {-1, -1},  // ranks 1–8
-    {-2, 0}, {2, 0},  {0, 2},   {0, -2},  {-2, 2},  {2, 2},  {2, -2},  {-2, -2},  // ranks 9–16
-    {-1, 2}, {2, 1},  {1, -2},  {-2, -1}, {-2, 1},  {1, 2},  {2, -1},  {-1, -2},  // ranks 17–24
+    {-1, 0}, {1, 0}, {0, 1},  {0, -1},  {-1, 1}, {1, 1}, {1, -1}, {-1, -1},  // ranks 1–8
+    {-2, 0}, {2, 0}, {0, 2},  {0, -2},  {-2, 2}, {2, 2}, {2, -2}, {-2, -2},  // ranks 9–16
+    {-1, 2}, {2, 1}, {1, -2}, {-2, -1}, {-2, 1}, {1, 2}, {2, -1}, {-1, -2},  // ranks 17–24
 }};
 
 //! The directional table for heading north (ψ = 0), rank order:
@@ -56,9 +56,8 @@ inline constexpr std::array<CellOffset, 24> kLookupTable{{
 //!     19   7   8   6  18
 //!     21  23  24  22  20
 inline constexpr std::array<CellOffset, 24> kDirectionalNorthTable{{
-    {1, 0},  {1, 1},  {1, -1},  {0, 1},   {0, -1},  {-1, 1},  {-1, -1}, {-1, 0},
-    {2, 0},  {2, 1},  {2, -1},  {2, 2},   {2, -2},  {1, 2},   {1, -2},  {0, 2},
-    {0, -2}, {-1, 2}, {-1, -2}, {-2, 2},  {-2, -2}, {-2, 1},  {-2, -1}, {-2, 0},
+    {1, 0},  {1, 1}, {1, -1}, {0, 1}, {0, -1}, {-1, 1}, {-1, -1}, {-1, 0}, {2, 0},   {2, 1},  {2, -1},  {2, 2},
+    {2, -2}, {1, 2}, {1, -2}, {0, 2}, {0, -2}, {-1, 2}, {-1, -2}, {-2, 2}, {-2, -2}, {-2, 1}, {-2, -1}, {-2, 0},
 }};
 
 //! The heading octant k = round(wrapTwoPi(ψ) / 45°) mod 8 (0 = N, 1 = NE, 2 = E, …, 7 =
@@ -89,8 +88,7 @@ std::array<CellOffset, 24> directionalTable(double headingRad);
 //!    to the first row-major.
 //! Cost is O(n) in the candidates; the tables O(24 + n) at worst.
 std::optional<Cell> chooseCandidate(const CandidateSet& candidates, const GridMaps& maps, RankMethod method,
-                                    double north, double east, double headingRad, double costAlpha,
-                                    double costBeta);
+                                    double north, double east, double headingRad, double costAlpha, double costBeta);
 
 //! The nearest-candidate fallback on its own: the candidate whose centre is nearest the
 //! centre of `from` (ties row-major); nullopt when empty.

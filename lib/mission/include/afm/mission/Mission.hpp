@@ -17,11 +17,11 @@ namespace afm::mission {
 
 //! One value as given in the script (or by an override), in the key's canonical unit.
 struct Value {
-  double number = 0.0;                           //!< Real, Integer, Bool; Choice: its code
-  std::string choice;                            //!< Choice: the option's name
-  std::vector<std::array<double, 2>> points;     //!< Points: (north, east) pairs
-  int line = 0;                                  //!< line in the script; 0 for an override
-  std::string asWritten;                         //!< "real_u(m/s) 1.4", for messages
+  double number = 0.0;                        //!< Real, Integer, Bool; Choice: its code
+  std::string choice;                         //!< Choice: the option's name
+  std::vector<std::array<double, 2>> points;  //!< Points: (north, east) pairs
+  int line = 0;                               //!< line in the script; 0 for an override
+  std::string asWritten;                      //!< "real_u(m/s) 1.4", for messages
 };
 
 using ValueMap = std::map<std::string, Value, std::less<>>;
@@ -44,10 +44,10 @@ struct Behavior {
 
 class Mission {
  public:
-  std::string source;   //!< file name for messages
-  std::string name;     //!< the mission's name: the file's stem
-  std::string pState;   //!< the P_state line's value ("one")
-  ValueMap sensors;     //!< the sensor: keys the script gives
+  std::string source;               //!< file name for messages
+  std::string name;                 //!< the mission's name: the file's stem
+  std::string pState;               //!< the P_state line's value ("one")
+  ValueMap sensors;                 //!< the sensor: keys the script gives
   std::vector<Behavior> behaviors;  //!< in script order
 
   //! A sensor key's value in its canonical unit, or its default (NaN when it has none).

@@ -30,24 +30,24 @@ struct ChoiceOption {
 
 //! A key of the mission script.
 struct KeySpec {
-  const char* name;       //!< e.g. "real_current_east"
-  const char* unit;       //!< canonical unit as written in parentheses ("m/s", "deg", …); "" for none
+  const char* name;  //!< e.g. "real_current_east"
+  const char* unit;  //!< canonical unit as written in parentheses ("m/s", "deg", …); "" for none
   ValueKind kind;
-  double defaultValue;    //!< in `unit` (Choice: the code); NaN when the key is required
-  double min;             //!< inclusive range, in `unit`
+  double defaultValue;  //!< in `unit` (Choice: the code); NaN when the key is required
+  double min;           //!< inclusive range, in `unit`
   double max;
-  bool modelled;          //!< false: accepted for compatibility with the thesis' scripts, not simulated
-  const char* doc;        //!< one line for docs/mission-format.md
+  bool modelled;    //!< false: accepted for compatibility with the thesis' scripts, not simulated
+  const char* doc;  //!< one line for docs/mission-format.md
   std::span<const ChoiceOption> choices = {};
   bool minExclusive = false;  //!< the range is (min, max] rather than [min, max]
 };
 
 //! A behavior type and its arguments.
 struct BehaviorSpec {
-  const char* name;       //!< e.g. "setpoint"
+  const char* name;  //!< e.g. "setpoint"
   const char* doc;
   std::span<const KeySpec> args;
-  bool supported;         //!< false: known, but afm cannot run it yet
+  bool supported;  //!< false: known, but afm cannot run it yet
 };
 
 //! The `sensor:` keys, in documentation order.

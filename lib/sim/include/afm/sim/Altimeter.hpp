@@ -16,19 +16,19 @@ namespace afm::sim {
 struct AltimeterParams {
   double coneFullAngleRad = 20.0 * 3.14159265358979323846 / 180.0;  //!< 20°
   double maxRangeM = 40;
-  double rangeNoiseM = 0;              //!< standard deviation added to each valid range
-  double dropoutFraction = 0;          //!< share of pings lost at random
-  double falseReturnFraction = 0;      //!< share of pings answered at a uniform random range in (0, max]
-  bool specular = true;                //!< lose the return when the bottom normal is outside the cone
+  double rangeNoiseM = 0;          //!< standard deviation added to each valid range
+  double dropoutFraction = 0;      //!< share of pings lost at random
+  double falseReturnFraction = 0;  //!< share of pings answered at a uniform random range in (0, max]
+  bool specular = true;            //!< lose the return when the bottom normal is outside the cone
 };
 
 //! What a ping gave.
 enum class PingStatus : std::uint8_t {
-  Valid,      //!< a bottom return
-  False,      //!< a false return (valid for the vehicle; it cannot tell)
-  OutOfRange, //!< no bottom within range, or off the terrain / over a masked triangle
-  Specular,   //!< the bottom is tilted away from the beam by more than the half angle
-  Dropout,    //!< lost at random
+  Valid,       //!< a bottom return
+  False,       //!< a false return (valid for the vehicle; it cannot tell)
+  OutOfRange,  //!< no bottom within range, or off the terrain / over a masked triangle
+  Specular,    //!< the bottom is tilted away from the beam by more than the half angle
+  Dropout,     //!< lost at random
 };
 const char* toString(PingStatus s);
 
@@ -36,8 +36,8 @@ const char* toString(PingStatus s);
 //! within the cone and the angle between the bottom normal there and the beam axis.
 struct BeamGeometry {
   double rangeM = 0;
-  double incidenceRad = 0;   //!< angle between the beam axis (reversed) and the bottom normal
-  terrain::Ned point;        //!< the nearest in-cone bottom point
+  double incidenceRad = 0;  //!< angle between the beam axis (reversed) and the bottom normal
+  terrain::Ned point;       //!< the nearest in-cone bottom point
 };
 
 //! The beam axis of an altimeter fixed along the body's down axis, on a vehicle with heading
@@ -72,8 +72,8 @@ std::optional<BeamGeometry> beamGeometry(const terrain::Terrain& terrain, const 
 //! One ping as the vehicle receives it.
 struct Ping {
   PingStatus status = PingStatus::OutOfRange;
-  double slantRangeM = 0;     //!< measured range (valid and false returns)
-  double trueRangeM = 0;      //!< the geometric range (0 when none)
+  double slantRangeM = 0;  //!< measured range (valid and false returns)
+  double trueRangeM = 0;   //!< the geometric range (0 when none)
   [[nodiscard]] bool hasRange() const { return status == PingStatus::Valid || status == PingStatus::False; }
 };
 

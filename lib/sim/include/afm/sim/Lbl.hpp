@@ -17,12 +17,12 @@ struct Beacon {
 };
 
 struct LblParams {
-  double soundSpeedMps = 1480;   //!< used both to simulate and to solve (the navigator knows it)
-  double turnaroundS = 0.010;    //!< beacon reply delay, known and subtracted
-  double timingNoiseS = 0.003;   //!< standard deviation of each two-way travel time
-  double gateM = 15;             //!< a fix farther than this from the prior is rejected
-  double maxResidualM = 3;       //!< a solution with a worse RMS range residual drops a beacon (if one is spare)
-  int maxIterations = 20;        //!< Gauss-Newton iterations (near a beacon 10 are too few) per solve
+  double soundSpeedMps = 1480;  //!< used both to simulate and to solve (the navigator knows it)
+  double turnaroundS = 0.010;   //!< beacon reply delay, known and subtracted
+  double timingNoiseS = 0.003;  //!< standard deviation of each two-way travel time
+  double gateM = 15;            //!< a fix farther than this from the prior is rejected
+  double maxResidualM = 3;      //!< a solution with a worse RMS range residual drops a beacon (if one is spare)
+  int maxIterations = 20;       //!< Gauss-Newton iterations (near a beacon 10 are too few) per solve
 };
 
 //! The exact two-way travel time from a vehicle at (north, east, depth) to `b` and back,
@@ -38,9 +38,9 @@ struct LblFix {
   FixStatus status = FixStatus::TooFewBeacons;
   double north = 0;
   double east = 0;
-  double residualRmsM = 0;          //!< RMS of the slant-range residuals at the solution
-  int beaconsUsed = 0;              //!< replies in the final solve (after any dropped)
-  double distanceFromPriorM = 0;    //!< |fix − prior| (0 for TooFewBeacons)
+  double residualRmsM = 0;        //!< RMS of the slant-range residuals at the solution
+  int beaconsUsed = 0;            //!< replies in the final solve (after any dropped)
+  double distanceFromPriorM = 0;  //!< |fix − prior| (0 for TooFewBeacons)
   [[nodiscard]] bool ok() const { return status == FixStatus::Ok; }
 };
 

@@ -20,9 +20,9 @@ struct NavigatorParams {
   bool useLbl = false;
   std::vector<Beacon> beacons;
   LblParams lbl;
-  double driftMps = 0.2;      //!< assumed dead-reckoning drift rate (process noise), m/s
-  double gateSigma = 3.7;     //!< innovation gate, in standard deviations (χ², 2 dof, ≈ 99.9 %)
-  double initialSigmaM = 3;   //!< launch position uncertainty (a GPS fix), per axis
+  double driftMps = 0.2;     //!< assumed dead-reckoning drift rate (process noise), m/s
+  double gateSigma = 3.7;    //!< innovation gate, in standard deviations (χ², 2 dof, ≈ 99.9 %)
+  double initialSigmaM = 3;  //!< launch position uncertainty (a GPS fix), per axis
 };
 
 class Navigator {

@@ -4,9 +4,9 @@
 //! fixed step. The truth stays here; the behaviors see only the navigator's estimate.
 //! Same mission, terrain and seed ⇒ the same run, bit for bit.
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
-#include <array>
 #include <functional>
 #include <optional>
 #include <string>
@@ -59,9 +59,9 @@ SimConfig configure(const mission::Mission& mission, const terrain::TinTerrain& 
 struct TrackRow {
   double t, north, east, depth, headingRad, pitchRad, speedMps;
   double navNorth, navEast, navHeadingRad;
-  double altitudeM;      //!< true altitude over the bottom (NaN off the terrain)
-  double bottomDepthM;   //!< true bottom depth below the vehicle
-  std::uint16_t state;   //!< index into RunResult::states
+  double altitudeM;     //!< true altitude over the bottom (NaN off the terrain)
+  double bottomDepthM;  //!< true bottom depth below the vehicle
+  std::uint16_t state;  //!< index into RunResult::states
   bool grounded;
 };
 
@@ -75,9 +75,9 @@ struct PingRow {
 
 struct FixRow {
   double t;
-  std::string kind;      //!< "lbl", "gps_launch", "gps_surface", "gps_recovery"
-  std::string status;    //!< FixStatus name, or "ok"
-  double north, east;    //!< the fix
+  std::string kind;    //!< "lbl", "gps_launch", "gps_surface", "gps_recovery"
+  std::string status;  //!< FixStatus name, or "ok"
+  double north, east;  //!< the fix
   double trueNorth, trueEast;
   double priorNorth, priorEast;  //!< the estimate before the fix
   double residualM;
@@ -86,7 +86,7 @@ struct FixRow {
 
 struct RunEvent {
   double t;
-  std::string source;   //!< "sim" or a behavior's name
+  std::string source;  //!< "sim" or a behavior's name
   std::string kind;
   std::string detail;
 };
@@ -97,12 +97,12 @@ struct RunResult {
   std::vector<PingRow> pings;
   std::vector<FixRow> fixes;
   std::vector<RunEvent> events;
-  std::vector<std::string> states;   //!< "behavior:state" names that TrackRow::state indexes
-  nlohmann::json metrics;            //!< path length, duration, navigation error, pings, fixes, …
+  std::vector<std::string> states;  //!< "behavior:state" names that TrackRow::state indexes
+  nlohmann::json metrics;           //!< path length, duration, navigation error, pings, fixes, …
   double endTimeS = 0;
-  std::optional<mapping::GridMaps> maps;         //!< trench_finder's maps at the end of the run
-  std::vector<std::array<double, 2>> hits;        //!< (t, feature cells mapped), one point per new cell
-  std::string mapBehavior;                        //!< the behavior that kept the maps
+  std::optional<mapping::GridMaps> maps;    //!< trench_finder's maps at the end of the run
+  std::vector<std::array<double, 2>> hits;  //!< (t, feature cells mapped), one point per new cell
+  std::string mapBehavior;                  //!< the behavior that kept the maps
 };
 
 //! Cost of each part of the loop, for the benchmark (seconds of CPU, summed over the run).
@@ -139,11 +139,12 @@ struct SimulateOptions {
   std::filesystem::path terrainPath;
   std::filesystem::path outputDir;
   std::uint64_t seed = 1;
-  std::vector<std::string> overrides;   //!< "KEY=VALUE", applied in order
+  std::vector<std::string> overrides;  //!< "KEY=VALUE", applied in order
 };
 
 //! Loads the mission and the terrain, applies the overrides, flies the mission and writes
 //! the run directory. Returns summary.json. Nothing is written when anything fails.
-nlohmann::json simulateToDirectory(const SimulateOptions& options, const std::function<void(double, double)>& progress = {});
+nlohmann::json simulateToDirectory(const SimulateOptions& options,
+                                   const std::function<void(double, double)>& progress = {});
 
 }  // namespace afm::sim

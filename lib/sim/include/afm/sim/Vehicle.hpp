@@ -7,16 +7,16 @@
 namespace afm::sim {
 
 struct VehicleParams {
-  double minSpeedMps = 0.5;       //!< commands below are raised to it (no hovering: the fins need flow)
+  double minSpeedMps = 0.5;  //!< commands below are raised to it (no hovering: the fins need flow)
   double maxSpeedMps = 2.0;
-  double turnRadiusM = 8.0;       //!< tightest turn: yaw rate never exceeds speed / radius
-  double surgeTauS = 5.0;         //!< speed response time constant
-  double yawTauS = 1.0;           //!< yaw-rate response time constant
-  double pitchTauS = 1.5;         //!< pitch response time constant
-  double maxPitchRad = 0.436;     //!< 25°
-  double maxRudderRad = 0.35;     //!< rudder saturation; full rudder gives the tightest turn
-  double turnSpeedLoss = 0.2;     //!< share of speed lost at full rudder (linear in |yaw rate| / max)
-  double sideslipRad = 0.070;     //!< side-slip at full rudder (linear), 4°
+  double turnRadiusM = 8.0;    //!< tightest turn: yaw rate never exceeds speed / radius
+  double surgeTauS = 5.0;      //!< speed response time constant
+  double yawTauS = 1.0;        //!< yaw-rate response time constant
+  double pitchTauS = 1.5;      //!< pitch response time constant
+  double maxPitchRad = 0.436;  //!< 25°
+  double maxRudderRad = 0.35;  //!< rudder saturation; full rudder gives the tightest turn
+  double turnSpeedLoss = 0.2;  //!< share of speed lost at full rudder (linear in |yaw rate| / max)
+  double sideslipRad = 0.070;  //!< side-slip at full rudder (linear), 4°
   // Heading loop (rudder rad per rad of error, per rad/s of yaw rate, per rad·s).
   double kph = 0.5, kdh = 1.5, kih = 0.0;
   // Depth loop (pitch rad per m of error, per m/s of depth rate, per m·s).
@@ -28,8 +28,8 @@ struct VehicleState {
   double headingRad = 0;                  //!< true heading, clockwise from north
   double pitchRad = 0;                    //!< nose up positive
   double yawRateRadS = 0;
-  double speedMps = 0;                    //!< speed through the water
-  double sideslipRad = 0;                 //!< course through the water = heading − side-slip
+  double speedMps = 0;                           //!< speed through the water
+  double sideslipRad = 0;                        //!< course through the water = heading − side-slip
   double groundNorthMps = 0, groundEastMps = 0;  //!< velocity over ground (water + current)
   double rudderRad = 0;
 };

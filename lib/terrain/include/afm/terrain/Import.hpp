@@ -22,19 +22,19 @@ enum class ZPositive {
 ZPositive parseZPositive(const std::string& text);
 
 struct ImportOptions {
-  std::vector<std::string> inputs;          //!< files; a vector file may be "FILE:LAYER"
-  std::optional<std::string> columns;       //!< text: "x,y,z" as header names or 1-based indices
-  bool skipBadLines = false;                //!< text: skip and count malformed lines instead of failing
+  std::vector<std::string> inputs;     //!< files; a vector file may be "FILE:LAYER"
+  std::optional<std::string> columns;  //!< text: "x,y,z" as header names or 1-based indices
+  bool skipBadLines = false;           //!< text: skip and count malformed lines instead of failing
   ZPositive zPositive = ZPositive::Auto;
-  std::optional<std::string> sourceSrs;     //!< CRS for inputs that carry none
-  std::optional<std::string> targetSrs;     //!< projected working CRS
-  int band = 1;                             //!< raster band, 1-based
-  std::vector<std::string> layers;          //!< vector layers to read (all with depths when empty)
-  std::optional<std::string> depthField;    //!< vector attribute holding depth
+  std::optional<std::string> sourceSrs;             //!< CRS for inputs that carry none
+  std::optional<std::string> targetSrs;             //!< projected working CRS
+  int band = 1;                                     //!< raster band, 1-based
+  std::vector<std::string> layers;                  //!< vector layers to read (all with depths when empty)
+  std::optional<std::string> depthField;            //!< vector attribute holding depth
   std::optional<std::pair<double, double>> origin;  //!< local origin (X, Y) in the working CRS
-  std::optional<double> maxEdgeM;           //!< mask triangles with a longer edge
-  std::vector<std::string> clip;            //!< keep triangles inside these polygons
-  std::vector<std::string> exclude;         //!< mask triangles inside these polygons
+  std::optional<double> maxEdgeM;                   //!< mask triangles with a longer edge
+  std::vector<std::string> clip;                    //!< keep triangles inside these polygons
+  std::vector<std::string> exclude;                 //!< mask triangles inside these polygons
   DuplicateRule duplicates = DuplicateRule::Shoalest;
 };
 
@@ -48,10 +48,10 @@ ImportResult importTin(const ImportOptions& options);
 
 //! Points read from one input, in the input's own CRS.
 struct RawPoints {
-  std::vector<double> x, y, depth;  //!< depth already positive down
-  geo::Crs crs;                     //!< empty when the input carries none
+  std::vector<double> x, y, depth;                      //!< depth already positive down
+  geo::Crs crs;                                         //!< empty when the input carries none
   std::optional<std::pair<double, double>> originHint;  //!< text: a "# origin: X,Y" line
-  nlohmann::json info;              //!< per-input report
+  nlohmann::json info;                                  //!< per-input report
 };
 
 //! Text reader (XYZ/CSV). `sourceSrs` is used when the file has no "# crs:" line.

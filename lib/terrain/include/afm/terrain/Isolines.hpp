@@ -17,7 +17,7 @@ struct PointNE {
 };
 
 struct Isoline {
-  double level = 0;  //!< depth of the line, m
+  double level = 0;     //!< depth of the line, m
   bool closed = false;  //!< a ring (first point repeated at the end); otherwise open at the hull or a mask
   double lengthM = 0;
   std::vector<PointNE> points;  //!< walked with the deeper side on the right

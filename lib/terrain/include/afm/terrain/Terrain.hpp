@@ -24,9 +24,9 @@ struct TerrainHint {
 
 //! The bottom at a horizontal position.
 struct BottomSample {
-  double depth = 0;        //!< m, positive down
-  Ned normal;              //!< unit normal pointing up into the water (down < 0)
-  double slopeRad = 0;     //!< angle between the normal and the vertical
+  double depth = 0;     //!< m, positive down
+  Ned normal;           //!< unit normal pointing up into the water (down < 0)
+  double slopeRad = 0;  //!< angle between the normal and the vertical
   std::int32_t triangle = -1;
 };
 

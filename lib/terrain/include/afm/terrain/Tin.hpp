@@ -20,20 +20,20 @@ struct Vertex {
 
 //! Why a triangle is masked (bit flags); 0 = water, part of the surface.
 enum MaskBits : std::uint8_t {
-  kMaskLongEdge = 1,  //!< an edge is longer than --max-edge-m
+  kMaskLongEdge = 1,     //!< an edge is longer than --max-edge-m
   kMaskOutsideClip = 2,  //!< outside the --clip water polygons
-  kMaskExcluded = 4,  //!< inside an --exclude (land) polygon
+  kMaskExcluded = 4,     //!< inside an --exclude (land) polygon
 };
 
 constexpr std::int32_t kNoNeighbor = -1;
 
 struct Tin {
-  geo::LocalFrame frame;                          //!< projected CRS and origin
+  geo::LocalFrame frame;  //!< projected CRS and origin
   std::vector<Vertex> vertices;
   std::vector<std::array<std::int32_t, 3>> triangles;  //!< vertex indices, counter-clockwise
   std::vector<std::array<std::int32_t, 3>> neighbors;  //!< neighbour opposite vertex i, or kNoNeighbor
-  std::vector<std::uint8_t> mask;                 //!< MaskBits per triangle
-  std::string metadata;                           //!< JSON text: provenance, import report
+  std::vector<std::uint8_t> mask;                      //!< MaskBits per triangle
+  std::string metadata;                                //!< JSON text: provenance, import report
 
   [[nodiscard]] std::size_t maskedCount() const;
   //! Throws GeometryError when the arrays are inconsistent (sizes, indices, neighbour symmetry).
