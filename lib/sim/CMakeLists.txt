@@ -7,5 +7,5 @@ afm_module(sim
     src/SimulateToDirectory.cpp
     src/Simulation.cpp
     src/Vehicle.cpp
-  PUBLIC_DEPS afm::core afm::terrain afm::mission afm::behavior nlohmann_json::nlohmann_json
+  PUBLIC_DEPS afm::core afm::terrain afm::mission afm::behavior afm::io afm::analysis nlohmann_json::nlohmann_json
   PRIVATE_DEPS Eigen3::Eigen)

@@ -8,6 +8,7 @@
 #include "afm/core/Numbers.hpp"
 #include "afm/core/Units.hpp"
 #include "afm/core/Version.hpp"
+#include "afm/io/GeoTiff.hpp"
 #include "afm/sim/Simulation.hpp"
 
 namespace afm::sim {
@@ -148,12 +149,41 @@ nlohmann::json writeRunDirectory(const fs::path& dir, const mission::Mission& mi
   writeText(tmp / "fixes.csv", fixes.str());
 
   if (run.maps) {
-    Csv hits("t,feature_cells");
+    // The feature-hits curve (thesis figure 4-5): feature cells mapped, and true ones found.
+    Csv hits("t,feature_cells,true_cells_found");
+    std::size_t k = 0;
+    long long found = 0;
     for (const auto& h : run.hits) {
-      hits.num(h[0], 1).integer(static_cast<long long>(h[1]));
+      while (k < run.truthHits.size() && run.truthHits[k][0] <= h[0]) found = static_cast<long long>(run.truthHits[k++][1]);
+      hits.num(h[0], 1).integer(static_cast<long long>(h[1])).integer(found);
       hits.end();
     }
     writeText(tmp / "hits.csv", hits.str());
+    // One GeoTIFF per map layer, in the map CRS.
+    fs::create_directories(tmp / "maps");
+    const auto& frame = terrain.tin().frame;
+    const auto& maps = *run.maps;
+    auto tif = [&](const char* name, std::vector<double> values, io::RasterType type, double nodata, const char* what) {
+      io::RasterMeta meta;
+      meta.layerName = name;
+      meta.type = type;
+      meta.nodata = nodata;
+      meta.tags = {{"AFM_VERSION", version()},
+                   {"AFM_LAYER", what},
+                   {"AFM_CELL_SIZE_M", formatDouble(maps.spec().cellM)},
+                   {"AFM_MISSION_HASH", inputs.missionHash}};
+      io::writeGridGeoTiff(tmp / "maps" / (std::string(name) + ".tif"), maps.spec(), values, frame, meta);
+    };
+    auto asDouble = [](const std::vector<int>& v, bool zeroIsNone) {
+      std::vector<double> d(v.size());
+      for (std::size_t i = 0; i < v.size(); ++i) d[i] = (zeroIsNone && v[i] == 0) ? std::nan("") : v[i];
+      return d;
+    };
+    tif("visitation", asDouble(maps.visitCounts(), false), io::RasterType::UInt16, 65535, "pings per cell");
+    tif("feature", asDouble(maps.featureCounts(), false), io::RasterType::UInt16, 65535, "feature samples per cell");
+    tif("feature_depth", maps.featureMeanDepths(), io::RasterType::Float32, -9999, "mean depth of the feature samples (m)");
+    tif("depth", maps.meanDepths(), io::RasterType::Float32, -9999, "mean filtered bottom depth (m)");
+    tif("first_visit", maps.firstVisitTimes(), io::RasterType::Float32, -9999, "time of the first visit (s)");
     // The maps as plain CSV grids for now (row 0 = south); GeoTIFF export follows.
     const auto& spec = run.maps->spec();
     Csv cells(
@@ -210,6 +240,10 @@ nlohmann::json writeRunDirectory(const fs::path& dir, const mission::Mission& mi
                           {"cells_visited", run.maps->visitedCount()},
                           {"feature_cells", run.maps->featureCellCount()}};
     summary["files"].push_back("hits.csv");
+    for (const char* m : {"maps/visitation.tif", "maps/feature.tif", "maps/feature_depth.tif", "maps/depth.tif",
+                          "maps/first_visit.tif"}) {
+      summary["files"].push_back(m);
+    }
     summary["files"].push_back("cells.csv");
   }
   writeText(tmp / "summary.json", summary.dump(2) + "\n");

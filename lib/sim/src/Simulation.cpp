@@ -7,6 +7,8 @@
 
 #include "afm/behavior/Basic.hpp"
 #include "afm/behavior/Patterns.hpp"
+#include "afm/analysis/Metrics.hpp"
+#include "afm/analysis/TruthCells.hpp"
 #include "afm/behavior/TrenchFinder.hpp"
 #include "afm/core/Error.hpp"
 #include "afm/core/Numbers.hpp"
@@ -465,8 +467,10 @@ RunResult simulate(const mission::Mission& m, const terrain::TinTerrain& terrain
     if (progress && (k % 4096) == 0) progress(t);
   }
   run.endTimeS = t;
+  const behavior::TrenchFinder* mapper = nullptr;
   for (const auto& b : behaviors) {
     if (const auto* tf = dynamic_cast<const behavior::TrenchFinder*>(b.get())) {
+      mapper = tf;
       run.maps = tf->maps();
       run.hits = tf->hits();
       run.mapBehavior = tf->name();
@@ -511,6 +515,27 @@ RunResult simulate(const mission::Mission& m, const terrain::TinTerrain& terrain
       {"groundings", {{"count", groundings}, {"time_on_bottom_s", roundDecimals(groundedTime, 3)}}},
       {"heading_control_share", control},
   };
+  if (mapper != nullptr) {
+    // Judge the map against the truth, which only the simulator knows: the cells the true
+    // isobath crosses (contour mode) or the region on its side (region modes).
+    const auto& dp = mapper->params().detect;
+    const auto mode = dp.follow == mapping::FollowMode::Region          ? analysis::TruthMode::Region
+                      : dp.follow == mapping::FollowMode::RegionOutside ? analysis::TruthMode::RegionOutside
+                                                                        : analysis::TruthMode::Contour;
+    analysis::MetricsInput in;
+    in.maps = &*run.maps;
+    in.truth = analysis::trueFeatureCells(terrain, run.maps->spec(), dp.threshM, mode);
+    for (const auto& row : run.track) in.truePath.push_back({row.t, row.north, row.east});
+    in.durationS = t;
+    in.pathLengthM = pathLength;
+    const auto rm = analysis::computeMetrics(in);
+    run.truthHits = rm.hits;
+    auto j = analysis::toJson(rm);
+    j.erase("hits");
+    j["level_m"] = dp.threshM;
+    j["mode"] = mapping::followModeName(dp.follow);
+    run.metrics["feature"] = j;
+  }
   if (timings != nullptr) *timings = local;
   return run;
 }

@@ -103,6 +103,7 @@ struct RunResult {
   std::optional<mapping::GridMaps> maps;    //!< trench_finder's maps at the end of the run
   std::vector<std::array<double, 2>> hits;  //!< (t, feature cells mapped), one point per new cell
   std::string mapBehavior;                  //!< the behavior that kept the maps
+  std::vector<std::array<double, 2>> truthHits;  //!< (t, true feature cells found so far), judged by the simulator
 };
 
 //! Cost of each part of the loop, for the benchmark (seconds of CPU, summed over the run).

@@ -1,0 +1,6 @@
+# Ground truth and run metrics of a simulated mapping mission.
+afm_module(analysis
+  SOURCES
+    src/Metrics.cpp
+    src/TruthCells.cpp
+  PUBLIC_DEPS afm::core afm::terrain afm::mapping nlohmann_json::nlohmann_json)

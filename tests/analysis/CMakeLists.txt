@@ -1,0 +1,6 @@
+# Tests of analysis: see afm_test() in tests/CMakeLists.txt.
+afm_test(afm_analysis_tests
+  SOURCES
+    TruthCellsTest.cpp
+    MetricsTest.cpp
+  LIBS afm::analysis)

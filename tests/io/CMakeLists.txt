@@ -1,0 +1,5 @@
+# Tests of io: see afm_test() in tests/CMakeLists.txt.
+afm_test(afm_io_tests
+  SOURCES
+    GeoTiffTest.cpp
+  LIBS afm::io GDAL::GDAL)
