@@ -20,7 +20,7 @@ const std::string kMission =
 class CliSimulate : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = std::filesystem::temp_directory_path() / "afm-cli-simulate";
+    dir_ = std::filesystem::temp_directory_path() / ("afm-cli-simulate-" + std::to_string(::getpid()));
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
     const auto r = runAfm(

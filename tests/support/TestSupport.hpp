@@ -2,6 +2,7 @@
 // Helpers shared by the tests: a scratch directory per test and the paths of
 // the bundled data and of the afm binary.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -26,7 +27,8 @@ class ScratchDir {
     for (auto& c : name) {
       if (c == '/') c = '_';
     }
-    path_ = std::filesystem::temp_directory_path() / ("afm-test-" + name);
+    // The process id keeps two test runs on one machine (two build trees) apart.
+    path_ = std::filesystem::temp_directory_path() / ("afm-test-" + std::to_string(::getpid()) + "-" + name);
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }

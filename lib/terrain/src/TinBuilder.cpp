@@ -46,26 +46,87 @@ std::string toString(DuplicateRule rule) {
   return "shoalest";
 }
 
-namespace {
-
-//! Triangulates vertices whose positions are distinct or not; returns false (leaving `tin`
-//! untouched) when CGAL merged some, i.e. when the positions were not all distinct.
-bool triangulateDistinct(const std::vector<Vertex>& vertices, Tin& tin) {
+Tin triangulate(const std::vector<Vertex>& points, DuplicateRule rule, BuildStats* stats) {
+  if (stats != nullptr) {
+    stats->inputPoints = points.size();
+    stats->mergedDuplicates = 0;
+  }
+  // One range insert of every point, each carrying its input index. CGAL keeps one vertex
+  // per (east, north): a repeated position is simply not inserted again.
   std::vector<std::pair<Point, std::int32_t>> input;
-  input.reserve(vertices.size());
-  adviseHugePages(input.data(), vertices.size() * sizeof(input[0]));
-  for (std::size_t i = 0; i < vertices.size(); ++i) {
-    const Vertex& v = vertices[i];
+  input.reserve(points.size());
+  adviseHugePages(input.data(), points.size() * sizeof(input[0]));
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Vertex& v = points[i];
     input.emplace_back(Point(v.east, v.north, v.depth), static_cast<std::int32_t>(i));
   }
   Delaunay dt;
   dt.insert(input.begin(), input.end());
   input = {};
-  if (dt.number_of_vertices() != vertices.size()) return false;
-  if (dt.dimension() < 2) {
-    throw GeometryError("all " + std::to_string(vertices.size()) +
-                        " distinct points lie on one line, so no triangle can be formed");
+  const std::size_t kept = dt.number_of_vertices();
+  if (kept < 3) {
+    throw GeometryError("only " + std::to_string(kept) +
+                        " distinct points are left, and a TIN needs at least three not on one line");
   }
+  if (dt.dimension() < 2) {
+    throw GeometryError("all " + std::to_string(kept) + " distinct points lie on one line, so no triangle can be formed");
+  }
+
+  Tin tin;
+  if (kept == points.size()) {
+    // The usual case: no position repeats, the vertices are the points as given.
+    resizeHuge(tin.vertices, points.size());
+    std::copy(points.begin(), points.end(), tin.vertices.begin());
+  } else {
+    // Some positions repeat: find each dropped point's vertex, merge the depths there by
+    // the rule, and number the kept vertices in input order.
+    std::vector<std::int32_t> group(points.size(), -1);  // input index -> kept input index
+    for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v) {
+      group[static_cast<std::size_t>(v->info())] = v->info();
+    }
+    std::vector<Delaunay::Vertex_handle> handle(points.size());
+    for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v) {
+      handle[static_cast<std::size_t>(v->info())] = v;
+    }
+    struct Merge {
+      double sum = 0, shoal = 0;
+      std::int32_t count = 0, first = 0;
+    };
+    std::vector<Merge> merge(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      if (group[i] == static_cast<std::int32_t>(i)) merge[i] = {points[i].depth, points[i].depth, 1, static_cast<std::int32_t>(i)};
+    }
+    std::uint64_t merged = 0;
+    Delaunay::Face_handle hint;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      if (group[i] >= 0) continue;
+      Delaunay::Locate_type lt{};
+      int li = 0;
+      hint = dt.locate(Point(points[i].east, points[i].north, points[i].depth), lt, li, hint);
+      if (lt != Delaunay::VERTEX) throw Error("a repeated sounding has no vertex at its position", ExitCode::Internal);
+      const std::int32_t k = hint->vertex(li)->info();
+      Merge& m = merge[static_cast<std::size_t>(k)];
+      m.sum += points[i].depth;
+      m.shoal = std::min(m.shoal, points[i].depth);
+      m.first = std::min(m.first, static_cast<std::int32_t>(i));
+      ++m.count;
+      ++merged;
+    }
+    if (stats != nullptr) stats->mergedDuplicates = merged;
+    resizeHuge(tin.vertices, kept);
+    std::int32_t next = 0;
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      if (group[k] != static_cast<std::int32_t>(k)) continue;
+      const Merge& m = merge[k];
+      Vertex v = points[k];
+      if (rule == DuplicateRule::Shoalest) v.depth = m.shoal;
+      if (rule == DuplicateRule::Mean) v.depth = m.sum / m.count;
+      if (rule == DuplicateRule::First) v.depth = points[static_cast<std::size_t>(m.first)].depth;
+      tin.vertices[static_cast<std::size_t>(next)] = v;
+      handle[k]->info() = next++;
+    }
+  }
+
   std::int32_t next = 0;
   for (auto f = dt.finite_faces_begin(); f != dt.finite_faces_end(); ++f) f->info() = next++;
   resizeHuge(tin.triangles, static_cast<std::size_t>(next));
@@ -79,70 +140,6 @@ bool triangulateDistinct(const std::vector<Vertex>& vertices, Tin& tin) {
       tin.neighbors[t][static_cast<std::size_t>(i)] = dt.is_infinite(n) ? kNoNeighbor : n->info();
     }
   }
-  return true;
-}
-
-}  // namespace
-
-Tin triangulate(const std::vector<Vertex>& points, DuplicateRule rule, BuildStats* stats) {
-  if (stats != nullptr) {
-    stats->inputPoints = points.size();
-    stats->mergedDuplicates = 0;
-  }
-  Tin tin;
-  // Most surveys repeat no position: triangulate as given, and only when CGAL reports
-  // fewer vertices than points merge the repeats by the rule and triangulate again.
-  if (points.size() >= 3 && triangulateDistinct(points, tin)) {
-    resizeHuge(tin.vertices, points.size());
-    std::copy(points.begin(), points.end(), tin.vertices.begin());
-    return tin;
-  }
-  // Merge points sharing (east, north), so the rule is applied and counted exactly.
-  // Sort compact keys rather than indices into the points: the comparisons then read
-  // memory in order.
-  struct Key {
-    double east, north;
-    std::int32_t index;
-  };
-  std::vector<Key> keys;
-  keys.reserve(points.size());
-  adviseHugePages(keys.data(), points.size() * sizeof(Key));
-  for (std::size_t i = 0; i < points.size(); ++i)
-    keys.push_back({points[i].east, points[i].north, static_cast<std::int32_t>(i)});
-  std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
-    if (a.east != b.east) return a.east < b.east;
-    if (a.north != b.north) return a.north < b.north;
-    return a.index < b.index;
-  });
-  std::vector<Vertex> merged;
-  merged.reserve(points.size());
-  std::uint64_t count = 0;
-  for (std::size_t i = 0; i < keys.size();) {
-    const Vertex& p = points[static_cast<std::size_t>(keys[i].index)];
-    std::size_t j = i + 1;
-    double sum = p.depth;
-    double shoal = p.depth;
-    while (j < keys.size() && keys[j].east == p.east && keys[j].north == p.north) {
-      const double d = points[static_cast<std::size_t>(keys[j].index)].depth;
-      sum += d;
-      shoal = std::min(shoal, d);
-      ++j;
-    }
-    Vertex v = p;
-    if (rule == DuplicateRule::Shoalest) v.depth = shoal;
-    if (rule == DuplicateRule::Mean) v.depth = sum / static_cast<double>(j - i);
-    count += j - i - 1;
-    merged.push_back(v);
-    i = j;
-  }
-  keys = {};
-  if (stats != nullptr) stats->mergedDuplicates = count;
-  if (merged.size() < 3) {
-    throw GeometryError("only " + std::to_string(merged.size()) +
-                        " distinct points are left, and a TIN needs at least three not on one line");
-  }
-  if (!triangulateDistinct(merged, tin)) throw Error("the merged points still repeat a position", ExitCode::Internal);
-  tin.vertices = std::move(merged);
   return tin;
 }
 
