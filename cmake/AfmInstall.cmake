@@ -5,7 +5,8 @@ install(TARGETS ${_afm_modules} afm_warnings EXPORT afmTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-foreach(_m IN ITEMS core geo terrain)
+foreach(_t IN LISTS _afm_modules)
+  string(REGEX REPLACE "^afm_" "" _m "${_t}")
   install(DIRECTORY lib/${_m}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
 install(TARGETS afm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

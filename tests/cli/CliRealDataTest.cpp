@@ -56,21 +56,30 @@ TEST_P(CliRealData, IsobathsOpenWithTheRightCrsAtTheRightPlace) {
   EXPECT_NEAR(x, p.lon, p.toleranceDeg) << p.name;
 }
 
-std::string data(const std::string& rel) { return shellQuote((dataDir() / rel).string()); }
+std::string data(const std::string& rel) {
+  return shellQuote((dataDir() / rel).string());
+}
 
 INSTANTIATE_TEST_SUITE_P(
     Surveys, CliRealData,
-    ::testing::Values(
-        Place{"Portsmouth", data("portsmouth_harbor_sh2007/sh2007.bag") + " --max-edge-m 1.5", "12,15", 32619, 43.07,
-              -70.71, 0.02},
-        Place{"Boston",
-              data("boston_harbor_enc/boston_harbor_enc_points_utm19n.xyz") + " --s-srs EPSG:32619 --clip " +
-                  data("boston_harbor_enc/boston_harbor_enc_layers_utm19n.gpkg") + ":DEPARE --clip " +
-                  data("boston_harbor_enc/boston_harbor_enc_layers_utm19n.gpkg") + ":DRGARE --exclude " +
-                  data("boston_harbor_enc/boston_harbor_enc_layers_utm19n.gpkg") + ":LNDARE",
-              "5,10", 32619, 42.36, -71.03, 0.08},
-        Place{"Lake227", data("ela_lake227/227_LA.csv") + " --s-srs EPSG:4326 --z-positive up --max-edge-m 60", "4,8",
-              32615, 49.688, -93.689, 0.01}),
+    ::testing::Values(Place{"Portsmouth", data("portsmouth_harbor_sh2007/sh2007.bag") + " --max-edge-m 1.5", "12,15",
+                            32619, 43.07, -70.71, 0.02},
+                      Place{"Boston",
+                            data("boston_harbor_enc/boston_harbor_enc_points_utm19n.xyz") +
+                                " --s-srs EPSG:32619 --clip " +
+                                data("boston_harbor_enc/boston_harbor_enc_layers_utm19n.gpkg") + ":DEPARE --clip " +
+                                data("boston_harbor_enc/boston_harbor_enc_layers_utm19n.gpkg") + ":DRGARE --exclude " +
+                                data("boston_harbor_enc/boston_harbor_enc_layers_utm19n.gpkg") + ":LNDARE",
+                            "5,10", 32619, 42.36, -71.03, 0.08},
+                      // The S-57 cell itself: soundings and depth contours read through OGR (geographic, so
+                      // the working CRS becomes the UTM zone of the data, 19N).
+                      Place{"BostonEnc",
+                            data("boston_harbor_enc/ENC_ROOT/US5BOSCC/US5BOSCC.000") + ":SOUNDG " +
+                                data("boston_harbor_enc/ENC_ROOT/US5BOSCC/US5BOSCC.000") + ":DEPCNT --max-edge-m 400",
+                            "5", 32619, 42.36, -71.05, 0.08},
+                      Place{"Lake227",
+                            data("ela_lake227/227_LA.csv") + " --s-srs EPSG:4326 --z-positive up --max-edge-m 60",
+                            "4,8", 32615, 49.688, -93.689, 0.01}),
     [](const ::testing::TestParamInfo<Place>& param) { return std::string(param.param.name); });
 
 }  // namespace

@@ -69,7 +69,8 @@ Tin triangulate(const std::vector<Vertex>& points, DuplicateRule rule, BuildStat
                         " distinct points are left, and a TIN needs at least three not on one line");
   }
   if (dt.dimension() < 2) {
-    throw GeometryError("all " + std::to_string(kept) + " distinct points lie on one line, so no triangle can be formed");
+    throw GeometryError("all " + std::to_string(kept) +
+                        " distinct points lie on one line, so no triangle can be formed");
   }
 
   Tin tin;
@@ -94,7 +95,8 @@ Tin triangulate(const std::vector<Vertex>& points, DuplicateRule rule, BuildStat
     };
     std::vector<Merge> merge(points.size());
     for (std::size_t i = 0; i < points.size(); ++i) {
-      if (group[i] == static_cast<std::int32_t>(i)) merge[i] = {points[i].depth, points[i].depth, 1, static_cast<std::int32_t>(i)};
+      if (group[i] == static_cast<std::int32_t>(i))
+        merge[i] = {points[i].depth, points[i].depth, 1, static_cast<std::int32_t>(i)};
     }
     std::uint64_t merged = 0;
     Delaunay::Face_handle hint;
