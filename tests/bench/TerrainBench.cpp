@@ -358,6 +358,26 @@ void BM_Triangulate(benchmark::State& state) {
   countFaults(state, faults0);
 }
 
+//! The same, with 10 soundings that repeat a position (overlapping lines, a chart sounding on a
+//! contour): real surveys often have a few, and the merge must not cost a second triangulation.
+void BM_TriangulateWithRepeats(benchmark::State& state) {
+  std::vector<Vertex> points = g->local;
+  for (std::size_t k = 0; k < 10; ++k) {
+    Vertex v = g->local[k * (g->local.size() / 10)];
+    v.depth += 0.1;
+    points.push_back(v);
+  }
+  const double faults0 = pageFaults();
+  afm::terrain::BuildStats stats;
+  for (auto _ : state) {
+    Tin tin = afm::terrain::triangulate(points, afm::terrain::DuplicateRule::Shoalest, &stats);
+    benchmark::DoNotOptimize(tin.triangles.data());
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(points.size()));
+  state.counters["merged"] = static_cast<double>(stats.mergedDuplicates);
+  countFaults(state, faults0);
+}
+
 void BM_WriteTin(benchmark::State& state) {
   const fs::path out = g->dir / "bench-1m-write.afmtin";
   const double faults0 = pageFaults();
@@ -548,6 +568,11 @@ void registerBenchmarks() {
       ->Repetitions(reps)
       ->DisplayAggregatesOnly();
   benchmark::RegisterBenchmark("Import/Triangulate1M", BM_Triangulate)
+      ->Unit(kMillisecond)
+      ->Iterations(1)
+      ->Repetitions(reps)
+      ->DisplayAggregatesOnly();
+  benchmark::RegisterBenchmark("Import/Triangulate1MWithRepeats", BM_TriangulateWithRepeats)
       ->Unit(kMillisecond)
       ->Iterations(1)
       ->Repetitions(reps)
