@@ -24,12 +24,12 @@ std::vector<unsigned char> truthOf(std::initializer_list<Cell> cells) {
 
 TEST(Metrics, CountsRecallPrecisionTimeOnTargetAndHits) {
   GridMaps maps(kGrid);
-  maps.addFeature({0, 0}, 50, 30);   // true, found at 30 s
-  maps.addFeature({1, 1}, 50, 10);   // true, found at 10 s
-  maps.addFeature({3, 4}, 50, 20);   // false positive
-  maps.addFeature({0, 1}, 50, 40);   // true, found at 40 s ...
-  maps.addFeature({0, 1}, 51, 50);   // ... and again later (one hit only)
-  maps.visit({2, 3}, 5);             // visited but no feature: not mapped
+  maps.addFeature({0, 0}, 50, 30);  // true, found at 30 s
+  maps.addFeature({1, 1}, 50, 10);  // true, found at 10 s
+  maps.addFeature({3, 4}, 50, 20);  // false positive
+  maps.addFeature({0, 1}, 50, 40);  // true, found at 40 s ...
+  maps.addFeature({0, 1}, 51, 50);  // ... and again later (one hit only)
+  maps.visit({2, 3}, 5);            // visited but no feature: not mapped
   MetricsInput in;
   in.maps = &maps;
   in.truth = truthOf({{0, 0}, {0, 1}, {1, 1}, {2, 3}});

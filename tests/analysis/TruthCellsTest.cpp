@@ -20,7 +20,9 @@ using mapping::GridSpec;
 
 // --- the cone: depth 60 − 2·r around the origin (deepest in the middle), r ≤ 10 m --------
 constexpr double kConeRadius = 10.0;
-double coneDepth(double r) { return 60.0 - 2.0 * r; }
+double coneDepth(double r) {
+  return 60.0 - 2.0 * r;
+}
 
 //! Rings of radius k·0.25 m (k = 1..40) about one point per 0.2 m, plus the apex: every vertex
 //! lies exactly on the cone, so the TIN's isobath is a fine polygon close to the circle.
@@ -230,7 +232,8 @@ TEST(PlaneTruth, ObliqueIsobathMarksAStraightConnectedRun) {
   EXPECT_GE(got.size(), static_cast<std::size_t>(kPlaneGrid.rows));
   // A straight run: sorted by row, each cell is a 4-neighbour of the next.
   std::vector<std::pair<int, int>> run(got.begin(), got.end());
-  std::sort(run.begin(), run.end(), [](auto a, auto b) { return a.first != b.first ? a.first < b.first : a.second > b.second; });
+  std::sort(run.begin(), run.end(),
+            [](auto a, auto b) { return a.first != b.first ? a.first < b.first : a.second > b.second; });
   for (std::size_t i = 1; i < run.size(); ++i) {
     EXPECT_EQ(std::abs(run[i].first - run[i - 1].first) + std::abs(run[i].second - run[i - 1].second), 1);
   }

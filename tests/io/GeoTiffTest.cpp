@@ -41,7 +41,9 @@ geo::LocalFrame utm19() {
 
 // 3 rows (south → north) × 4 columns (west → east), 2 m cells; value = 100·row + col + 0.5,
 // except the NaN at row 1, col 2.
-mapping::GridSpec smallGrid() { return {10.0, -6.0, 2.0, 3, 4}; }
+mapping::GridSpec smallGrid() {
+  return {10.0, -6.0, 2.0, 3, 4};
+}
 std::vector<double> smallValues() {
   std::vector<double> v(12);
   for (int r = 0; r < 3; ++r) {
@@ -90,10 +92,10 @@ TEST(GeoTiff, WritesGeoreferencedFloatGridNorthUp) {
 
   double gt[6];
   ASSERT_EQ(ds->GetGeoTransform(gt), CE_None);
-  EXPECT_DOUBLE_EQ(gt[0], 500000.0 - 6.0);     // west edge
+  EXPECT_DOUBLE_EQ(gt[0], 500000.0 - 6.0);  // west edge
   EXPECT_DOUBLE_EQ(gt[1], 2.0);
   EXPECT_DOUBLE_EQ(gt[2], 0.0);
-  EXPECT_DOUBLE_EQ(gt[3], 4700000.0 + 16.0);   // north edge: south 10 + 3 rows of 2 m
+  EXPECT_DOUBLE_EQ(gt[3], 4700000.0 + 16.0);  // north edge: south 10 + 3 rows of 2 m
   EXPECT_DOUBLE_EQ(gt[4], 0.0);
   EXPECT_DOUBLE_EQ(gt[5], -2.0);
 

@@ -52,12 +52,8 @@ void traverse(const mapping::GridSpec& grid, double x0, double y0, double x1, do
   constexpr double kInf = std::numeric_limits<double>::infinity();
   // Parameter t at which the line crosses the next vertical (horizontal) cell boundary, computed
   // from the unclipped start so every boundary's parameter is exact and consistent.
-  const auto nextX = [&](long long i) {
-    return dx == 0 ? kInf : (static_cast<double>(dx > 0 ? i + 1 : i) - x0) / dx;
-  };
-  const auto nextY = [&](long long i) {
-    return dy == 0 ? kInf : (static_cast<double>(dy > 0 ? i + 1 : i) - y0) / dy;
-  };
+  const auto nextX = [&](long long i) { return dx == 0 ? kInf : (static_cast<double>(dx > 0 ? i + 1 : i) - x0) / dx; };
+  const auto nextY = [&](long long i) { return dy == 0 ? kInf : (static_cast<double>(dy > 0 ? i + 1 : i) - y0) / dy; };
   double tMaxX = nextX(ix);
   double tMaxY = nextY(iy);
   const auto emit = [&] {

@@ -154,7 +154,8 @@ nlohmann::json writeRunDirectory(const fs::path& dir, const mission::Mission& mi
     std::size_t k = 0;
     long long found = 0;
     for (const auto& h : run.hits) {
-      while (k < run.truthHits.size() && run.truthHits[k][0] <= h[0]) found = static_cast<long long>(run.truthHits[k++][1]);
+      while (k < run.truthHits.size() && run.truthHits[k][0] <= h[0])
+        found = static_cast<long long>(run.truthHits[k++][1]);
       hits.num(h[0], 1).integer(static_cast<long long>(h[1])).integer(found);
       hits.end();
     }
@@ -181,7 +182,8 @@ nlohmann::json writeRunDirectory(const fs::path& dir, const mission::Mission& mi
     };
     tif("visitation", asDouble(maps.visitCounts(), false), io::RasterType::UInt16, 65535, "pings per cell");
     tif("feature", asDouble(maps.featureCounts(), false), io::RasterType::UInt16, 65535, "feature samples per cell");
-    tif("feature_depth", maps.featureMeanDepths(), io::RasterType::Float32, -9999, "mean depth of the feature samples (m)");
+    tif("feature_depth", maps.featureMeanDepths(), io::RasterType::Float32, -9999,
+        "mean depth of the feature samples (m)");
     tif("depth", maps.meanDepths(), io::RasterType::Float32, -9999, "mean filtered bottom depth (m)");
     tif("first_visit", maps.firstVisitTimes(), io::RasterType::Float32, -9999, "time of the first visit (s)");
     // The maps as plain CSV grids for now (row 0 = south); GeoTIFF export follows.

@@ -5,10 +5,10 @@
 #include <cmath>
 #include <limits>
 
-#include "afm/behavior/Basic.hpp"
-#include "afm/behavior/Patterns.hpp"
 #include "afm/analysis/Metrics.hpp"
 #include "afm/analysis/TruthCells.hpp"
+#include "afm/behavior/Basic.hpp"
+#include "afm/behavior/Patterns.hpp"
 #include "afm/behavior/TrenchFinder.hpp"
 #include "afm/core/Error.hpp"
 #include "afm/core/Numbers.hpp"

@@ -100,9 +100,9 @@ struct RunResult {
   std::vector<std::string> states;  //!< "behavior:state" names that TrackRow::state indexes
   nlohmann::json metrics;           //!< path length, duration, navigation error, pings, fixes, …
   double endTimeS = 0;
-  std::optional<mapping::GridMaps> maps;    //!< trench_finder's maps at the end of the run
-  std::vector<std::array<double, 2>> hits;  //!< (t, feature cells mapped), one point per new cell
-  std::string mapBehavior;                  //!< the behavior that kept the maps
+  std::optional<mapping::GridMaps> maps;         //!< trench_finder's maps at the end of the run
+  std::vector<std::array<double, 2>> hits;       //!< (t, feature cells mapped), one point per new cell
+  std::string mapBehavior;                       //!< the behavior that kept the maps
   std::vector<std::array<double, 2>> truthHits;  //!< (t, true feature cells found so far), judged by the simulator
 };
 
