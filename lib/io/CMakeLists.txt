@@ -2,5 +2,6 @@
 afm_module(io
   SOURCES
     src/GeoTiff.cpp
-  PUBLIC_DEPS afm::core afm::geo afm::mapping
+    src/RunDirectory.cpp
+  PUBLIC_DEPS afm::core afm::geo afm::mapping nlohmann_json::nlohmann_json
   PRIVATE_DEPS GDAL::GDAL)

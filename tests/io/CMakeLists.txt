@@ -2,4 +2,5 @@
 afm_test(afm_io_tests
   SOURCES
     GeoTiffTest.cpp
+    RunDirectoryTest.cpp
   LIBS afm::io GDAL::GDAL)

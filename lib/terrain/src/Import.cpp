@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 #include "afm/core/Memory.hpp"
 #include "afm/core/Numbers.hpp"
 
@@ -46,10 +47,11 @@ geo::Crs workingCrs(const ImportOptions& options, const std::vector<RawPoints>& 
   // Centre of the first input in longitude and latitude (GIS order after normalisation).
   std::vector<double> x = inputs.front().x;
   std::vector<double> y = inputs.front().y;
-  std::sort(x.begin(), x.end());
-  std::sort(y.begin(), y.end());
-  const double lon = x[x.size() / 2];
-  const double lat = y[y.size() / 2];
+  const auto mid = static_cast<std::ptrdiff_t>(x.size() / 2);
+  std::nth_element(x.begin(), x.begin() + mid, x.end());
+  std::nth_element(y.begin(), y.begin() + mid, y.end());
+  const double lon = x[static_cast<std::size_t>(mid)];
+  const double lat = y[static_cast<std::size_t>(mid)];
   if (std::abs(lat) > 84.0) {
     throw CrsError("the data lie at latitude " + formatDouble(lat) + ", outside the UTM zones; give --t-srs");
   }
@@ -83,32 +85,21 @@ ImportResult importTin(const ImportOptions& options) {
   }
   const geo::Crs target = workingCrs(options, inputs);
 
-  // Reproject everything into the working CRS.
-  std::vector<double> X, Y, D;
+  // Reproject each input in place, then fill the local vertices straight from it: no
+  // intermediate copy of the whole survey (fresh pages cost as much as CGAL's own work).
   std::size_t total = 0;
   for (const auto& in : inputs) total += in.x.size();
-  for (auto* v : {&X, &Y, &D}) {
-    v->reserve(total);
-    adviseHugePages(v->data(), total * sizeof(double));
-  }
+  double minX = std::numeric_limits<double>::infinity(), minY = minX;
+  double maxX = -minX, maxY = -minX;
   for (auto& in : inputs) {
     geo::Transformer tr(in.crs.horizontal(), target);
     tr.transform(in.x, in.y, in.info.value("path", std::string("an input")));
-    X.insert(X.end(), in.x.begin(), in.x.end());
-    Y.insert(Y.end(), in.y.begin(), in.y.end());
-    D.insert(D.end(), in.depth.begin(), in.depth.end());
-    in.x.clear();
-    in.x.shrink_to_fit();
-    in.y.clear();
-    in.y.shrink_to_fit();
-  }
-  double minX = std::numeric_limits<double>::infinity(), minY = minX;
-  double maxX = -minX, maxY = -minX;
-  for (std::size_t i = 0; i < X.size(); ++i) {
-    minX = std::min(minX, X[i]);
-    maxX = std::max(maxX, X[i]);
-    minY = std::min(minY, Y[i]);
-    maxY = std::max(maxY, Y[i]);
+    for (std::size_t i = 0; i < in.x.size(); ++i) {
+      minX = std::min(minX, in.x[i]);
+      maxX = std::max(maxX, in.x[i]);
+      minY = std::min(minY, in.y[i]);
+      maxY = std::max(maxY, in.y[i]);
+    }
   }
   Tin tin;
   tin.frame.crs = target;
@@ -122,23 +113,27 @@ ImportResult importTin(const ImportOptions& options) {
     tin.frame.originY = std::round((minY + maxY) / 200.0) * 100.0;
   }
   std::vector<Vertex> local;
-  resizeHuge(local, X.size());
-  for (std::size_t i = 0; i < X.size(); ++i) local[i] = {Y[i] - tin.frame.originY, X[i] - tin.frame.originX, D[i]};
-  X = {};
-  Y = {};
-  D = {};
+  resizeHuge(local, total);
+  std::size_t at = 0;
+  for (auto& in : inputs) {
+    for (std::size_t i = 0; i < in.x.size(); ++i, ++at) {
+      local[at] = {in.y[i] - tin.frame.originY, in.x[i] - tin.frame.originX, in.depth[i]};
+    }
+    in.x = {};
+    in.y = {};
+    in.depth = {};
+  }
 
   BuildStats stats;
   Tin built;
   try {
-    built = triangulate(local, options.duplicates, &stats);
+    built = triangulate(std::move(local), options.duplicates, &stats);
   } catch (const GeometryError& e) {
     // Name the inputs: "all 3 distinct points lie on one line" alone does not say of which file.
     std::string names;
     for (const auto& path : options.inputs) names += (names.empty() ? "" : ", ") + path;
     throw GeometryError("the points of " + names + " cannot be triangulated: " + e.what());
   }
-  local = {};
   tin.vertices = std::move(built.vertices);
   tin.triangles = std::move(built.triangles);
   tin.neighbors = std::move(built.neighbors);

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <utility>
 
 #include "afm/core/Error.hpp"
 
@@ -46,7 +47,7 @@ std::string toString(DuplicateRule rule) {
   return "shoalest";
 }
 
-Tin triangulate(const std::vector<Vertex>& points, DuplicateRule rule, BuildStats* stats) {
+Tin triangulate(std::vector<Vertex> points, DuplicateRule rule, BuildStats* stats) {
   if (stats != nullptr) {
     stats->inputPoints = points.size();
     stats->mergedDuplicates = 0;
@@ -76,8 +77,7 @@ Tin triangulate(const std::vector<Vertex>& points, DuplicateRule rule, BuildStat
   Tin tin;
   if (kept == points.size()) {
     // The usual case: no position repeats, the vertices are the points as given.
-    resizeHuge(tin.vertices, points.size());
-    std::copy(points.begin(), points.end(), tin.vertices.begin());
+    tin.vertices = std::move(points);
   } else {
     // Some positions repeat: find each dropped point's vertex, merge the depths there by
     // the rule, and number the kept vertices in input order.

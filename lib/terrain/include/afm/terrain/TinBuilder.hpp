@@ -27,6 +27,6 @@ struct BuildStats {
 
 //! Triangulates points given in the local frame (east, north, depth). Throws GeometryError
 //! when fewer than three distinct points remain or all of them lie on one line.
-Tin triangulate(const std::vector<Vertex>& points, DuplicateRule rule, BuildStats* stats = nullptr);
+Tin triangulate(std::vector<Vertex> points, DuplicateRule rule, BuildStats* stats = nullptr);
 
 }  // namespace afm::terrain

@@ -1,0 +1,78 @@
+#pragma once
+//! Reading back a run directory written by `afm simulate` (docs/formats.md, "Run
+//! directory"): its summary, its local frame and its CSV tables. Every product command
+//! (contour, export, plot, metrics) starts here.
+
+#include <cstddef>
+#include <filesystem>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "afm/geo/Crs.hpp"
+
+namespace afm::io {
+
+//! A CSV table read whole: one header line, then rows of the same number of fields.
+//! Numeric columns hold doubles (an empty field is NaN); the columns named as text when
+//! reading hold strings.
+class CsvTable {
+ public:
+  //! Number of data rows.
+  [[nodiscard]] std::size_t rows() const noexcept { return rows_; }
+  //! The header, in file order.
+  [[nodiscard]] const std::vector<std::string>& columns() const noexcept { return header_; }
+  [[nodiscard]] bool has(const std::string& column) const { return index_.count(column) != 0; }
+  //! A numeric column; throws afm::ParseError naming the file when it is absent.
+  [[nodiscard]] const std::vector<double>& numbers(const std::string& column) const;
+  //! A text column; throws afm::ParseError naming the file when it is absent or was not read as text.
+  [[nodiscard]] const std::vector<std::string>& text(const std::string& column) const;
+  //! The file it came from.
+  [[nodiscard]] const std::filesystem::path& path() const noexcept { return path_; }
+
+ private:
+  friend struct CsvReader;
+  std::filesystem::path path_;
+  std::vector<std::string> header_;
+  std::map<std::string, std::size_t> index_;
+  std::map<std::string, std::vector<double>> numbers_;
+  std::map<std::string, std::vector<std::string>> text_;
+  std::size_t rows_ = 0;
+};
+
+//! Reads a comma-separated table with a header line. Columns in `textColumns` are kept as
+//! strings, every other column is parsed as numbers ('.' as the decimal point whatever the
+//! locale; an empty field is NaN). Throws afm::IoError when the file cannot be read, and
+//! afm::ParseError naming file and line for a row with the wrong number of fields or a
+//! field that is not a number, or naming the column when one of `required` is missing.
+CsvTable readCsvTable(const std::filesystem::path& path, const std::set<std::string>& textColumns = {},
+                      const std::vector<std::string>& required = {});
+
+//! A run directory opened for reading: summary.json parsed, the frame rebuilt from it.
+struct RunDirectory {
+  std::filesystem::path dir;
+  nlohmann::json summary;  //!< summary.json as written
+  geo::LocalFrame frame;   //!< the map CRS and origin: X = origin.x + east, Y = origin.y + north
+  std::string missionName;
+
+  //! `dir / name`, after checking that the file exists; throws afm::IoError naming the run
+  //! directory and the file otherwise ("… has no pings.csv; is it a complete run of afm simulate?").
+  [[nodiscard]] std::filesystem::path file(const std::string& name) const;
+  //! Whether the run has maps (a trench_finder run, or maps rebuilt for it).
+  [[nodiscard]] bool hasMaps() const { return summary.contains("mapping"); }
+  //! track.csv (the `state` column as text), pings.csv (`status` as text), fixes.csv
+  //! (`kind` and `status` as text), with their documented columns required.
+  [[nodiscard]] CsvTable track() const;
+  [[nodiscard]] CsvTable pings() const;
+  [[nodiscard]] CsvTable fixes() const;
+};
+
+//! Opens `dir`. Throws afm::IoError when it is not a directory or has no summary.json,
+//! afm::ParseError naming summary.json and the key when the summary is not JSON or lacks
+//! the frame, afm::CrsError when its CRS cannot be read.
+RunDirectory openRunDirectory(const std::filesystem::path& dir);
+
+}  // namespace afm::io

@@ -1,0 +1,186 @@
+#include "afm/io/RunDirectory.hpp"
+
+#include <fstream>
+#include <sstream>
+#include <string_view>
+#include <system_error>
+
+#include "afm/core/Error.hpp"
+#include "afm/core/Numbers.hpp"
+
+namespace afm::io {
+
+namespace fs = std::filesystem;
+
+const std::vector<double>& CsvTable::numbers(const std::string& column) const {
+  const auto it = numbers_.find(column);
+  if (it == numbers_.end()) {
+    throw ParseError(path_.string() + " has no numeric column '" + column + "'");
+  }
+  return it->second;
+}
+
+const std::vector<std::string>& CsvTable::text(const std::string& column) const {
+  const auto it = text_.find(column);
+  if (it == text_.end()) throw ParseError(path_.string() + " has no text column '" + column + "'");
+  return it->second;
+}
+
+struct CsvReader {
+  static CsvTable read(const fs::path& path, const std::set<std::string>& textColumns,
+                       const std::vector<std::string>& required) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw IoError("cannot open " + path.string() + " for reading");
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    const std::string all = ss.str();
+
+    CsvTable t;
+    t.path_ = path;
+    std::size_t pos = 0;
+    std::size_t lineNo = 0;
+    auto nextLine = [&](std::string_view& line) {
+      if (pos >= all.size()) return false;
+      std::size_t end = all.find('\n', pos);
+      if (end == std::string::npos) end = all.size();
+      line = std::string_view(all).substr(pos, end - pos);
+      if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+      pos = end + 1;
+      ++lineNo;
+      return true;
+    };
+    auto split = [](std::string_view line, std::vector<std::string_view>& out) {
+      out.clear();
+      std::size_t start = 0;
+      while (true) {
+        const std::size_t comma = line.find(',', start);
+        if (comma == std::string_view::npos) {
+          out.push_back(line.substr(start));
+          return;
+        }
+        out.push_back(line.substr(start, comma - start));
+        start = comma + 1;
+      }
+    };
+
+    std::string_view line;
+    if (!nextLine(line) || trim(line).empty())
+      throw ParseError(path.string() + " is empty; it should start with a header line");
+    std::vector<std::string_view> fields;
+    split(line, fields);
+    for (std::size_t i = 0; i < fields.size(); ++i) {
+      const std::string name(trim(fields[i]));
+      t.header_.push_back(name);
+      t.index_[name] = i;
+    }
+    for (const auto& r : required) {
+      if (t.index_.count(r) == 0) {
+        throw ParseError(path.string() + ":1: the header has no column '" + r + "'");
+      }
+    }
+    const std::size_t n = t.header_.size();
+    std::vector<std::vector<double>*> num(n, nullptr);
+    std::vector<std::vector<std::string>*> txt(n, nullptr);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (textColumns.count(t.header_[i]) != 0) {
+        txt[i] = &t.text_[t.header_[i]];
+      } else {
+        num[i] = &t.numbers_[t.header_[i]];
+      }
+    }
+    while (nextLine(line)) {
+      if (line.empty()) continue;
+      split(line, fields);
+      if (fields.size() != n) {
+        throw ParseError(path.string() + ":" + std::to_string(lineNo) + ": " + std::to_string(fields.size()) +
+                         " fields, but the header names " + std::to_string(n));
+      }
+      for (std::size_t i = 0; i < n; ++i) {
+        if (txt[i] != nullptr) {
+          txt[i]->emplace_back(fields[i]);
+          continue;
+        }
+        const std::string_view f = trim(fields[i]);
+        if (f.empty()) {
+          num[i]->push_back(std::nan(""));
+          continue;
+        }
+        const auto v = parseDouble(f);
+        if (!v) {
+          throw ParseError(path.string() + ":" + std::to_string(lineNo) + ": column '" + t.header_[i] + "' is '" +
+                           std::string(f) + "', which is not a number");
+        }
+        num[i]->push_back(*v);
+      }
+      ++t.rows_;
+    }
+    return t;
+  }
+};
+
+CsvTable readCsvTable(const fs::path& path, const std::set<std::string>& textColumns,
+                      const std::vector<std::string>& required) {
+  return CsvReader::read(path, textColumns, required);
+}
+
+fs::path RunDirectory::file(const std::string& name) const {
+  const fs::path p = dir / name;
+  std::error_code ec;
+  if (!fs::is_regular_file(p, ec)) {
+    throw IoError("the run directory " + dir.string() + " has no " + name +
+                  "; give a complete run directory written by afm simulate");
+  }
+  return p;
+}
+
+CsvTable RunDirectory::track() const {
+  return readCsvTable(file("track.csv"), {"state"},
+                      {"t", "north", "east", "depth", "heading_deg", "nav_north", "nav_east", "nav_error_m",
+                       "altitude_m", "bottom_depth_m", "state"});
+}
+
+CsvTable RunDirectory::pings() const {
+  return readCsvTable(file("pings.csv"), {"status"},
+                      {"t", "north", "east", "nav_north", "nav_east", "depth", "status", "slant_range_m",
+                       "bottom_depth_m", "filtered_depth_m"});
+}
+
+CsvTable RunDirectory::fixes() const {
+  return readCsvTable(file("fixes.csv"), {"kind", "status"},
+                      {"t", "kind", "status", "north", "east", "true_north", "true_east", "error_m"});
+}
+
+RunDirectory openRunDirectory(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) {
+    throw IoError(dir.string() + " is not a directory; give a run directory written by afm simulate");
+  }
+  RunDirectory run;
+  run.dir = dir;
+  const fs::path summaryPath = run.file("summary.json");
+  std::ifstream in(summaryPath, std::ios::binary);
+  if (!in) throw IoError("cannot open " + summaryPath.string() + " for reading");
+  try {
+    run.summary = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw ParseError(summaryPath.string() + " is not valid JSON (" + e.what() + ")");
+  }
+  const auto& s = run.summary;
+  if (!s.is_object() || !s.contains("frame") || !s["frame"].contains("origin") || !s["frame"].contains("crs_wkt") ||
+      !s["frame"]["origin"].contains("x") || !s["frame"]["origin"].contains("y") ||
+      !s["frame"]["origin"]["x"].is_number() || !s["frame"]["origin"]["y"].is_number() ||
+      !s["frame"]["crs_wkt"].is_string()) {
+    throw ParseError(summaryPath.string() + " has no frame with crs_wkt and origin x, y");
+  }
+  const std::string wkt = s["frame"]["crs_wkt"].get<std::string>();
+  if (!wkt.empty()) run.frame.crs = geo::Crs::fromWkt(wkt, summaryPath.string());
+  run.frame.originX = s["frame"]["origin"]["x"].get<double>();
+  run.frame.originY = s["frame"]["origin"]["y"].get<double>();
+  if (s.contains("mission") && s["mission"].is_object() && s["mission"].contains("name") &&
+      s["mission"]["name"].is_string()) {
+    run.missionName = s["mission"]["name"].get<std::string>();
+  }
+  return run;
+}
+
+}  // namespace afm::io
