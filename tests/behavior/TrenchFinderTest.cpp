@@ -2,7 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
+#include <string>
+
+#include "afm/core/Units.hpp"
 
 namespace afm::behavior {
 namespace {
@@ -21,27 +26,40 @@ TEST(TrenchFinder, DefaultSearchStartIsThatOfFigure3_21) {
 
 //! Drives the behavior with a kinematic vehicle over an analytic bottom whose 7 m contour
 //! is the line east = 505 (deeper to the east), through the middle of column 20, pinging at every step.
+//! With maxTurnRadPerStep set, the heading turns at most that much a step (a vehicle with
+//! a turning circle); otherwise it follows the request at once. `depthAt` replaces the plane.
 struct Sortie {
   TrenchFinder tf;
   double north, east, heading = 0;
   std::vector<Event> events;
+  double maxTurnRadPerStep = 10;
+  std::function<double(double, double)> depthAt = [](double, double e) { return 7.0 + (e - 505.0) * 0.05; };
+  double t = 0;
   Sortie(TrenchFinderParams p, double n, double e) : tf(2, std::move(p), RandomStream(3)), north(n), east(e) {}
   void fly(int steps) {
     for (int k = 0; k < steps; ++k) {
       Perception pr;
-      pr.timeS = k * 0.2;
+      pr.timeS = t;
       pr.north = north;
       pr.east = east;
       pr.headingRad = heading;
       pr.newPing = true;
-      const double depth = 7.0 + (east - 505.0) * 0.05;
+      const double depth = depthAt(north, east);
       pr.bottomDepthM = depth;
       pr.rawBottomDepthM = depth;
       const Request r = tf.step(pr, events);
-      if (r.headingRad) heading = *r.headingRad;
+      if (r.headingRad) {
+        const double turn = std::remainder(*r.headingRad - heading, 2 * kPi);
+        heading += std::clamp(turn, -maxTurnRadPerStep, maxTurnRadPerStep);
+      }
       north += 0.28 * std::cos(heading);  // 1.4 m/s at 5 Hz
       east += 0.28 * std::sin(heading);
+      t += 0.2;
     }
+  }
+  [[nodiscard]] bool saw(const std::string& text) const {
+    return std::any_of(events.begin(), events.end(),
+                       [&](const Event& e) { return e.detail.find(text) != std::string::npos; });
   }
 };
 
@@ -56,8 +74,10 @@ TrenchFinderParams contourParams() {
   return p;
 }
 
-TEST(TrenchFinder, FindsAndFollowsAStraightContour) {
-  Sortie run(contourParams(), 200, 350);
+TEST(TrenchFinder, FindsAndFollowsAStraightContourCellByCell) {
+  TrenchFinderParams params = contourParams();
+  params.contourTracking = false;  // the thesis' follow: candidate cells one by one
+  Sortie run(params, 200, 350);
   run.fly(20000);  // 4000 s
   const auto& maps = run.tf.maps();
   // Every feature cell lies in the contour's column (east 500-510) or, for crossings
@@ -85,6 +105,66 @@ TEST(TrenchFinder, FindsAndFollowsAStraightContour) {
   EXPECT_TRUE(followed);
   EXPECT_TRUE(waypoint);
   EXPECT_FALSE(run.tf.hits().empty());
+}
+
+TEST(TrenchFinder, TracksAStraightContourThroughEveryCellItCrosses) {
+  // A vehicle that turns at 7°/s (a 11 m turning circle at 1.4 m/s) crossing back and
+  // forth: the crossings and the chords between them mark every row of column 20 and
+  // nothing else (the chords stay within the buffer of the line, well inside the column).
+  Sortie run(contourParams(), 200, 350);
+  run.maxTurnRadPerStep = degToRad(1.4);
+  run.fly(10000);  // 2000 s
+  const auto& maps = run.tf.maps();
+  int rowsFound = 0;
+  for (int r = 0; r < maps.spec().rows; ++r) {
+    for (int c = 0; c < maps.spec().cols; ++c) {
+      if (maps.isFeature({r, c})) {
+        EXPECT_EQ(c, 20) << "feature cell at row " << r << ", column " << c;
+      }
+    }
+    rowsFound += maps.isFeature({r, 20}) ? 1 : 0;
+  }
+  EXPECT_EQ(rowsFound, 40);
+  EXPECT_TRUE(run.saw("tracking the contour from"));
+  // The line leaves the zone at both ends: the run reaches one edge, goes back to where it
+  // began and follows the line the other way.
+  EXPECT_TRUE(run.saw("to follow the contour the other way"));
+}
+
+TEST(TrenchFinder, StopsTrackingAClosedContourOnceAroundAndSeeksElsewhere) {
+  // A pit: depth 7 m on the circle of radius 80 m about (200, 500), deeper inside.
+  TrenchFinderParams params = contourParams();
+  params.searchStart = Point2{200, 560};
+  Sortie run(params, 200, 640);
+  run.maxTurnRadPerStep = degToRad(1.4);
+  run.depthAt = [](double n, double e) { return 7.0 - 0.05 * (std::hypot(n - 200, e - 500) - 80); };
+  run.fly(15000);  // 3000 s
+  const auto& maps = run.tf.maps();
+  int onCircle = 0, found = 0, offCircle = 0;
+  for (int r = 0; r < maps.spec().rows; ++r) {
+    for (int c = 0; c < maps.spec().cols; ++c) {
+      // The cell's nearest and farthest points from the centre bracket the radius when the circle crosses it.
+      const double s0 = r * 10.0, w0 = 300 + c * 10.0;
+      const double dn = std::max({s0 - 200, 0.0, 200 - (s0 + 10)}), de = std::max({w0 - 500, 0.0, 500 - (w0 + 10)});
+      const double nearest = std::hypot(dn, de);
+      const double farthest = std::hypot(std::max(std::abs(s0 - 200), std::abs(s0 + 10 - 200)),
+                                         std::max(std::abs(w0 - 500), std::abs(w0 + 10 - 500)));
+      const bool crossed = nearest < 80 && farthest > 80;
+      onCircle += crossed ? 1 : 0;
+      if (!maps.isFeature({r, c})) continue;
+      if (crossed) {
+        ++found;
+      } else {
+        // A cell the circle misses is marked only within the chord buffer (1 m) of it.
+        EXPECT_LT(std::min(std::abs(nearest - 80), std::abs(farthest - 80)), 1.0) << "row " << r << ", col " << c;
+        ++offCircle;
+      }
+    }
+  }
+  EXPECT_GE(found, onCircle * 95 / 100) << found << " of " << onCircle;
+  EXPECT_LE(offCircle, onCircle / 3);
+  EXPECT_TRUE(run.saw("the contour ahead is mapped already"));
+  EXPECT_TRUE(run.saw("to the largest unmapped region"));
 }
 
 TEST(TrenchFinder, StartsByTransitToTheSearchStart) {

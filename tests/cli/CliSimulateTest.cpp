@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
 
 #include "CliTestUtil.hpp"
 
@@ -157,6 +159,24 @@ TEST_F(CliSimulate, TheAppendixAScriptRunsAsPrinted) {
   const std::string events = slurp(dir_ / "run_tf" / "events.jsonl");
   EXPECT_NE(events.find("delay -> transit: to the search start (700.0, 800.0)"), std::string::npos);
   EXPECT_NE(events.find("\"kind\":\"state\""), std::string::npos);
+
+  // The acceptance figure of the appendix A experiment: at least 95 % of the true 7 m
+  // contour cells of the zone found within 6 h of mission time (hits.csv: t,
+  // feature_cells, true_cells_found), and most mapped cells true ones.
+  const auto& feature = j["metrics"]["feature"];
+  const int trueCells = feature["true_cells"].get<int>();
+  EXPECT_GT(trueCells, 400);
+  std::istringstream hits(slurp(dir_ / "run_tf" / "hits.csv"));
+  std::string line;
+  std::getline(hits, line);
+  ASSERT_EQ(line, "t,feature_cells,true_cells_found");
+  int foundBy6h = 0;
+  while (std::getline(hits, line)) {
+    const auto c1 = line.find(','), c2 = line.rfind(',');
+    if (std::stod(line.substr(0, c1)) <= 6 * 3600.0) foundBy6h = std::stoi(line.substr(c2 + 1));
+  }
+  EXPECT_GE(foundBy6h, trueCells * 95 / 100) << foundBy6h << " of " << trueCells;
+  EXPECT_GT(feature["precision"].get<double>(), 0.8);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "afm/behavior/Basic.hpp"
 #include "afm/core/Numbers.hpp"
@@ -82,14 +83,31 @@ void TrenchFinder::updateMaps(const Perception& p, bool& newFeatureCell, bool& f
     maps_.visit(*cell, p.timeS);
     candidates_.onVisit(*cell);
   }
-  if (!p.rawBottomDepthM || !p.bottomDepthM) return;  // no return this ping: nothing to detect
+  if (!p.rawBottomDepthM || !p.bottomDepthM) {  // no return this ping: nothing to detect
+    prevFiltered_.reset();
+    return;
+  }
   if (cell) maps_.addDepth(*cell, *p.bottomDepthM);
+  {
+    const double thr = p_.detect.threshM, d = *p.bottomDepthM;
+    if (prevFiltered_ && (*prevFiltered_ - thr) * (d - thr) < 0) {
+      const double f = (thr - *prevFiltered_) / (d - *prevFiltered_);
+      newEdgel_ =
+          Edgel{prevN_ + f * (p.north - prevN_), prevE_ + f * (p.east - prevE_), p.timeS, d > thr, p.headingRad};
+    }
+    if (prevFiltered_) trend_ = d - *prevFiltered_;
+    prevFiltered_ = d;
+    prevN_ = p.north;
+    prevE_ = p.east;
+  }
   featureSample = detector_.update(p.north, p.east, *p.bottomDepthM);
   if (featureSample && cell && p_.zone.contains(p.north, p.east)) {
     const bool known = maps_.isFeature(*cell);
     maps_.addFeature(*cell, *p.bottomDepthM, p.timeS);
     if (!known) {
-      candidates_.onFeature(*cell);
+      // While tracking, the crossings themselves lead along the contour: the cells around
+      // them become candidates only where a run ends without closing on mapped cells.
+      if (!(state_ == TfState::Follow && tracks())) candidates_.onFeature(*cell);
       hits_.push_back({p.timeS, static_cast<double>(maps_.featureCellCount())});
       newFeatureCell = true;
     }
@@ -101,15 +119,19 @@ void TrenchFinder::startSearch(Point2 centre, double radiusM, double t, std::vec
   pattern_.reset();
   reactive_.reset();
   const std::string& m = p_.searchMode;
+  // The first search uses the mission's interval; the searches of unmapped regions for new
+  // features use the (coarser) seek spacing, as lane or lap spacing.
+  double interval = p_.searchIntervalM;
+  if (seeking_) interval = m == "spiral" ? p_.seekSpacingM / (2 * kPi) : p_.seekSpacingM;
   Path path;
   if (m == "spiral") {
-    path = spiralPath(centre, p_.searchIntervalM, radiusM);
+    path = spiralPath(centre, interval, radiusM);
   } else if (m == "lawnmower") {
     const Zone box{std::max(p_.zone.south, centre.north - radiusM), std::min(p_.zone.north, centre.north + radiusM),
                    std::max(p_.zone.west, centre.east - radiusM), std::min(p_.zone.east, centre.east + radiusM)};
-    path = lawnmowerPath(box, p_.searchIntervalM, 0, centre);
+    path = lawnmowerPath(box, interval, 0, centre);
   } else if (m == "box") {
-    path = expandingBoxPath(centre, p_.searchIntervalM, radiusM);
+    path = expandingBoxPath(centre, interval, radiusM);
   } else if (m == "wagon_wheel") {
     path = wagonWheelPath(centre, radiusM, 8);
   }
@@ -122,7 +144,8 @@ void TrenchFinder::startSearch(Point2 centre, double radiusM, double t, std::vec
   }
   searchRadius_ = radiusM;
   enter(TfState::Search, t,
-        why + "; " + m + " search about " + at(centre.north, centre.east) + " out to " + formatFixed(radiusM, 0) + " m",
+        why + "; " + m + " search at " + formatFixed(m == "spiral" ? 2 * kPi * interval : interval, 1) +
+            " m spacing about " + at(centre.north, centre.east) + " out to " + formatFixed(radiusM, 0) + " m",
         events);
 }
 
@@ -136,6 +159,7 @@ void TrenchFinder::seekNewFeatures(const Perception& p, std::vector<Event>& even
     return;
   }
   searched_.push_back(circle->cell);
+  seeking_ = true;
   transitTarget_ = {circle->north, circle->east};
   searchRadius_ = circle->radiusM;
   target_.reset();
@@ -160,13 +184,217 @@ bool TrenchFinder::chooseWaypoint(const Perception& p, std::vector<Event>& event
   return true;
 }
 
+bool TrenchFinder::tracks() const {
+  const auto type = p_.detect.type;
+  return p_.contourTracking && p_.detect.follow == mapping::FollowMode::Contour &&
+         (type == mapping::DetectType::Contour || type == mapping::DetectType::ContourOrSlope);
+}
+
+void TrenchFinder::rememberReverse() {
+  // The way the run left its start: from its first crossing to the first one three cells
+  // on (the first few crossings may loop while the vehicle turns onto the contour).
+  if (run_.empty()) return;
+  const Edgel& e0 = run_.front();
+  const Edgel* far = &run_.back();
+  for (const Edgel& e : run_) {
+    if (std::hypot(e.north - e0.north, e.east - e0.east) >= 3 * p_.cellM) {
+      far = &e;
+      break;
+    }
+  }
+  const double dn = far->north - e0.north, de = far->east - e0.east, len = std::hypot(dn, de);
+  const Point2 t = len > 0 ? Point2{dn / len, de / len} : tangent_;
+  reverseTangent_ = Point2{-t.north, -t.east};
+  reverseOrient_ = -orient_;
+}
+
+void TrenchFinder::startTrack(const Perception& p, std::vector<Event>& events, const std::string& why, bool reversed) {
+  run_.clear();
+  runCells_.clear();
+  knownStreak_ = 0;
+  runNewCells_ = 0;
+  sinceEdgelM_ = 0;
+  haveTangent_ = false;
+  runReversed_ = reversed;
+  if (reversed) {
+    // Resume along the known contour, the other way: no crossing yet, the sense known.
+    tangent_ = reverseTangent_;
+    orient_ = reverseOrient_;
+    haveTangent_ = true;
+    events.push_back({p.timeS, name(), "track",
+                      why + "; tracking the contour from " + at(p.north, p.east) + " towards bearing " +
+                          formatFixed(radToDeg(wrapTwoPi(std::atan2(tangent_.east, tangent_.north))), 0) +
+                          "°, the deep side on the " + (orient_ > 0 ? "right" : "left")});
+    return;
+  }
+  // Without a crossing at this ping (a depth inside the dead band), the depth's trend
+  // tells which side lies ahead.
+  const Edgel e0 = newEdgel_.value_or(Edgel{p.north, p.east, p.timeS, trend_ > 0, p.headingRad});
+  run_.push_back(e0);
+  // The contour runs across the track. Of its two directions, take the one whose next
+  // cells are not mapped yet (the deep side to the right when both are new).
+  const double deepDir = e0.toDeep ? p.headingRad : p.headingRad + kPi;
+  double best = std::numeric_limits<double>::infinity();
+  for (int o : {1, -1}) {
+    const double dir = deepDir - o * kPi / 2;
+    const Point2 t{std::cos(dir), std::sin(dir)};
+    double score = 0;
+    for (int k = 1; k <= 3; ++k) {
+      const auto c = maps_.spec().cellAt(e0.north + k * p_.cellM * t.north, e0.east + k * p_.cellM * t.east);
+      if (!c || !p_.zone.contains(e0.north + k * p_.cellM * t.north, e0.east + k * p_.cellM * t.east)) {
+        score += 3;
+      } else if (maps_.isFeature(*c)) {
+        score += 2;
+      } else if (maps_.visited(*c)) {
+        score += 1;
+      }
+    }
+    if (score < best) {
+      best = score;
+      orient_ = o;
+      tangent_ = t;
+    }
+  }
+  events.push_back({p.timeS, name(), "track",
+                    why + "; tracking the contour from " + at(e0.north, e0.east) + " towards bearing " +
+                        formatFixed(radToDeg(wrapTwoPi(std::atan2(tangent_.east, tangent_.north))), 0) +
+                        "°, the deep side on the " + (orient_ > 0 ? "right" : "left")});
+}
+
+void TrenchFinder::endTrack(const Perception& p, std::vector<Event>& events, const std::string& why, bool reverse,
+                            bool closed) {
+  if (reverse && !run_.empty() && !runReversed_) {
+    const Edgel& first = run_.front();
+    if (std::hypot(first.north - p.north, first.east - p.east) > 3 * p_.cellM)
+      reverseTo_ = Point2{first.north, first.east};
+  }
+  if (!closed) {
+    for (std::size_t k = runCells_.size() > 2 ? runCells_.size() - 2 : 0; k < runCells_.size(); ++k)
+      candidates_.onFeature(runCells_[k]);
+    if (runCells_.empty() && reverseCell_) candidates_.onFeature(*reverseCell_);
+    reverseCell_.reset();
+    if (!runCells_.empty()) reverseCell_ = runCells_.front();
+  }
+  events.push_back({p.timeS, name(), "track_end",
+                    why + " after " + std::to_string(run_.size()) + " crossings and " + std::to_string(runNewCells_) +
+                        " new feature cells"});
+  run_.clear();
+  if (reverseTo_) {
+    transitTarget_ = *reverseTo_;
+    enter(TfState::Transit, p.timeS,
+          why + "; to " + at(reverseTo_->north, reverseTo_->east) + ", where the run began, to follow the other way",
+          events);
+  } else if (!candidates_.empty() && chooseWaypoint(p, events)) {
+    enter(TfState::Waypoint, p.timeS, why + "; " + std::to_string(candidates_.size()) + " candidates", events);
+  } else {
+    seekNewFeatures(p, events);
+  }
+}
+
+void TrenchFinder::markBetween(const Edgel& a, const Edgel& b, double t) {
+  // Between two successive crossings the vehicle stayed on one side, so the contour joins
+  // them: the cells along the chord are feature cells too (at the contour's depth), and
+  // so are the cells the chord passes within chordBufferM of (the contour bends off the
+  // chord). Only for crossings close together, where the chord stays near the contour.
+  const double len = std::hypot(b.north - a.north, b.east - a.east);
+  if (len > p_.maxChordCells * p_.cellM) return;
+  const double buf = p_.chordBufferM;
+  const int steps = std::max(1, static_cast<int>(std::ceil(4 * len / p_.cellM)));
+  auto mark = [&](double n, double e) {
+    const auto c = maps_.spec().cellAt(n, e);
+    if (!c || !p_.zone.contains(n, e) || maps_.isFeature(*c)) return;
+    maps_.addFeature(*c, p_.detect.threshM, t);
+    hits_.push_back({t, static_cast<double>(maps_.featureCellCount())});
+    ++runNewCells_;
+    runCells_.push_back(*c);
+  };
+  const double un = len > 0 ? (b.north - a.north) / len : 0, ue = len > 0 ? (b.east - a.east) / len : 0;
+  for (int k = 0; k <= steps; ++k) {
+    const double f = static_cast<double>(k) / steps;
+    const double n = a.north + f * (b.north - a.north), e = a.east + f * (b.east - a.east);
+    mark(n, e);
+    if (buf > 0) {
+      mark(n + buf * ue, e - buf * un);
+      mark(n - buf * ue, e + buf * un);
+    }
+  }
+}
+
+Request TrenchFinder::trackStep(const Perception& p, std::vector<Event>& events, bool newFeatureCell) {
+  Request r;
+  const double cell = p_.cellM;
+  if (newFeatureCell) {
+    ++runNewCells_;
+    if (const auto c = maps_.spec().cellAt(p.north, p.east)) runCells_.push_back(*c);
+  }
+  if (newEdgel_ && !(run_.size() == 1 && run_.back().t == newEdgel_->t)) {
+    const Edgel e = *newEdgel_;
+    if (!run_.empty()) markBetween(run_.back(), e, p.timeS);
+    run_.push_back(e);
+    sinceEdgelM_ = 0;
+    const auto c = maps_.spec().cellAt(e.north, e.east);
+    const bool old = c && maps_.isFeature(*c) && maps_.firstFeatureS(*c) < p.timeS - 120.0;
+    knownStreak_ = old ? knownStreak_ + 1 : 0;
+    // The tangent: from the latest earlier edgel at least half a cell away to this one.
+    haveTangent_ = false;
+    for (auto it = run_.rbegin() + 1; it != run_.rend(); ++it) {
+      const double dn = e.north - it->north, de = e.east - it->east;
+      const double len = std::hypot(dn, de);
+      if (len >= 0.5 * cell) {
+        tangent_ = {dn / len, de / len};
+        // The tangent's sense is the way the crossings progress; the crossing's heading
+        // tells on which side of it the deep water lies (this crossing went into it, or
+        // out of it). Both measured, so the steering agrees with the vehicle's motion.
+        const double right = std::atan2(tangent_.east, tangent_.north) + kPi / 2;
+        orient_ = std::cos(e.headingRad - right) * (e.toDeep ? 1 : -1) >= 0 ? 1 : -1;
+        haveTangent_ = true;
+        break;
+      }
+    }
+  }
+  if (knownStreak_ >= 4) {
+    endTrack(p, events, "the contour ahead is mapped already", false, true);
+    return r;
+  }
+  if (sinceEdgelM_ > 6 * cell) {
+    endTrack(p, events, "lost the contour (no crossing for " + formatFixed(sinceEdgelM_, 0) + " m)", false, false);
+    return r;
+  }
+  // Cross back towards the side the vehicle is not on. With a tangent from the last
+  // crossings: at the tracking angle off it. Without one (the first crossing, or a
+  // crossing overdue): turn steadily towards the other side, which meets the contour
+  // again within a turning circle.
+  const bool deep = p.bottomDepthM.value_or(p_.detect.threshM) > p_.detect.threshM;
+  const double toward = orient_ * (deep ? -1.0 : 1.0);  // +1: turn right (clockwise)
+  if (haveTangent_ && sinceEdgelM_ <= 3 * cell) {
+    r.headingRad = wrapTwoPi(std::atan2(tangent_.east, tangent_.north) + toward * p_.trackAngleRad);
+  } else {
+    r.headingRad = wrapTwoPi(p.headingRad + toward * degToRad(40.0));
+  }
+  return r;
+}
+
 Request TrenchFinder::step(const Perception& p, std::vector<Event>& events) {
   bool newFeatureCell = false, featureSample = false;
+  newEdgel_.reset();
   if (p.newPing) updateMaps(p, newFeatureCell, featureSample);
+  sinceEdgelM_ += std::hypot(p.north - lastN_, p.east - lastE_);
+  lastN_ = p.north;
+  lastE_ = p.east;
   const bool inside = p_.zone.contains(p.north, p.east);
   const double t = p.timeS;
 
   if ((state_ == TfState::Follow || state_ == TfState::Waypoint || state_ == TfState::Search) && !inside) {
+    if (state_ == TfState::Follow && tracks() && !run_.empty() && !runReversed_) {
+      // The contour runs out of the zone: follow it the other way from where this run began.
+      const Edgel& first = run_.front();
+      if (std::hypot(first.north - p.north, first.east - p.east) > 3 * p_.cellM) {
+        reverseTo_ = Point2{first.north, first.east};
+        rememberReverse();
+      }
+      if (!runCells_.empty()) reverseCell_ = runCells_.front();
+      run_.clear();
+    }
     beforeBoundary_ = state_;
     enter(TfState::Boundary, t, "left the zone at " + at(p.north, p.east), events);
   }
@@ -190,15 +418,29 @@ Request TrenchFinder::step(const Perception& p, std::vector<Event>& events) {
       break;
     }
     case TfState::Transit: {
-      if (featureSample && inside) {
+      if (tracks() ? (newFeatureCell && inside) : (featureSample && inside)) {
         followHeading_ = p.headingRad;
         followMisses_ = 0;
         enter(TfState::Follow, t, "feature detected in transit at " + at(p.north, p.east), events);
+        if (tracks()) {
+          reverseTo_.reset();
+          startTrack(p, events, "feature detected in transit");
+          r = trackStep(p, events, newFeatureCell);
+        }
         break;
       }
       if (std::hypot(transitTarget_.north - p.north, transitTarget_.east - p.east) <
           std::max(p_.cellM, p_.lookaheadM)) {
-        startSearch(transitTarget_, searchRadius_, t, events, "arrived");
+        if (reverseTo_) {
+          // Back where the last run began: track from here the other way.
+          reverseTo_.reset();
+          enter(TfState::Follow, t, "back at the start of the last run", events);
+          startTrack(p, events, "back at the start of the last run", true);
+          r = trackStep(p, events, newFeatureCell);
+          break;
+        }
+        startSearch(transitTarget_, seeking_ ? searchRadius_ * p_.seekRadiusFraction : searchRadius_, t, events,
+                    "arrived");
         break;
       }
       r.headingRad = bearing(p.north, p.east, transitTarget_.north, transitTarget_.east);
@@ -218,10 +460,14 @@ Request TrenchFinder::step(const Perception& p, std::vector<Event>& events) {
       break;
     }
     case TfState::Search: {
-      if (featureSample) {
+      if (tracks() ? newFeatureCell : featureSample) {
         followHeading_ = p.headingRad;
         followMisses_ = 0;
         enter(TfState::Follow, t, "feature detected at " + at(p.north, p.east), events);
+        if (tracks()) {
+          startTrack(p, events, "feature detected in the search");
+          r = trackStep(p, events, newFeatureCell);
+        }
         break;
       }
       if (!candidates_.empty() && chooseWaypoint(p, events)) {
@@ -243,6 +489,10 @@ Request TrenchFinder::step(const Perception& p, std::vector<Event>& events) {
       break;
     }
     case TfState::Follow: {
+      if (tracks()) {
+        r = trackStep(p, events, newFeatureCell);
+        break;
+      }
       // Hold course until the feature is passed (three pings without a feature sample).
       followMisses_ = featureSample ? 0 : followMisses_ + (p.newPing ? 1 : 0);
       if (followMisses_ >= 3) {
@@ -262,6 +512,10 @@ Request TrenchFinder::step(const Perception& p, std::vector<Event>& events) {
         followMisses_ = 0;
         enter(TfState::Follow, t, "new feature cell at " + at(p.north, p.east), events);
         r.headingRad = followHeading_;
+        if (tracks()) {
+          startTrack(p, events, "new feature cell");
+          r = trackStep(p, events, newFeatureCell);
+        }
         break;
       }
       const bool stale = !target_ || !candidates_.contains(*target_) || maps_.version() != rankedVersion_;
@@ -290,6 +544,14 @@ Request TrenchFinder::step(const Perception& p, std::vector<Event>& events) {
       const Zone inner{p_.zone.south + p_.cellM, p_.zone.north - p_.cellM, p_.zone.west + p_.cellM,
                        p_.zone.east - p_.cellM};
       if (inner.contains(p.north, p.east)) {
+        if (reverseTo_) {
+          transitTarget_ = *reverseTo_;
+          enter(TfState::Transit, t,
+                "back inside the zone; to " + at(reverseTo_->north, reverseTo_->east) +
+                    ", where the last run began, to follow the contour the other way",
+                events);
+          break;
+        }
         if (!candidates_.empty() && chooseWaypoint(p, events)) {
           enter(TfState::Waypoint, t, "back inside the zone", events);
         } else if (beforeBoundary_ == TfState::Search && (pattern_ || reactive_)) {

@@ -246,6 +246,18 @@ constexpr std::array kTrenchFinderArgs = {
     K{"trap_time", "s", R, 60, 0, 1e6, true,
       "a waypoint not approached by 1 m for this long is dropped (trapping, figure 3-16)"},
     K{"delay", "s", R, 0, 0, 1e6, true, "wait this long after launch before starting"},
+    K{"track_buffer", "m", R, 1, 0, 100, true,
+      "contour tracking: cells within this distance of the chord between two crossings are marked too"},
+    K{"seek_spacing", "m", R, 50, 0.1, 1e5, true, "searches of unmapped regions for new features: lane or lap spacing"},
+    K{"seek_radius", "0-1", R, 0.25, 0.01, 1, true,
+      "searches of unmapped regions: the share of the region's radius searched before the next region"},
+    K{"contour_tracking", "bool", B, 1, 0, 1, true,
+      "contour modes: follow a found contour by crossing it back and forth; 0 visits candidate cells one by one, as "
+      "the thesis does"},
+    K{"track_angle", "deg", R, 45, 5, 85, true, "contour tracking: heading off the contour's tangent"},
+    K{"track_chord", "#", R, 4, 0, 100, true,
+      "contour tracking: successive crossings at most this many cells apart mark the cells between them as "
+      "feature cells (0: only the crossings' cells)"},
 };
 #undef AFM_ZONE
 

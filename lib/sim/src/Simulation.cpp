@@ -133,6 +133,12 @@ std::vector<std::unique_ptr<behavior::Behavior>> makeBehaviors(const mission::Mi
       tp.trapTimeS = b.number("trap_time");
       tp.delayS = b.number("delay");
       tp.lookaheadM = lookaheadFor(c);
+      tp.contourTracking = b.number("contour_tracking") != 0;
+      tp.trackAngleRad = degToRad(b.number("track_angle"));
+      tp.maxChordCells = b.number("track_chord");
+      tp.chordBufferM = b.number("track_buffer");
+      tp.seekSpacingM = b.number("seek_spacing");
+      tp.seekRadiusFraction = b.number("seek_radius");
       out.push_back(std::make_unique<behavior::TrenchFinder>(b.priority, std::move(tp),
                                                              RandomStream::derive(seed, "trench_finder")));
     } else {

@@ -36,6 +36,23 @@ struct TrenchFinderParams {
   double trapTimeS = 60;                  //!< no progress towards a waypoint for this long drops it
   double delayS = 0;                      //!< wait this long after launch
   double lookaheadM = 8;                  //!< carrot distance of the pattern follower
+  //! Contour modes: follow a found contour by crossing it back and forth (contour
+  //! tracking) instead of visiting candidate cells one by one; candidates are still used
+  //! to pick the contour up again. False gives the thesis' cell-by-cell follow.
+  bool contourTracking = true;
+  double trackAngleRad = 0.7853981633974483;  //!< tracking: heading off the contour's tangent (45°)
+  //! Tracking: successive crossings at most this many cells apart mark the cells along
+  //! the chord between them as feature cells; 0 marks only the cells of the crossings.
+  double maxChordCells = 4;
+  //! Tracking: cells within this distance of such a chord are marked too (the chord is
+  //! uncertain by the navigation error, and the contour bends off it); 0 marks the cells
+  //! the chord passes through only.
+  double chordBufferM = 1;
+  //! The searches of unmapped regions for new features: their lane or lap spacing, and
+  //! the share of the region's radius they cover before the next largest region is
+  //! tried (coarse to fine: a large region is crossed and sampled before it is combed).
+  double seekSpacingM = 50;
+  double seekRadiusFraction = 0.25;
 };
 
 //! The internal states of figure 3-20.
@@ -58,11 +75,23 @@ class TrenchFinder final : public Behavior {
   [[nodiscard]] const std::vector<std::array<double, 2>>& hits() const { return hits_; }
 
  private:
+  //! A crossing of the contour, at the navigated position interpolated between pings.
+  struct Edgel {
+    double north = 0, east = 0, t = 0;
+    bool toDeep = false;    //!< the crossing went from the shoal to the deep side
+    double headingRad = 0;  //!< the compass heading at the crossing
+  };
   void updateMaps(const Perception& p, bool& newFeatureCell, bool& featureSample);
   void enter(TfState s, double t, const std::string& why, std::vector<Event>& events);
   void startSearch(Point2 centre, double radiusM, double t, std::vector<Event>& events, const std::string& why);
   void seekNewFeatures(const Perception& p, std::vector<Event>& events);
   bool chooseWaypoint(const Perception& p, std::vector<Event>& events);
+  [[nodiscard]] bool tracks() const;
+  void startTrack(const Perception& p, std::vector<Event>& events, const std::string& why, bool reversed = false);
+  void rememberReverse();
+  void markBetween(const Edgel& a, const Edgel& b, double t);
+  Request trackStep(const Perception& p, std::vector<Event>& events, bool newFeatureCell);
+  void endTrack(const Perception& p, std::vector<Event>& events, const std::string& why, bool reverse, bool closed);
 
   TrenchFinderParams p_;
   RandomStream rng_;
@@ -76,6 +105,7 @@ class TrenchFinder final : public Behavior {
   Point2 transitTarget_{};
   bool transitThenSearch_ = true;
   double searchRadius_ = 0;
+  bool seeking_ = false;  // the coming search is one of an unmapped region
   std::optional<mapping::Cell> target_;
   double bestDistance_ = 0, bestTime_ = 0;
   double followHeading_ = 0;
@@ -83,6 +113,25 @@ class TrenchFinder final : public Behavior {
   std::uint64_t rankedVersion_ = ~0ULL;
   std::vector<std::array<double, 2>> hits_;
   std::vector<mapping::Cell> searched_;  // centres of finished searches, not searched again
+  // Contour tracking.
+  std::optional<double> prevFiltered_;  // the previous ping's filtered depth and position
+  double prevN_ = 0, prevE_ = 0;
+  double trend_ = 0;               // change of the filtered depth over the last ping
+  std::optional<Edgel> newEdgel_;  // an edgel found at this step
+  std::vector<Edgel> run_;         // edgels of the current tracking run
+  int orient_ = 1;                 // +1: the deep side is to the right of the tangent
+  Point2 tangent_{1, 0};           // unit vector along the contour, in the direction of progress
+  double sinceEdgelM_ = 0;         // distance run since the last edgel
+  double lastN_ = 0, lastE_ = 0;   // the position at the previous step
+  int knownStreak_ = 0;            // consecutive edgels in cells mapped some time ago
+  int runNewCells_ = 0;
+  std::vector<mapping::Cell> runCells_;  // feature cells the current run found
+  bool haveTangent_ = false;
+  Point2 reverseTangent_{1, 0};  // where reverseTo_ leads: the sense to track from there
+  int reverseOrient_ = 1;
+  bool runReversed_ = false;                  // the current run went back to follow a contour the other way
+  std::optional<mapping::Cell> reverseCell_;  // the first cell of the run reverseTo_ returns to
+  std::optional<Point2> reverseTo_;           // after the zone edge: the run's start, to follow the other way
 };
 
 }  // namespace afm::behavior
