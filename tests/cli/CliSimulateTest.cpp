@@ -145,6 +145,26 @@ TEST_F(CliSimulate, RefusesToOverwriteSomethingThatIsNotARun) {
   EXPECT_EQ(slurp(dir_ / "precious" / "keep.txt"), "mine");
 }
 
+TEST_F(CliSimulate, ALawnmowerWithADetectThresholdMapsTheFeatureAsTrenchFinderWould) {
+  std::string text = kMission;
+  const auto at = text.find("b_arg: lane_spacing(m) 10\n");
+  ASSERT_NE(at, std::string::npos);
+  text.insert(at, "b_arg: detect_thresh(m) 5\nb_arg: cell_size(m) 20\n");
+  const auto r = simulateText("lmmap", text);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["mapping"]["behavior"], "lawnmower");
+  EXPECT_EQ(j["mapping"]["cell_size_m"], 20.0);
+  EXPECT_EQ(j["mapping"]["rows"], 15);  // north 500-800 m in 20 m cells
+  EXPECT_EQ(j["mapping"]["cols"], 20);  // east 900-1300 m
+  EXPECT_GT(j["mapping"]["cells_visited"].get<int>(), 0);
+  EXPECT_EQ(j["metrics"]["feature"]["level_m"], 5.0);
+  EXPECT_GT(j["metrics"]["feature"]["true_cells"].get<int>(), 0);
+  for (const char* f : {"hits.csv", "cells.csv", "maps/visitation.tif", "maps/feature.tif", "maps/depth.tif"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir_ / "run_lmmap" / f)) << f;
+  }
+}
+
 TEST_F(CliSimulate, TheAppendixAScriptRunsAsPrinted) {
   const auto path = dataDir().parent_path() / "examples" / "thesis_appendix_a.msn";
   const auto r =

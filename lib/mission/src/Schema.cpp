@@ -168,11 +168,30 @@ constexpr std::array kLaneAxes = {
     ChoiceOption{"north_south", 1, "lanes run north-south"},
     ChoiceOption{"east_west", 2, "lanes run east-west"},
 };
+constexpr std::array kDetectTypes = {
+    ChoiceOption{"depth", 0, "bottom deeper than detect_thresh (a region)"},
+    ChoiceOption{"slope", 1, "along-track slope steeper than slope_thresh"},
+    ChoiceOption{"contour", 2, "a crossing of detect_thresh, or a depth within dead_band of it"},
+    ChoiceOption{"depth_range", 3, "bottom depth between detect_thresh and detect_thresh2"},
+    ChoiceOption{"contour_or_slope", 4, "a contour or a slope detection"},
+    ChoiceOption{"depth_and_slope", 5, "deeper than detect_thresh and steeper than slope_thresh"},
+};
+constexpr std::array kFollowModes = {
+    ChoiceOption{"contour", 0, "follow the contour"},
+    ChoiceOption{"region", 1, "map the region inside the contour"},
+    ChoiceOption{"region_outside", 2, "map the region outside the contour"},
+};
 constexpr std::array kLawnmowerArgs = {
     AFM_ZONE(kReq),
     K{"lane_spacing", "m", R, 10, 0, 1e4, true, "distance between lanes", {}, true},
     K{"lane_axis", "", C, 0, 0, 0, true, "direction of the lanes", kLaneAxes},
     K{"repeat", "bool", B, 0, 0, 1, true, "start again when the zone is covered"},
+    K{"detect_thresh", "m", R, kReq, 0, 1e4, true,
+      "when set, the run maps this feature from its pings as trench_finder would, for comparison"},
+    K{"detect_type", "int", C, 2, 0, 0, true, "mapping: what counts as a feature", kDetectTypes},
+    K{"dead_band", "m", R, 0.02, 0, 10, true, "mapping: contour dead band"},
+    K{"follow_mode", "int", C, 0, 0, 0, true, "mapping: contour or region", kFollowModes},
+    K{"cell_size", "m", R, 10, 0.1, 1e4, true, "mapping: map cell size", {}, true},
 };
 constexpr std::array kBoxArgs = {
     AFM_ZONE(kReq),
@@ -197,23 +216,10 @@ constexpr std::array kSearchModes = {
     ChoiceOption{"wagon_wheel", 3, "spokes out from the search centre"},
     ChoiceOption{"reactive", 4, "a random heading until a feature or the boundary"},
 };
-constexpr std::array kDetectTypes = {
-    ChoiceOption{"depth", 0, "bottom deeper than detect_thresh (a region)"},
-    ChoiceOption{"slope", 1, "along-track slope steeper than slope_thresh"},
-    ChoiceOption{"contour", 2, "a crossing of detect_thresh, or a depth within dead_band of it"},
-    ChoiceOption{"depth_range", 3, "bottom depth between detect_thresh and detect_thresh2"},
-    ChoiceOption{"contour_or_slope", 4, "a contour or a slope detection"},
-    ChoiceOption{"depth_and_slope", 5, "deeper than detect_thresh and steeper than slope_thresh"},
-};
 constexpr std::array kWaypointMethods = {
     ChoiceOption{"lookup", 0, "the omnidirectional lookup table (figure A-1)"},
     ChoiceOption{"directional", 1, "a heading-relative table favouring progress along the heading"},
     ChoiceOption{"cost", 2, "the cost W = alpha*d^2 + beta*|dpsi| (eq. 4.1)"},
-};
-constexpr std::array kFollowModes = {
-    ChoiceOption{"contour", 0, "follow the contour"},
-    ChoiceOption{"region", 1, "map the region inside the contour"},
-    ChoiceOption{"region_outside", 2, "map the region outside the contour"},
 };
 constexpr std::array kTrenchFinderArgs = {
     AFM_ZONE(kReq),

@@ -186,14 +186,15 @@ nlohmann::json writeRunDirectory(const fs::path& dir, const mission::Mission& mi
         "mean depth of the feature samples (m)");
     tif("depth", maps.meanDepths(), io::RasterType::Float32, -9999, "mean filtered bottom depth (m)");
     tif("first_visit", maps.firstVisitTimes(), io::RasterType::Float32, -9999, "time of the first visit (s)");
-    // The maps as plain CSV grids for now (row 0 = south); GeoTIFF export follows.
+    // Every visited or feature cell as a CSV row (row 0 = south): what afm metrics and the
+    // contour of a run read back.
     const auto& spec = run.maps->spec();
     Csv cells(
         "row,col,north,east,visits,first_visit_s,feature_count,feature_mean_depth_m,first_feature_s,mean_depth_m");
     for (int r = 0; r < spec.rows; ++r) {
       for (int c = 0; c < spec.cols; ++c) {
         const mapping::Cell cell{r, c};
-        if (run.maps->visits(cell) == 0) continue;
+        if (run.maps->visits(cell) == 0 && !run.maps->isFeature(cell)) continue;
         const auto ctr = spec.centre(cell);
         cells.integer(r).integer(c).num(ctr.north, 2).num(ctr.east, 2).integer(run.maps->visits(cell));
         cells.num(run.maps->firstVisitS(cell), 1).integer(run.maps->featureCount(cell));

@@ -1,5 +1,7 @@
 #include "afm/sim/Simulation.hpp"
 
+#include "afm/mapping/PingMapper.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -483,6 +485,32 @@ RunResult simulate(const mission::Mission& m, const terrain::TinTerrain& terrain
       break;
     }
   }
+  // A lawnmower with a detect_thresh maps the same feature from its pings, passively, so
+  // that the baseline is judged as trench_finder is.
+  std::optional<mapping::DetectParams> passiveDetect;
+  if (mapper == nullptr) {
+    for (const auto& b : m.behaviors) {
+      if (b.type != "lawnmower" || !b.has("detect_thresh")) continue;
+      mapping::DetectParams dp;
+      dp.type = mapping::parseDetectType(b.choice("detect_type"));
+      dp.threshM = b.number("detect_thresh");
+      dp.deadBandM = b.number("dead_band");
+      dp.follow = mapping::parseFollowMode(b.choice("follow_mode"));
+      const mapping::MapZone zone{b.number("south_lim"), b.number("north_lim"), b.number("west_lim"),
+                                  b.number("east_lim")};
+      std::vector<mapping::PingSample> samples;
+      samples.reserve(run.pings.size());
+      for (const auto& pr : run.pings) {
+        samples.push_back({pr.t, pr.navNorth, pr.navEast, pr.bottomDepthM, pr.filteredDepthM});
+      }
+      auto pm = mapping::mapPings(samples, zone, b.number("cell_size"), dp);
+      run.maps = std::move(pm.maps);
+      run.hits = std::move(pm.hits);
+      run.mapBehavior = b.type;
+      passiveDetect = dp;
+      break;
+    }
+  }
   const VehicleState& s = vehicle.state();
   const double finalErr = std::hypot(s.north - nav.north(), s.east - nav.east());
   // Recovery: the vehicle surfaces and takes a GPS fix, which shows how far off it was.
@@ -521,10 +549,10 @@ RunResult simulate(const mission::Mission& m, const terrain::TinTerrain& terrain
       {"groundings", {{"count", groundings}, {"time_on_bottom_s", roundDecimals(groundedTime, 3)}}},
       {"heading_control_share", control},
   };
-  if (mapper != nullptr) {
+  if (mapper != nullptr || passiveDetect) {
     // Judge the map against the truth, which only the simulator knows: the cells the true
     // isobath crosses (contour mode) or the region on its side (region modes).
-    const auto& dp = mapper->params().detect;
+    const auto& dp = mapper != nullptr ? mapper->params().detect : *passiveDetect;
     const auto mode = dp.follow == mapping::FollowMode::Region          ? analysis::TruthMode::Region
                       : dp.follow == mapping::FollowMode::RegionOutside ? analysis::TruthMode::RegionOutside
                                                                         : analysis::TruthMode::Contour;

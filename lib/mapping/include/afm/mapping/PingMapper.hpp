@@ -1,0 +1,44 @@
+#pragma once
+//! Maps built from a run's pings after the fact, the way trench_finder builds its own
+//! while it flies: for a lawnmower baseline, or any run, so that its feature map can be
+//! judged against the truth with the same detector and the same cells.
+
+#include <array>
+#include <vector>
+
+#include "afm/mapping/Detector.hpp"
+#include "afm/mapping/GridMaps.hpp"
+
+namespace afm::mapping {
+
+//! One altimeter ping as the vehicle knew it.
+struct PingSample {
+  double t = 0;      //!< time (s)
+  double north = 0;  //!< navigated position (m)
+  double east = 0;
+  double rawDepthM = 0;       //!< bottom depth of this ping alone; NaN without a return
+  double filteredDepthM = 0;  //!< filtered bottom depth after this ping; NaN before any
+};
+
+//! The zone the maps cover: south ≤ north ≤ north, west ≤ east ≤ east (m).
+struct MapZone {
+  double south = 0, north = 0, west = 0, east = 0;
+  [[nodiscard]] bool contains(double n, double e) const { return n >= south && n <= north && e >= west && e <= east; }
+};
+
+struct PingMap {
+  GridMaps maps;
+  //! (time, feature cells mapped so far), one point per new feature cell.
+  std::vector<std::array<double, 2>> hits;
+};
+
+//! Feeds the pings in order through a FeatureDetector with `detect` into maps on the grid
+//! of `zone` with cells of `cellM`, with trench_finder's rules: a ping inside the zone
+//! visits its cell; a ping with a return and a filtered depth adds that depth to its cell
+//! (inside the grid) and is a feature sample when the detector says so, which marks its
+//! cell when inside the zone; a ping without a return feeds nothing to the detector.
+//! Throws afm::SimulationError for an empty zone or a bad cell size, and what the
+//! detector throws for bad parameters.
+PingMap mapPings(const std::vector<PingSample>& pings, const MapZone& zone, double cellM, const DetectParams& detect);
+
+}  // namespace afm::mapping
