@@ -4,7 +4,8 @@ add_executable(afm
   commands/ContourCommand.cpp
   commands/ImportCommand.cpp
   commands/InfoCommand.cpp
+  commands/MetricsCommand.cpp
   commands/SimulateCommand.cpp
   commands/SynthCommand.cpp)
 target_include_directories(afm PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(afm PRIVATE afm::sim afm::terrain afm::geo afm::core CLI11::CLI11 nlohmann_json::nlohmann_json afm_warnings)
+target_link_libraries(afm PRIVATE afm::sim afm::analysis afm::io afm::terrain afm::geo afm::core CLI11::CLI11 nlohmann_json::nlohmann_json afm_warnings)

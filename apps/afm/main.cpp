@@ -11,6 +11,7 @@
 #include "commands/ContourCommand.hpp"
 #include "commands/ImportCommand.hpp"
 #include "commands/InfoCommand.hpp"
+#include "commands/MetricsCommand.hpp"
 #include "commands/SimulateCommand.hpp"
 #include "commands/SynthCommand.hpp"
 
@@ -22,6 +23,7 @@ std::vector<std::unique_ptr<afm::cli::Command>> makeCommands() {
   commands.push_back(std::make_unique<afm::cli::ImportCommand>());
   commands.push_back(std::make_unique<afm::cli::InfoCommand>());
   commands.push_back(std::make_unique<afm::cli::SimulateCommand>());
+  commands.push_back(std::make_unique<afm::cli::MetricsCommand>());
   commands.push_back(std::make_unique<afm::cli::ContourCommand>());
   commands.push_back(std::make_unique<afm::cli::SynthCommand>());
   return commands;

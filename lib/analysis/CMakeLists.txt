@@ -2,5 +2,6 @@
 afm_module(analysis
   SOURCES
     src/Metrics.cpp
+    src/RunEvaluation.cpp
     src/TruthCells.cpp
-  PUBLIC_DEPS afm::core afm::terrain afm::mapping nlohmann_json::nlohmann_json)
+  PUBLIC_DEPS afm::core afm::terrain afm::mapping afm::io afm::mission nlohmann_json::nlohmann_json)

@@ -197,6 +197,47 @@ TEST_F(CliSimulate, TheAppendixAScriptRunsAsPrinted) {
   }
   EXPECT_GE(foundBy6h, trueCells * 95 / 100) << foundBy6h << " of " << trueCells;
   EXPECT_GT(feature["precision"].get<double>(), 0.8);
+
+  // afm metrics judges the run directory after the fact to the same figures.
+  const auto m = runAfm(dir_, "tf_metrics", "metrics run_tf --truth basin.afmtin", dir_);
+  ASSERT_EQ(m.code, 0) << m.err;
+  const auto mj = nlohmann::json::parse(m.out)["metrics"];
+  EXPECT_EQ(mj["source"], "run maps");
+  for (const char* k : {"true_cells", "mapped_cells", "found", "false_positives"}) EXPECT_EQ(mj[k], feature[k]) << k;
+  EXPECT_DOUBLE_EQ(mj["recall"].get<double>(), feature["recall"].get<double>());
+  ASSERT_FALSE(mj["reached"]["0.95"].is_null());
+  EXPECT_LE(mj["reached"]["0.95"]["t_s"].get<double>(), 6 * 3600.0);
+}
+
+TEST_F(CliSimulate, MetricsMapARunWithoutMapsFromItsPingsAndCompareWithABaseline) {
+  ASSERT_EQ(runAfm(dir_, "plain", "simulate m.msn --terrain basin.afmtin -o run_plain", dir_).code, 0);
+  const auto none = runAfm(dir_, "nolevel", "metrics run_plain --truth basin.afmtin", dir_);
+  EXPECT_EQ(none.code, 2);
+  EXPECT_EQ(none.errLines().at(0),
+            "afm metrics: error: the run run_plain has no feature map of its own; give the feature's depth with "
+            "--level (for example --level 7)");
+  const auto r = runAfm(dir_, "level", "metrics run_plain --truth basin.afmtin --level 5 --cell-size-m 20", dir_);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out)["metrics"];
+  EXPECT_EQ(j["source"], "pings");
+  EXPECT_EQ(j["cell_size_m"], 20.0);
+  EXPECT_GT(j["true_cells"].get<int>(), 0);
+  EXPECT_FALSE(j.contains("hits"));
+  // The same run as its own baseline: every ratio is 1.
+  const auto b =
+      runAfm(dir_, "self",
+             "metrics run_plain --truth basin.afmtin --level 5 --cell-size-m 20 --baseline run_plain --hits", dir_);
+  ASSERT_EQ(b.code, 0) << b.err;
+  const auto bj = nlohmann::json::parse(b.out);
+  EXPECT_TRUE(bj["metrics"].contains("hits"));
+  ASSERT_GT(bj["metrics"]["found"].get<int>(), 0);  // its first 300 s cross the 5 m contour
+  EXPECT_EQ(bj["versus_baseline"]["recall_ratio"], 1.0);
+  EXPECT_EQ(bj["versus_baseline"]["path_ratio"], 1.0);
+  EXPECT_TRUE(bj["versus_baseline"]["baseline_reached"].get<bool>());
+  const auto missing = runAfm(dir_, "missing", "metrics no_such_run --truth basin.afmtin --level 5", dir_);
+  EXPECT_EQ(missing.code, 3);
+  EXPECT_EQ(missing.errLines().at(0),
+            "afm metrics: error: no_such_run is not a directory; give a run directory written by afm simulate");
 }
 
 }  // namespace

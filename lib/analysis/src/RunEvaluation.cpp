@@ -1,0 +1,215 @@
+#include "afm/analysis/RunEvaluation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "afm/analysis/Metrics.hpp"
+#include "afm/analysis/TruthCells.hpp"
+#include "afm/core/Error.hpp"
+#include "afm/core/Numbers.hpp"
+#include "afm/mapping/PingMapper.hpp"
+#include "afm/mission/Mission.hpp"
+
+namespace afm::analysis {
+namespace {
+
+double numberAt(const nlohmann::json& j, const char* key, const std::string& where) {
+  if (!j.contains(key) || !j[key].is_number()) {
+    throw ParseError(where + " has no number '" + key + "'");
+  }
+  return j[key].get<double>();
+}
+
+//! The run's own maps, rebuilt from cells.csv on the grid of summary.json's mapping block.
+mapping::GridMaps mapsFromCells(const io::RunDirectory& run) {
+  const auto& m = run.summary["mapping"];
+  const std::string where = (run.dir / "summary.json").string() + " (mapping)";
+  mapping::GridSpec spec;
+  spec.cellM = numberAt(m, "cell_size_m", where);
+  spec.rows = static_cast<int>(numberAt(m, "rows", where));
+  spec.cols = static_cast<int>(numberAt(m, "cols", where));
+  spec.southM = numberAt(m, "south_m", where);
+  spec.westM = numberAt(m, "west_m", where);
+  mapping::GridMaps maps(spec);
+  const io::CsvTable cells = io::readCsvTable(
+      run.file("cells.csv"), {},
+      {"row", "col", "visits", "first_visit_s", "feature_count", "feature_mean_depth_m", "first_feature_s"});
+  const auto& row = cells.numbers("row");
+  const auto& col = cells.numbers("col");
+  const auto& visits = cells.numbers("visits");
+  const auto& firstVisit = cells.numbers("first_visit_s");
+  const auto& features = cells.numbers("feature_count");
+  const auto& featureDepth = cells.numbers("feature_mean_depth_m");
+  const auto& firstFeature = cells.numbers("first_feature_s");
+  for (std::size_t i = 0; i < cells.rows(); ++i) {
+    const mapping::Cell c{static_cast<int>(row[i]), static_cast<int>(col[i])};
+    if (!spec.contains(c)) {
+      throw ParseError(cells.path().string() + ":" + std::to_string(i + 2) + ": cell (" + formatDouble(row[i]) + ", " +
+                       formatDouble(col[i]) + ") lies outside the run's " + std::to_string(spec.rows) + " × " +
+                       std::to_string(spec.cols) + " grid");
+    }
+    if (visits[i] > 0) maps.visit(c, firstVisit[i]);
+    if (features[i] > 0) maps.addFeature(c, featureDepth[i], firstFeature[i]);
+  }
+  return maps;
+}
+
+//! Maps built from pings.csv over the zone of the mission's lawnmower or trench_finder.
+mapping::PingMap mapsFromPings(const io::RunDirectory& run, double levelM, const EvaluationOptions& o) {
+  const mission::Mission m = mission::loadMission(run.file("mission.msn"));
+  const mission::Behavior* zoned = nullptr;
+  for (const auto& b : m.behaviors) {
+    if (b.type == "lawnmower" || b.type == "trench_finder") {
+      zoned = &b;
+      break;
+    }
+  }
+  if (zoned == nullptr) {
+    throw SimulationError((run.dir / "mission.msn").string() +
+                          " has no lawnmower or trench_finder, so no zone to map the pings over");
+  }
+  const mapping::MapZone zone{zoned->number("south_lim"), zoned->number("north_lim"), zoned->number("west_lim"),
+                              zoned->number("east_lim")};
+  const io::CsvTable pings = run.pings();
+  const auto& t = pings.numbers("t");
+  const auto& n = pings.numbers("nav_north");
+  const auto& e = pings.numbers("nav_east");
+  const auto& raw = pings.numbers("bottom_depth_m");
+  const auto& filtered = pings.numbers("filtered_depth_m");
+  std::vector<mapping::PingSample> samples(pings.rows());
+  for (std::size_t i = 0; i < pings.rows(); ++i) samples[i] = {t[i], n[i], e[i], raw[i], filtered[i]};
+  mapping::DetectParams dp;
+  dp.type = o.detectType;
+  dp.follow = o.follow;
+  dp.threshM = levelM;
+  return mapping::mapPings(samples, zone, o.cellM, dp);
+}
+
+}  // namespace
+
+nlohmann::json evaluateRun(const io::RunDirectory& run, const terrain::TinTerrain& truth,
+                           const EvaluationOptions& options) {
+  const auto& s = run.summary;
+  const bool hasMaps = run.hasMaps();
+  const nlohmann::json* own = nullptr;
+  if (s.contains("metrics") && s["metrics"].contains("feature")) own = &s["metrics"]["feature"];
+  std::optional<double> level = options.levelM;
+  if (!level && own != nullptr && (*own).contains("level_m")) level = (*own)["level_m"].get<double>();
+  if (!level) {
+    throw UsageError("the run " + run.dir.string() +
+                     " has no feature map of its own; give the feature's depth with --level (for example --level 7)");
+  }
+  TruthMode mode = TruthMode::Contour;
+  std::string modeName = "contour";
+  if (hasMaps && own != nullptr && (*own).contains("mode")) {
+    modeName = (*own)["mode"].get<std::string>();
+  } else if (!hasMaps) {
+    modeName = mapping::followModeName(options.follow);
+  }
+  if (modeName == "region") mode = TruthMode::Region;
+  if (modeName == "region_outside") mode = TruthMode::RegionOutside;
+
+  std::optional<mapping::GridMaps> maps;
+  if (hasMaps) {
+    maps = mapsFromCells(run);
+  } else {
+    maps = std::move(mapsFromPings(run, *level, options).maps);
+  }
+
+  // The true track, and the path length along it at each sample.
+  const io::CsvTable track = run.track();
+  const auto& tt = track.numbers("t");
+  const auto& tn = track.numbers("north");
+  const auto& te = track.numbers("east");
+  MetricsInput in;
+  in.maps = &*maps;
+  in.truth = trueFeatureCells(truth, maps->spec(), *level, mode);
+  std::vector<double> along(track.rows(), 0.0);
+  for (std::size_t i = 0; i < track.rows(); ++i) {
+    in.truePath.push_back({tt[i], tn[i], te[i]});
+    if (i > 0) along[i] = along[i - 1] + std::hypot(tn[i] - tn[i - 1], te[i] - te[i - 1]);
+  }
+  const std::string where = (run.dir / "summary.json").string() + " (metrics)";
+  in.durationS = s.contains("metrics") ? numberAt(s["metrics"], "duration_s", where) : 0.0;
+  in.pathLengthM = s.contains("metrics") ? numberAt(s["metrics"], "path_length_m", where) : 0.0;
+  const RunMetrics rm = computeMetrics(in);
+
+  nlohmann::json j = toJson(rm);
+  j["level_m"] = *level;
+  j["mode"] = modeName;
+  j["cell_size_m"] = maps->spec().cellM;
+  j["source"] = hasMaps ? "run maps" : "pings";
+  j["duration_s"] = in.durationS;
+  j["path_length_m"] = in.pathLengthM;
+  auto pathAt = [&](double t) {
+    const auto it = std::upper_bound(tt.begin(), tt.end(), t);
+    const std::size_t k = it == tt.begin() ? 0 : static_cast<std::size_t>(it - tt.begin()) - 1;
+    return along.empty() ? 0.0 : along[std::min(k, along.size() - 1)];
+  };
+  nlohmann::json reached = nlohmann::json::object();
+  for (double target : {0.5, 0.9, 0.95}) {
+    const auto need = static_cast<std::size_t>(std::ceil(target * static_cast<double>(rm.trueCells)));
+    nlohmann::json r = nullptr;
+    if (rm.trueCells > 0 && need >= 1 && need <= rm.hits.size()) {
+      const double t = rm.hits[need - 1][0];
+      r = {{"t_s", roundDecimals(t, 1)}, {"path_m", roundDecimals(pathAt(t), 1)}};
+    }
+    reached[formatDouble(target)] = r;
+  }
+  j["reached"] = reached;
+  nlohmann::json hitsPath = nlohmann::json::array();
+  for (const auto& h : rm.hits) hitsPath.push_back(roundDecimals(pathAt(h[0]), 1));
+  j["hits_path_m"] = std::move(hitsPath);
+  return j;
+}
+
+nlohmann::json compareWithBaseline(const nlohmann::json& run, const nlohmann::json& baseline) {
+  if (run["level_m"] != baseline["level_m"] || run["cell_size_m"] != baseline["cell_size_m"]) {
+    throw UsageError("the run and its baseline are judged at different levels or cell sizes (" + run["level_m"].dump() +
+                     " m in " + run["cell_size_m"].dump() + " m cells against " + baseline["level_m"].dump() +
+                     " m in " + baseline["cell_size_m"].dump() + " m cells); give the same --level and --cell-size-m");
+  }
+  nlohmann::json c;
+  const double r = run["recall"].get<double>(), b = baseline["recall"].get<double>();
+  c["recall"] = r;
+  c["baseline_recall"] = b;
+  c["recall_ratio"] = b > 0 ? nlohmann::json(roundDecimals(r / b, 4)) : nlohmann::json(nullptr);
+  // The path each needed to reach the run's final number of true cells found.
+  const auto& hr = run["hits"];
+  const auto& hb = baseline["hits"];
+  const std::size_t found = run["found"].get<std::size_t>();
+  c["found"] = found;
+  c["baseline_reached"] = found > 0 && hb.size() >= found;
+  if (found > 0 && hr.size() >= found) {
+    c["t_s"] = hr[found - 1][0];
+    c["path_m"] = run["hits_path_m"][found - 1];
+  }
+  if (found > 0 && hb.size() >= found) {
+    c["baseline_t_s"] = hb[found - 1][0];
+    c["baseline_path_m"] = baseline["hits_path_m"][found - 1];
+    const double pb = c["baseline_path_m"].get<double>();
+    c["path_ratio"] =
+        pb > 0 ? nlohmann::json(roundDecimals(c["path_m"].get<double>() / pb, 4)) : nlohmann::json(nullptr);
+  } else {
+    c["baseline_path_m"] = baseline["path_length_m"];  // a lower bound: it never got there
+    c["path_ratio"] = nullptr;
+  }
+  // And the other way round: the path each needed to find as many as the baseline found.
+  const std::size_t bfound = baseline["found"].get<std::size_t>();
+  nlohmann::json at = {{"found", bfound}};
+  if (bfound > 0 && hb.size() >= bfound) at["baseline_path_m"] = baseline["hits_path_m"][bfound - 1];
+  if (bfound > 0 && hr.size() >= bfound) {
+    at["path_m"] = run["hits_path_m"][bfound - 1];
+    const double pb = at["baseline_path_m"].get<double>();
+    at["path_ratio"] =
+        pb > 0 ? nlohmann::json(roundDecimals(at["path_m"].get<double>() / pb, 4)) : nlohmann::json(nullptr);
+  } else {
+    at["path_m"] = nullptr;
+    at["path_ratio"] = nullptr;
+  }
+  c["at_baseline_found"] = std::move(at);
+  return c;
+}
+
+}  // namespace afm::analysis
