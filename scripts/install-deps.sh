@@ -13,7 +13,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev zlib1g-dev
   libcairo2-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  locales hyperfine clang-format clang-tidy
+  locales hyperfine clang-format clang-tidy python3
 )
 
 missing=()

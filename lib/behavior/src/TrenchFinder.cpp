@@ -11,6 +11,14 @@
 namespace afm::behavior {
 namespace {
 
+// Contour tracking, in metres of track (a few turning circles of an AUV like Odyssey II):
+// the tangent is taken over crossings at least kTangentBaseM apart; a crossing is overdue
+// after kTrackOverdueM (steer by turning instead), and the contour lost after kTrackLostM.
+// A run reverses at the zone edge only when it began more than kTrackOverdueM away.
+constexpr double kTangentBaseM = 5;
+constexpr double kTrackOverdueM = 30;
+constexpr double kTrackLostM = 60;
+
 std::string at(double n, double e) {
   return "(" + formatFixed(n, 1) + ", " + formatFixed(e, 1) + ")";
 }
@@ -197,7 +205,7 @@ void TrenchFinder::rememberReverse() {
   const Edgel& e0 = run_.front();
   const Edgel* far = &run_.back();
   for (const Edgel& e : run_) {
-    if (std::hypot(e.north - e0.north, e.east - e0.east) >= 3 * p_.cellM) {
+    if (std::hypot(e.north - e0.north, e.east - e0.east) >= kTrackOverdueM) {
       far = &e;
       break;
     }
@@ -265,7 +273,7 @@ void TrenchFinder::endTrack(const Perception& p, std::vector<Event>& events, con
                             bool closed) {
   if (reverse && !run_.empty() && !runReversed_) {
     const Edgel& first = run_.front();
-    if (std::hypot(first.north - p.north, first.east - p.east) > 3 * p_.cellM)
+    if (std::hypot(first.north - p.north, first.east - p.east) > kTrackOverdueM)
       reverseTo_ = Point2{first.north, first.east};
   }
   if (!closed) {
@@ -297,7 +305,7 @@ void TrenchFinder::markBetween(const Edgel& a, const Edgel& b, double t) {
   // so are the cells the chord passes within chordBufferM of (the contour bends off the
   // chord). Only for crossings close together, where the chord stays near the contour.
   const double len = std::hypot(b.north - a.north, b.east - a.east);
-  if (len > p_.maxChordCells * p_.cellM) return;
+  if (len > p_.maxChordM) return;
   const double buf = p_.chordBufferM;
   const int steps = std::max(1, static_cast<int>(std::ceil(4 * len / p_.cellM)));
   auto mark = [&](double n, double e) {
@@ -322,7 +330,6 @@ void TrenchFinder::markBetween(const Edgel& a, const Edgel& b, double t) {
 
 Request TrenchFinder::trackStep(const Perception& p, std::vector<Event>& events, bool newFeatureCell) {
   Request r;
-  const double cell = p_.cellM;
   if (newFeatureCell) {
     ++runNewCells_;
     if (const auto c = maps_.spec().cellAt(p.north, p.east)) runCells_.push_back(*c);
@@ -340,7 +347,7 @@ Request TrenchFinder::trackStep(const Perception& p, std::vector<Event>& events,
     for (auto it = run_.rbegin() + 1; it != run_.rend(); ++it) {
       const double dn = e.north - it->north, de = e.east - it->east;
       const double len = std::hypot(dn, de);
-      if (len >= 0.5 * cell) {
+      if (len >= kTangentBaseM) {
         tangent_ = {dn / len, de / len};
         // The tangent's sense is the way the crossings progress; the crossing's heading
         // tells on which side of it the deep water lies (this crossing went into it, or
@@ -356,7 +363,7 @@ Request TrenchFinder::trackStep(const Perception& p, std::vector<Event>& events,
     endTrack(p, events, "the contour ahead is mapped already", false, true);
     return r;
   }
-  if (sinceEdgelM_ > 6 * cell) {
+  if (sinceEdgelM_ > kTrackLostM) {
     endTrack(p, events, "lost the contour (no crossing for " + formatFixed(sinceEdgelM_, 0) + " m)", false, false);
     return r;
   }
@@ -366,7 +373,7 @@ Request TrenchFinder::trackStep(const Perception& p, std::vector<Event>& events,
   // again within a turning circle.
   const bool deep = p.bottomDepthM.value_or(p_.detect.threshM) > p_.detect.threshM;
   const double toward = orient_ * (deep ? -1.0 : 1.0);  // +1: turn right (clockwise)
-  if (haveTangent_ && sinceEdgelM_ <= 3 * cell) {
+  if (haveTangent_ && sinceEdgelM_ <= kTrackOverdueM) {
     r.headingRad = wrapTwoPi(std::atan2(tangent_.east, tangent_.north) + toward * p_.trackAngleRad);
   } else {
     r.headingRad = wrapTwoPi(p.headingRad + toward * degToRad(40.0));
@@ -388,7 +395,7 @@ Request TrenchFinder::step(const Perception& p, std::vector<Event>& events) {
     if (state_ == TfState::Follow && tracks() && !run_.empty() && !runReversed_) {
       // The contour runs out of the zone: follow it the other way from where this run began.
       const Edgel& first = run_.front();
-      if (std::hypot(first.north - p.north, first.east - p.east) > 3 * p_.cellM) {
+      if (std::hypot(first.north - p.north, first.east - p.east) > kTrackOverdueM) {
         reverseTo_ = Point2{first.north, first.east};
         rememberReverse();
       }

@@ -261,9 +261,9 @@ constexpr std::array kTrenchFinderArgs = {
       "contour modes: follow a found contour by crossing it back and forth; 0 visits candidate cells one by one, as "
       "the thesis does"},
     K{"track_angle", "deg", R, 45, 5, 85, true, "contour tracking: heading off the contour's tangent"},
-    K{"track_chord", "#", R, 4, 0, 100, true,
-      "contour tracking: successive crossings at most this many cells apart mark the cells between them as "
-      "feature cells (0: only the crossings' cells)"},
+    K{"track_chord", "m", R, 40, 0, 1e4, true,
+      "contour tracking: successive crossings at most this far apart mark the cells between them as feature "
+      "cells (0: only the crossings' cells)"},
 };
 #undef AFM_ZONE
 

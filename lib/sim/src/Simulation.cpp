@@ -137,7 +137,7 @@ std::vector<std::unique_ptr<behavior::Behavior>> makeBehaviors(const mission::Mi
       tp.lookaheadM = lookaheadFor(c);
       tp.contourTracking = b.number("contour_tracking") != 0;
       tp.trackAngleRad = degToRad(b.number("track_angle"));
-      tp.maxChordCells = b.number("track_chord");
+      tp.maxChordM = b.number("track_chord");
       tp.chordBufferM = b.number("track_buffer");
       tp.seekSpacingM = b.number("seek_spacing");
       tp.seekRadiusFraction = b.number("seek_radius");

@@ -41,9 +41,9 @@ struct TrenchFinderParams {
   //! to pick the contour up again. False gives the thesis' cell-by-cell follow.
   bool contourTracking = true;
   double trackAngleRad = 0.7853981633974483;  //!< tracking: heading off the contour's tangent (45°)
-  //! Tracking: successive crossings at most this many cells apart mark the cells along
-  //! the chord between them as feature cells; 0 marks only the cells of the crossings.
-  double maxChordCells = 4;
+  //! Tracking: successive crossings at most this far apart (m) mark the cells along the
+  //! chord between them as feature cells; 0 marks only the cells of the crossings.
+  double maxChordM = 40;
   //! Tracking: cells within this distance of such a chord are marked too (the chord is
   //! uncertain by the navigation error, and the contour bends off it); 0 marks the cells
   //! the chord passes through only.
