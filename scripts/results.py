@@ -100,6 +100,7 @@ def table(header, rows):
 
 
 def main():
+    global BASIN
     os.makedirs(os.path.join(OUT, "runs"), exist_ok=True)
     afm("import", "data/synthetic/charles_basin.xyz", "-o", BASIN)
     page = []
@@ -287,6 +288,57 @@ def main():
           ("radius 2", "adjacency_2", ["trench_finder.adjacency_radius=2", "trench_finder.contour_tracking=0"])])
     w("A wider radius makes more candidates about each feature cell: more of the band beside the")
     w("contour is visited, at more cost per cell found.\n")
+
+    # ---------------------------------------------------------------- real surveys
+    w("## Real surveys\n")
+    w("The same comparison on two of the surveys bundled in `data/`, each trench_finder run")
+    w("against a lawnmower over the same zone mapped with the same detector and cells; the")
+    w("lawnmower is flown long enough to comb its whole zone.\n")
+    pts = os.path.join(OUT, "portsmouth.afmtin")
+    bos = os.path.join(OUT, "boston.afmtin")
+    afm("import", "data/portsmouth_harbor_sh2007/sh2007.bag", "--max-edge-m", "1.5", "-o", pts)
+    gpkg = "data/boston_harbor_enc/boston_harbor_enc_layers_utm19n.gpkg"
+    afm("import", "data/boston_harbor_enc/boston_harbor_enc_points_utm19n.xyz", "--s-srs", "EPSG:32619", "--clip",
+        gpkg + ":DEPARE", "--clip", gpkg + ":DRGARE", "--exclude", gpkg + ":LNDARE", "-o", bos)
+    saved = BASIN
+    rows = []
+    cmds = []
+    for label, tin, tf_msn, lm_msn, lm_time in (
+            ("Portsmouth Harbor, 15 m contour, 5 m cells, 2 h", pts, "examples/portsmouth_trench_finder.msn",
+             "examples/portsmouth_lawnmower.msn", 50000),
+            ("Boston main ship channel, 10 m contour, 10 m cells, 4 h", bos, "examples/boston_trench_finder.msn",
+             "examples/boston_lawnmower.msn", 400000)):
+        BASIN = tin
+        key = os.path.basename(tf_msn).split("_")[0]
+        s_tf, c1 = simulate(key + "_tf", tf_msn)
+        s_lm, c2 = simulate(key + "_lawnmower_whole_zone", lm_msn, "mission_timer.time=%d" % lm_time)
+        ev = json.loads(afm("metrics", run_dir(key + "_tf"), "--truth", tin, "--baseline", run_dir(key + "_lawnmower_whole_zone")))
+        v = ev["versus_baseline"]
+        ff = s_tf["metrics"]["feature"]
+        fl = s_lm["metrics"]["feature"]
+        same = ("%s against %s (%s)" % (km(v["path_m"]), km(v["baseline_path_m"]), pct(v["path_ratio"])) if v.get("path_ratio") is not None
+                else "the lawnmower never does")
+        ab = v["at_baseline_found"]
+        other = ("%s against %s (%s)" % (km(ab["path_m"]), km(ab["baseline_path_m"]), pct(ab["path_ratio"])) if ab.get("path_ratio") is not None
+                 else "trench_finder does not, in its time")
+        rows.append([label, ff["true_cells"], "%d (%s), %.2f" % (ff["found"], pct(ff["recall"]), ff["precision"]), km(s_tf["metrics"]["path_length_m"]),
+                     "%d (%s), %.2f" % (fl["found"], pct(fl["recall"]), fl["precision"]), km(s_lm["metrics"]["path_length_m"]), same, other])
+        cmds += [c1.replace("basin.afmtin", key + ".afmtin"), c2.replace("basin.afmtin", key + ".afmtin")]
+    BASIN = saved
+    w(table(["survey", "true cells", "trench_finder: found, precision", "its path", "lawnmower: found, precision", "its path",
+             "path to find as many as trench_finder", "path to find as many as the lawnmower"], rows))
+    w("")
+    for c in cmds:
+        w("    " + c)
+    w("")
+    w("Paths are trench_finder's against the lawnmower's. The TINs are imported as the")
+    w("examples' headers say. Where both find as many cells, trench_finder does it over a small")
+    w("part of the lawnmower's path; on the Boston chart the lawnmower, combing the whole square")
+    w("for 400 km, ends with more of the contour than trench_finder finds in 4 h. trench_finder loses the")
+    w("contour more often than on the synthetic basin: Portsmouth's 15 m isobath breaks into")
+    w("many small rings over the 0.5 m multibeam grid, and the chart's channel edge is a steep")
+    w("dredged slope drawn from sparse soundings, where a crossing at 45° runs quickly into")
+    w("deep water; each loss costs a search for the contour again.\n")
 
     # ---------------------------------------------------------------- navigation error growth
     w("## Navigation error growth (thesis chapter 4)\n")
