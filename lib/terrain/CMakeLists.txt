@@ -6,6 +6,7 @@ afm_module(terrain
     src/ImportText.cpp
     src/Isolines.cpp
     src/PolygonMask.cpp
+    src/Rasterize.cpp
     src/Synth.cpp
     src/Tin.cpp
     src/TinBuilder.cpp

@@ -6,4 +6,5 @@ afm_test(afm_terrain_tests
     IsolinesTest.cpp
     GdalContourTest.cpp
     TinFileTest.cpp
+    RasterizeTest.cpp
   LIBS afm::terrain GDAL::GDAL ZLIB::ZLIB)
