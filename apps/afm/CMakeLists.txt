@@ -2,6 +2,7 @@ add_executable(afm
   main.cpp
   commands/Command.cpp
   commands/ContourCommand.cpp
+  commands/ExportGeoTiffCommand.cpp
   commands/ImportCommand.cpp
   commands/InfoCommand.cpp
   commands/SimulateCommand.cpp

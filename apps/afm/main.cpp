@@ -9,6 +9,7 @@
 #include "afm/core/Error.hpp"
 #include "afm/core/Version.hpp"
 #include "commands/ContourCommand.hpp"
+#include "commands/ExportGeoTiffCommand.hpp"
 #include "commands/ImportCommand.hpp"
 #include "commands/InfoCommand.hpp"
 #include "commands/SimulateCommand.hpp"
@@ -24,6 +25,7 @@ std::vector<std::unique_ptr<afm::cli::Command>> makeCommands() {
   commands.push_back(std::make_unique<afm::cli::SimulateCommand>());
   commands.push_back(std::make_unique<afm::cli::ContourCommand>());
   commands.push_back(std::make_unique<afm::cli::SynthCommand>());
+  commands.push_back(std::make_unique<afm::cli::ExportGeoTiffCommand>());
   return commands;
 }
 

@@ -3,5 +3,6 @@ afm_module(io
   SOURCES
     src/GeoTiff.cpp
     src/RunDirectory.cpp
+    src/RunRaster.cpp
   PUBLIC_DEPS afm::core afm::geo afm::mapping nlohmann_json::nlohmann_json
   PRIVATE_DEPS GDAL::GDAL)

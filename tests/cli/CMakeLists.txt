@@ -3,3 +3,9 @@ afm_test(afm_cli_tests
   SOURCES CliErrorsTest.cpp CliImportTest.cpp CliRealDataTest.cpp CliSimulateTest.cpp
   LIBS nlohmann_json::nlohmann_json GDAL::GDAL)
 add_dependencies(afm_cli_tests afm)
+
+# afm export-geotiff: reads its GeoTIFFs back with GDAL and the TIN with afm::terrain.
+afm_test(afm_cli_export_tests
+  SOURCES CliExportGeoTiffTest.cpp
+  LIBS afm::terrain nlohmann_json::nlohmann_json GDAL::GDAL)
+add_dependencies(afm_cli_export_tests afm)

@@ -3,4 +3,5 @@ afm_test(afm_io_tests
   SOURCES
     GeoTiffTest.cpp
     RunDirectoryTest.cpp
+    RunRasterTest.cpp
   LIBS afm::io GDAL::GDAL)
