@@ -22,6 +22,8 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE) # least squares (sim, analysis)
 find_package(CLI11 REQUIRED)                # command-line parsing (apps/afm)
 find_package(nlohmann_json 3.10 REQUIRED)   # JSON reports
 find_package(ZLIB REQUIRED)                 # CRC-32 of the TIN file
+find_package(PkgConfig REQUIRED)            # Cairo ships only a pkg-config file
+pkg_check_modules(Cairo REQUIRED IMPORTED_TARGET cairo)  # figures of afm plot (PNG, SVG, PDF)
 
 include(cmake/AfmTarget.cmake)
 
@@ -34,6 +36,7 @@ add_subdirectory(lib/io)
 add_subdirectory(lib/analysis)
 add_subdirectory(lib/behavior)
 add_subdirectory(lib/sim)
+add_subdirectory(lib/plot)
 add_subdirectory(apps/afm)
 
 if(AFM_BUILD_TESTS)

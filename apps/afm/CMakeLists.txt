@@ -5,7 +5,9 @@ add_executable(afm
   commands/ExportGeoTiffCommand.cpp
   commands/ImportCommand.cpp
   commands/InfoCommand.cpp
+  commands/PlotCommand.cpp
   commands/SimulateCommand.cpp
   commands/SynthCommand.cpp)
 target_include_directories(afm PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(afm PRIVATE afm::sim afm::terrain afm::geo afm::core CLI11::CLI11 nlohmann_json::nlohmann_json afm_warnings)
+target_link_libraries(afm PRIVATE afm::plot)

@@ -12,6 +12,7 @@
 #include "commands/ExportGeoTiffCommand.hpp"
 #include "commands/ImportCommand.hpp"
 #include "commands/InfoCommand.hpp"
+#include "commands/PlotCommand.hpp"
 #include "commands/SimulateCommand.hpp"
 #include "commands/SynthCommand.hpp"
 
@@ -26,6 +27,7 @@ std::vector<std::unique_ptr<afm::cli::Command>> makeCommands() {
   commands.push_back(std::make_unique<afm::cli::ContourCommand>());
   commands.push_back(std::make_unique<afm::cli::SynthCommand>());
   commands.push_back(std::make_unique<afm::cli::ExportGeoTiffCommand>());
+  commands.push_back(std::make_unique<afm::cli::PlotCommand>());
   return commands;
 }
 

@@ -9,3 +9,9 @@ afm_test(afm_cli_export_tests
   SOURCES CliExportGeoTiffTest.cpp
   LIBS afm::terrain nlohmann_json::nlohmann_json GDAL::GDAL)
 add_dependencies(afm_cli_export_tests afm)
+
+# afm plot: reads its PNGs back with Cairo and checks them against afm::plot's transform.
+afm_test(afm_cli_plot_tests
+  SOURCES CliPlotTest.cpp
+  LIBS afm::plot afm::terrain nlohmann_json::nlohmann_json PkgConfig::Cairo)
+add_dependencies(afm_cli_plot_tests afm)
