@@ -95,6 +95,16 @@ TEST(RunRaster, EachLayerHoldsItsColumnAtTheVisitedCells) {
   }
 }
 
+TEST(RunRaster, CountsStopOneBelowTheNodataValue) {
+  test::ScratchDir dir;
+  write(dir / "summary.json", kSummary);
+  write(dir / "cells.csv", std::string(kCells) + "1,1,-2.5,27.5,70000,3.0,65535,7.0,4.0,7.0\n");
+  const RunDirectory run = openRunDirectory(dir.path());
+  EXPECT_EQ(at(runLayerGrid(run, RunLayer::Count), 1, 1), 65534.0);
+  EXPECT_EQ(at(runLayerGrid(run, RunLayer::Feature), 1, 1), 65534.0);
+  EXPECT_EQ(at(runLayerGrid(run, RunLayer::Count), 2, 3), 7.0);
+}
+
 TEST(RunRaster, UnknownLayerNamesTheAcceptedOnes) {
   EXPECT_EQ(messageOf([] { (void)parseRunLayer("features"); }),
             "--layer 'features' is not a layer of a run; use one of feature, feature-depth, visitation, count, depth, "

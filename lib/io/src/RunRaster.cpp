@@ -138,7 +138,10 @@ RunGrid runLayerGrid(const RunDirectory& run, RunLayer layer) {
                        " rows and " + std::to_string(out.grid.cols) + " columns");
     }
     const std::size_t k = static_cast<std::size_t>(out.grid.index({static_cast<int>(r), static_cast<int>(c)}));
-    out.values[k] = layer == RunLayer::Visitation ? 1.0 : (*column)[i];
+    double v = layer == RunLayer::Visitation ? 1.0 : (*column)[i];
+    // A count never reads as nodata: the largest one stored is one below it.
+    if (li.type == RasterType::UInt16 && v > kNoCount - 1) v = kNoCount - 1;
+    out.values[k] = v;
   }
 
   out.meta.layerName = li.band;

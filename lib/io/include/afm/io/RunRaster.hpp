@@ -44,7 +44,8 @@ struct RunGrid {
 //! summary.json and the key when one is missing or out of range.
 mapping::GridSpec runGrid(const RunDirectory& run);
 
-//! Builds `layer` from the run's cells.csv. Tags: AFM_VERSION (this afm), AFM_LAYER (what the
+//! Builds `layer` from the run's cells.csv; counts above 65534 are stored as 65534, so that
+//! no count reads as the UInt16 nodata 65535. Tags: AFM_VERSION (this afm), AFM_LAYER (what the
 //! values are), AFM_CELL_SIZE_M, AFM_MISSION_NAME and AFM_MISSION_HASH (from the summary),
 //! AFM_LEVEL_M (the detect threshold, when the summary has it). Throws IoError when cells.csv
 //! is missing, ParseError naming cells.csv and its line for a cell outside the grid.
