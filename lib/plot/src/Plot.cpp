@@ -261,10 +261,10 @@ void drawScaleBar(cairo_t* cr, double right, double y, const MapTransform& t, do
   text(cr, x + w + font * 0.5, y, label, 0, 0.5);
 }
 
-void subtitle(cairo_t* cr, const Box& panel, const Box& area, const std::string& s, double font) {
+void subtitle(cairo_t* cr, const Box& area, const std::string& s, double font) {
   setColour(cr, kInk);
   cairo_set_font_size(cr, font);
-  text(cr, area.x, panel.y + font * 0.4, s, 0, 0);
+  text(cr, area.x, area.y - font * 1.6, s, 0, 0);
 }
 
 void note(cairo_t* cr, const Box& area, const std::string& s, double font) {
@@ -334,7 +334,7 @@ void trackPanel(cairo_t* cr, const Box& panel, double font, const io::RunDirecto
   const Extent e = trackExtent(run, track);
   const MapTransform t = fitMap(area, e);
   const Box b = mapBox(t, e);
-  subtitle(cr, panel, b, "true and navigated tracks", font);
+  subtitle(cr, b, "true and navigated tracks", font);
   cairo_save(cr);
   cairo_rectangle(cr, b.x, b.y, b.w, b.h);
   cairo_clip(cr);
@@ -354,14 +354,14 @@ void trackPanel(cairo_t* cr, const Box& panel, double font, const io::RunDirecto
   drawAxes(cr, b, {e.x0, e.x1, "east (m)"}, {e.y0, e.y1, "north (m)"}, font);
   std::vector<LegendItem> items = {{"true track", kTrueTrack}, {"navigated track", kNavTrack}};
   for (auto& i : isobathLegend(iso)) items.push_back(i);
-  drawLegend(cr, b.x, panel.y + panel.h - font * 2.4, panel.x + panel.w - font, items, font);
-  drawScaleBar(cr, b.x + b.w, panel.y + font * 1.0, t, b.w, font);
+  drawLegend(cr, b.x, b.y + b.h + font * 4.0, panel.x + panel.w - font, items, font);
+  drawScaleBar(cr, b.x + b.w, b.y - font * 1.0, t, b.w, font);
 }
 
 void mapsPanel(cairo_t* cr, const Box& panel, double font, const io::RunDirectory& run, const Isobaths& iso) {
   const Box area = plotArea(panel, font);
   if (!run.hasMaps()) {
-    subtitle(cr, panel, area, "feature and visitation maps", font);
+    subtitle(cr, area, "feature and visitation maps", font);
     note(cr, area, "this run has no maps", font);
     return;
   }
@@ -374,7 +374,7 @@ void mapsPanel(cairo_t* cr, const Box& panel, double font, const io::RunDirector
   const Extent e = raw;
   const MapTransform t = fitMap(area, e);
   const Box b = mapBox(t, e);
-  subtitle(cr, panel, b, "feature and visitation maps", font);
+  subtitle(cr, b, "feature and visitation maps", font);
   cairo_save(cr);
   cairo_rectangle(cr, b.x, b.y, b.w, b.h);
   cairo_clip(cr);
@@ -402,8 +402,8 @@ void mapsPanel(cairo_t* cr, const Box& panel, double font, const io::RunDirector
   std::vector<LegendItem> items = {{"feature cell", kFeature, true},
                                    {"visited cell (" + formatDouble(g.cellM) + " m)", kVisited, true}};
   for (auto& i : isobathLegend(mainOnly)) items.push_back(i);
-  drawLegend(cr, b.x, panel.y + panel.h - font * 2.4, panel.x + panel.w - font, items, font);
-  drawScaleBar(cr, b.x + b.w, panel.y + font * 1.0, t, b.w, font);
+  drawLegend(cr, b.x, b.y + b.h + font * 4.0, panel.x + panel.w - font, items, font);
+  drawScaleBar(cr, b.x + b.w, b.y - font * 1.0, t, b.w, font);
 }
 
 //! A panel of curves over time: x from 0 to tEnd, y from 0 to the curves' maximum.
@@ -417,7 +417,7 @@ struct Curve {
 void curvePanel(cairo_t* cr, const Box& panel, double font, const std::string& title, const std::string& yLabel,
                 double tEnd, const std::vector<Curve>& curves) {
   const Box b = plotArea(panel, font);
-  subtitle(cr, panel, b, title, font);
+  subtitle(cr, b, title, font);
   double yMax = 0;
   for (const auto& c : curves) {
     for (double v : c.v) {
@@ -458,8 +458,9 @@ void curvePanel(cairo_t* cr, const Box& panel, double font, const std::string& t
   cairo_restore(cr);
   drawAxes(cr, b, {0, xMax, "time since launch (s)"}, {0, yMax, yLabel}, font);
   std::vector<LegendItem> items;
+  items.reserve(curves.size());
   for (const auto& c : curves) items.push_back(c.legend);
-  drawLegend(cr, b.x, panel.y + panel.h - font * 2.4, panel.x + panel.w - font, items, font);
+  drawLegend(cr, b.x, b.y + b.h + font * 4.0, panel.x + panel.w - font, items, font);
 }
 
 double endTime(const io::CsvTable& track) {
@@ -474,7 +475,7 @@ void hitsPanel(cairo_t* cr, const Box& panel, double font, const io::RunDirector
   const std::string title = "feature hits";
   if (!required && !std::filesystem::is_regular_file(run.dir / "hits.csv")) {
     const Box area = plotArea(panel, font);
-    subtitle(cr, panel, area, title, font);
+    subtitle(cr, area, title, font);
     note(cr, area, "this run has no hits.csv", font);
     return;
   }
