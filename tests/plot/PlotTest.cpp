@@ -15,6 +15,7 @@
 
 #include "TestSupport.hpp"
 #include "afm/core/Error.hpp"
+#include "afm/terrain/TinBuilder.hpp"
 
 namespace afm::plot {
 namespace {
@@ -39,9 +40,11 @@ std::string messageOf(const std::function<void()>& f) {
 
 // True track: north = t/2, east = t from t = 0 to 200 s; navigated: 10 m further north.
 constexpr double kNavOffsetN = 10.0;
-io::RunDirectory straightRun(const test::ScratchDir& dir) {
-  write(dir / "summary.json", R"({"mission": {"name": "straight line"},
-    "frame": {"crs": "", "crs_wkt": "", "origin": {"x": 500000.0, "y": 4700000.0}}})");
+io::RunDirectory straightRun(const test::ScratchDir& dir, const std::string& crsWkt = "") {
+  nlohmann::json summary = {
+      {"mission", {{"name", "straight line"}}},
+      {"frame", {{"crs", ""}, {"crs_wkt", crsWkt}, {"origin", {{"x", 500000.0}, {"y", 4700000.0}}}}}};
+  write(dir / "summary.json", summary.dump());
   std::string track = "t,north,east,depth,heading_deg,nav_north,nav_east,nav_error_m,altitude_m,bottom_depth_m,state\n";
   for (int t = 0; t <= 200; ++t) {
     const double n = t / 2.0, e = t;
@@ -155,6 +158,56 @@ TEST(Plot, BadRequestsAreRefusedAndLeaveNoFile) {
   EXPECT_EQ(messageOf([] { (void)parsePlotKind("map"); }),
             "--kind 'map' is not a kind of plot; use track, maps, hits, nav-error or all");
   EXPECT_EQ(dir.files(), before);
+}
+
+// A truth TIN whose depth is 0.1 m per metre east (TIN frame) over east, north ∈ [−20, 220]
+// × [−20, 120], its origin 50 m east of the run's: the 10 m isobath lies at run east 150.
+terrain::Tin rampTin(const char* crs) {
+  std::vector<terrain::Vertex> pts;
+  for (double n = -20; n <= 120; n += 10) {
+    for (double e = -20; e <= 220; e += 10) pts.push_back({n, e, 0.1 * e});
+  }
+  terrain::Tin tin = terrain::triangulate(pts, terrain::DuplicateRule::Shoalest);
+  tin.frame.crs = geo::Crs::fromUserText(crs, "test");
+  tin.frame.originX = 500050.0;
+  tin.frame.originY = 4700000.0;
+  return tin;
+}
+
+TEST(Plot, TheTruthIsobathIsShiftedIntoTheRunsFrameAndFollowsLevel) {
+  test::ScratchDir dir;
+  const auto run = straightRun(dir, geo::Crs::fromUserText("EPSG:32619", "test").wkt());
+  const terrain::Tin tin = rampTin("EPSG:32619");
+  PlotOptions o;
+  o.kind = PlotKind::Track;
+  o.widthPx = 800;
+  o.heightPx = 600;
+  o.truth = &tin;
+  o.levelM = 10.0;
+  const auto report = plotRun(run, dir / "ramp.png", o);
+  EXPECT_EQ(report["level_m"], 10.0);
+  const MapTransform t = trackTransform(run, o);
+  Png png(dir / "ramp.png");
+  ASSERT_TRUE(png.ok());
+  for (double north : {10.0, 20.0, 30.0}) {
+    const Pixel on = png.at(t.px(150), t.py(north));  // the isobath, in the run's frame
+    EXPECT_GT(on.b, on.r + 50) << north;
+    const Pixel off = png.at(t.px(100), t.py(north));  // where it would be without the shift
+    EXPECT_EQ(off.r + off.g + off.b, 3 * 255) << north;
+    const Pixel grey = png.at(t.px(130), t.py(north));  // the 8 m isobath, light grey
+    EXPECT_LT(std::abs(grey.r - grey.b), 20) << north;
+    EXPECT_LT(grey.r, 250) << north;
+  }
+}
+
+TEST(Plot, ATruthTinInAnotherCrsIsRefused) {
+  test::ScratchDir dir;
+  const auto run = straightRun(dir, geo::Crs::fromUserText("EPSG:32619", "test").wkt());
+  const terrain::Tin tin = rampTin("EPSG:32618");
+  PlotOptions o;
+  o.truth = &tin;
+  EXPECT_THROW((void)plotRun(run, dir / "x.png", o), CrsError);
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));
 }
 
 TEST(Plot, AllOnARunWithoutMapsSaysSoInsteadOfFailing) {
