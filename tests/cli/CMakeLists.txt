@@ -15,3 +15,5 @@ afm_test(afm_cli_plot_tests
   SOURCES CliPlotTest.cpp
   LIBS afm::plot afm::terrain nlohmann_json::nlohmann_json PkgConfig::Cairo)
 add_dependencies(afm_cli_plot_tests afm)
+set_property(TEST afm_cli_plot_tests APPEND PROPERTY ENVIRONMENT
+  "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan-suppressions.txt:print_suppressions=0")
