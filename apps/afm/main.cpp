@@ -9,9 +9,11 @@
 #include "afm/core/Error.hpp"
 #include "afm/core/Version.hpp"
 #include "commands/ContourCommand.hpp"
+#include "commands/ExportGeoTiffCommand.hpp"
 #include "commands/ImportCommand.hpp"
 #include "commands/InfoCommand.hpp"
 #include "commands/MetricsCommand.hpp"
+#include "commands/PlotCommand.hpp"
 #include "commands/SimulateCommand.hpp"
 #include "commands/SynthCommand.hpp"
 
@@ -26,6 +28,8 @@ std::vector<std::unique_ptr<afm::cli::Command>> makeCommands() {
   commands.push_back(std::make_unique<afm::cli::MetricsCommand>());
   commands.push_back(std::make_unique<afm::cli::ContourCommand>());
   commands.push_back(std::make_unique<afm::cli::SynthCommand>());
+  commands.push_back(std::make_unique<afm::cli::ExportGeoTiffCommand>());
+  commands.push_back(std::make_unique<afm::cli::PlotCommand>());
   return commands;
 }
 

@@ -3,3 +3,17 @@ afm_test(afm_cli_tests
   SOURCES CliErrorsTest.cpp CliImportTest.cpp CliRealDataTest.cpp CliSimulateTest.cpp
   LIBS nlohmann_json::nlohmann_json GDAL::GDAL)
 add_dependencies(afm_cli_tests afm)
+
+# afm export-geotiff: reads its GeoTIFFs back with GDAL and the TIN with afm::terrain.
+afm_test(afm_cli_export_tests
+  SOURCES CliExportGeoTiffTest.cpp
+  LIBS afm::terrain nlohmann_json::nlohmann_json GDAL::GDAL)
+add_dependencies(afm_cli_export_tests afm)
+
+# afm plot: reads its PNGs back with Cairo and checks them against afm::plot's transform.
+afm_test(afm_cli_plot_tests
+  SOURCES CliPlotTest.cpp
+  LIBS afm::plot afm::terrain nlohmann_json::nlohmann_json PkgConfig::Cairo)
+add_dependencies(afm_cli_plot_tests afm)
+set_property(TEST afm_cli_plot_tests APPEND PROPERTY ENVIRONMENT
+  "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan-suppressions.txt:print_suppressions=0")
