@@ -103,7 +103,6 @@ class TrenchFinder final : public Behavior {
   std::unique_ptr<PathFollower> pattern_;
   std::unique_ptr<Behavior> reactive_;
   Point2 transitTarget_{};
-  bool transitThenSearch_ = true;
   double searchRadius_ = 0;
   bool seeking_ = false;  // the coming search is one of an unmapped region
   std::optional<mapping::Cell> target_;
