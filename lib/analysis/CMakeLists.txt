@@ -1,6 +1,8 @@
 # Ground truth and run metrics of a simulated mapping mission.
 afm_module(analysis
   SOURCES
+    src/ContourCompare.cpp
+    src/ContourRecon.cpp
     src/Metrics.cpp
     src/TruthCells.cpp
-  PUBLIC_DEPS afm::core afm::terrain afm::mapping nlohmann_json::nlohmann_json)
+  PUBLIC_DEPS afm::core afm::geo afm::terrain afm::mapping nlohmann_json::nlohmann_json)

@@ -1,6 +1,8 @@
 # Tests of analysis: see afm_test() in tests/CMakeLists.txt.
 afm_test(afm_analysis_tests
   SOURCES
+    ContourCompareTest.cpp
+    ContourReconTest.cpp
     TruthCellsTest.cpp
     MetricsTest.cpp
   LIBS afm::analysis)

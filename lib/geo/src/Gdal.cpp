@@ -6,7 +6,9 @@
 #include <ogrsf_frmts.h>
 
 #include <algorithm>
+#include <cmath>
 #include <mutex>
+#include <set>
 
 #include "afm/core/AtomicFile.hpp"
 #include "afm/core/Error.hpp"
@@ -141,10 +143,144 @@ std::vector<Polygon> readPolygons(const std::string& spec, const Crs& target) {
   return out;
 }
 
-void writeLineLayer(const std::filesystem::path& path, const Crs& crs, const std::string& layerName,
-                    const std::vector<FieldDef>& fields, const std::vector<LineFeature>& features) {
+std::string multiLayerDriverFor(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext == ".kml") return "KML";
+  if (ext == ".gpkg" || ext == ".geojson" || ext == ".json") return vectorDriverFor(path);
+  throw UsageError("cannot write vector file '" + path.string() + "': the extension '" + ext +
+                   "' is not supported; use .gpkg, .geojson or .kml");
+}
+
+namespace {
+
+OGRFieldType ogrType(FieldDef::Type t) {
+  return t == FieldDef::Type::Real ? OFTReal : t == FieldDef::Type::Integer ? OFTInteger : OFTString;
+}
+
+OGRwkbGeometryType ogrGeometry(VectorLayer::Geometry g, bool measured) {
+  switch (g) {
+    case VectorLayer::Geometry::Point:
+      return measured ? wkbPointM : wkbPoint;
+    case VectorLayer::Geometry::LineString:
+      return measured ? wkbLineStringM : wkbLineString;
+    case VectorLayer::Geometry::SimplePolygon:
+      return measured ? wkbPolygonM : wkbPolygon;
+  }
+  return wkbUnknown;
+}
+
+std::unique_ptr<OGRGeometry> makeGeometry(VectorLayer::Geometry g, const Feature& f, bool measured) {
+  const bool withM = measured && f.m.size() == f.points.size();
+  auto fillCurve = [&](OGRSimpleCurve& c) {
+    if (withM) c.setMeasured(TRUE);
+    c.setNumPoints(static_cast<int>(f.points.size()), FALSE);
+    for (size_t k = 0; k < f.points.size(); ++k) {
+      if (withM) {
+        c.setPointM(static_cast<int>(k), f.points[k].x, f.points[k].y, f.m[k]);
+      } else {
+        c.setPoint(static_cast<int>(k), f.points[k].x, f.points[k].y);
+      }
+    }
+  };
+  switch (g) {
+    case VectorLayer::Geometry::Point: {
+      auto p = std::make_unique<OGRPoint>(f.points.at(0).x, f.points.at(0).y);
+      if (withM) p->setM(f.m.at(0));
+      return p;
+    }
+    case VectorLayer::Geometry::LineString: {
+      auto l = std::make_unique<OGRLineString>();
+      fillCurve(*l);
+      return l;
+    }
+    case VectorLayer::Geometry::SimplePolygon: {
+      Feature ring = f;
+      if (!ring.points.empty()) {
+        ring.points.push_back(ring.points.front());
+        if (withM) ring.m.push_back(ring.m.front());
+      }
+      auto r = std::make_unique<OGRLinearRing>();
+      if (withM) r->setMeasured(TRUE);
+      r->setNumPoints(static_cast<int>(ring.points.size()), FALSE);
+      for (size_t k = 0; k < ring.points.size(); ++k) {
+        if (withM) {
+          r->setPointM(static_cast<int>(k), ring.points[k].x, ring.points[k].y, ring.m[k]);
+        } else {
+          r->setPoint(static_cast<int>(k), ring.points[k].x, ring.points[k].y);
+        }
+      }
+      auto poly = std::make_unique<OGRPolygon>();
+      poly->addRingDirectly(r.release());
+      return poly;
+    }
+  }
+  return nullptr;
+}
+
+//! One layer as OGR will see it: the layers a GeoJSON file merges, or one input layer.
+struct OutLayer {
+  std::string name;
+  OGRwkbGeometryType type = wkbUnknown;
+  std::vector<FieldDef> fields;
+  // Per source layer: its index in `layers`, and for each of its fields the output field index.
+  std::vector<std::pair<size_t, std::vector<int>>> sources;
+  int layerField = -1;  // the `layer` field of a merged layer
+};
+
+}  // namespace
+
+void writeVectorLayers(const std::filesystem::path& path, const Crs& crs, const std::vector<VectorLayer>& layers,
+                       const std::string& mergedName) {
   ensureGdal();
-  const std::string driverName = vectorDriverFor(path);
+  const std::string driverName = multiLayerDriverFor(path);
+  const bool supportsM = driverName == "GPKG";
+  std::vector<OutLayer> plan;
+  if (driverName == "GeoJSON") {
+    OutLayer merged;
+    merged.name = mergedName;
+    merged.fields.push_back({"layer", FieldDef::Type::String});
+    merged.layerField = 0;
+    std::set<VectorLayer::Geometry> kinds;
+    for (size_t i = 0; i < layers.size(); ++i) {
+      kinds.insert(layers[i].geometry);
+      std::vector<int> map;
+      for (const auto& f : layers[i].fields) {
+        int idx = -1;
+        for (size_t k = 0; k < merged.fields.size(); ++k) {
+          if (merged.fields[k].name != f.name) continue;
+          if (merged.fields[k].type != f.type) {
+            throw UsageError("cannot merge the layers into one GeoJSON collection: field '" + f.name +
+                             "' has two types; write a .gpkg instead");
+          }
+          idx = static_cast<int>(k);
+        }
+        if (idx < 0) {
+          idx = static_cast<int>(merged.fields.size());
+          merged.fields.push_back(f);
+        }
+        map.push_back(idx);
+      }
+      merged.sources.emplace_back(i, map);
+    }
+    merged.type = kinds.size() == 1 ? ogrGeometry(*kinds.begin(), false) : wkbUnknown;
+    plan.push_back(std::move(merged));
+  } else {
+    for (size_t i = 0; i < layers.size(); ++i) {
+      OutLayer one;
+      one.name = layers[i].name;
+      bool measured = false;
+      for (const auto& f : layers[i].features) measured = measured || !f.m.empty();
+      one.type = ogrGeometry(layers[i].geometry, supportsM && measured);
+      one.fields = layers[i].fields;
+      std::vector<int> map;
+      for (size_t k = 0; k < layers[i].fields.size(); ++k) map.push_back(static_cast<int>(k));
+      one.sources.emplace_back(i, map);
+      plan.push_back(std::move(one));
+    }
+  }
+
   GDALDriver* driver = GetGDALDriverManager()->GetDriverByName(driverName.c_str());
   if (driver == nullptr) throw IoError("GDAL has no " + driverName + " driver on this machine");
   AtomicOutput out(path);
@@ -153,48 +289,155 @@ void writeLineLayer(const std::filesystem::path& path, const Crs& crs, const std
         driver->Create(out.tempPath().c_str(), 0, 0, 0, GDT_Unknown, nullptr));
     if (!ds) throw IoError("cannot create '" + path.string() + "': " + takeGdalError());
     OGRSpatialReference srs = toOsr(crs);
-    OGRLayer* layer = ds->CreateLayer(layerName.c_str(), crs.empty() ? nullptr : &srs, wkbLineString, nullptr);
-    if (layer == nullptr) throw IoError("cannot create layer '" + layerName + "' in '" + path.string() + "'");
-    for (const auto& f : fields) {
-      OGRFieldType t = f.type == FieldDef::Type::Real      ? OFTReal
-                       : f.type == FieldDef::Type::Integer ? OFTInteger
-                                                           : OFTString;
-      OGRFieldDefn defn(f.name.c_str(), t);
-      if (layer->CreateField(&defn) != OGRERR_NONE) throw IoError("cannot create field '" + f.name + "'");
-    }
-    if (driverName == "GPKG" && layer->StartTransaction() != OGRERR_NONE) {
-      throw IoError("cannot start writing '" + path.string() + "': " + takeGdalError());
-    }
-    for (const auto& lf : features) {
-      OGRFeature feat(layer->GetLayerDefn());
-      for (size_t i = 0; i < fields.size() && i < lf.values.size(); ++i) {
-        const int idx = static_cast<int>(i);
-        switch (fields[i].type) {
-          case FieldDef::Type::Real:
-            feat.SetField(idx, lf.values[i].number);
-            break;
-          case FieldDef::Type::Integer:
-            feat.SetField(idx, static_cast<int>(std::lround(lf.values[i].number)));
-            break;
-          case FieldDef::Type::String:
-            feat.SetField(idx, lf.values[i].text.c_str());
-            break;
+    for (const auto& pl : plan) {
+      OGRLayer* layer = ds->CreateLayer(pl.name.c_str(), crs.empty() ? nullptr : &srs, pl.type, nullptr);
+      if (layer == nullptr) throw IoError("cannot create layer '" + pl.name + "' in '" + path.string() + "'");
+      for (const auto& f : pl.fields) {
+        OGRFieldDefn defn(f.name.c_str(), ogrType(f.type));
+        if (layer->CreateField(&defn) != OGRERR_NONE) throw IoError("cannot create field '" + f.name + "'");
+      }
+      if (driverName == "GPKG" && layer->StartTransaction() != OGRERR_NONE) {
+        throw IoError("cannot start writing '" + path.string() + "': " + takeGdalError());
+      }
+      for (const auto& [src, fieldMap] : pl.sources) {
+        const VectorLayer& vl = layers[src];
+        const bool measured =
+            supportsM && (pl.type == wkbPointM || pl.type == wkbLineStringM || pl.type == wkbPolygonM);
+        for (const auto& vf : vl.features) {
+          OGRFeature feat(layer->GetLayerDefn());
+          if (pl.layerField >= 0) feat.SetField(pl.layerField, vl.name.c_str());
+          for (size_t i = 0; i < vl.fields.size() && i < vf.values.size(); ++i) {
+            const int idx = fieldMap[i];
+            switch (vl.fields[i].type) {
+              case FieldDef::Type::Real:
+                if (std::isfinite(vf.values[i].number)) {
+                  feat.SetField(idx, vf.values[i].number);
+                } else {
+                  feat.SetFieldNull(idx);
+                }
+                break;
+              case FieldDef::Type::Integer:
+                feat.SetField(idx, static_cast<int>(std::lround(vf.values[i].number)));
+                break;
+              case FieldDef::Type::String:
+                feat.SetField(idx, vf.values[i].text.c_str());
+                break;
+            }
+          }
+          if (vf.points.empty()) throw Error("a feature of layer '" + vl.name + "' has no point");
+          feat.SetGeometryDirectly(makeGeometry(vl.geometry, vf, measured).release());
+          if (layer->CreateFeature(&feat) != OGRERR_NONE) {
+            throw IoError("cannot write a feature to '" + path.string() + "': " + takeGdalError());
+          }
         }
       }
-      OGRLineString line;
-      line.setNumPoints(static_cast<int>(lf.points.size()), FALSE);
-      for (size_t k = 0; k < lf.points.size(); ++k) line.setPoint(static_cast<int>(k), lf.points[k].x, lf.points[k].y);
-      feat.SetGeometry(&line);
-      if (layer->CreateFeature(&feat) != OGRERR_NONE) {
-        throw IoError("cannot write a feature to '" + path.string() + "': " + takeGdalError());
+      if (driverName == "GPKG" && layer->CommitTransaction() != OGRERR_NONE) {
+        throw IoError("cannot finish writing '" + path.string() + "': " + takeGdalError());
       }
-    }
-    if (driverName == "GPKG" && layer->CommitTransaction() != OGRERR_NONE) {
-      throw IoError("cannot finish writing '" + path.string() + "': " + takeGdalError());
     }
     ds->FlushCache();
   }
   out.commit();
+}
+
+void writeLineLayer(const std::filesystem::path& path, const Crs& crs, const std::string& layerName,
+                    const std::vector<FieldDef>& fields, const std::vector<LineFeature>& features) {
+  vectorDriverFor(path);  // .gpkg or .geojson only, as documented for the isobaths
+  VectorLayer layer;
+  layer.name = layerName;
+  layer.geometry = VectorLayer::Geometry::LineString;
+  layer.fields = fields;
+  layer.features.reserve(features.size());
+  for (const auto& lf : features) layer.features.push_back({lf.points, {}, lf.values});
+  writeVectorLayers(path, crs, {layer}, layerName);
+}
+
+LineSet readLines(const std::string& spec) {
+  ensureGdal();
+  std::string file = spec;
+  std::string layerName;
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) {
+    auto colon = spec.rfind(':');
+    if (colon != std::string::npos && colon > 0) {
+      file = spec.substr(0, colon);
+      layerName = spec.substr(colon + 1);
+    }
+  }
+  if (!std::filesystem::exists(file, ec)) throw IoError("cannot open '" + file + "': no such file");
+  std::unique_ptr<GDALDataset, GdalDatasetCloser> ds(
+      GDALDataset::Open(file.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, nullptr, nullptr, nullptr));
+  if (!ds) throw IoError("cannot open '" + file + "' as a vector file: " + takeGdalError());
+  std::vector<OGRLayer*> olayers;
+  if (!layerName.empty()) {
+    OGRLayer* l = ds->GetLayerByName(layerName.c_str());
+    if (l == nullptr) {
+      std::string names;
+      for (auto* ly : ds->GetLayers()) names += (names.empty() ? "" : ", ") + std::string(ly->GetName());
+      throw UsageError("'" + file + "' has no layer '" + layerName + "'; its layers are: " + names);
+    }
+    olayers.push_back(l);
+  } else {
+    for (auto* l : ds->GetLayers()) olayers.push_back(l);
+  }
+  LineSet set;
+  bool first = true;
+  for (OGRLayer* layer : olayers) {
+    const OGRSpatialReference* srs = layer->GetSpatialRef();
+    Crs layerCrs;
+    if (srs != nullptr) {
+      char* wkt = nullptr;
+      const char* opts[] = {"FORMAT=WKT2_2019", nullptr};
+      srs->exportToWkt(&wkt, opts);
+      layerCrs = Crs::fromWkt(wkt != nullptr ? wkt : "", "'" + file + "'");
+      CPLFree(wkt);
+    }
+    if (first) {
+      set.crs = layerCrs;
+      first = false;
+    } else if (set.crs.empty() != layerCrs.empty() || (!set.crs.empty() && !set.crs.equivalentTo(layerCrs))) {
+      throw CrsError("the layers of '" + file + "' have different CRSs; name one layer as FILE:LAYER");
+    }
+    OGRFeatureDefn* defn = layer->GetLayerDefn();
+    layer->ResetReading();
+    for (auto& feature : *layer) {
+      const OGRGeometry* g = feature->GetGeometryRef();
+      if (g == nullptr) continue;
+      ReadLine proto;
+      for (int i = 0; i < defn->GetFieldCount(); ++i) {
+        const OGRFieldDefn* fd = defn->GetFieldDefn(i);
+        const std::string name = fd->GetNameRef();
+        const bool numeric = fd->GetType() == OFTReal || fd->GetType() == OFTInteger || fd->GetType() == OFTInteger64;
+        FieldValue v;
+        if (!feature->IsFieldSetAndNotNull(i)) {
+          v.number = std::nan("");
+        } else if (numeric) {
+          v.number = feature->GetFieldAsDouble(i);
+        } else {
+          v.text = feature->GetFieldAsString(i);
+        }
+        proto.attributes[name] = v;
+        proto.isNumber[name] = numeric;
+      }
+      auto addCurve = [&](const OGRSimpleCurve* c) {
+        ReadLine line = proto;
+        for (const auto& pt : *c) line.points.push_back({pt.getX(), pt.getY()});
+        if (line.points.size() >= 2) set.lines.push_back(std::move(line));
+      };
+      const OGRwkbGeometryType t = wkbFlatten(g->getGeometryType());
+      if (t == wkbLineString) {
+        addCurve(g->toLineString());
+      } else if (t == wkbMultiLineString) {
+        for (const OGRLineString* l : *g->toMultiLineString()) addCurve(l);
+      } else if (t == wkbPolygon) {
+        for (const OGRLinearRing* r : *g->toPolygon()) addCurve(r);
+      } else if (t == wkbMultiPolygon) {
+        for (const OGRPolygon* p : *g->toMultiPolygon())
+          for (const OGRLinearRing* r : *p) addCurve(r);
+      }
+    }
+  }
+  return set;
 }
 
 }  // namespace afm::geo

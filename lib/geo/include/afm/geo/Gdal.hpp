@@ -2,6 +2,7 @@
 //! GDAL/OGR helpers that keep GDAL types out of afm's public headers.
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,58 @@ struct LineFeature {
   std::vector<XY> points;
   std::vector<FieldValue> values;
 };
+
+//! A feature of any geometry in map coordinates: a point (one vertex), a line string or a
+//! polygon's outer ring (first vertex not repeated), with an optional measure (M, e.g. time
+//! in s) per vertex, and one value per field of its layer.
+struct Feature {
+  std::vector<XY> points;
+  std::vector<double> m;  //!< empty, or one measure per point (written where the driver supports M)
+  std::vector<FieldValue> values;
+};
+
+//! A layer to write: its name, geometry type, fields and features.
+struct VectorLayer {
+  enum class Geometry { Point, LineString, SimplePolygon };  //!< SimplePolygon: one outer ring, no holes
+  std::string name;
+  Geometry geometry = Geometry::LineString;
+  std::vector<FieldDef> fields;
+  std::vector<Feature> features;
+};
+
+//! Writes `layers` with `crs` to one file, atomically. GeoPackage (.gpkg) and KML (.kml) hold
+//! one layer each (KML in WGS 84 longitude/latitude, as KML requires; GDAL reprojects); a
+//! GeoJSON file (.geojson, .json) holds one feature collection, so the layers are merged into
+//! one layer named `mergedName` whose first field `layer` names each feature's layer,
+//! followed by the union of the layers' fields (a field missing from a feature's layer is
+//! null). M values are written to GeoPackage only (LINESTRING M). Throws UsageError for
+//! another extension, UsageError when two layers give one field name two types.
+void writeVectorLayers(const std::filesystem::path& path, const Crs& crs, const std::vector<VectorLayer>& layers,
+                       const std::string& mergedName = "layers");
+
+//! The OGR driver of a multi-layer output (.gpkg, .geojson/.json, .kml), or throws UsageError
+//! naming the accepted extensions.
+std::string multiLayerDriverFor(const std::filesystem::path& path);
+
+//! A line read from a vector file, in the file's CRS, with its attributes by field name
+//! (numbers as numbers, anything else as text).
+struct ReadLine {
+  std::vector<XY> points;
+  std::map<std::string, FieldValue> attributes;
+  std::map<std::string, bool> isNumber;  //!< per attribute: whether it is a numeric field
+};
+
+//! The lines of a vector file "FILE[:LAYER]".
+struct LineSet {
+  Crs crs;  //!< empty when the file carries none
+  std::vector<ReadLine> lines;
+};
+
+//! Reads every line string (multi-line strings split into their parts, polygon rings as
+//! closed lines) of every layer of a vector file, or of the layer named after a colon.
+//! Throws IoError for a missing or unreadable file, UsageError for an unknown layer,
+//! CrsError when layers disagree on their CRS.
+LineSet readLines(const std::string& spec);
 
 //! Writes one line layer to a GeoPackage (.gpkg) or GeoJSON (.geojson, .json) file with
 //! `crs`, atomically (temporary name, then rename). Throws UsageError for another extension.

@@ -1,0 +1,103 @@
+#pragma once
+//! How far a reconstructed isobath lies from the true one: distances both ways, completeness
+//! and correctness within a tolerance, and on which side of the truth the reconstruction lies.
+//! Coordinates are planar map coordinates in metres (one projected CRS for both sides).
+
+#include <cstddef>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "afm/geo/Gdal.hpp"
+
+namespace afm::analysis {
+
+using Polyline = std::vector<geo::XY>;
+
+//! IHO S-44 (6th edition) survey orders.
+enum class S44Order { Exclusive, Special, Order1a, Order1b, Order2 };
+
+//! The order named "exclusive", "special", "1a", "1b" or "2"; throws UsageError naming the
+//! accepted names otherwise.
+S44Order parseS44Order(const std::string& name);
+//! The name parseS44Order reads.
+std::string s44OrderName(S44Order order);
+//! The order's total horizontal uncertainty (95 %) at `depthM`: Exclusive 1 m, Special 2 m,
+//! 1a and 1b 5 m + 5 % of the depth, 2 20 m + 10 % of the depth.
+double s44HorizontalUncertaintyM(S44Order order, double depthM);
+
+//! Distances from one polyline set to the other, over length-weighted samples.
+struct DistanceStats {
+  std::size_t samples = 0;  //!< densified sample points
+  double lengthM = 0;       //!< length of the sampled set
+  double meanM = 0;         //!< length-weighted mean distance
+  double medianM = 0;       //!< length-weighted median
+  double p95M = 0;          //!< length-weighted 95th percentile
+  double maxM = 0;          //!< largest distance (sample points and line ends)
+  double withinShare = 0;   //!< share of the length whose samples lie within the tolerance
+};
+
+//! One side of the truth.
+struct SideStats {
+  std::size_t samples = 0;
+  double lengthM = 0;  //!< recon length on this side
+  double share = 0;    //!< of the recon length
+  double meanM = 0;    //!< mean distance to the truth of those samples
+  double p95M = 0;
+};
+
+struct CompareOptions {
+  double levelM = 0;      //!< the isobath's depth (m)
+  double toleranceM = 5;  //!< T (m)
+  double densifyM = 1;    //!< longest piece between samples (m), > 0
+  //! The true depth at a map point, when the truth is a surface (a TIN); nullopt off the data.
+  std::function<std::optional<double>(double x, double y)> truthDepth;
+};
+
+struct CompareResult {
+  DistanceStats reconToTruth;  //!< withinShare = correctness
+  DistanceStats truthToRecon;  //!< withinShare = completeness
+  double hausdorffM = 0;       //!< max of both directions' maxM
+  double lengthRatio = 0;      //!< recon length / truth length
+  bool signedAvailable = false;
+  SideStats shoal;  //!< recon samples in water shallower than the level (claims depth that is not there: unsafe)
+  SideStats deep;   //!< recon samples in water at least as deep as the level (safe)
+  std::size_t offData = 0;           //!< recon samples where the truth has no depth
+  std::size_t shoalViolations = 0;   //!< shoal-side samples farther than T from the truth
+  double shoalViolationLengthM = 0;  //!< their length
+};
+
+//! Splits every segment into equal pieces no longer than `stepM` and returns each piece's
+//! midpoint with its length as weight (pairs of (point, weight)).
+std::vector<std::pair<geo::XY, double>> densify(const std::vector<Polyline>& lines, double stepM);
+
+//! Exact distances from points to the nearest segment of a polyline set, through a uniform
+//! bucket grid.
+class SegmentIndex {
+ public:
+  explicit SegmentIndex(const std::vector<Polyline>& lines);
+  ~SegmentIndex();
+  SegmentIndex(const SegmentIndex&) = delete;
+  SegmentIndex& operator=(const SegmentIndex&) = delete;
+  //! The distance from (x, y) to the nearest segment (infinity when the set has none).
+  [[nodiscard]] double distance(double x, double y) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+//! Compares `recon` with `truth` (both non-empty, same CRS). Throws GeometryError when either
+//! has no segment of positive length, UsageError for a non-positive densify step or tolerance.
+CompareResult compareContours(const std::vector<Polyline>& recon, const std::vector<Polyline>& truth,
+                              const CompareOptions& options);
+
+//! The result as JSON (metres rounded to mm, shares to 1e-6): recon_to_truth, truth_to_recon,
+//! hausdorff_m, completeness, correctness, length_ratio, signed (or signed_unavailable).
+nlohmann::json toJson(const CompareResult& result);
+
+}  // namespace afm::analysis

@@ -1,0 +1,63 @@
+#pragma once
+//! The isobath a vehicle mapped, rebuilt from what it knew: its navigated ping positions and
+//! filtered depths (edgels), or the mean depths of the cells it visited (marching squares).
+//! Everything is in the local frame (north, east in m; depth positive down).
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "afm/mapping/GridMaps.hpp"
+
+namespace afm::analysis {
+
+//! One valid ping as the vehicle knew it: time (s), navigated position (m), filtered depth (m).
+struct PingSample {
+  double t = 0;
+  double north = 0;
+  double east = 0;
+  double depthM = 0;
+};
+
+//! A crossing of the level between two consecutive valid pings, linearly interpolated.
+struct Edgel {
+  double t = 0;      //!< interpolated time (s)
+  double north = 0;  //!< interpolated navigated position (m)
+  double east = 0;
+  std::size_t ping = 0;   //!< index (in the input) of the first ping of the pair
+  bool deepening = true;  //!< the pair goes from shallower to deeper than the level
+};
+
+//! A reconstructed isobath.
+struct ReconLine {
+  std::vector<mapping::MapPoint> points;  //!< local frame (m); a closed line repeats its first point
+  bool closed = false;
+  double lengthM = 0;
+  std::size_t edgels = 0;  //!< edgels (or grid-edge crossings) it joins
+};
+
+//! The crossings of `levelM` between consecutive samples (in input order; the caller gives
+//! them in time order). A depth equal to the level counts as deep, as in terrain isolines.
+//! A pair farther apart than `maxPairGapM` (a surfacing, a long dropout) gives no crossing.
+std::vector<Edgel> findEdgels(const std::vector<PingSample>& pings, double levelM, double maxPairGapM);
+
+//! Chains edgels spatially into polylines. From the earliest unused edgel a line grows at
+//! both ends by the nearest unused edgel within `maxGapM`, a candidate that would turn the
+//! line back being penalised (its distance counts up to three times, by the turn's cosine).
+//! A line ends where no edgel lies within `maxGapM`. A line is closed when its ends lie
+//! within `maxGapM` of each other and it is longer than 3 × `maxGapM`. Lines of a single
+//! edgel are left out (`isolated` counts them). Lines come in the order of their earliest edgel.
+std::vector<ReconLine> chainEdgels(const std::vector<Edgel>& edgels, double maxGapM, std::size_t* isolated = nullptr);
+
+//! Marching squares at `levelM` over the grid of cell centres, `meanDepths` row-major (row 0 =
+//! south, NaN = unvisited). A square with a NaN corner gives no segment. A corner at the level
+//! counts as deep. A saddle (deep corners diagonal) is resolved by the mean of its four
+//! corners: when it is deep, the deep corners are joined. Lines keep the deeper side on their
+//! right, walking from first point to last; `edgels` counts their crossing points.
+std::vector<ReconLine> gridIsolines(const mapping::GridSpec& grid, const std::vector<double>& meanDepths,
+                                    double levelM);
+
+//! The length of a polyline (m).
+double polylineLength(const std::vector<mapping::MapPoint>& points);
+
+}  // namespace afm::analysis

@@ -1,0 +1,162 @@
+// contour comparison on analytic pairs whose distances, completeness and sides are known exactly.
+#include "afm/analysis/ContourCompare.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <random>
+
+#include "afm/core/Error.hpp"
+
+namespace afm::analysis {
+namespace {
+
+Polyline circle(double cx, double cy, double r, int n) {
+  Polyline p;
+  for (int i = 0; i <= n; ++i) {
+    const double a = 2 * std::numbers::pi * (i % n) / n;
+    p.push_back({cx + r * std::cos(a), cy + r * std::sin(a)});
+  }
+  return p;
+}
+
+Polyline segment(double x0, double y0, double x1, double y1) {
+  return {{x0, y0}, {x1, y1}};
+}
+
+TEST(S44, HorizontalUncertaintyByOrder) {
+  EXPECT_DOUBLE_EQ(s44HorizontalUncertaintyM(S44Order::Order1a, 7.0), 5.35);
+  EXPECT_DOUBLE_EQ(s44HorizontalUncertaintyM(S44Order::Order1b, 20.0), 6.0);
+  EXPECT_DOUBLE_EQ(s44HorizontalUncertaintyM(S44Order::Special, 7.0), 2.0);
+  EXPECT_DOUBLE_EQ(s44HorizontalUncertaintyM(S44Order::Exclusive, 7.0), 1.0);
+  EXPECT_DOUBLE_EQ(s44HorizontalUncertaintyM(S44Order::Order2, 10.0), 21.0);
+  EXPECT_EQ(parseS44Order("1a"), S44Order::Order1a);
+  EXPECT_EQ(s44OrderName(parseS44Order("special")), "special");
+  try {
+    (void)parseS44Order("3");
+    FAIL() << "no error";
+  } catch (const UsageError& e) {
+    EXPECT_STREQ(e.what(), "--s44-order '3' is not an IHO S-44 order; give exclusive, special, 1a, 1b or 2");
+  }
+}
+
+TEST(Densify, PiecesNoLongerThanTheStepWithTheirLengthsAsWeights) {
+  const auto s = densify({segment(0, 0, 10, 0), segment(0, 5, 0, 7.5)}, 1.0);
+  ASSERT_EQ(s.size(), 13U);
+  EXPECT_DOUBLE_EQ(s[0].first.x, 0.5);
+  EXPECT_DOUBLE_EQ(s[0].second, 1.0);
+  EXPECT_DOUBLE_EQ(s[10].first.y, 5 + 2.5 / 6);
+  EXPECT_DOUBLE_EQ(s[10].second, 2.5 / 3);
+}
+
+TEST(SegmentIndex, AgreesWithBruteForceNearAndFar) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-50, 150);
+  std::vector<Polyline> lines;
+  for (int i = 0; i < 40; ++i) lines.push_back(segment(u(rng), u(rng), u(rng), u(rng)));
+  const SegmentIndex idx(lines);
+  std::uniform_real_distribution<double> q(-400, 500);
+  for (int i = 0; i < 500; ++i) {
+    const double x = q(rng), y = q(rng);
+    double best = 1e300;
+    for (const auto& l : lines) {
+      const double dx = l[1].x - l[0].x, dy = l[1].y - l[0].y;
+      const double f = std::clamp(((x - l[0].x) * dx + (y - l[0].y) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+      best = std::min(best, std::hypot(x - l[0].x - f * dx, y - l[0].y - f * dy));
+    }
+    EXPECT_NEAR(idx.distance(x, y), best, 1e-9) << x << "," << y;
+  }
+}
+
+TEST(CompareContours, ConcentricCirclesAreEverywhereTheirRadiusDifferenceApart) {
+  // 3600 vertices: the chords stray from the circles by 100·(1 − cos 0.05°) < 0.05 mm.
+  const std::vector<Polyline> truth = {circle(500, 800, 100, 3600)};
+  const std::vector<Polyline> recon = {circle(500, 800, 103, 3600)};
+  CompareOptions o;
+  o.levelM = 7;
+  o.toleranceM = 3.5;
+  const auto r = compareContours(recon, truth, o);
+  for (const auto* s : {&r.reconToTruth, &r.truthToRecon}) {
+    EXPECT_NEAR(s->meanM, 3.0, 1e-3);
+    EXPECT_NEAR(s->medianM, 3.0, 1e-3);
+    EXPECT_NEAR(s->p95M, 3.0, 1e-3);
+    EXPECT_NEAR(s->maxM, 3.0, 1e-3);
+  }
+  EXPECT_NEAR(r.hausdorffM, 3.0, 1e-3);
+  EXPECT_DOUBLE_EQ(r.truthToRecon.withinShare, 1.0);
+  EXPECT_DOUBLE_EQ(r.reconToTruth.withinShare, 1.0);
+  EXPECT_NEAR(r.lengthRatio, 1.03, 1e-6);
+  EXPECT_FALSE(r.signedAvailable);
+  o.toleranceM = 2.5;
+  const auto tight = compareContours(recon, truth, o);
+  EXPECT_DOUBLE_EQ(tight.truthToRecon.withinShare, 0.0);
+  EXPECT_DOUBLE_EQ(tight.reconToTruth.withinShare, 0.0);
+}
+
+TEST(CompareContours, ALineAndItsOffsetCopy) {
+  CompareOptions o;
+  o.toleranceM = 2.5;
+  const auto r = compareContours({segment(0, 2, 100, 2)}, {segment(0, 0, 100, 0)}, o);
+  EXPECT_DOUBLE_EQ(r.reconToTruth.meanM, 2.0);
+  EXPECT_DOUBLE_EQ(r.reconToTruth.p95M, 2.0);
+  EXPECT_DOUBLE_EQ(r.truthToRecon.medianM, 2.0);
+  EXPECT_DOUBLE_EQ(r.hausdorffM, 2.0);
+  EXPECT_EQ(r.reconToTruth.samples, 100U);
+  EXPECT_DOUBLE_EQ(r.reconToTruth.lengthM, 100.0);
+  EXPECT_DOUBLE_EQ(r.truthToRecon.withinShare, 1.0);
+  EXPECT_DOUBLE_EQ(r.lengthRatio, 1.0);
+}
+
+TEST(CompareContours, AHalfLengthReconIsHalfCompletePlusTheTolerance) {
+  CompareOptions o;
+  o.toleranceM = 1.0;
+  const auto r = compareContours({segment(0, 0, 50, 0)}, {segment(0, 0, 100, 0)}, o);
+  // Truth within 1 m of the recon: x ≤ 51, i.e. 51 m of 100 m.
+  EXPECT_DOUBLE_EQ(r.truthToRecon.withinShare, 0.51);
+  EXPECT_DOUBLE_EQ(r.reconToTruth.withinShare, 1.0);
+  EXPECT_DOUBLE_EQ(r.reconToTruth.maxM, 0.0);
+  EXPECT_DOUBLE_EQ(r.truthToRecon.maxM, 50.0);  // the truth's far end
+  EXPECT_DOUBLE_EQ(r.hausdorffM, 50.0);
+  EXPECT_DOUBLE_EQ(r.lengthRatio, 0.5);
+}
+
+TEST(CompareContours, SignedDisplacementFromTheTruthDepth) {
+  // The true surface deepens northward: depth = 7 + y, so the 7 m isobath is y = 0 and
+  // a recon at y = −2 lies in 5 m of water, on the shoal (unsafe) side.
+  CompareOptions o;
+  o.levelM = 7;
+  o.toleranceM = 1.5;
+  o.truthDepth = [](double /*x*/, double y) -> std::optional<double> {
+    if (y > 10) return std::nullopt;
+    return 7 + y;
+  };
+  const std::vector<Polyline> recon = {segment(0, -2, 40, -2), segment(0, 3, 60, 3), segment(0, 20, 10, 20)};
+  const auto r = compareContours(recon, {segment(0, 0, 100, 0)}, o);
+  ASSERT_TRUE(r.signedAvailable);
+  EXPECT_EQ(r.shoal.samples, 40U);
+  EXPECT_EQ(r.deep.samples, 60U);
+  EXPECT_EQ(r.offData, 10U);
+  EXPECT_DOUBLE_EQ(r.shoal.meanM, 2.0);
+  EXPECT_DOUBLE_EQ(r.deep.p95M, 3.0);
+  EXPECT_DOUBLE_EQ(r.shoal.share, 40.0 / 110.0);
+  EXPECT_EQ(r.shoalViolations, 40U);
+  EXPECT_DOUBLE_EQ(r.shoalViolationLengthM, 40.0);
+  o.toleranceM = 2.5;
+  EXPECT_EQ(compareContours(recon, {segment(0, 0, 100, 0)}, o).shoalViolations, 0U);
+  const auto j = toJson(r);
+  EXPECT_EQ(j["signed"]["unsafe_side"], "shoal");
+  EXPECT_EQ(j["signed"]["shoal_violations"], 40);
+}
+
+TEST(CompareContours, RejectsEmptySetsAndBadSteps) {
+  CompareOptions o;
+  EXPECT_THROW((void)compareContours({}, {segment(0, 0, 1, 0)}, o), GeometryError);
+  EXPECT_THROW((void)compareContours({segment(0, 0, 1, 0)}, {{{0, 0}, {0, 0}}}, o), GeometryError);
+  o.densifyM = 0;
+  EXPECT_THROW((void)compareContours({segment(0, 0, 1, 0)}, {segment(0, 0, 1, 0)}, o), UsageError);
+}
+
+}  // namespace
+}  // namespace afm::analysis
