@@ -2,9 +2,11 @@ add_executable(afm
   main.cpp
   commands/Command.cpp
   commands/ContourCommand.cpp
+  commands/ContourCompareCommand.cpp
+  commands/ExportVectorCommand.cpp
   commands/ImportCommand.cpp
   commands/InfoCommand.cpp
   commands/SimulateCommand.cpp
   commands/SynthCommand.cpp)
 target_include_directories(afm PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(afm PRIVATE afm::sim afm::terrain afm::geo afm::core CLI11::CLI11 nlohmann_json::nlohmann_json afm_warnings)
+target_link_libraries(afm PRIVATE afm::sim afm::analysis afm::terrain afm::geo afm::core CLI11::CLI11 nlohmann_json::nlohmann_json afm_warnings)

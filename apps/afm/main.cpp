@@ -9,6 +9,8 @@
 #include "afm/core/Error.hpp"
 #include "afm/core/Version.hpp"
 #include "commands/ContourCommand.hpp"
+#include "commands/ContourCompareCommand.hpp"
+#include "commands/ExportVectorCommand.hpp"
 #include "commands/ImportCommand.hpp"
 #include "commands/InfoCommand.hpp"
 #include "commands/SimulateCommand.hpp"
@@ -23,6 +25,8 @@ std::vector<std::unique_ptr<afm::cli::Command>> makeCommands() {
   commands.push_back(std::make_unique<afm::cli::InfoCommand>());
   commands.push_back(std::make_unique<afm::cli::SimulateCommand>());
   commands.push_back(std::make_unique<afm::cli::ContourCommand>());
+  commands.push_back(std::make_unique<afm::cli::ContourCompareCommand>());
+  commands.push_back(std::make_unique<afm::cli::ExportVectorCommand>());
   commands.push_back(std::make_unique<afm::cli::SynthCommand>());
   return commands;
 }

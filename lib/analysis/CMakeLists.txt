@@ -2,7 +2,9 @@
 afm_module(analysis
   SOURCES
     src/ContourCompare.cpp
+    src/ContourFiles.cpp
     src/ContourRecon.cpp
     src/Metrics.cpp
+    src/RunProducts.cpp
     src/TruthCells.cpp
-  PUBLIC_DEPS afm::core afm::geo afm::terrain afm::mapping nlohmann_json::nlohmann_json)
+  PUBLIC_DEPS afm::core afm::geo afm::terrain afm::mapping afm::io afm::mission nlohmann_json::nlohmann_json)

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json_fwd.hpp>
+#include <nlohmann/json.hpp>
 
 #include "afm/geo/Gdal.hpp"
 
@@ -99,5 +99,47 @@ CompareResult compareContours(const std::vector<Polyline>& recon, const std::vec
 //! The result as JSON (metres rounded to mm, shares to 1e-6): recon_to_truth, truth_to_recon,
 //! hausdorff_m, completeness, correctness, length_ratio, signed (or signed_unavailable).
 nlohmann::json toJson(const CompareResult& result);
+
+//! A set of contour lines read from a file, in the file's CRS.
+struct ContourSource {
+  std::string path;
+  std::string kind;  //!< "vector" or "tin"
+  geo::Crs crs;
+  std::vector<Polyline> lines;
+  std::string method;  //!< the `method` attribute chosen, "" when the file has none
+  //! For a TIN: the depth at a map point of its CRS (nullopt off the data); empty otherwise.
+  std::function<std::optional<double>(double x, double y)> depth;
+};
+
+//! The distinct values of the `level` attribute of a vector file's lines (sorted), empty when
+//! it has none or is a TIN.
+std::vector<double> vectorLevels(const std::string& path);
+
+//! Reads the lines of `path` at `levelM`: a `.afmtin` gives its isolines at the level
+//! (GeometryError when the level lies outside its depths); a vector file gives its lines,
+//! filtered by a `level` attribute when there is one, and by `method` (default "edgels") when
+//! a `method` attribute holds several values. Throws GeometryError when no line is left.
+ContourSource loadContourSource(const std::string& path, double levelM, const std::string& method, const char* role);
+
+struct ContourCompareOptions {
+  std::string reconPath, truthPath;
+  std::optional<double> levelM;      //!< default: the recon's single `level` value
+  std::optional<double> toleranceM;  //!< default: the S-44 THU of `order` at the level
+  S44Order order = S44Order::Order1a;
+  double densifyM = 1;
+  std::string method;                     //!< recon method to pick; "" = edgels when several
+  std::optional<double> maxP95M;          //!< fail when the larger p95 of both directions exceeds it
+  std::optional<double> minCompleteness;  //!< fail when completeness falls below it
+};
+
+struct ContourCompareOutcome {
+  nlohmann::json report;              //!< every figure, the tolerance and its source, the inputs
+  std::vector<std::string> failures;  //!< one sentence per failed threshold; empty when all pass
+};
+
+//! Reads both files, reprojects the recon into the truth's CRS when they differ, compares them.
+//! Throws CrsError when one side has a CRS and the other none, or the truth's CRS is not
+//! projected; UsageError when no level is given or found.
+ContourCompareOutcome compareContourFiles(const ContourCompareOptions& options);
 
 }  // namespace afm::analysis

@@ -1,0 +1,239 @@
+// Reading contour lines from vector files and TINs, and comparing two such files.
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <set>
+
+#include "afm/analysis/ContourCompare.hpp"
+#include "afm/core/Error.hpp"
+#include "afm/core/Numbers.hpp"
+#include "afm/core/Version.hpp"
+#include "afm/terrain/Isolines.hpp"
+#include "afm/terrain/Terrain.hpp"
+#include "afm/terrain/TinFile.hpp"
+
+namespace afm::analysis {
+
+namespace {
+
+bool isTinPath(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext == ".afmtin";
+}
+
+bool sameLevel(double a, double b) {
+  return std::abs(a - b) <= 1e-6 * std::max(1.0, std::abs(b));
+}
+
+std::string listLevels(const std::vector<double>& levels) {
+  std::string s;
+  for (double l : levels) s += (s.empty() ? "" : ", ") + formatDouble(l);
+  return s;
+}
+
+double m3(double v) {
+  return roundDecimals(v, 3);
+}
+
+nlohmann::json crsJson(const geo::Crs& crs) {
+  if (crs.empty()) return nullptr;
+  nlohmann::json j = {{"name", crs.name()}};
+  if (!crs.authorityCode().empty()) j["code"] = crs.authorityCode();
+  return j;
+}
+
+}  // namespace
+
+std::vector<double> vectorLevels(const std::string& path) {
+  if (isTinPath(path)) return {};
+  std::set<double> levels;
+  for (const auto& l : geo::readLines(path).lines) {
+    const auto it = l.attributes.find("level");
+    if (it != l.attributes.end() && l.isNumber.at("level") && std::isfinite(it->second.number)) {
+      levels.insert(it->second.number);
+    }
+  }
+  return {levels.begin(), levels.end()};
+}
+
+ContourSource loadContourSource(const std::string& path, double levelM, const std::string& method, const char* role) {
+  ContourSource src;
+  src.path = path;
+  if (isTinPath(path)) {
+    src.kind = "tin";
+    auto tin = std::make_shared<terrain::Tin>(terrain::readTin(path));
+    terrain::contourLevels(*tin, {levelM}, std::nullopt, true);  // throws when the level lies outside
+    const auto frame = tin->frame;
+    src.crs = frame.crs;
+    for (const auto& iso : terrain::isolines(*tin, {levelM})) {
+      Polyline p;
+      for (const auto& q : iso.points) p.push_back({frame.toX(q.east), frame.toY(q.north)});
+      src.lines.push_back(std::move(p));
+    }
+    auto surface = std::make_shared<terrain::TinTerrain>(std::move(*tin));
+    src.depth = [surface, frame](double x, double y) {
+      terrain::TerrainHint hint;
+      return surface->depthAt(frame.toNorth(y), frame.toEast(x), hint);
+    };
+  } else {
+    src.kind = "vector";
+    auto set = geo::readLines(path);
+    src.crs = set.crs;
+    std::vector<const geo::ReadLine*> kept;
+    std::set<double> levels;
+    bool hasLevel = false;
+    for (const auto& l : set.lines) {
+      const auto it = l.attributes.find("level");
+      if (it == l.attributes.end() || !l.isNumber.at("level")) {
+        kept.push_back(&l);
+        continue;
+      }
+      hasLevel = true;
+      if (std::isfinite(it->second.number)) levels.insert(it->second.number);
+      if (sameLevel(it->second.number, levelM)) kept.push_back(&l);
+    }
+    if (kept.empty()) {
+      throw GeometryError(std::string("the ") + role + " '" + path + "' has no line at level " + formatDouble(levelM) +
+                          " m" + (hasLevel ? " (its levels: " + listLevels({levels.begin(), levels.end()}) + ")" : "") +
+                          "; give --level one of its levels");
+    }
+    std::set<std::string> methods;
+    for (const auto* l : kept) {
+      const auto it = l->attributes.find("method");
+      if (it != l->attributes.end() && !l->isNumber.at("method")) methods.insert(it->second.text);
+    }
+    std::string chosen;
+    if (methods.size() == 1) chosen = *methods.begin();
+    if (methods.size() > 1) chosen = method.empty() ? "edgels" : method;
+    if (!method.empty() && !methods.empty() && methods.count(method) == 0) {
+      std::string names;
+      for (const auto& m : methods) names += (names.empty() ? "" : ", ") + m;
+      throw GeometryError(std::string("the ") + role + " '" + path + "' has no line of method '" + method +
+                          "' at level " + formatDouble(levelM) + " m; its methods are: " + names);
+    }
+    src.method = chosen;
+    for (const auto* l : kept) {
+      if (!chosen.empty()) {
+        const auto it = l->attributes.find("method");
+        if (it == l->attributes.end() || it->second.text != chosen) continue;
+      }
+      Polyline p;
+      for (const auto& q : l->points) p.push_back(q);
+      src.lines.push_back(std::move(p));
+    }
+  }
+  if (src.lines.empty()) {
+    throw GeometryError(std::string("the ") + role + " '" + path + "' has no line at level " + formatDouble(levelM) +
+                        " m");
+  }
+  return src;
+}
+
+ContourCompareOutcome compareContourFiles(const ContourCompareOptions& o) {
+  std::string levelSource = "--level";
+  double level = 0;
+  if (o.levelM) {
+    level = *o.levelM;
+  } else {
+    const auto levels = vectorLevels(o.reconPath);
+    if (levels.size() != 1) {
+      throw UsageError("give the level to compare with --level" +
+                       (levels.empty() ? std::string(" (the recon '" + o.reconPath + "' has no level attribute)")
+                                       : " (the recon '" + o.reconPath + "' holds levels " + listLevels(levels) + ")"));
+    }
+    level = levels.front();
+    levelSource = "the recon's level attribute";
+  }
+  auto truth = loadContourSource(o.truthPath, level, "", "truth");
+  auto recon = loadContourSource(o.reconPath, level, o.method, "recon");
+
+  if (recon.crs.empty() != truth.crs.empty()) {
+    const auto& with = recon.crs.empty() ? truth : recon;
+    const auto& without = recon.crs.empty() ? recon : truth;
+    throw CrsError("'" + without.path + "' carries no CRS but '" + with.path + "' is in " +
+                   (with.crs.authorityCode().empty() ? with.crs.name() : with.crs.authorityCode()) +
+                   "; write both files with their CRS");
+  }
+  if (!truth.crs.empty() && !truth.crs.isProjected()) {
+    throw CrsError("the truth '" + truth.path + "' is in the geographic CRS " + truth.crs.name() +
+                   ", but distances need a projected CRS in metres; reproject it, e.g. to its UTM zone");
+  }
+  bool reprojected = false;
+  if (!recon.crs.empty() && !recon.crs.equivalentTo(truth.crs)) {
+    const geo::Transformer tr(recon.crs, truth.crs);
+    for (auto& line : recon.lines) {
+      std::vector<double> x, y;
+      for (const auto& p : line) {
+        x.push_back(p.x);
+        y.push_back(p.y);
+      }
+      tr.transform(x, y, "the recon '" + recon.path + "'");
+      for (std::size_t i = 0; i < line.size(); ++i) line[i] = {x[i], y[i]};
+    }
+    reprojected = true;
+  }
+
+  CompareOptions co;
+  co.levelM = level;
+  co.densifyM = o.densifyM;
+  std::string tolSource;
+  if (o.toleranceM) {
+    co.toleranceM = *o.toleranceM;
+    tolSource = "--tolerance-m";
+  } else {
+    co.toleranceM = s44HorizontalUncertaintyM(o.order, level);
+    const std::string formula = o.order == S44Order::Exclusive ? "1 m"
+                                : o.order == S44Order::Special ? "2 m"
+                                : o.order == S44Order::Order2  ? "20 m + 10 % of depth"
+                                                               : "5 m + 5 % of depth";
+    tolSource =
+        "IHO S-44 (6th edition) order " + s44OrderName(o.order) + " THU at " + formatDouble(level) + " m: " + formula;
+  }
+  co.truthDepth = truth.depth;
+  const auto r = compareContours(recon.lines, truth.lines, co);
+
+  ContourCompareOutcome out;
+  auto& j = out.report;
+  j["afm_version"] = version();
+  auto side = [&](const ContourSource& s) {
+    nlohmann::json k = {{"path", s.path}, {"kind", s.kind}, {"crs", crsJson(s.crs)}, {"lines", s.lines.size()}};
+    if (!s.method.empty()) k["method"] = s.method;
+    return k;
+  };
+  j["recon"] = side(recon);
+  j["recon"]["reprojected"] = reprojected;
+  j["truth"] = side(truth);
+  j["level_m"] = level;
+  j["level_source"] = levelSource;
+  j["tolerance_m"] = m3(co.toleranceM);
+  j["tolerance_source"] = tolSource;
+  j["densify_m"] = co.densifyM;
+  j.update(toJson(r));
+
+  nlohmann::json thresholds = nlohmann::json::object();
+  const double p95 = std::max(r.reconToTruth.p95M, r.truthToRecon.p95M);
+  if (o.maxP95M) {
+    const bool ok = p95 <= *o.maxP95M;
+    thresholds["max_p95_m"] = {{"limit", *o.maxP95M}, {"value", m3(p95)}, {"pass", ok}};
+    if (!ok) {
+      out.failures.push_back("the p95 distance " + formatFixed(p95, 3) + " m exceeds --max-p95-m " +
+                             formatDouble(*o.maxP95M));
+    }
+  }
+  if (o.minCompleteness) {
+    const double c = r.truthToRecon.withinShare;
+    const bool ok = c >= *o.minCompleteness;
+    thresholds["min_completeness"] = {{"limit", *o.minCompleteness}, {"value", roundDecimals(c, 6)}, {"pass", ok}};
+    if (!ok) {
+      out.failures.push_back("the completeness " + formatFixed(c, 4) + " is below --min-completeness " +
+                             formatDouble(*o.minCompleteness));
+    }
+  }
+  j["thresholds"] = thresholds;
+  j["pass"] = out.failures.empty();
+  return out;
+}
+
+}  // namespace afm::analysis

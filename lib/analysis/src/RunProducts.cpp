@@ -1,0 +1,375 @@
+#include "afm/analysis/RunProducts.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <tuple>
+
+#include "afm/core/Error.hpp"
+#include "afm/core/Numbers.hpp"
+#include "afm/mission/Mission.hpp"
+
+namespace afm::analysis {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::optional<mission::Mission> runMission(const io::RunDirectory& run) {
+  std::error_code ec;
+  if (!fs::is_regular_file(run.dir / "mission.msn", ec)) return std::nullopt;
+  return mission::loadMission(run.dir / "mission.msn");
+}
+
+double m3(double v) {
+  return roundDecimals(v, 3);
+}
+
+}  // namespace
+
+std::optional<LevelChoice> runLevel(const io::RunDirectory& run, std::optional<double> given) {
+  if (given) return LevelChoice{*given, "--level"};
+  const auto& s = run.summary;
+  if (s.contains("metrics") && s["metrics"].is_object() && s["metrics"].contains("feature") &&
+      s["metrics"]["feature"].is_object() && s["metrics"]["feature"].contains("level_m") &&
+      s["metrics"]["feature"]["level_m"].is_number()) {
+    return LevelChoice{s["metrics"]["feature"]["level_m"].get<double>(), "summary.json metrics.feature.level_m"};
+  }
+  if (const auto m = runMission(run)) {
+    if (const auto* b = m->behavior("trench_finder")) {
+      const double v = b->number("detect_thresh");
+      if (std::isfinite(v)) return LevelChoice{v, "mission.msn trench_finder detect_thresh"};
+    }
+  }
+  return std::nullopt;
+}
+
+std::vector<PingSample> validPings(const io::RunDirectory& run) {
+  const auto t = run.pings();
+  const auto& time = t.numbers("t");
+  const auto& n = t.numbers("nav_north");
+  const auto& e = t.numbers("nav_east");
+  const auto& d = t.numbers("filtered_depth_m");
+  const auto& status = t.text("status");
+  std::vector<PingSample> out;
+  for (std::size_t i = 0; i < t.rows(); ++i) {
+    if (status[i] != "valid" || !std::isfinite(d[i]) || !std::isfinite(n[i]) || !std::isfinite(e[i])) continue;
+    out.push_back({time[i], n[i], e[i], d[i]});
+  }
+  return out;
+}
+
+mapping::GridSpec runGrid(const io::RunDirectory& run) {
+  const auto& s = run.summary;
+  if (!s.contains("mapping") || !s["mapping"].is_object()) {
+    throw UsageError("the run directory " + run.dir.string() +
+                     " has no maps (summary.json has no 'mapping'), so --method grid cannot be used; use --method "
+                     "edgels, which works for any run");
+  }
+  const auto& m = s["mapping"];
+  auto num = [&](const char* key) {
+    if (!m.contains(key) || !m[key].is_number()) {
+      throw ParseError((run.dir / "summary.json").string() + ": mapping." + key + " is missing or not a number");
+    }
+    return m[key].get<double>();
+  };
+  mapping::GridSpec g;
+  g.cellM = num("cell_size_m");
+  g.rows = static_cast<int>(num("rows"));
+  g.cols = static_cast<int>(num("cols"));
+  g.southM = num("south_m");
+  g.westM = num("west_m");
+  if (!(g.cellM > 0) || g.rows <= 0 || g.cols <= 0) {
+    throw ParseError((run.dir / "summary.json").string() +
+                     ": mapping needs cell_size_m > 0 and at least one row and one column");
+  }
+  return g;
+}
+
+std::vector<double> runCellDepths(const io::RunDirectory& run, const mapping::GridSpec& grid) {
+  const auto t = io::readCsvTable(run.file("cells.csv"), {}, {"row", "col", "mean_depth_m"});
+  const auto& rows = t.numbers("row");
+  const auto& cols = t.numbers("col");
+  const auto& depth = t.numbers("mean_depth_m");
+  std::vector<double> out(grid.cellCount(), std::numeric_limits<double>::quiet_NaN());
+  for (std::size_t i = 0; i < t.rows(); ++i) {
+    const mapping::Cell c{static_cast<int>(rows[i]), static_cast<int>(cols[i])};
+    if (!std::isfinite(rows[i]) || !std::isfinite(cols[i]) || !grid.contains(c)) {
+      throw ParseError(t.path().string() + ":" + std::to_string(i + 2) + ": cell (row " + formatDouble(rows[i]) +
+                       ", col " + formatDouble(cols[i]) + ") lies outside the " + std::to_string(grid.rows) + " × " +
+                       std::to_string(grid.cols) + " grid of summary.json");
+    }
+    out[static_cast<std::size_t>(grid.index(c))] = depth[i];
+  }
+  return out;
+}
+
+ReconMethod parseReconMethod(const std::string& name) {
+  if (name == "edgels") return ReconMethod::Edgels;
+  if (name == "grid") return ReconMethod::Grid;
+  if (name == "both") return ReconMethod::Both;
+  throw UsageError("--method '" + name + "' is not a reconstruction method; give edgels, grid or both");
+}
+
+RunContour reconstructRunContour(const io::RunDirectory& run, const RunContourOptions& options) {
+  RunContour rc;
+  const auto level = runLevel(run, options.levelM);
+  if (!level) {
+    throw UsageError("the run directory " + run.dir.string() +
+                     " names no feature level (no metrics.feature.level_m in summary.json, no trench_finder "
+                     "detect_thresh in mission.msn); give one with --level, e.g. --level 7");
+  }
+  rc.level = *level;
+  const double L = rc.level.levelM;
+  if (!std::isfinite(L)) throw UsageError("--level must be a finite depth in metres");
+  std::optional<mapping::GridSpec> grid;
+  if (run.hasMaps()) grid = runGrid(run);
+  if (options.maxGapM) {
+    if (!(*options.maxGapM > 0)) {
+      throw UsageError("--max-gap-m is " + formatDouble(*options.maxGapM) + ", but should be greater than 0 m");
+    }
+    rc.maxGapM = *options.maxGapM;
+  } else {
+    rc.maxGapM = grid ? 3 * grid->cellM : 30.0;
+  }
+
+  if (options.method != ReconMethod::Grid) {
+    const auto pings = validPings(run);
+    rc.validPings = pings.size();
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const auto& p : pings) {
+      lo = std::min(lo, p.depthM);
+      hi = std::max(hi, p.depthM);
+    }
+    if (pings.empty() || L < lo || L > hi) {
+      throw GeometryError(
+          "contour level " + formatDouble(L) + " m lies outside the filtered depths of the " +
+          std::to_string(pings.size()) + " valid pings of " + run.dir.string() +
+          (pings.empty() ? std::string() : " (" + formatFixed(lo, 2) + " to " + formatFixed(hi, 2) + " m)") +
+          "; give a level the vehicle crossed");
+    }
+    const auto edgels = findEdgels(pings, L, rc.maxGapM);
+    rc.edgels = edgels.size();
+    rc.edgelLines = chainEdgels(edgels, rc.maxGapM, &rc.isolatedEdgels);
+  }
+  if (options.method != ReconMethod::Edgels) {
+    if (!grid) runGrid(run);  // throws: no maps
+    const auto depths = runCellDepths(run, *grid);
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (double d : depths) {
+      if (!std::isfinite(d)) continue;
+      lo = std::min(lo, d);
+      hi = std::max(hi, d);
+    }
+    if (!(L >= lo && L <= hi)) {
+      throw GeometryError("contour level " + formatDouble(L) +
+                          " m lies outside the mean depths of the visited cells of " + run.dir.string() +
+                          "; give a level the vehicle crossed");
+    }
+    rc.gridLines = gridIsolines(*grid, depths, L);
+  }
+  return rc;
+}
+
+void writeRunContour(const fs::path& path, const geo::LocalFrame& frame, const RunContour& contour) {
+  const std::vector<geo::FieldDef> fields = {{"level", geo::FieldDef::Type::Real},
+                                             {"method", geo::FieldDef::Type::String},
+                                             {"length_m", geo::FieldDef::Type::Real},
+                                             {"edgels", geo::FieldDef::Type::Integer},
+                                             {"closed", geo::FieldDef::Type::Integer}};
+  std::vector<geo::LineFeature> features;
+  auto add = [&](const std::vector<ReconLine>& lines, const char* method) {
+    for (const auto& l : lines) {
+      geo::LineFeature f;
+      for (const auto& p : l.points) f.points.push_back({frame.toX(p.east), frame.toY(p.north)});
+      f.values = {{contour.level.levelM, {}},
+                  {0, method},
+                  {m3(l.lengthM), {}},
+                  {static_cast<double>(l.edgels), {}},
+                  {l.closed ? 1.0 : 0.0, {}}};
+      features.push_back(std::move(f));
+    }
+  };
+  add(contour.edgelLines, "edgels");
+  add(contour.gridLines, "grid");
+  geo::writeLineLayer(path, frame.crs, "isobaths", fields, features);
+}
+
+nlohmann::json describeRunContour(const RunContour& c) {
+  nlohmann::json j;
+  j["level_m"] = c.level.levelM;
+  j["level_source"] = c.level.source;
+  j["max_gap_m"] = c.maxGapM;
+  auto per = [](const std::vector<ReconLine>& lines) {
+    std::size_t closed = 0;
+    double len = 0;
+    for (const auto& l : lines) {
+      closed += l.closed ? 1 : 0;
+      len += l.lengthM;
+    }
+    return nlohmann::json{{"lines", lines.size()}, {"closed", closed}, {"length_m", m3(len)}};
+  };
+  nlohmann::json methods = nlohmann::json::object();
+  if (c.validPings > 0) {
+    auto e = per(c.edgelLines);
+    e["valid_pings"] = c.validPings;
+    e["edgels"] = c.edgels;
+    e["isolated_edgels"] = c.isolatedEdgels;
+    methods["edgels"] = e;
+  }
+  if (!c.gridLines.empty() || c.validPings == 0) methods["grid"] = per(c.gridLines);
+  j["methods"] = methods;
+  return j;
+}
+
+std::optional<RunZone> runZone(const io::RunDirectory& run) {
+  if (const auto m = runMission(run)) {
+    for (const auto& b : m->behaviors) {
+      if (b.has("north_lim") && b.has("south_lim") && b.has("east_lim") && b.has("west_lim")) {
+        return RunZone{b.number("south_lim"), b.number("north_lim"), b.number("west_lim"), b.number("east_lim"),
+                       "mission.msn " + b.type + " limits"};
+      }
+    }
+  }
+  if (run.hasMaps()) {
+    const auto g = runGrid(run);
+    return RunZone{g.southM, g.northM(), g.westM, g.eastM(), "summary.json mapping grid"};
+  }
+  return std::nullopt;
+}
+
+std::vector<geo::VectorLayer> runVectorLayers(const io::RunDirectory& run, std::optional<double> levelM,
+                                              nlohmann::json& report) {
+  using geo::FieldDef;
+  using Geometry = geo::VectorLayer::Geometry;
+  const auto& fr = run.frame;
+  std::vector<geo::VectorLayer> layers;
+  nlohmann::json counts = nlohmann::json::object();
+  nlohmann::json omitted = nlohmann::json::object();
+
+  const auto track = run.track();
+  {
+    const auto& t = track.numbers("t");
+    for (const auto& [name, nn, ee] :
+         {std::tuple{"track_true", "north", "east"}, std::tuple{"track_nav", "nav_north", "nav_east"}}) {
+      geo::VectorLayer l;
+      l.name = name;
+      l.geometry = Geometry::LineString;
+      l.fields = {{"start_t", FieldDef::Type::Real}, {"end_t", FieldDef::Type::Real}};
+      geo::Feature f;
+      const auto& n = track.numbers(nn);
+      const auto& e = track.numbers(ee);
+      for (std::size_t i = 0; i < track.rows(); ++i) {
+        if (!std::isfinite(n[i]) || !std::isfinite(e[i])) continue;
+        f.points.push_back({fr.toX(e[i]), fr.toY(n[i])});
+        f.m.push_back(t[i]);
+      }
+      if (f.points.size() >= 2) {
+        f.values = {{f.m.front(), {}}, {f.m.back(), {}}};
+        l.features.push_back(std::move(f));
+      }
+      counts[name] = l.features.size();
+      layers.push_back(std::move(l));
+    }
+  }
+
+  const auto pings = run.pings();
+  {
+    geo::VectorLayer l;
+    l.name = "pings";
+    l.geometry = Geometry::Point;
+    l.fields = {{"t", FieldDef::Type::Real},
+                {"status", FieldDef::Type::String},
+                {"filtered_depth_m", FieldDef::Type::Real},
+                {"bottom_depth_m", FieldDef::Type::Real},
+                {"true_x", FieldDef::Type::Real},
+                {"true_y", FieldDef::Type::Real}};
+    const auto& t = pings.numbers("t");
+    const auto& n = pings.numbers("nav_north");
+    const auto& e = pings.numbers("nav_east");
+    const auto& tn = pings.numbers("north");
+    const auto& te = pings.numbers("east");
+    const auto& fd = pings.numbers("filtered_depth_m");
+    const auto& bd = pings.numbers("bottom_depth_m");
+    const auto& st = pings.text("status");
+    for (std::size_t i = 0; i < pings.rows(); ++i) {
+      if (!std::isfinite(n[i]) || !std::isfinite(e[i])) continue;
+      geo::Feature f;
+      f.points = {{fr.toX(e[i]), fr.toY(n[i])}};
+      f.values = {{t[i], {}}, {0, st[i]}, {fd[i], {}}, {bd[i], {}}, {fr.toX(te[i]), {}}, {fr.toY(tn[i]), {}}};
+      l.features.push_back(std::move(f));
+    }
+    counts["pings"] = l.features.size();
+    layers.push_back(std::move(l));
+  }
+
+  if (const auto level = runLevel(run, levelM)) {
+    geo::VectorLayer l;
+    l.name = "edgels";
+    l.geometry = Geometry::Point;
+    l.fields = {{"t", FieldDef::Type::Real}, {"level", FieldDef::Type::Real}, {"deepening", FieldDef::Type::Integer}};
+    const double gap = run.hasMaps() ? 3 * runGrid(run).cellM : 30.0;
+    for (const auto& ed : findEdgels(validPings(run), level->levelM, gap)) {
+      geo::Feature f;
+      f.points = {{fr.toX(ed.east), fr.toY(ed.north)}};
+      f.values = {{ed.t, {}}, {level->levelM, {}}, {ed.deepening ? 1.0 : 0.0, {}}};
+      l.features.push_back(std::move(f));
+    }
+    counts["edgels"] = l.features.size();
+    report["level_m"] = level->levelM;
+    report["level_source"] = level->source;
+    layers.push_back(std::move(l));
+  } else {
+    omitted["edgels"] = "the run names no feature level; give one with --level";
+  }
+
+  {
+    const auto fixes = run.fixes();
+    geo::VectorLayer l;
+    l.name = "fixes";
+    l.geometry = Geometry::Point;
+    l.fields = {{"t", FieldDef::Type::Real},
+                {"kind", FieldDef::Type::String},
+                {"status", FieldDef::Type::String},
+                {"error_m", FieldDef::Type::Real}};
+    const auto& t = fixes.numbers("t");
+    const auto& n = fixes.numbers("north");
+    const auto& e = fixes.numbers("east");
+    const auto& err = fixes.numbers("error_m");
+    const auto& kind = fixes.text("kind");
+    const auto& st = fixes.text("status");
+    for (std::size_t i = 0; i < fixes.rows(); ++i) {
+      if (!std::isfinite(n[i]) || !std::isfinite(e[i])) continue;
+      geo::Feature f;
+      f.points = {{fr.toX(e[i]), fr.toY(n[i])}};
+      f.values = {{t[i], {}}, {0, kind[i]}, {0, st[i]}, {err[i], {}}};
+      l.features.push_back(std::move(f));
+    }
+    counts["fixes"] = l.features.size();
+    layers.push_back(std::move(l));
+  }
+
+  if (const auto z = runZone(run)) {
+    geo::VectorLayer l;
+    l.name = "zone";
+    l.geometry = Geometry::SimplePolygon;
+    l.fields = {{"source", FieldDef::Type::String}};
+    geo::Feature f;
+    f.points = {{fr.toX(z->west), fr.toY(z->south)},
+                {fr.toX(z->east), fr.toY(z->south)},
+                {fr.toX(z->east), fr.toY(z->north)},
+                {fr.toX(z->west), fr.toY(z->north)}};
+    f.values = {{0, z->source}};
+    l.features.push_back(std::move(f));
+    counts["zone"] = 1;
+    report["zone_source"] = z->source;
+    layers.push_back(std::move(l));
+  } else {
+    omitted["zone"] = "mission.msn gives no zone limits and the run has no map grid";
+  }
+  report["layers"] = counts;
+  if (!omitted.empty()) report["omitted"] = omitted;
+  return layers;
+}
+
+}  // namespace afm::analysis
