@@ -3,6 +3,7 @@ afm_test(afm_analysis_tests
   SOURCES
     ContourCompareTest.cpp
     ContourReconTest.cpp
+    RunProductsTest.cpp
     TruthCellsTest.cpp
     MetricsTest.cpp
   LIBS afm::analysis)
