@@ -310,6 +310,13 @@ TEST_F(CliVector, CompareReprojectsTheReconAndRejectsAMissingCrs) {
       "nocrs", "contour-compare t7_nocrs.shp --truth basin.afmtin --level 7 -o x.json", 5, "x.json",
       "afm contour-compare: error: 't7_nocrs.shp' carries no CRS but 'basin.afmtin' is in EPSG:32619; write both "
       "files with their CRS");
+  // A site grid (an engineering CRS) cannot be transformed into UTM.
+  for (const char* ext : {".shp", ".shx", ".dbf"}) {
+    fs::copy_file(dir_ / (std::string("t7_nocrs") + ext), dir_ / (std::string("t7_local") + ext));
+  }
+  writeText(dir_ / "t7_local.prj",
+            "LOCAL_CS[\"site grid\",UNIT[\"Meter\",1.0],AXIS[\"Easting\",EAST],AXIS[\"Northing\",NORTH]]");
+  expectError("local", "contour-compare t7_local.shp --truth basin.afmtin --level 7 -o z.json", 5, "z.json");
   expectError(
       "nolevel", "contour-compare t7.gpkg --truth basin.afmtin --level 9.5 -o y.json", 6, "y.json",
       "afm contour-compare: error: the recon 't7.gpkg' has no line at level 9.5 m (its levels: 7); give --level "

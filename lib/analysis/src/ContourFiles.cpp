@@ -162,15 +162,20 @@ ContourCompareOutcome compareContourFiles(const ContourCompareOptions& o) {
   }
   bool reprojected = false;
   if (!recon.crs.empty() && !recon.crs.equivalentTo(truth.crs)) {
-    const geo::Transformer tr(recon.crs, truth.crs);
-    for (auto& line : recon.lines) {
-      std::vector<double> x, y;
-      for (const auto& p : line) {
-        x.push_back(p.x);
-        y.push_back(p.y);
+    try {
+      const geo::Transformer tr(recon.crs, truth.crs);
+      for (auto& line : recon.lines) {
+        std::vector<double> x, y;
+        for (const auto& p : line) {
+          x.push_back(p.x);
+          y.push_back(p.y);
+        }
+        tr.transform(x, y, "the recon '" + recon.path + "'");
+        for (std::size_t i = 0; i < line.size(); ++i) line[i] = {x[i], y[i]};
       }
-      tr.transform(x, y, "the recon '" + recon.path + "'");
-      for (std::size_t i = 0; i < line.size(); ++i) line[i] = {x[i], y[i]};
+    } catch (const CrsError& e) {
+      throw CrsError("cannot reproject the recon '" + recon.path + "' from " + recon.crs.name() + " into the truth's " +
+                     truth.crs.name() + " (" + e.what() + "); write both files in one CRS");
     }
     reprojected = true;
   }
