@@ -102,8 +102,14 @@ TEST(RunProducts, ReconstructsBothMethodsAtKnownPlaces) {
   ASSERT_TRUE(zone);
   EXPECT_DOUBLE_EQ(zone->east, 30.0);
   EXPECT_EQ(zone->source, "summary.json mapping grid");
-  o.levelM = 8.5;
+  o.method = ReconMethod::Grid;
+  const auto g = describeRunContour(reconstructRunContour(run, o));
+  EXPECT_TRUE(g["methods"].contains("grid"));
+  EXPECT_FALSE(g["methods"].contains("edgels"));
   o.method = ReconMethod::Edgels;
+  const auto e = describeRunContour(reconstructRunContour(run, o));
+  EXPECT_FALSE(e["methods"].contains("grid"));
+  o.levelM = 8.5;
   EXPECT_THROW((void)reconstructRunContour(run, o), GeometryError);  // the pings reach 8 m at most
 }
 

@@ -120,6 +120,7 @@ RunContour reconstructRunContour(const io::RunDirectory& run, const RunContourOp
                      "detect_thresh in mission.msn); give one with --level, e.g. --level 7");
   }
   rc.level = *level;
+  rc.method = options.method;
   const double L = rc.level.levelM;
   if (!std::isfinite(L)) throw UsageError("--level must be a finite depth in metres");
   std::optional<mapping::GridSpec> grid;
@@ -210,14 +211,14 @@ nlohmann::json describeRunContour(const RunContour& c) {
     return nlohmann::json{{"lines", lines.size()}, {"closed", closed}, {"length_m", m3(len)}};
   };
   nlohmann::json methods = nlohmann::json::object();
-  if (c.validPings > 0) {
+  if (c.method != ReconMethod::Grid) {
     auto e = per(c.edgelLines);
     e["valid_pings"] = c.validPings;
     e["edgels"] = c.edgels;
     e["isolated_edgels"] = c.isolatedEdgels;
     methods["edgels"] = e;
   }
-  if (!c.gridLines.empty() || c.validPings == 0) methods["grid"] = per(c.gridLines);
+  if (c.method != ReconMethod::Edgels) methods["grid"] = per(c.gridLines);
   j["methods"] = methods;
   return j;
 }

@@ -51,6 +51,7 @@ struct RunContourOptions {
 
 struct RunContour {
   LevelChoice level;
+  ReconMethod method = ReconMethod::Edgels;
   double maxGapM = 0;
   std::size_t validPings = 0;
   std::size_t edgels = 0;          //!< found (edgel method)
