@@ -2,7 +2,9 @@ add_executable(afm
   main.cpp
   commands/Command.cpp
   commands/ContourCommand.cpp
+  commands/ContourCompareCommand.cpp
   commands/ExportGeoTiffCommand.cpp
+  commands/ExportVectorCommand.cpp
   commands/ImportCommand.cpp
   commands/InfoCommand.cpp
   commands/MetricsCommand.cpp

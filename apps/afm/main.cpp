@@ -9,7 +9,9 @@
 #include "afm/core/Error.hpp"
 #include "afm/core/Version.hpp"
 #include "commands/ContourCommand.hpp"
+#include "commands/ContourCompareCommand.hpp"
 #include "commands/ExportGeoTiffCommand.hpp"
+#include "commands/ExportVectorCommand.hpp"
 #include "commands/ImportCommand.hpp"
 #include "commands/InfoCommand.hpp"
 #include "commands/MetricsCommand.hpp"
@@ -27,9 +29,11 @@ std::vector<std::unique_ptr<afm::cli::Command>> makeCommands() {
   commands.push_back(std::make_unique<afm::cli::SimulateCommand>());
   commands.push_back(std::make_unique<afm::cli::MetricsCommand>());
   commands.push_back(std::make_unique<afm::cli::ContourCommand>());
-  commands.push_back(std::make_unique<afm::cli::SynthCommand>());
+  commands.push_back(std::make_unique<afm::cli::ContourCompareCommand>());
   commands.push_back(std::make_unique<afm::cli::ExportGeoTiffCommand>());
+  commands.push_back(std::make_unique<afm::cli::ExportVectorCommand>());
   commands.push_back(std::make_unique<afm::cli::PlotCommand>());
+  commands.push_back(std::make_unique<afm::cli::SynthCommand>());
   return commands;
 }
 
