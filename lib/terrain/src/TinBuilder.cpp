@@ -6,8 +6,10 @@
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Projection_traits_xy_3.h>
+#include <CGAL/Spatial_sort_traits_adapter_2.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
+#include <CGAL/spatial_sort.h>
 
 #include <algorithm>
 #include <numeric>
@@ -25,6 +27,21 @@ using Fb = CGAL::Triangulation_face_base_with_info_2<std::int32_t, Traits>;
 using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
 using Delaunay = CGAL::Delaunay_triangulation_2<Traits, Tds>;
 using Point = Traits::Point_2;
+
+//! Reads input point i as CGAL's point (east, north, depth) straight from afm's vertices,
+//! so that sorting and inserting need no copy of the survey.
+struct VertexPointMap {
+  using key_type = std::int32_t;
+  using value_type = Point;
+  using reference = Point;
+  using category = boost::readable_property_map_tag;
+  const Vertex* vertices = nullptr;
+  friend Point get(const VertexPointMap& m, std::int32_t i) {
+    const Vertex& v = m.vertices[static_cast<std::size_t>(i)];
+    return {v.east, v.north, v.depth};
+  }
+};
+using SortTraits = CGAL::Spatial_sort_traits_adapter_2<Traits, VertexPointMap>;
 
 }  // namespace
 
@@ -52,18 +69,34 @@ Tin triangulate(std::vector<Vertex> points, DuplicateRule rule, BuildStats* stat
     stats->inputPoints = points.size();
     stats->mergedDuplicates = 0;
   }
-  // One range insert of every point, each carrying its input index. CGAL keeps one vertex
-  // per (east, north): a repeated position is simply not inserted again.
-  std::vector<std::pair<Point, std::int32_t>> input;
-  input.reserve(points.size());
-  adviseHugePages(input.data(), points.size() * sizeof(input[0]));
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const Vertex& v = points[i];
-    input.emplace_back(Point(v.east, v.north, v.depth), static_cast<std::int32_t>(i));
-  }
+  // Every point inserted once, in CGAL's spatial order (what its range insert does), each
+  // vertex carrying its input index. CGAL keeps one vertex per (east, north): a repeated
+  // position returns the vertex already there, whose input index it is merged into.
+  const std::size_t n = points.size();
+  std::vector<std::int32_t> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  CGAL::spatial_sort(order.begin(), order.end(), SortTraits(VertexPointMap{points.data()}, Traits()));
   Delaunay dt;
-  dt.insert(input.begin(), input.end());
-  input = {};
+  Delaunay::Face_handle hint;
+  std::vector<std::int32_t> group;  // input index -> kept input index; filled at the first repeat
+  for (const std::int32_t i : order) {
+    const Vertex& p = points[static_cast<std::size_t>(i)];
+    const std::size_t before = dt.number_of_vertices();
+    const auto v = dt.insert(Point(p.east, p.north, p.depth), hint);
+    if (dt.number_of_vertices() == before) {
+      if (group.empty()) {
+        group.assign(n, -1);
+        for (auto u = dt.finite_vertices_begin(); u != dt.finite_vertices_end(); ++u)
+          group[static_cast<std::size_t>(u->info())] = u->info();
+      }
+      group[static_cast<std::size_t>(i)] = v->info();
+    } else {
+      v->info() = i;
+      if (!group.empty()) group[static_cast<std::size_t>(i)] = i;
+    }
+    hint = v->face();
+  }
+  order = {};
   const std::size_t kept = dt.number_of_vertices();
   if (kept < 3) {
     throw GeometryError("only " + std::to_string(kept) +
@@ -79,12 +112,8 @@ Tin triangulate(std::vector<Vertex> points, DuplicateRule rule, BuildStats* stat
     // The usual case: no position repeats, the vertices are the points as given.
     tin.vertices = std::move(points);
   } else {
-    // Some positions repeat: find each dropped point's vertex, merge the depths there by
-    // the rule, and number the kept vertices in input order.
-    std::vector<std::int32_t> group(points.size(), -1);  // input index -> kept input index
-    for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v) {
-      group[static_cast<std::size_t>(v->info())] = v->info();
-    }
+    // Some positions repeat: merge each dropped point's depth into its kept vertex by the
+    // rule, and number the kept vertices in input order.
     std::vector<Delaunay::Vertex_handle> handle(points.size());
     for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v) {
       handle[static_cast<std::size_t>(v->info())] = v;
@@ -99,15 +128,9 @@ Tin triangulate(std::vector<Vertex> points, DuplicateRule rule, BuildStats* stat
         merge[i] = {points[i].depth, points[i].depth, 1, static_cast<std::int32_t>(i)};
     }
     std::uint64_t merged = 0;
-    Delaunay::Face_handle hint;
     for (std::size_t i = 0; i < points.size(); ++i) {
-      if (group[i] >= 0) continue;
-      Delaunay::Locate_type lt{};
-      int li = 0;
-      hint = dt.locate(Point(points[i].east, points[i].north, points[i].depth), lt, li, hint);
-      if (lt != Delaunay::VERTEX) throw Error("a repeated sounding has no vertex at its position", ExitCode::Internal);
-      const std::int32_t k = hint->vertex(li)->info();
-      Merge& m = merge[static_cast<std::size_t>(k)];
+      if (group[i] == static_cast<std::int32_t>(i)) continue;
+      Merge& m = merge[static_cast<std::size_t>(group[i])];
       m.sum += points[i].depth;
       m.shoal = std::min(m.shoal, points[i].depth);
       m.first = std::min(m.first, static_cast<std::int32_t>(i));
@@ -138,8 +161,8 @@ Tin triangulate(std::vector<Vertex> points, DuplicateRule rule, BuildStats* stat
     const auto t = static_cast<std::size_t>(f->info());
     for (int i = 0; i < 3; ++i) {
       tin.triangles[t][static_cast<std::size_t>(i)] = f->vertex(i)->info();
-      auto n = f->neighbor(i);
-      tin.neighbors[t][static_cast<std::size_t>(i)] = dt.is_infinite(n) ? kNoNeighbor : n->info();
+      const auto across = f->neighbor(i);
+      tin.neighbors[t][static_cast<std::size_t>(i)] = dt.is_infinite(across) ? kNoNeighbor : across->info();
     }
   }
   return tin;
