@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
-# Installs the dependencies, builds afm, and runs the main job on the bundled
-# data: the synthetic Charles River basin and the Portsmouth Harbor multibeam
-# survey become TINs, and their isobaths GeoPackages you can open in QGIS.
+# Installs the dependencies, builds afm, and runs the main job on the bundled data:
+# the synthetic Charles River basin becomes a TIN; trench_finder (the appendix A
+# mission) and the 8 h lawnmower baseline fly over it; the 7 m isobath the vehicle
+# mapped is drawn from its run and judged against the truth; its maps become GeoTIFFs
+# and its figures a PNG. The Portsmouth Harbor survey is imported and contoured too.
+# Ends with a short table and the files to open in QGIS or an image viewer.
 # Idempotent: rerunning rebuilds incrementally and overwrites out/demo/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -34,6 +37,43 @@ echo "== Portsmouth Harbor (BAG, 0.5 m cells, elevations) -> TIN -> isobaths eve
 "$afm" contour "$out/portsmouth.afmtin" --interval 1 -o "$out/portsmouth_isobaths.gpkg" --json "$out/portsmouth.contour.json"
 summary "$out/portsmouth.info.json"
 
+echo "== trench_finder (appendix A) and the 8 h lawnmower baseline over the basin"
+rm -rf "$out/runs"
+"$afm" simulate examples/thesis_appendix_a.msn --terrain "$out/basin.afmtin" -o "$out/runs/trench_finder" > "$out/trench_finder.summary.json"
+"$afm" simulate examples/lawnmower_baseline.msn --terrain "$out/basin.afmtin" -o "$out/runs/lawnmower" \
+  --set mission_timer.time=28800 --set setpoint.time=28800 > "$out/lawnmower.summary.json"
+"$afm" metrics "$out/runs/trench_finder" --truth "$out/basin.afmtin" --baseline "$out/runs/lawnmower" --json "$out/metrics.json"
+
+echo "== the 7 m isobath as the vehicle mapped it, against the truth (IHO S-44 order 1a)"
+"$afm" contour "$out/runs/trench_finder" --level 7 --method both -o "$out/mapped_7m.gpkg" --json "$out/mapped_7m.json"
+"$afm" contour-compare "$out/mapped_7m.gpkg" --truth "$out/basin.afmtin" --level 7 -o "$out/compare_7m.json" > /dev/null
+"$afm" export-vector "$out/runs/trench_finder" -o "$out/trench_finder_run.gpkg" > /dev/null
+
+echo "== maps and figures"
+"$afm" export-geotiff "$out/runs/trench_finder" --layer feature -o "$out/feature.tif" > /dev/null
+"$afm" export-geotiff "$out/runs/trench_finder" --layer depth -o "$out/mapped_depth.tif" > /dev/null
+"$afm" export-geotiff "$out/basin.afmtin" --cell-size-m 2 -o "$out/truth_depth.tif" > /dev/null
+"$afm" plot "$out/runs/trench_finder" --truth "$out/basin.afmtin" -o "$out/trench_finder.png" > /dev/null
+"$afm" plot "$out/runs/lawnmower" --truth "$out/basin.afmtin" -o "$out/lawnmower.png" > /dev/null
+
+python3 - "$out" <<'PY'
+import json, sys
+out = sys.argv[1]
+m = json.load(open(out + "/metrics.json"))
+c = json.load(open(out + "/compare_7m.json"))
+tf, lm, vs = m["metrics"], m["baseline"], m["versus_baseline"]
+print()
+print("                           trench_finder     lawnmower (8 h)")
+print("  true 7 m cells           %8d          %8d" % (tf["true_cells"], lm["true_cells"]))
+print("  found (recall)           %8d (%3.0f %%)  %8d (%3.0f %%)" % (tf["found"], 100 * tf["recall"], lm["found"], 100 * lm["recall"]))
+print("  precision                %8.2f          %8.2f" % (tf["precision"], lm["precision"]))
+print("  path                     %8.1f km       %8.1f km" % (tf["path_length_m"] / 1000, lm["path_length_m"] / 1000))
+r = tf["reached"]["0.95"]
+print("  95 %% of the cells after  %s" % ("%.1f h, %.1f km" % (r["t_s"] / 3600, r["path_m"] / 1000) if r else "not reached"))
+d = c["recon_to_truth"]
+print("  mapped 7 m isobath: p95 %.1f m from the truth, completeness %.0f %% at T = %.2f m (S-44 1a)"
+      % (d["p95_m"], 100 * c["completeness"], c["tolerance_m"]))
+PY
 echo
 echo "Files to open (QGIS, ogrinfo, gdalinfo):"
-ls -1 "$out"/*.gpkg "$out"/*.afmtin | sed 's/^/  /'
+ls -1 "$out"/*.gpkg "$out"/*.tif "$out"/*.png "$out"/*.afmtin | sed 's/^/  /'

@@ -175,6 +175,38 @@ def main():
     w("crossings is uncertain by about the navigation error (1.3 m RMS here), and a contour that")
     w("clips the corner of a cell beside the chord is only found with it.\n")
 
+    # ---------------------------------------------------------------- the mapped isobath
+    w("## The isobath the vehicle mapped\n")
+    w("`afm contour` draws the 7 m isobath of the appendix A run from what the vehicle knew —")
+    w("its navigated positions and filtered depths — and `afm contour-compare` judges it against")
+    w("the TIN's isobath, at the IHO S-44 order 1a tolerance for 7 m (5 m + 5 % of the depth =")
+    w("5.35 m):\n")
+    recon = os.path.join(OUT, "appendix_a_7m.gpkg")
+    afm("contour", run_dir("appendix_a"), "--level", "7", "--method", "both", "-o", recon)
+    rows = []
+    for method in ("edgels", "grid"):
+        c = json.loads(afm("contour-compare", recon, "--truth", BASIN, "--level", "7", "--method", method))
+        a2b, b2a = c["recon_to_truth"], c["truth_to_recon"]
+        rows.append(["`%s`" % method, km(a2b["length_m"]), "%.1f m" % a2b["mean_m"], "%.1f m" % a2b["p95_m"], "%.1f m" % b2a["p95_m"],
+                     "%.1f m" % c["hausdorff_m"], pct(c["completeness"]), pct(c["correctness"]), c["signed"]["shoal_violations"] if c.get("signed") else "–"])
+    w(table(["method", "length", "mean distance to the truth", "p95 to the truth", "p95 of the truth to it", "Hausdorff",
+             "completeness", "correctness", "shoal-side violations"], rows))
+    w("")
+    w("    afm contour runs/appendix_a --level 7 --method both -o appendix_a_7m.gpkg")
+    w("    afm contour-compare appendix_a_7m.gpkg --truth basin.afmtin --level 7 --method edgels\n")
+    w("Edgels are the crossings of 7 m between successive pings, chained into lines; `grid` is")
+    w("marching squares over the mean depth of the visited cells. The edgels lie within a few")
+    w("metres of the true line (the navigation error is 1.3 m RMS); the grid line is only as good")
+    w("as the cells the vehicle sampled on both sides. Where the vehicle never went, the truth")
+    w("has no line beside it, which is what completeness counts.\n")
+    figs = os.path.join(ROOT, "docs", "figures")
+    os.makedirs(figs, exist_ok=True)
+    afm("plot", run_dir("appendix_a"), "--truth", BASIN, "-o", os.path.join(figs, "appendix_a.png"))
+    afm("plot", run_dir("lawnmower_8h"), "--truth", BASIN, "-o", os.path.join(figs, "lawnmower_8h.png"))
+    w("![The appendix A run: tracks over the true isobaths, the maps, the feature-hits curve and the navigation error](figures/appendix_a.png)\n")
+    w("![The 8 h lawnmower](figures/lawnmower_8h.png)\n")
+    w("    afm plot runs/appendix_a --truth basin.afmtin -o appendix_a.png\n")
+
     # ---------------------------------------------------------------- §4.2
     w("## Navigation and currents (thesis §4.2)\n")
     w("The appendix A mission with each error of chapter 4. Under dead reckoning the map is")
