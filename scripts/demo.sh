@@ -38,7 +38,7 @@ echo "== Portsmouth Harbor (BAG, 0.5 m cells, elevations) -> TIN -> isobaths eve
 summary "$out/portsmouth.info.json"
 
 echo "== trench_finder (appendix A) and the 8 h lawnmower baseline over the basin"
-rm -rf "$out/runs"
+rm -rf "$out/runs" && mkdir -p "$out/runs"
 "$afm" simulate examples/thesis_appendix_a.msn --terrain "$out/basin.afmtin" -o "$out/runs/trench_finder" > "$out/trench_finder.summary.json"
 "$afm" simulate examples/lawnmower_baseline.msn --terrain "$out/basin.afmtin" -o "$out/runs/lawnmower" \
   --set mission_timer.time=28800 --set setpoint.time=28800 > "$out/lawnmower.summary.json"
