@@ -15,6 +15,7 @@ endfunction()
 # Paths every test may need: the bundled data and the afm binary.
 add_library(afm_test_support INTERFACE)
 target_include_directories(afm_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(afm_test_support INTERFACE afm::core)
 target_compile_definitions(afm_test_support INTERFACE
   AFM_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   AFM_BINARY="$<TARGET_FILE:afm>")

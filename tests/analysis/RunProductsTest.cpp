@@ -16,11 +16,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void write(const fs::path& p, const std::string& text) {
-  std::ofstream f(p, std::ios::binary | std::ios::trunc);
-  f << text;
-}
-
 //! A run of four valid pings going east over 6 → 8 m, a dropout and a valid ping with no
 //! filtered depth among them, and a 3 × 3 grid of 10 m cells.
 void writeRun(const fs::path& dir, bool withMapping, bool withLevel) {
@@ -32,18 +27,19 @@ void writeRun(const fs::path& dir, bool withMapping, bool withLevel) {
   if (withMapping) {
     s["mapping"] = {{"cell_size_m", 10.0}, {"rows", 3}, {"cols", 3}, {"south_m", 0.0}, {"west_m", 0.0}};
   }
-  write(dir / "summary.json", s.dump(2));
-  write(dir / "pings.csv",
-        "t,north,east,nav_north,nav_east,depth,pitch_deg,status,slant_range_m,bottom_depth_m,filtered_depth_m\n"
-        "0,5,0,5,1,1.5,0,valid,4.5,6,6.0\n"
-        "1,5,1,5,2,1.5,0,dropout,,,\n"
-        "2,5,2,5,3,1.5,0,valid,5,6.5,6.5\n"
-        "3,5,3,5,4,1.5,0,valid,5,9,\n"
-        "4,5,4,5,5,1.5,0,valid,6,7.5,7.5\n"
-        "5,5,5,5,6,1.5,0,false_return,1,3,3.0\n"
-        "6,5,6,5,7,1.5,0,valid,6.5,8,8.0\n");
-  write(dir / "cells.csv",
-        "row,col,mean_depth_m\n0,0,6\n0,1,7.5\n0,2,9\n1,0,6\n1,1,7.5\n1,2,9\n2,0,6\n2,1,7.5\n2,2,9\n");
+  test::writeFile(dir / "summary.json", s.dump(2));
+  test::writeFile(
+      dir / "pings.csv",
+      "t,north,east,nav_north,nav_east,depth,pitch_deg,status,slant_range_m,bottom_depth_m,filtered_depth_m\n"
+      "0,5,0,5,1,1.5,0,valid,4.5,6,6.0\n"
+      "1,5,1,5,2,1.5,0,dropout,,,\n"
+      "2,5,2,5,3,1.5,0,valid,5,6.5,6.5\n"
+      "3,5,3,5,4,1.5,0,valid,5,9,\n"
+      "4,5,4,5,5,1.5,0,valid,6,7.5,7.5\n"
+      "5,5,5,5,6,1.5,0,false_return,1,3,3.0\n"
+      "6,5,6,5,7,1.5,0,valid,6.5,8,8.0\n");
+  test::writeFile(dir / "cells.csv",
+                  "row,col,mean_depth_m\n0,0,6\n0,1,7.5\n0,2,9\n1,0,6\n1,1,7.5\n1,2,9\n2,0,6\n2,1,7.5\n2,2,9\n");
 }
 
 TEST(RunProducts, ValidPingsAreTheValidOnesWithAFilteredDepthAtTheirNavigatedPositions) {
@@ -116,7 +112,7 @@ TEST(RunProducts, ReconstructsBothMethodsAtKnownPlaces) {
 TEST(RunProducts, ACellOutsideTheGridNamesItsLine) {
   test::ScratchDir d;
   writeRun(d / "run", true, true);
-  write(d / "run" / "cells.csv", "row,col,mean_depth_m\n0,0,6\n3,0,6\n");
+  test::writeFile(d / "run" / "cells.csv", "row,col,mean_depth_m\n0,0,6\n3,0,6\n");
   const auto run = io::openRunDirectory(d / "run");
   try {
     (void)runCellDepths(run, runGrid(run));
@@ -130,8 +126,8 @@ TEST(RunProducts, ACellOutsideTheGridNamesItsLine) {
 TEST(ContourFiles, AVectorContourIsFilteredByLevelAndMethod) {
   test::ScratchDir d;
   const auto p = (d / "c.geojson").string();
-  write(p,
-        R"({"type":"FeatureCollection","features":[
+  test::writeFile(p,
+                  R"({"type":"FeatureCollection","features":[
 {"type":"Feature","properties":{"level":7,"method":"edgels"},"geometry":{"type":"LineString","coordinates":[[0,0],[10,0]]}},
 {"type":"Feature","properties":{"level":7,"method":"grid"},"geometry":{"type":"LineString","coordinates":[[0,1],[20,1]]}},
 {"type":"Feature","properties":{"level":6,"method":"edgels"},"geometry":{"type":"LineString","coordinates":[[0,2],[30,2]]}}]})");

@@ -167,6 +167,31 @@ TEST(TrenchFinder, StopsTrackingAClosedContourOnceAroundAndSeeksElsewhere) {
   EXPECT_TRUE(run.saw("to the largest unmapped region"));
 }
 
+TEST(TrenchFinder, RegionModeVisitsTheCellsOfTheDeepSideOneByOne) {
+  // Region mode: the feature is the water deeper than 7 m, east of the line east = 505.
+  // Candidates are visited cell by cell (no contour tracking), and every mapped cell holds
+  // a sample deeper than 7 m, so lies east of column 19.
+  TrenchFinderParams params = contourParams();
+  params.detect.type = mapping::DetectType::Depth;
+  params.detect.follow = mapping::FollowMode::Region;
+  Sortie run(params, 200, 350);
+  run.maxTurnRadPerStep = degToRad(1.4);
+  run.fly(10000);  // 2000 s
+  const auto& maps = run.tf.maps();
+  int mapped = 0;
+  for (int r = 0; r < maps.spec().rows; ++r) {
+    for (int c = 0; c < maps.spec().cols; ++c) {
+      if (!maps.isFeature({r, c})) continue;
+      ++mapped;
+      EXPECT_GE(c, 20) << "feature cell at row " << r << ", column " << c;
+      EXPECT_GT(maps.featureMeanDepth({r, c}), 7.0);
+    }
+  }
+  EXPECT_GT(mapped, 40);
+  EXPECT_FALSE(run.saw("tracking the contour"));
+  EXPECT_TRUE(run.saw("-> waypoint"));
+}
+
 TEST(TrenchFinder, StartsByTransitToTheSearchStart) {
   Sortie run(contourParams(), 50, 320);
   run.fly(2);

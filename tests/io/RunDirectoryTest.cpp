@@ -11,25 +11,12 @@
 namespace afm::io {
 namespace {
 
-void write(const std::filesystem::path& p, const std::string& text) {
-  std::ofstream(p, std::ios::binary) << text;
-}
-
-std::string messageOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
-
 const char* kSummary = R"({"mission": {"name": "tiny"},
   "frame": {"crs": "WGS 84 / UTM zone 19N", "crs_wkt": "", "origin": {"x": 328500.0, "y": 4690100.0}}})";
 
 TEST(CsvTable, ReadsNumbersTextAndEmptyFields) {
   test::ScratchDir dir;
-  write(dir / "t.csv", "t,north,state\n0.0,1.5,a b\r\n1.0,,leg 2\n");
+  test::writeFile(dir / "t.csv", "t,north,state\n0.0,1.5,a b\r\n1.0,,leg 2\n");
   const CsvTable t = readCsvTable(dir / "t.csv", {"state"}, {"t", "state"});
   ASSERT_EQ(t.rows(), 2U);
   EXPECT_EQ(t.columns(), (std::vector<std::string>{"t", "north", "state"}));
@@ -42,13 +29,13 @@ TEST(CsvTable, ReadsNumbersTextAndEmptyFields) {
 
 TEST(CsvTable, ErrorsNameFileLineAndColumn) {
   test::ScratchDir dir;
-  write(dir / "a.csv", "t,north\n0,1\n1,x\n");
-  EXPECT_EQ(messageOf([&] { (void)readCsvTable(dir / "a.csv"); }),
+  test::writeFile(dir / "a.csv", "t,north\n0,1\n1,x\n");
+  EXPECT_EQ(test::messageOf([&] { (void)readCsvTable(dir / "a.csv"); }),
             (dir / "a.csv").string() + ":3: column 'north' is 'x', which is not a number");
-  write(dir / "b.csv", "t,north\n0,1,2\n");
-  EXPECT_EQ(messageOf([&] { (void)readCsvTable(dir / "b.csv"); }),
+  test::writeFile(dir / "b.csv", "t,north\n0,1,2\n");
+  EXPECT_EQ(test::messageOf([&] { (void)readCsvTable(dir / "b.csv"); }),
             (dir / "b.csv").string() + ":2: 3 fields, but the header names 2");
-  EXPECT_EQ(messageOf([&] { (void)readCsvTable(dir / "a.csv", {}, {"east"}); }),
+  EXPECT_EQ(test::messageOf([&] { (void)readCsvTable(dir / "a.csv", {}, {"east"}); }),
             (dir / "a.csv").string() + ":1: the header has no column 'east'");
   EXPECT_THROW((void)readCsvTable(dir / "missing.csv"), IoError);
   EXPECT_THROW((void)readCsvTable(dir / "a.csv").text("t"), ParseError);
@@ -56,13 +43,13 @@ TEST(CsvTable, ErrorsNameFileLineAndColumn) {
 
 TEST(RunDirectory, OpensTheSummaryAndFrame) {
   test::ScratchDir dir;
-  write(dir / "summary.json", kSummary);
+  test::writeFile(dir / "summary.json", kSummary);
   const RunDirectory run = openRunDirectory(dir.path());
   EXPECT_EQ(run.missionName, "tiny");
   EXPECT_DOUBLE_EQ(run.frame.originX, 328500.0);
   EXPECT_DOUBLE_EQ(run.frame.originY, 4690100.0);
   EXPECT_FALSE(run.hasMaps());
-  EXPECT_EQ(messageOf([&] { (void)run.pings(); }),
+  EXPECT_EQ(test::messageOf([&] { (void)run.pings(); }),
             "the run directory " + dir.path().string() +
                 " has no pings.csv; give a complete run directory written by afm simulate");
 }
@@ -71,10 +58,10 @@ TEST(RunDirectory, RejectsWhatIsNotARun) {
   test::ScratchDir dir;
   EXPECT_THROW((void)openRunDirectory(dir / "nowhere"), IoError);
   EXPECT_THROW((void)openRunDirectory(dir.path()), IoError);  // no summary.json
-  write(dir / "summary.json", "{not json");
+  test::writeFile(dir / "summary.json", "{not json");
   EXPECT_THROW((void)openRunDirectory(dir.path()), ParseError);
-  write(dir / "summary.json", R"({"frame": {"crs_wkt": ""}})");
-  EXPECT_EQ(messageOf([&] { (void)openRunDirectory(dir.path()); }),
+  test::writeFile(dir / "summary.json", R"({"frame": {"crs_wkt": ""}})");
+  EXPECT_EQ(test::messageOf([&] { (void)openRunDirectory(dir.path()); }),
             (dir / "summary.json").string() + " has no frame with crs_wkt and origin x, y");
 }
 

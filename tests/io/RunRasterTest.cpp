@@ -13,19 +13,6 @@
 namespace afm::io {
 namespace {
 
-void write(const std::filesystem::path& p, const std::string& text) {
-  std::ofstream(p, std::ios::binary) << text;
-}
-
-std::string messageOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
-
 // A 3 × 4 grid of 5 m cells, south-west corner at north −10, east 20.
 const char* kSummary = R"({"mission": {"name": "tiny", "hash": "fnv1a64:00000000000000aa"},
   "frame": {"crs": "", "crs_wkt": "", "origin": {"x": 328500.0, "y": 4690100.0}},
@@ -38,8 +25,8 @@ const char* kCells =
     "2,3,2.50,37.50,7,40.0,2,7.125,41.0,7.000\n";
 
 RunDirectory tinyRun(const test::ScratchDir& dir, const std::string& summary = kSummary) {
-  write(dir / "summary.json", summary);
-  write(dir / "cells.csv", kCells);
+  test::writeFile(dir / "summary.json", summary);
+  test::writeFile(dir / "cells.csv", kCells);
   return openRunDirectory(dir.path());
 }
 
@@ -97,8 +84,8 @@ TEST(RunRaster, EachLayerHoldsItsColumnAtTheVisitedCells) {
 
 TEST(RunRaster, CountsStopOneBelowTheNodataValue) {
   test::ScratchDir dir;
-  write(dir / "summary.json", kSummary);
-  write(dir / "cells.csv", std::string(kCells) + "1,1,-2.5,27.5,70000,3.0,65535,7.0,4.0,7.0\n");
+  test::writeFile(dir / "summary.json", kSummary);
+  test::writeFile(dir / "cells.csv", std::string(kCells) + "1,1,-2.5,27.5,70000,3.0,65535,7.0,4.0,7.0\n");
   const RunDirectory run = openRunDirectory(dir.path());
   EXPECT_EQ(at(runLayerGrid(run, RunLayer::Count), 1, 1), 65534.0);
   EXPECT_EQ(at(runLayerGrid(run, RunLayer::Feature), 1, 1), 65534.0);
@@ -106,16 +93,16 @@ TEST(RunRaster, CountsStopOneBelowTheNodataValue) {
 }
 
 TEST(RunRaster, UnknownLayerNamesTheAcceptedOnes) {
-  EXPECT_EQ(messageOf([] { (void)parseRunLayer("features"); }),
+  EXPECT_EQ(test::messageOf([] { (void)parseRunLayer("features"); }),
             "--layer 'features' is not a layer of a run; use one of feature, feature-depth, visitation, count, depth, "
             "first-visit");
 }
 
 TEST(RunRaster, ARunWithoutMapsNamesTheRunDirectory) {
   test::ScratchDir dir;
-  write(dir / "summary.json", R"({"frame": {"crs_wkt": "", "origin": {"x": 0, "y": 0}}})");
+  test::writeFile(dir / "summary.json", R"({"frame": {"crs_wkt": "", "origin": {"x": 0, "y": 0}}})");
   const RunDirectory run = openRunDirectory(dir.path());
-  const std::string m = messageOf([&] { (void)runLayerGrid(run, RunLayer::Depth); });
+  const std::string m = test::messageOf([&] { (void)runLayerGrid(run, RunLayer::Depth); });
   EXPECT_EQ(m, "the run directory " + dir.path().string() +
                    " has no maps (its summary.json has no 'mapping'); only a run whose mission builds a feature map "
                    "(trench_finder, or a lawnmower given a detect_thresh) has layers to export");
@@ -124,7 +111,7 @@ TEST(RunRaster, ARunWithoutMapsNamesTheRunDirectory) {
 
 TEST(RunRaster, AMissingCellsFileIsAnIoError) {
   test::ScratchDir dir;
-  write(dir / "summary.json", kSummary);
+  test::writeFile(dir / "summary.json", kSummary);
   const RunDirectory run = openRunDirectory(dir.path());
   EXPECT_THROW((void)runLayerGrid(run, RunLayer::Count), IoError);
 }
@@ -134,11 +121,11 @@ TEST(RunRaster, BadGridsAndCellsNameTheFileAndKey) {
   std::string s = kSummary;
   s.replace(s.find("\"rows\": 3"), 9, "\"rows\": 0");
   const RunDirectory run = tinyRun(dir, s);
-  EXPECT_EQ(messageOf([&] { (void)runGrid(run); }),
+  EXPECT_EQ(test::messageOf([&] { (void)runGrid(run); }),
             (dir / "summary.json").string() + ": mapping.rows is 0, but should be a whole number from 1 to 1000000");
-  write(dir / "summary.json", kSummary);
-  write(dir / "cells.csv", std::string(kCells) + "3,0,0,0,1,1,0,,,1\n");
-  EXPECT_EQ(messageOf([&] { (void)runLayerGrid(openRunDirectory(dir.path()), RunLayer::Count); }),
+  test::writeFile(dir / "summary.json", kSummary);
+  test::writeFile(dir / "cells.csv", std::string(kCells) + "3,0,0,0,1,1,0,,,1\n");
+  EXPECT_EQ(test::messageOf([&] { (void)runLayerGrid(openRunDirectory(dir.path()), RunLayer::Count); }),
             (dir / "cells.csv").string() + ":4: cell (row 3, col 0) is outside the run's grid of 3 rows and 4 columns");
 }
 

@@ -20,38 +20,26 @@
 namespace afm::plot {
 namespace {
 
-void write(const std::filesystem::path& p, const std::string& text) {
-  std::ofstream(p, std::ios::binary) << text;
-}
 std::string slurp(const std::filesystem::path& p) {
   std::ifstream f(p, std::ios::binary);
   std::ostringstream s;
   s << f.rdbuf();
   return s.str();
 }
-std::string messageOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
-
 // True track: north = t/2, east = t from t = 0 to 200 s; navigated: 10 m further north.
 constexpr double kNavOffsetN = 10.0;
 io::RunDirectory straightRun(const test::ScratchDir& dir, const std::string& crsWkt = "") {
   nlohmann::json summary = {
       {"mission", {{"name", "straight line"}}},
       {"frame", {{"crs", ""}, {"crs_wkt", crsWkt}, {"origin", {{"x", 500000.0}, {"y", 4700000.0}}}}}};
-  write(dir / "summary.json", summary.dump());
+  test::writeFile(dir / "summary.json", summary.dump());
   std::string track = "t,north,east,depth,heading_deg,nav_north,nav_east,nav_error_m,altitude_m,bottom_depth_m,state\n";
   for (int t = 0; t <= 200; ++t) {
     const double n = t / 2.0, e = t;
     track += std::to_string(t) + "," + std::to_string(n) + "," + std::to_string(e) + ",1.5,63.4," +
              std::to_string(n + kNavOffsetN) + "," + std::to_string(e) + ",10,5,6.5,waypoint\n";
   }
-  write(dir / "track.csv", track);
+  test::writeFile(dir / "track.csv", track);
   return io::openRunDirectory(dir.path());
 }
 
@@ -144,18 +132,18 @@ TEST(Plot, BadRequestsAreRefusedAndLeaveNoFile) {
   const auto run = straightRun(dir);
   const auto before = dir.files();
   PlotOptions o;
-  EXPECT_EQ(messageOf([&] { (void)plotRun(run, dir / "x.jpg", o); }),
+  EXPECT_EQ(test::messageOf([&] { (void)plotRun(run, dir / "x.jpg", o); }),
             "--output '" + (dir / "x.jpg").string() +
                 "' does not end in .png, .svg or .pdf; the format follows the extension");
   o.widthPx = 50;
-  EXPECT_EQ(messageOf([&] { (void)plotRun(run, dir / "x.png", o); }),
+  EXPECT_EQ(test::messageOf([&] { (void)plotRun(run, dir / "x.png", o); }),
             "--width-px is 50, but should be from 200 to 8000");
   o.widthPx = 800;
   o.kind = PlotKind::Maps;
   EXPECT_THROW((void)plotRun(run, dir / "x.png", o), IoError);  // no mapping in the summary
   o.kind = PlotKind::Hits;
   EXPECT_THROW((void)plotRun(run, dir / "x.png", o), IoError);  // no hits.csv
-  EXPECT_EQ(messageOf([] { (void)parsePlotKind("map"); }),
+  EXPECT_EQ(test::messageOf([] { (void)parsePlotKind("map"); }),
             "--kind 'map' is not a kind of plot; use track, maps, hits, nav-error or all");
   EXPECT_EQ(dir.files(), before);
 }

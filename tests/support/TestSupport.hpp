@@ -6,8 +6,12 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <functional>
 #include <string>
 #include <vector>
+
+#include "afm/core/Error.hpp"
 
 namespace afm::test {
 
@@ -16,6 +20,21 @@ inline std::filesystem::path dataDir() {
 }
 inline std::filesystem::path afmBinary() {
   return AFM_BINARY;
+}
+
+/// Writes `text` to `path` as it is (binary).
+inline void writeFile(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+/// What afm::Error `f` throws, or "(no error)".
+inline std::string messageOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "(no error)";
 }
 
 /// A fresh, empty directory named after the running test, removed at the end.

@@ -73,34 +73,54 @@ std::string vectorDriverFor(const std::filesystem::path& path) {
                    "' is not supported; use .gpkg or .geojson");
 }
 
-std::vector<Polygon> readPolygons(const std::string& spec, const Crs& target) {
+namespace {
+
+//! A vector file opened from FILE or FILE:LAYER (the colon only splits when FILE alone
+//! does not exist), with the named layer or all of them. `what` names the file in errors
+//! ("polygon file", or "" for a plain one).
+struct OpenedLayers {
+  std::unique_ptr<GDALDataset, GdalDatasetCloser> ds;
+  std::string file;
+  std::vector<OGRLayer*> layers;
+};
+
+OpenedLayers openLayers(const std::string& spec, const std::string& what) {
   ensureGdal();
-  std::string file = spec;
+  OpenedLayers o;
+  o.file = spec;
   std::string layerName;
   std::error_code ec;
-  if (!std::filesystem::exists(file, ec)) {
+  if (!std::filesystem::exists(o.file, ec)) {
     auto colon = spec.rfind(':');
     if (colon != std::string::npos && colon > 0) {
-      file = spec.substr(0, colon);
+      o.file = spec.substr(0, colon);
       layerName = spec.substr(colon + 1);
     }
   }
-  if (!std::filesystem::exists(file, ec)) throw IoError("cannot open polygon file '" + file + "': no such file");
-  std::unique_ptr<GDALDataset, GdalDatasetCloser> ds(
-      GDALDataset::Open(file.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, nullptr, nullptr, nullptr));
-  if (!ds) throw IoError("cannot open '" + file + "' as a vector file: " + takeGdalError());
-  std::vector<OGRLayer*> layers;
+  if (!std::filesystem::exists(o.file, ec)) {
+    throw IoError("cannot open " + (what.empty() ? "" : what + " ") + "'" + o.file + "': no such file");
+  }
+  o.ds.reset(GDALDataset::Open(o.file.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, nullptr, nullptr, nullptr));
+  if (!o.ds) throw IoError("cannot open '" + o.file + "' as a vector file: " + takeGdalError());
   if (!layerName.empty()) {
-    OGRLayer* l = ds->GetLayerByName(layerName.c_str());
+    OGRLayer* l = o.ds->GetLayerByName(layerName.c_str());
     if (l == nullptr) {
       std::string names;
-      for (auto* ly : ds->GetLayers()) names += (names.empty() ? "" : ", ") + std::string(ly->GetName());
-      throw UsageError("'" + file + "' has no layer '" + layerName + "'; its layers are: " + names);
+      for (auto* ly : o.ds->GetLayers()) names += (names.empty() ? "" : ", ") + std::string(ly->GetName());
+      throw UsageError("'" + o.file + "' has no layer '" + layerName + "'; its layers are: " + names);
     }
-    layers.push_back(l);
+    o.layers.push_back(l);
   } else {
-    for (auto* l : ds->GetLayers()) layers.push_back(l);
+    for (auto* l : o.ds->GetLayers()) o.layers.push_back(l);
   }
+  return o;
+}
+
+}  // namespace
+
+std::vector<Polygon> readPolygons(const std::string& spec, const Crs& target) {
+  const OpenedLayers opened = openLayers(spec, "polygon file");
+  const std::vector<OGRLayer*>& layers = opened.layers;
   OGRSpatialReference targetSrs = toOsr(target);
   std::vector<Polygon> out;
   for (OGRLayer* layer : layers) {
@@ -353,33 +373,9 @@ void writeLineLayer(const std::filesystem::path& path, const Crs& crs, const std
 }
 
 LineSet readLines(const std::string& spec) {
-  ensureGdal();
-  std::string file = spec;
-  std::string layerName;
-  std::error_code ec;
-  if (!std::filesystem::exists(file, ec)) {
-    auto colon = spec.rfind(':');
-    if (colon != std::string::npos && colon > 0) {
-      file = spec.substr(0, colon);
-      layerName = spec.substr(colon + 1);
-    }
-  }
-  if (!std::filesystem::exists(file, ec)) throw IoError("cannot open '" + file + "': no such file");
-  std::unique_ptr<GDALDataset, GdalDatasetCloser> ds(
-      GDALDataset::Open(file.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, nullptr, nullptr, nullptr));
-  if (!ds) throw IoError("cannot open '" + file + "' as a vector file: " + takeGdalError());
-  std::vector<OGRLayer*> olayers;
-  if (!layerName.empty()) {
-    OGRLayer* l = ds->GetLayerByName(layerName.c_str());
-    if (l == nullptr) {
-      std::string names;
-      for (auto* ly : ds->GetLayers()) names += (names.empty() ? "" : ", ") + std::string(ly->GetName());
-      throw UsageError("'" + file + "' has no layer '" + layerName + "'; its layers are: " + names);
-    }
-    olayers.push_back(l);
-  } else {
-    for (auto* l : ds->GetLayers()) olayers.push_back(l);
-  }
+  const OpenedLayers opened = openLayers(spec, "");
+  const std::string& file = opened.file;
+  const std::vector<OGRLayer*>& olayers = opened.layers;
   LineSet set;
   bool first = true;
   for (OGRLayer* layer : olayers) {
