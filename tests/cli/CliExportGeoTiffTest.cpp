@@ -48,12 +48,8 @@ std::string epsgOf(GDALDataset& ds) {
 class CliExportGeoTiff : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = std::filesystem::temp_directory_path() / ("afm-cli-export-geotiff-" + std::to_string(::getpid()));
-    std::filesystem::remove_all(dir_);
-    std::filesystem::create_directories(dir_);
-    auto r = runAfm(
-        dir_, "import",
-        "import " + shellQuote((dataDir() / "synthetic" / "charles_basin.xyz").string()) + " -o basin.afmtin", dir_);
+    dir_ = freshSuiteDir("afm-cli-export-geotiff");
+    auto r = importBasin(dir_);
     ASSERT_EQ(r.code, 0) << r.err;
     std::string script = slurp(dataDir().parent_path() / "examples" / "thesis_appendix_a.msn");
     for (const auto& [from, to] : {std::pair<std::string, std::string>{"time(s) 24000.0", "time(s) 900"},

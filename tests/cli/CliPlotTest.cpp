@@ -34,12 +34,8 @@ Rgb pixelAt(cairo_surface_t* s, double x, double y) {
 class CliPlot : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = std::filesystem::temp_directory_path() / ("afm-cli-plot-" + std::to_string(::getpid()));
-    std::filesystem::remove_all(dir_);
-    std::filesystem::create_directories(dir_);
-    auto r = runAfm(
-        dir_, "import",
-        "import " + shellQuote((dataDir() / "synthetic" / "charles_basin.xyz").string()) + " -o basin.afmtin", dir_);
+    dir_ = freshSuiteDir("afm-cli-plot");
+    auto r = importBasin(dir_);
     ASSERT_EQ(r.code, 0) << r.err;
     std::string script = slurp(dataDir().parent_path() / "examples" / "thesis_appendix_a.msn");
     const std::string from = "time(s) 24000.0";

@@ -22,12 +22,8 @@ const std::string kMission =
 class CliSimulate : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = std::filesystem::temp_directory_path() / ("afm-cli-simulate-" + std::to_string(::getpid()));
-    std::filesystem::remove_all(dir_);
-    std::filesystem::create_directories(dir_);
-    const auto r = runAfm(
-        dir_, "import",
-        "import " + shellQuote((dataDir() / "synthetic" / "charles_basin.xyz").string()) + " -o basin.afmtin", dir_);
+    dir_ = freshSuiteDir("afm-cli-simulate");
+    const auto r = importBasin(dir_);
     ASSERT_EQ(r.code, 0) << r.err;
     writeText(dir_ / "m.msn", kMission);
   }

@@ -83,4 +83,20 @@ inline std::vector<std::string> filesIn(const std::filesystem::path& dir) {
   return names;
 }
 
+//! An empty directory for one test suite: PREFIX-PID under the temporary directory (the
+//! process id keeps two builds' test runs apart).
+inline std::filesystem::path freshSuiteDir(const std::string& prefix) {
+  const auto dir = std::filesystem::temp_directory_path() / (prefix + "-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+//! Imports the bundled synthetic basin into DIR/basin.afmtin.
+inline RunResult importBasin(const std::filesystem::path& dir) {
+  return runAfm(dir, "import",
+                "import " + shellQuote((dataDir() / "synthetic" / "charles_basin.xyz").string()) + " -o basin.afmtin",
+                dir);
+}
+
 }  // namespace afm::test

@@ -65,12 +65,8 @@ std::size_t col(const std::vector<std::string>& header, const std::string& name)
 class CliVector : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = fs::temp_directory_path() / ("afm-cli-vector-" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    auto r = runAfm(
-        dir_, "import",
-        "import " + shellQuote((dataDir() / "synthetic" / "charles_basin.xyz").string()) + " -o basin.afmtin", dir_);
+    dir_ = freshSuiteDir("afm-cli-vector");
+    auto r = importBasin(dir_);
     ASSERT_EQ(r.code, 0) << r.err;
     // trench_finder for 25 minutes: maps, and the 7 m isobath crossed a few times.
     r = runAfm(dir_, "sim",

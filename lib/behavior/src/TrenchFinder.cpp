@@ -33,14 +33,6 @@ Path clipToZone(const Path& path, const Zone& z) {
   return Path(std::move(kept));
 }
 
-double farthestCorner(const Zone& z, Point2 c) {
-  double r = 0;
-  for (double n : {z.south, z.north}) {
-    for (double e : {z.west, z.east}) r = std::max(r, std::hypot(n - c.north, e - c.east));
-  }
-  return r;
-}
-
 }  // namespace
 
 const char* toString(TfState s) {
@@ -420,7 +412,7 @@ Request TrenchFinder::step(const Perception& p, std::vector<Event>& events) {
         break;
       }
       transitTarget_ = p_.searchStart.value_or(defaultSearchStart(p_.zone));
-      searchRadius_ = farthestCorner(p_.zone, transitTarget_);
+      searchRadius_ = p_.zone.farthestCornerFrom(transitTarget_);
       enter(TfState::Transit, t, "to the search start " + at(transitTarget_.north, transitTarget_.east), events);
       break;
     }

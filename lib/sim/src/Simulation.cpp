@@ -48,14 +48,6 @@ behavior::Zone zoneOf(const mission::Behavior& b) {
   return {b.number("south_lim"), b.number("north_lim"), b.number("west_lim"), b.number("east_lim")};
 }
 
-double farthestCorner(const behavior::Zone& z, behavior::Point2 c) {
-  double r = 0;
-  for (double n : {z.south, z.north}) {
-    for (double e : {z.west, z.east}) r = std::max(r, std::hypot(n - c.north, e - c.east));
-  }
-  return r;
-}
-
 //! The look-ahead of the pattern follower: about a turning diameter, so lane ends are flown smoothly.
 double lookaheadFor(const SimConfig& c) {
   return std::max(5.0, 1.0 * c.vehicle.turnRadiusM);
@@ -90,7 +82,7 @@ std::vector<std::unique_ptr<behavior::Behavior>> makeBehaviors(const mission::Mi
       const auto z = zoneOf(b);
       const auto ctr = centre("center_north", "center_east");
       out.push_back(std::make_unique<behavior::PatternBehavior>(
-          "spiral", b.priority, behavior::spiralPath(ctr, b.number("interval"), farthestCorner(z, ctr)),
+          "spiral", b.priority, behavior::spiralPath(ctr, b.number("interval"), z.farthestCornerFrom(ctr)),
           lookaheadFor(c), false));
     } else if (b.type == "lawnmower") {
       const auto axis = b.choice("lane_axis");
@@ -102,7 +94,7 @@ std::vector<std::unique_ptr<behavior::Behavior>> makeBehaviors(const mission::Mi
       const auto z = zoneOf(b);
       const auto ctr = centre("center_north", "center_east");
       out.push_back(std::make_unique<behavior::PatternBehavior>(
-          "expanding_box", b.priority, behavior::expandingBoxPath(ctr, b.number("interval"), farthestCorner(z, ctr)),
+          "expanding_box", b.priority, behavior::expandingBoxPath(ctr, b.number("interval"), z.farthestCornerFrom(ctr)),
           lookaheadFor(c), false));
     } else if (b.type == "wagon_wheel") {
       const auto ctr = centre("center_north", "center_east");

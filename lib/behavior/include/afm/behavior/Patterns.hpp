@@ -3,6 +3,8 @@
 //! local frame (north, east, metres); the follower steers towards a carrot point a
 //! look-ahead distance along the path from the vehicle's navigated position.
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -24,6 +26,14 @@ struct Zone {
   double south = 0, north = 0, west = 0, east = 0;
   [[nodiscard]] bool contains(double n, double e) const { return n >= south && n <= north && e >= west && e <= east; }
   [[nodiscard]] Point2 centre() const { return {(south + north) / 2, (west + east) / 2}; }
+  //! The distance from c to the zone's farthest corner: a search about c out to it covers the zone.
+  [[nodiscard]] double farthestCornerFrom(Point2 c) const {
+    double r = 0;
+    for (double n : {south, north}) {
+      for (double e : {west, east}) r = std::max(r, std::hypot(n - c.north, e - c.east));
+    }
+    return r;
+  }
 };
 
 //! A polyline path with arc-length parametrisation. Repeated points (zero-length
