@@ -115,7 +115,7 @@ TEST(RunProducts, ACellOutsideTheGridNamesItsLine) {
   test::writeFile(d / "run" / "cells.csv", "row,col,mean_depth_m\n0,0,6\n3,0,6\n");
   const auto run = io::openRunDirectory(d / "run");
   try {
-    (void)runCellDepths(run, runGrid(run));
+    (void)runCellDepths(run, gridForContours(run));
     FAIL() << "no error";
   } catch (const ParseError& e) {
     EXPECT_EQ(std::string(e.what()), (d / "run" / "cells.csv").string() +

@@ -8,6 +8,7 @@
 #include "afm/analysis/TruthCells.hpp"
 #include "afm/core/Error.hpp"
 #include "afm/core/Numbers.hpp"
+#include "afm/io/RunRaster.hpp"
 #include "afm/mapping/PingMapper.hpp"
 #include "afm/mission/Mission.hpp"
 
@@ -23,14 +24,7 @@ double numberAt(const nlohmann::json& j, const char* key, const std::string& whe
 
 //! The run's own maps, rebuilt from cells.csv on the grid of summary.json's mapping block.
 mapping::GridMaps mapsFromCells(const io::RunDirectory& run) {
-  const auto& m = run.summary["mapping"];
-  const std::string where = (run.dir / "summary.json").string() + " (mapping)";
-  mapping::GridSpec spec;
-  spec.cellM = numberAt(m, "cell_size_m", where);
-  spec.rows = static_cast<int>(numberAt(m, "rows", where));
-  spec.cols = static_cast<int>(numberAt(m, "cols", where));
-  spec.southM = numberAt(m, "south_m", where);
-  spec.westM = numberAt(m, "west_m", where);
+  const mapping::GridSpec spec = io::runGrid(run);
   mapping::GridMaps maps(spec);
   const io::CsvTable cells = io::readCsvTable(
       run.file("cells.csv"), {},

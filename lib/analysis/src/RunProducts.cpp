@@ -7,6 +7,7 @@
 
 #include "afm/core/Error.hpp"
 #include "afm/core/Numbers.hpp"
+#include "afm/io/RunRaster.hpp"
 #include "afm/mission/Mission.hpp"
 
 namespace afm::analysis {
@@ -59,31 +60,14 @@ std::vector<PingSample> validPings(const io::RunDirectory& run) {
   return out;
 }
 
-mapping::GridSpec runGrid(const io::RunDirectory& run) {
+mapping::GridSpec gridForContours(const io::RunDirectory& run) {
   const auto& s = run.summary;
   if (!s.contains("mapping") || !s["mapping"].is_object()) {
     throw UsageError("the run directory " + run.dir.string() +
                      " has no maps (summary.json has no 'mapping'), so --method grid cannot be used; use --method "
                      "edgels, which works for any run");
   }
-  const auto& m = s["mapping"];
-  auto num = [&](const char* key) {
-    if (!m.contains(key) || !m[key].is_number()) {
-      throw ParseError((run.dir / "summary.json").string() + ": mapping." + key + " is missing or not a number");
-    }
-    return m[key].get<double>();
-  };
-  mapping::GridSpec g;
-  g.cellM = num("cell_size_m");
-  g.rows = static_cast<int>(num("rows"));
-  g.cols = static_cast<int>(num("cols"));
-  g.southM = num("south_m");
-  g.westM = num("west_m");
-  if (!(g.cellM > 0) || g.rows <= 0 || g.cols <= 0) {
-    throw ParseError((run.dir / "summary.json").string() +
-                     ": mapping needs cell_size_m > 0 and at least one row and one column");
-  }
-  return g;
+  return io::runGrid(run);
 }
 
 std::vector<double> runCellDepths(const io::RunDirectory& run, const mapping::GridSpec& grid) {
@@ -124,7 +108,7 @@ RunContour reconstructRunContour(const io::RunDirectory& run, const RunContourOp
   const double L = rc.level.levelM;
   if (!std::isfinite(L)) throw UsageError("--level must be a finite depth in metres");
   std::optional<mapping::GridSpec> grid;
-  if (run.hasMaps()) grid = runGrid(run);
+  if (run.hasMaps()) grid = gridForContours(run);
   if (options.maxGapM) {
     if (!(*options.maxGapM > 0)) {
       throw UsageError("--max-gap-m is " + formatDouble(*options.maxGapM) + ", but should be greater than 0 m");
@@ -154,7 +138,7 @@ RunContour reconstructRunContour(const io::RunDirectory& run, const RunContourOp
     rc.edgelLines = chainEdgels(edgels, rc.maxGapM, &rc.isolatedEdgels);
   }
   if (options.method != ReconMethod::Edgels) {
-    if (!grid) runGrid(run);  // throws: no maps
+    if (!grid) gridForContours(run);  // throws: no maps
     const auto depths = runCellDepths(run, *grid);
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for (double d : depths) {
@@ -233,7 +217,7 @@ std::optional<RunZone> runZone(const io::RunDirectory& run) {
     }
   }
   if (run.hasMaps()) {
-    const auto g = runGrid(run);
+    const auto g = gridForContours(run);
     return RunZone{g.southM, g.northM(), g.westM, g.eastM(), "summary.json mapping grid"};
   }
   return std::nullopt;
@@ -309,7 +293,7 @@ std::vector<geo::VectorLayer> runVectorLayers(const io::RunDirectory& run, std::
     l.name = "edgels";
     l.geometry = Geometry::Point;
     l.fields = {{"t", FieldDef::Type::Real}, {"level", FieldDef::Type::Real}, {"deepening", FieldDef::Type::Integer}};
-    const double gap = run.hasMaps() ? 3 * runGrid(run).cellM : 30.0;
+    const double gap = run.hasMaps() ? 3 * gridForContours(run).cellM : 30.0;
     for (const auto& ed : findEdgels(validPings(run), level->levelM, gap)) {
       geo::Feature f;
       f.points = {{fr.toX(ed.east), fr.toY(ed.north)}};

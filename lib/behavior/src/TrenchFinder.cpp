@@ -190,8 +190,15 @@ bool TrenchFinder::tracks() const {
          (type == mapping::DetectType::Contour || type == mapping::DetectType::ContourOrSlope);
 }
 
+Event TrenchFinder::trackEvent(double t, const std::string& why, Point2 from) const {
+  return {t, name(), "track",
+          why + "; tracking the contour from " + at(from.north, from.east) + " towards bearing " +
+              formatFixed(radToDeg(wrapTwoPi(std::atan2(tangent_.east, tangent_.north))), 0) +
+              "°, the deep side on the " + (orient_ > 0 ? "right" : "left")};
+}
+
 void TrenchFinder::rememberReverse() {
-  // The way the run left its start: from its first crossing to the first one three cells
+  // The way the run left its start: from its first crossing to the first one kTrackOverdueM
   // on (the first few crossings may loop while the vehicle turns onto the contour).
   if (run_.empty()) return;
   const Edgel& e0 = run_.front();
@@ -221,10 +228,7 @@ void TrenchFinder::startTrack(const Perception& p, std::vector<Event>& events, c
     tangent_ = reverseTangent_;
     orient_ = reverseOrient_;
     haveTangent_ = true;
-    events.push_back({p.timeS, name(), "track",
-                      why + "; tracking the contour from " + at(p.north, p.east) + " towards bearing " +
-                          formatFixed(radToDeg(wrapTwoPi(std::atan2(tangent_.east, tangent_.north))), 0) +
-                          "°, the deep side on the " + (orient_ > 0 ? "right" : "left")});
+    events.push_back(trackEvent(p.timeS, why, {p.north, p.east}));
     return;
   }
   // Without a crossing at this ping (a depth inside the dead band), the depth's trend
@@ -255,19 +259,10 @@ void TrenchFinder::startTrack(const Perception& p, std::vector<Event>& events, c
       tangent_ = t;
     }
   }
-  events.push_back({p.timeS, name(), "track",
-                    why + "; tracking the contour from " + at(e0.north, e0.east) + " towards bearing " +
-                        formatFixed(radToDeg(wrapTwoPi(std::atan2(tangent_.east, tangent_.north))), 0) +
-                        "°, the deep side on the " + (orient_ > 0 ? "right" : "left")});
+  events.push_back(trackEvent(p.timeS, why, {e0.north, e0.east}));
 }
 
-void TrenchFinder::endTrack(const Perception& p, std::vector<Event>& events, const std::string& why, bool reverse,
-                            bool closed) {
-  if (reverse && !run_.empty() && !runReversed_) {
-    const Edgel& first = run_.front();
-    if (std::hypot(first.north - p.north, first.east - p.east) > kTrackOverdueM)
-      reverseTo_ = Point2{first.north, first.east};
-  }
+void TrenchFinder::endTrack(const Perception& p, std::vector<Event>& events, const std::string& why, bool closed) {
   if (!closed) {
     for (std::size_t k = runCells_.size() > 2 ? runCells_.size() - 2 : 0; k < runCells_.size(); ++k)
       candidates_.onFeature(runCells_[k]);
@@ -279,12 +274,9 @@ void TrenchFinder::endTrack(const Perception& p, std::vector<Event>& events, con
                     why + " after " + std::to_string(run_.size()) + " crossings and " + std::to_string(runNewCells_) +
                         " new feature cells"});
   run_.clear();
-  if (reverseTo_) {
-    transitTarget_ = *reverseTo_;
-    enter(TfState::Transit, p.timeS,
-          why + "; to " + at(reverseTo_->north, reverseTo_->east) + ", where the run began, to follow the other way",
-          events);
-  } else if (!candidates_.empty() && chooseWaypoint(p, events)) {
+  // (A run that reaches the zone's edge does not end here: step() sends it back to where
+  // it began.)
+  if (!candidates_.empty() && chooseWaypoint(p, events)) {
     enter(TfState::Waypoint, p.timeS, why + "; " + std::to_string(candidates_.size()) + " candidates", events);
   } else {
     seekNewFeatures(p, events);
@@ -352,11 +344,11 @@ Request TrenchFinder::trackStep(const Perception& p, std::vector<Event>& events,
     }
   }
   if (knownStreak_ >= 4) {
-    endTrack(p, events, "the contour ahead is mapped already", false, true);
+    endTrack(p, events, "the contour ahead is mapped already", true);
     return r;
   }
   if (sinceEdgelM_ > kTrackLostM) {
-    endTrack(p, events, "lost the contour (no crossing for " + formatFixed(sinceEdgelM_, 0) + " m)", false, false);
+    endTrack(p, events, "lost the contour (no crossing for " + formatFixed(sinceEdgelM_, 0) + " m)", false);
     return r;
   }
   // Cross back towards the side the vehicle is not on. With a tangent from the last

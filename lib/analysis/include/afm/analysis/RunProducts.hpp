@@ -31,9 +31,10 @@ std::optional<LevelChoice> runLevel(const io::RunDirectory& run, std::optional<d
 //! positions, in file (time) order.
 std::vector<PingSample> validPings(const io::RunDirectory& run);
 
-//! The map grid of summary.json `mapping`; throws UsageError (saying the run has no maps and
-//! that the edgel method works without them) when there is none, ParseError for a bad key.
-mapping::GridSpec runGrid(const io::RunDirectory& run);
+//! The map grid of summary.json `mapping` (io::runGrid); throws UsageError (saying the run
+//! has no maps and that the edgel method works without them) when there is none, ParseError
+//! for a bad key.
+mapping::GridSpec gridForContours(const io::RunDirectory& run);
 
 //! Mean depths of cells.csv on `grid`, row-major, NaN for unvisited cells. Throws ParseError
 //! naming the line for a row or column outside the grid.

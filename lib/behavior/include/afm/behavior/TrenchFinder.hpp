@@ -91,7 +91,9 @@ class TrenchFinder final : public Behavior {
   void rememberReverse();
   void markBetween(const Edgel& a, const Edgel& b, double t);
   Request trackStep(const Perception& p, std::vector<Event>& events, bool newFeatureCell);
-  void endTrack(const Perception& p, std::vector<Event>& events, const std::string& why, bool reverse, bool closed);
+  void endTrack(const Perception& p, std::vector<Event>& events, const std::string& why, bool closed);
+  //! The "track" event: a run starting at `from`, with the current tangent and deep side.
+  [[nodiscard]] Event trackEvent(double t, const std::string& why, Point2 from) const;
 
   TrenchFinderParams p_;
   RandomStream rng_;
