@@ -4,6 +4,7 @@
 #include <cairo.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -79,15 +80,35 @@ TEST_F(CliPlot, TrackPngShowsTheIsobathAndTheTrackWhereTheyLie) {
   o.heightPx = 700;
   const plot::MapTransform t = plot::trackTransform(run, o);
   const auto track = run.track();
-  // On the true track (every 30th second): near black.
-  for (std::size_t i = 0; i < track.rows(); i += 30) {
-    const Rgb p = pixelAt(png, t.px(track.numbers("east")[i]), t.py(track.numbers("north")[i]));
-    EXPECT_LT(p.r + p.g + p.b, 3 * 90) << "t = " << track.numbers("t")[i];
-  }
-  // On the 7 m isobath of the truth, away from the track: blue.
   const terrain::Tin tin = terrain::readTin(dir_ / "basin.afmtin");
+  // Pixels from (x, y) to the 7 m isobath, which is drawn over the track.
+  const auto isobaths = terrain::isolines(tin, {7.0});
+  const auto pixelsToIsobath = [&](double x, double y) {
+    double best = 1e9;
+    for (const auto& line : isobaths) {
+      for (std::size_t k = 1; k < line.points.size(); ++k) {
+        const double ax = t.px(line.points[k - 1].east), ay = t.py(line.points[k - 1].north);
+        const double bx = t.px(line.points[k].east), by = t.py(line.points[k].north);
+        const double len2 = (bx - ax) * (bx - ax) + (by - ay) * (by - ay);
+        const double u = len2 > 0 ? std::clamp(((x - ax) * (bx - ax) + (y - ay) * (by - ay)) / len2, 0.0, 1.0) : 0.0;
+        best = std::min(best, std::hypot(x - ax - u * (bx - ax), y - ay - u * (by - ay)));
+      }
+    }
+    return best;
+  };
+  // On the true track (every 30th second), away from the isobath over it: near black.
+  std::size_t onTrack = 0;
+  for (std::size_t i = 0; i < track.rows(); i += 30) {
+    const double x = t.px(track.numbers("east")[i]), y = t.py(track.numbers("north")[i]);
+    if (pixelsToIsobath(x, y) < 4) continue;
+    const Rgb p = pixelAt(png, x, y);
+    EXPECT_LT(p.r + p.g + p.b, 3 * 90) << "t = " << track.numbers("t")[i];
+    ++onTrack;
+  }
+  EXPECT_GT(onTrack, 5U);
+  // On the 7 m isobath of the truth, away from the track: blue.
   std::size_t checked = 0;
-  for (const auto& line : terrain::isolines(tin, {7.0})) {
+  for (const auto& line : isobaths) {
     for (std::size_t k = 0; k < line.points.size(); k += 25) {
       const auto& p = line.points[k];
       bool nearTrack = false;

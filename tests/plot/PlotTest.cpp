@@ -92,11 +92,13 @@ TEST(Plot, TrackPngHasTheAskedSizeAndTheTracksWhereTheTransformPutsThem) {
     EXPECT_LT(p.r, 90) << tt;
     EXPECT_LT(p.g, 90) << tt;
     EXPECT_LT(p.b, 90) << tt;
-    // On the navigated track, 10 m north: red.
+    // On the navigated track, 10 m north: its translucent red band, lighter than the true
+    // track and clearly red, so the two never read as one dark line.
     const Pixel q = png.at(t.px(tt), t.py(tt / 2 + kNavOffsetN));
-    EXPECT_GT(q.r, 170) << tt;
-    EXPECT_LT(q.g, 90) << tt;
-    EXPECT_LT(q.b, 90) << tt;
+    EXPECT_GT(q.r, 220) << tt;
+    EXPECT_LT(q.g, q.r - 60) << tt;
+    EXPECT_LT(q.b, q.r - 60) << tt;
+    EXPECT_GT(q.g, 100) << tt;
     // 30 m south of the true track, inside the map from t = 60 s on: nothing drawn, white.
     if (tt >= 60) {
       const Pixel w = png.at(t.px(tt), t.py(tt / 2 - 30));

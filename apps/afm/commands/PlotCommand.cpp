@@ -3,13 +3,37 @@
 #include <filesystem>
 #include <optional>
 
+#include "afm/analysis/TruthCells.hpp"
 #include "afm/core/Error.hpp"
 #include "afm/core/Version.hpp"
 #include "afm/io/RunDirectory.hpp"
+#include "afm/io/RunRaster.hpp"
 #include "afm/plot/Plot.hpp"
 #include "afm/terrain/TinFile.hpp"
 
 namespace afm::cli {
+namespace {
+
+//! The true feature cells on the run's grid, judged as afm metrics judges them (at the
+//! level drawn, in the run's own mode), so the maps panel can tell found, missed and false
+//! cells apart. Judged here because afm::plot does not depend on afm::analysis. Empty for
+//! a run without maps or a level.
+std::vector<unsigned char> truthCells(const io::RunDirectory& run, const terrain::Tin& tin,
+                                      std::optional<double> level) {
+  if (!run.hasMaps() || !level) return {};
+  mapping::GridSpec grid = io::runGrid(run);
+  grid.westM -= tin.frame.originX - run.frame.originX;  // the same cells in the TIN's local frame
+  grid.southM -= tin.frame.originY - run.frame.originY;
+  const auto& feature =
+      run.summary.value("metrics", nlohmann::json::object()).value("feature", nlohmann::json::object());
+  const std::string mode = feature.value("mode", std::string("contour"));
+  const analysis::TruthMode truthMode = mode == "region"           ? analysis::TruthMode::Region
+                                        : mode == "region_outside" ? analysis::TruthMode::RegionOutside
+                                                                   : analysis::TruthMode::Contour;
+  return analysis::trueFeatureCells(tin, grid, *level, truthMode);
+}
+
+}  // namespace
 
 void PlotCommand::setup(CLI::App& app) {
   app.add_option("input", input_, "A run directory (afm simulate -o)")->required();
@@ -38,6 +62,7 @@ int PlotCommand::run() {
   if (!truth_.empty()) {
     truth = terrain::readTin(truth_);
     opts.truth = &*truth;
+    opts.truthCells = truthCells(run, *truth, plot::isobathLevel(run, opts));
   }
   nlohmann::json report;
   report["afm_version"] = afm::version();

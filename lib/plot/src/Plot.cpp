@@ -28,21 +28,35 @@ struct Rgb {
 constexpr Rgb kBackground{1, 1, 1};
 constexpr Rgb kInk{0.15, 0.15, 0.15};
 constexpr Rgb kTrueTrack{0, 0, 0};
-constexpr Rgb kNavTrack{0.85, 0.15, 0.10};
-constexpr Rgb kIsobath{0.10, 0.35, 0.85};
+constexpr Rgb kNavTrack{0.90, 0.15, 0.10};
+constexpr Rgb kIsobath{0.0, 0.35, 1.0};
 constexpr Rgb kOtherIsobaths{0.78, 0.78, 0.78};
 constexpr Rgb kVisited{0.70, 0.83, 0.95};
 constexpr Rgb kFeature{0.93, 0.45, 0.05};
+constexpr Rgb kFound{0.0, 0.62, 0.45};
+constexpr Rgb kMissed{0.80, 0.47, 0.65};
+constexpr Rgb kFalse{0.84, 0.30, 0.0};
 constexpr Rgb kFeatureCurve{0.85, 0.15, 0.10};
 constexpr Rgb kFoundCurve{0.10, 0.55, 0.20};
 constexpr Rgb kNavError{0.45, 0.20, 0.60};
 
+// Line widths (device units). The true track is a thin line over a wider, translucent band
+// of the navigated one, so both show where they agree and each where they part; the
+// isobath in colour is drawn last, thin, over a white casing in the track panel.
+constexpr double kTrueTrackWidth = 1.5;
+constexpr double kNavTrackWidth = 4.0;
+constexpr double kNavTrackAlpha = 0.45;
+constexpr double kIsobathWidth = 1.4;
+constexpr double kIsobathCasingWidth = 3.4;
+constexpr double kMapsCasingWidth = 2.6;  // narrower over the cells, which show beside it
+constexpr double kOtherIsobathWidth = 0.8;
+// The curves of counts: even widths on whole pixels, so two curves on the same steps show
+// only their own colours (the dashes of the one on top and the other between them).
+constexpr double kCountCurveWidth = 2.0;
+constexpr double kDashPx = 8.0;
+
 // Levels of the grey isobaths: every multiple of this depth inside the truth TIN.
 constexpr double kOtherIsobathStepM = 2.0;
-
-struct Box {
-  double x = 0, y = 0, w = 0, h = 0;
-};
 
 //! A rectangle of data coordinates.
 struct Extent {
@@ -66,31 +80,34 @@ double fontSize(int w, int h) {
 }
 
 //! The panels of a page below its title band.
-std::vector<Box> panelBoxes(PlotKind kind, int w, int h) {
+std::vector<Rect> panelBoxes(PlotKind kind, int w, int h) {
   const double font = fontSize(w, h);
   const double top = 2.4 * font;
-  const Box page{0, top, static_cast<double>(w), h - top};
+  const Rect page{0, top, static_cast<double>(w), h - top};
   if (kind != PlotKind::All) return {page};
   const double hw = page.w / 2, hh = page.h / 2;
   return {{0, top, hw, hh}, {hw, top, hw, hh}, {0, top + hh, hw, hh}, {hw, top + hh, hw, hh}};
 }
 
-//! The data area of a panel: room for a subtitle above, tick labels and the axis label on
-//! the left, and tick labels, the axis label and a legend row below.
-Box plotArea(const Box& panel, double font) {
-  const double left = 5.5 * font, right = 1.5 * font, top = 2.0 * font, bottom = 6.4 * font;
-  return {panel.x + left, panel.y + top, std::max(10.0, panel.w - left - right),
-          std::max(10.0, panel.h - top - bottom)};
+Rect unite(const Rect& a, const Rect& b) {
+  if (a.w <= 0 && a.h <= 0) return b;
+  const double x = std::min(a.x, b.x), y = std::min(a.y, b.y);
+  return {x, y, std::max(a.right(), b.right()) - x, std::max(a.bottom(), b.bottom()) - y};
 }
 
 //! Fits `e` (east, north in m) into `area` with one scale on both axes, centred.
-MapTransform fitMap(const Box& area, const Extent& e) {
+MapTransform fitMap(const Rect& area, const Extent& e) {
   const double dx = std::max(e.x1 - e.x0, 1e-6), dy = std::max(e.y1 - e.y0, 1e-6);
   MapTransform t;
   t.scale = std::min(area.w / dx, area.h / dy);
   t.x0 = area.x + (area.w - t.scale * dx) / 2 - t.scale * e.x0;
   t.y0 = area.y + area.h - (area.h - t.scale * dy) / 2 + t.scale * e.y0;
   return t;
+}
+
+//! The data box a map transform fills for `e`.
+Rect mapBox(const MapTransform& t, const Extent& e) {
+  return {t.px(e.x0), t.py(e.y1), (e.x1 - e.x0) * t.scale, (e.y1 - e.y0) * t.scale};
 }
 
 //! Pads an extent by 4 % of its larger side on every edge (at least 10 m of span).
@@ -100,47 +117,6 @@ Extent padded(Extent e) {
   const double hx = std::max(e.x1 - e.x0, 10.0) / 2 + 0.04 * span;
   const double hy = std::max(e.y1 - e.y0, 10.0) / 2 + 0.04 * span;
   return {cx - hx, cx + hx, cy - hy, cy + hy};
-}
-
-std::optional<mapping::GridSpec> gridOf(const io::RunDirectory& run) {
-  if (!run.hasMaps()) return std::nullopt;
-  return io::runGrid(run);
-}
-
-//! The track panel's extent: both tracks and the run's grid.
-Extent trackExtent(const io::RunDirectory& run, const io::CsvTable& track) {
-  Extent e;
-  const auto& n = track.numbers("north");
-  const auto& ea = track.numbers("east");
-  const auto& nn = track.numbers("nav_north");
-  const auto& ne = track.numbers("nav_east");
-  for (std::size_t i = 0; i < track.rows(); ++i) {
-    e.add(ea[i], n[i]);
-    e.add(ne[i], nn[i]);
-  }
-  if (const auto g = gridOf(run)) {
-    e.add(g->westM, g->southM);
-    e.add(g->eastM(), g->northM());
-  }
-  if (e.empty()) e = {0, 0, 0, 0};
-  return padded(e);
-}
-
-// ---- Cairo helpers ----
-
-void setColour(cairo_t* cr, const Rgb& c) {
-  cairo_set_source_rgb(cr, c.r, c.g, c.b);
-}
-
-//! Draws `s` with its anchor (ax, ay ∈ {0, 0.5, 1}: left/centre/right, top/middle/bottom) at (x, y).
-void text(cairo_t* cr, double x, double y, const std::string& s, double ax, double ay) {
-  cairo_text_extents_t te;
-  cairo_text_extents(cr, s.c_str(), &te);
-  cairo_font_extents_t fe;
-  cairo_font_extents(cr, &fe);
-  const double h = fe.ascent;
-  cairo_move_to(cr, x - te.x_advance * ax, y + h * (1 - ay) - h * 0.08);
-  cairo_show_text(cr, s.c_str());
 }
 
 //! Round steps 1, 2, 5 × 10^k giving about `count` intervals over [lo, hi].
@@ -161,121 +137,245 @@ std::string tickLabel(double v, double step) {
   return formatFixed(v, decimals);
 }
 
+// ---- Cairo text: the box a string takes, and drawing it there ----
+
+void setColour(cairo_t* cr, const Rgb& c, double alpha = 1.0) {
+  if (alpha < 1.0) {
+    cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha);
+  } else {
+    cairo_set_source_rgb(cr, c.r, c.g, c.b);
+  }
+}
+
+//! The baseline origin of `s` with its anchor (ax, ay ∈ {0, 0.5, 1}: left/centre/right,
+//! top/middle/bottom of the ascent) at (x, y), and the box from its ascent to its descent.
+struct Placed {
+  double x = 0, baseline = 0;
+  Rect box;
+};
+Placed place(cairo_t* cr, double x, double y, const std::string& s, double ax, double ay) {
+  cairo_text_extents_t te;
+  cairo_text_extents(cr, s.c_str(), &te);
+  cairo_font_extents_t fe;
+  cairo_font_extents(cr, &fe);
+  const double h = fe.ascent;
+  Placed p;
+  p.x = x - te.x_advance * ax;
+  p.baseline = y + h * (1 - ay) - h * 0.08;
+  p.box = {p.x, p.baseline - fe.ascent, te.x_advance, fe.ascent + fe.descent};
+  return p;
+}
+
+Rect text(cairo_t* cr, double x, double y, const std::string& s, double ax, double ay) {
+  const Placed p = place(cr, x, y, s, ax, ay);
+  cairo_move_to(cr, p.x, p.baseline);
+  cairo_show_text(cr, s.c_str());
+  return p.box;
+}
+
+// ---- axes ----
+
 struct Axis {
   double lo, hi;
   std::string label;
+  bool integers = false;
 };
 
-//! The frame of a data box, ticks and labels on the left and bottom edges. `x`, `y` map
-//! the data ranges to the box's sides.
-void drawAxes(cairo_t* cr, const Box& b, const Axis& x, const Axis& y, double font) {
+//! Where the ticks, tick labels and axis labels of a frame go.
+struct AxesGeometry {
+  std::vector<std::pair<Tick, double>> x, y;  //!< tick and its page coordinate
+  double tick = 0;                            //!< tick mark length
+  double yLabelX = 0;                         //!< centre of the rotated y label
+  Rect xBand, yBand;
+};
+
+AxesGeometry axesGeometry(cairo_t* cr, const Rect& b, const Axis& x, const Axis& y, double font) {
+  AxesGeometry g;
+  g.tick = font * 0.4;
+  cairo_set_font_size(cr, font * 0.85);
+  const int xCount = std::max(2, static_cast<int>(b.w / (font * 7)));
+  for (const Tick& t : axisTicks(x.lo, x.hi, xCount, x.integers)) {
+    const double px = b.x + (t.value - x.lo) / (x.hi - x.lo) * b.w;
+    g.x.emplace_back(t, px);
+    g.xBand = unite(g.xBand, place(cr, px, b.bottom() + g.tick * 1.5, t.label, 0.5, 0).box);
+  }
+  const int yCount = std::max(2, static_cast<int>(b.h / (font * 3)));
+  double labelsLeft = b.x - g.tick * 1.5;
+  for (const Tick& t : axisTicks(y.lo, y.hi, yCount, y.integers)) {
+    const double py = b.bottom() - (t.value - y.lo) / (y.hi - y.lo) * b.h;
+    g.y.emplace_back(t, py);
+    const Rect r = place(cr, b.x - g.tick * 1.5, py, t.label, 1, 0.5).box;
+    g.yBand = unite(g.yBand, r);
+    labelsLeft = std::min(labelsLeft, r.x);
+  }
+  cairo_set_font_size(cr, font * 0.9);
+  g.xBand = unite(g.xBand, place(cr, b.x + b.w / 2, b.bottom() + g.tick * 1.5 + font * 1.2, x.label, 0.5, 0).box);
+  // The y label turned a quarter left, clear of the widest tick label.
+  const Rect yl = place(cr, 0, 0, y.label, 0.5, 0.5).box;
+  g.yLabelX = std::min(b.x - font * 4.6, labelsLeft - font * 0.3 + yl.y);
+  g.yBand = unite(g.yBand, {g.yLabelX + yl.y, b.y + b.h / 2 - yl.w / 2, yl.h, yl.w});
+  return g;
+}
+
+void drawAxes(cairo_t* cr, const Rect& b, const Axis& x, const Axis& y, double font) {
+  const AxesGeometry g = axesGeometry(cr, b, x, y, font);
   setColour(cr, kInk);
   cairo_set_line_width(cr, 1.0);
   cairo_rectangle(cr, b.x, b.y, b.w, b.h);
   cairo_stroke(cr);
   cairo_set_font_size(cr, font * 0.85);
-  const double tick = font * 0.4;
-  const int xCount = std::max(2, static_cast<int>(b.w / (font * 7)));
-  const double xs = niceStep(x.lo, x.hi, xCount);
-  for (double v = std::ceil(x.lo / xs - 1e-9) * xs; v <= x.hi + xs * 1e-9; v += xs) {
-    const double px = b.x + (v - x.lo) / (x.hi - x.lo) * b.w;
-    cairo_move_to(cr, px, b.y + b.h);
-    cairo_line_to(cr, px, b.y + b.h + tick);
+  for (const auto& [t, px] : g.x) {
+    cairo_move_to(cr, px, b.bottom());
+    cairo_line_to(cr, px, b.bottom() + g.tick);
     cairo_stroke(cr);
-    text(cr, px, b.y + b.h + tick * 1.5, tickLabel(v, xs), 0.5, 0);
+    text(cr, px, b.bottom() + g.tick * 1.5, t.label, 0.5, 0);
   }
-  const int yCount = std::max(2, static_cast<int>(b.h / (font * 3)));
-  const double ys = niceStep(y.lo, y.hi, yCount);
-  for (double v = std::ceil(y.lo / ys - 1e-9) * ys; v <= y.hi + ys * 1e-9; v += ys) {
-    const double py = b.y + b.h - (v - y.lo) / (y.hi - y.lo) * b.h;
+  for (const auto& [t, py] : g.y) {
     cairo_move_to(cr, b.x, py);
-    cairo_line_to(cr, b.x - tick, py);
+    cairo_line_to(cr, b.x - g.tick, py);
     cairo_stroke(cr);
-    text(cr, b.x - tick * 1.5, py, tickLabel(v, ys), 1, 0.5);
+    text(cr, b.x - g.tick * 1.5, py, t.label, 1, 0.5);
   }
   cairo_set_font_size(cr, font * 0.9);
-  text(cr, b.x + b.w / 2, b.y + b.h + tick * 1.5 + font * 1.2, x.label, 0.5, 0);
+  text(cr, b.x + b.w / 2, b.bottom() + g.tick * 1.5 + font * 1.2, x.label, 0.5, 0);
   cairo_save(cr);
-  cairo_translate(cr, b.x - font * 4.6, b.y + b.h / 2);
+  cairo_translate(cr, g.yLabelX, b.y + b.h / 2);
   cairo_rotate(cr, -M_PI / 2);
   text(cr, 0, 0, y.label, 0.5, 0.5);
   cairo_restore(cr);
 }
 
+// ---- legends ----
+
+enum class Mark {
+  Line,     //!< a solid line
+  Dashed,   //!< a dashed line
+  Band,     //!< a wide translucent line
+  Isobath,  //!< a thin line over a white casing
+  Swatch,   //!< a filled square
+};
+
 struct LegendItem {
   std::string label;
   Rgb colour;
-  bool swatch = false;  //!< a filled square instead of a line
+  Mark mark = Mark::Line;
+  double width = 2.0;
 };
 
-//! Legend entries from (x, y), left to right, wrapping onto a second row below before `right`.
-void drawLegend(cairo_t* cr, double x, double y, double right, const std::vector<LegendItem>& items, double font) {
+//! Where the items go: left to right from (x, y), wrapping before `right`.
+struct LegendGeometry {
+  std::vector<std::pair<double, double>> at;  //!< each item's left end and row middle
+  Rect box;
+};
+
+LegendGeometry legendGeometry(cairo_t* cr, double x, double y, double right, const std::vector<LegendItem>& items,
+                              double font) {
   cairo_set_font_size(cr, font * 0.85);
+  LegendGeometry g;
   const double left = x;
   for (const auto& it : items) {
-    cairo_text_extents_t te;
-    cairo_text_extents(cr, it.label.c_str(), &te);
-    const double width = font * 2.0 + te.x_advance;
+    const Placed label = place(cr, x + font * 2.0, y, it.label, 0, 0.5);
+    const double width = font * 2.0 + label.box.w;
     if (x > left && x + width > right) {
       x = left;
       y += font * 1.3;
     }
-    setColour(cr, it.colour);
-    if (it.swatch) {
-      cairo_rectangle(cr, x, y - font * 0.35, font * 1.2, font * 0.7);
-      cairo_fill(cr);
-    } else {
-      cairo_set_line_width(cr, 2.0);
-      cairo_move_to(cr, x, y);
-      cairo_line_to(cr, x + font * 1.6, y);
-      cairo_stroke(cr);
-    }
-    setColour(cr, kInk);
-    text(cr, x + font * 2.0, y, it.label, 0, 0.5);
+    g.at.emplace_back(x, y);
+    const Placed p = place(cr, x + font * 2.0, y, it.label, 0, 0.5);
+    g.box = unite(g.box, {x, std::min(p.box.y, y - font * 0.35), width, std::max(p.box.h, font * 0.7)});
     x += width + font * 1.2;
+  }
+  return g;
+}
+
+void strokeMark(cairo_t* cr, const LegendItem& it, double x0, double x1, double y) {
+  const auto line = [&](const Rgb& c, double width, double alpha) {
+    setColour(cr, c, alpha);
+    cairo_set_line_width(cr, width);
+    cairo_move_to(cr, x0, y);
+    cairo_line_to(cr, x1, y);
+    cairo_stroke(cr);
+  };
+  switch (it.mark) {
+    case Mark::Line:
+      line(it.colour, it.width, 1.0);
+      break;
+    case Mark::Dashed: {
+      const double dash[] = {kDashPx * 0.75, kDashPx * 0.75};
+      cairo_set_dash(cr, dash, 2, 0);
+      line(it.colour, it.width, 1.0);
+      cairo_set_dash(cr, nullptr, 0, 0);
+      break;
+    }
+    case Mark::Band:
+      line(it.colour, it.width, kNavTrackAlpha);
+      break;
+    case Mark::Isobath:
+      line(kBackground, kIsobathCasingWidth, 1.0);
+      line(it.colour, kIsobathWidth, 1.0);
+      break;
+    case Mark::Swatch:
+      break;
   }
 }
 
-//! A scale bar of a round length about a fifth of the box's width, its label ending at `right`,
-//! on the row whose middle is `y`.
-void drawScaleBar(cairo_t* cr, double right, double y, const MapTransform& t, double boxWidthPx, double font) {
-  const double target = boxWidthPx / 5 / t.scale;  // metres
+void drawLegend(cairo_t* cr, const LegendGeometry& g, const std::vector<LegendItem>& items, double font) {
+  cairo_set_font_size(cr, font * 0.85);
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const auto& it = items[i];
+    const auto [x, y] = g.at[i];
+    if (it.mark == Mark::Swatch) {
+      setColour(cr, it.colour);
+      cairo_rectangle(cr, x, y - font * 0.35, font * 1.2, font * 0.7);
+      cairo_fill(cr);
+    } else {
+      strokeMark(cr, it, x, x + font * 1.6, y);
+    }
+    setColour(cr, kInk);
+    text(cr, x + font * 2.0, y, it.label, 0, 0.5);
+  }
+}
+
+// ---- scale bar ----
+
+struct ScaleBar {
+  double x = 0, y = 0, w = 0;  //!< bar's left end, row middle, bar length (px)
+  std::string label;
+  Rect box;
+};
+
+//! A scale bar of a round length about a fifth of the frame's width, its label ending at
+//! `right`, on the row whose middle is `y`.
+ScaleBar scaleBar(cairo_t* cr, double right, double y, const MapTransform& t, double frameWidthPx, double font) {
+  const double target = frameWidthPx / 5 / t.scale;  // metres
   const double p = std::pow(10.0, std::floor(std::log10(target)));
   double len = p;
   for (double m : {1.0, 2.0, 5.0}) {
     if (m * p <= target) len = m * p;
   }
-  const double w = len * t.scale;
-  const std::string label = formatDouble(len) + " m";
+  ScaleBar s;
+  s.w = len * t.scale;
+  s.y = y;
+  s.label = formatDouble(len) + " m";
   cairo_set_font_size(cr, font * 0.85);
   cairo_text_extents_t te;
-  cairo_text_extents(cr, label.c_str(), &te);
-  const double x = right - te.x_advance - font * 0.5 - w;
+  cairo_text_extents(cr, s.label.c_str(), &te);
+  s.x = right - te.x_advance - font * 0.5 - s.w;
+  const Rect label = place(cr, s.x + s.w + font * 0.5, y, s.label, 0, 0.5).box;
+  s.box = unite({s.x - 1, y - font * 0.3 - 1, s.w + 2, font * 0.4 + 2}, label);
+  return s;
+}
+
+void drawScaleBar(cairo_t* cr, const ScaleBar& s, double font) {
   setColour(cr, kInk);
   cairo_set_line_width(cr, 2.0);
-  cairo_move_to(cr, x, y - font * 0.3);
-  cairo_line_to(cr, x, y + font * 0.1);
-  cairo_line_to(cr, x + w, y + font * 0.1);
-  cairo_line_to(cr, x + w, y - font * 0.3);
+  cairo_move_to(cr, s.x, s.y - font * 0.3);
+  cairo_line_to(cr, s.x, s.y + font * 0.1);
+  cairo_line_to(cr, s.x + s.w, s.y + font * 0.1);
+  cairo_line_to(cr, s.x + s.w, s.y - font * 0.3);
   cairo_stroke(cr);
-  text(cr, x + w + font * 0.5, y, label, 0, 0.5);
-}
-
-void subtitle(cairo_t* cr, const Box& area, const std::string& s, double font) {
-  setColour(cr, kInk);
-  cairo_set_font_size(cr, font);
-  text(cr, area.x, area.y - font * 1.6, s, 0, 0);
-}
-
-void note(cairo_t* cr, const Box& area, const std::string& s, double font) {
-  setColour(cr, kInk);
-  cairo_set_font_size(cr, font);
-  text(cr, area.x + area.w / 2, area.y + area.h / 2, s, 0.5, 0.5);
-}
-
-//! The data box a map transform fills inside `area` for `e`.
-Box mapBox(const MapTransform& t, const Extent& e) {
-  return {t.px(e.x0), t.py(e.y1), (e.x1 - e.x0) * t.scale, (e.y1 - e.y0) * t.scale};
+  cairo_set_font_size(cr, font * 0.85);
+  text(cr, s.x + s.w + font * 0.5, s.y, s.label, 0, 0.5);
 }
 
 void polyline(cairo_t* cr, const std::vector<double>& xs, const std::vector<double>& ys) {
@@ -295,7 +395,7 @@ void polyline(cairo_t* cr, const std::vector<double>& xs, const std::vector<doub
   cairo_stroke(cr);
 }
 
-// ---- what the panels draw ----
+// ---- what the figure shows, read once ----
 
 struct Isobaths {
   double dEast = 0, dNorth = 0;  // TIN local frame → run local frame
@@ -303,164 +403,68 @@ struct Isobaths {
   std::vector<terrain::Isoline> main, others;
 };
 
-void drawIsobaths(cairo_t* cr, const MapTransform& t, const Isobaths& iso) {
-  const auto draw = [&](const std::vector<terrain::Isoline>& lines, const Rgb& c, double width) {
-    setColour(cr, c);
-    cairo_set_line_width(cr, width);
-    for (const auto& l : lines) {
-      std::vector<double> xs, ys;
-      for (const auto& p : l.points) {
-        xs.push_back(t.px(p.east + iso.dEast));
-        ys.push_back(t.py(p.north + iso.dNorth));
-      }
-      polyline(cr, xs, ys);
-    }
-  };
-  draw(iso.others, kOtherIsobaths, 0.8);
-  draw(iso.main, kIsobath, 1.6);
-}
+//! What a feature-map cell is, judged against the truth cells when there are any.
+enum class CellClass : unsigned char { None, Visited, Feature, Found, Missed, False };
 
-std::vector<LegendItem> isobathLegend(const Isobaths& iso) {
-  std::vector<LegendItem> items;
-  if (iso.level && !iso.main.empty()) items.push_back({formatDouble(*iso.level) + " m isobath", kIsobath});
-  if (!iso.others.empty())
-    items.push_back({"isobaths every " + formatDouble(kOtherIsobathStepM) + " m", kOtherIsobaths});
-  return items;
-}
-
-void trackPanel(cairo_t* cr, const Box& panel, double font, const io::RunDirectory& run, const io::CsvTable& track,
-                const Isobaths& iso) {
-  const Box area = plotArea(panel, font);
-  const Extent e = trackExtent(run, track);
-  const MapTransform t = fitMap(area, e);
-  const Box b = mapBox(t, e);
-  subtitle(cr, b, "true and navigated tracks", font);
-  cairo_save(cr);
-  cairo_rectangle(cr, b.x, b.y, b.w, b.h);
-  cairo_clip(cr);
-  drawIsobaths(cr, t, iso);
-  const auto line = [&](const char* n, const char* ea, const Rgb& c, double width) {
-    std::vector<double> xs, ys;
-    for (double v : track.numbers(ea)) xs.push_back(t.px(v));
-    for (double v : track.numbers(n)) ys.push_back(t.py(v));
-    setColour(cr, c);
-    cairo_set_line_width(cr, width);
-    polyline(cr, xs, ys);
-  };
-  // The navigated track underneath and wider, so it shows as a red edge where the two agree.
-  line("nav_north", "nav_east", kNavTrack, 3.5);
-  line("north", "east", kTrueTrack, 2.0);
-  cairo_restore(cr);
-  drawAxes(cr, b, {e.x0, e.x1, "east (m)"}, {e.y0, e.y1, "north (m)"}, font);
-  std::vector<LegendItem> items = {{"true track", kTrueTrack}, {"navigated track", kNavTrack}};
-  for (auto& i : isobathLegend(iso)) items.push_back(i);
-  drawLegend(cr, b.x, b.y + b.h + font * 4.0, panel.x + panel.w - font, items, font);
-  drawScaleBar(cr, b.x + b.w, b.y - font * 1.0, t, b.w, font);
-}
-
-void mapsPanel(cairo_t* cr, const Box& panel, double font, const io::RunDirectory& run, const Isobaths& iso) {
-  const Box area = plotArea(panel, font);
-  if (!run.hasMaps()) {
-    subtitle(cr, area, "feature and visitation maps", font);
-    note(cr, area, "this run has no maps", font);
-    return;
-  }
-  const io::RunGrid visits = io::runLayerGrid(run, io::RunLayer::Count);
-  const io::RunGrid feature = io::runLayerGrid(run, io::RunLayer::Feature);
-  const mapping::GridSpec& g = visits.grid;
-  Extent raw;
-  raw.add(g.westM, g.southM);
-  raw.add(g.eastM(), g.northM());
-  const Extent e = raw;
-  const MapTransform t = fitMap(area, e);
-  const Box b = mapBox(t, e);
-  subtitle(cr, b, "feature and visitation maps", font);
-  cairo_save(cr);
-  cairo_rectangle(cr, b.x, b.y, b.w, b.h);
-  cairo_clip(cr);
-  // The true isobath under the cells, so a cell on it stays visible at any scale.
-  Isobaths mainOnly = iso;
-  mainOnly.others.clear();
-  drawIsobaths(cr, t, mainOnly);
-  // One path per colour, filled once: adjacent cells join without antialiased seams.
-  for (const bool featurePass : {false, true}) {
-    for (int r = 0; r < g.rows; ++r) {
-      for (int c = 0; c < g.cols; ++c) {
-        const auto k = static_cast<std::size_t>(g.index({r, c}));
-        const bool isFeature = feature.values[k] > 0;
-        if (featurePass ? !isFeature : (isFeature || !(visits.values[k] > 0))) continue;
-        const double x0 = t.px(g.westM + c * g.cellM), x1 = t.px(g.westM + (c + 1) * g.cellM);
-        const double y0 = t.py(g.southM + (r + 1) * g.cellM), y1 = t.py(g.southM + r * g.cellM);
-        cairo_rectangle(cr, x0, y0, x1 - x0, y1 - y0);
-      }
-    }
-    setColour(cr, featurePass ? kFeature : kVisited);
-    cairo_fill(cr);
-  }
-  cairo_restore(cr);
-  drawAxes(cr, b, {e.x0, e.x1, "east (m)"}, {e.y0, e.y1, "north (m)"}, font);
-  std::vector<LegendItem> items = {{"feature cell", kFeature, true},
-                                   {"visited cell (" + formatDouble(g.cellM) + " m)", kVisited, true}};
-  for (auto& i : isobathLegend(mainOnly)) items.push_back(i);
-  drawLegend(cr, b.x, b.y + b.h + font * 4.0, panel.x + panel.w - font, items, font);
-  drawScaleBar(cr, b.x + b.w, b.y - font * 1.0, t, b.w, font);
-}
-
-//! A panel of curves over time: x from 0 to tEnd, y from 0 to the curves' maximum.
 struct Curve {
   std::vector<double> t, v;
   LegendItem legend;
-  bool steps = false;  //!< hold each value until the next time (a count)
-  double width = 1.8;
+  bool steps = false;  //!< hold each value until the next time (a count), on whole pixels
 };
 
-void curvePanel(cairo_t* cr, const Box& panel, double font, const std::string& title, const std::string& yLabel,
-                double tEnd, const std::vector<Curve>& curves) {
-  const Box b = plotArea(panel, font);
-  subtitle(cr, b, title, font);
-  double yMax = 0;
-  for (const auto& c : curves) {
-    for (double v : c.v) {
-      if (std::isfinite(v)) yMax = std::max(yMax, v);
-    }
-  }
-  yMax = yMax > 0 ? yMax * 1.08 : 1.0;
-  const double xMax = tEnd > 0 ? tEnd : 1.0;
-  const auto px = [&](double x) { return b.x + x / xMax * b.w; };
-  const auto py = [&](double y) { return b.y + b.h - y / yMax * b.h; };
-  cairo_save(cr);
-  cairo_rectangle(cr, b.x, b.y, b.w, b.h);
-  cairo_clip(cr);
-  for (const auto& c : curves) {
+struct Figure {
+  std::optional<io::CsvTable> track;
+  Isobaths iso;
+  std::optional<mapping::GridSpec> grid;  //!< the run's maps, when the page shows them
+  std::vector<CellClass> cells;
+  bool judged = false;  //!< cells judged against truth cells
+  std::size_t found = 0, missed = 0, falseCells = 0;
+  std::optional<io::CsvTable> hits;
+  double tEnd = 0;
+};
+
+void addIsobath(cairo_t* cr, const MapTransform& t, const Isobaths& iso, const std::vector<terrain::Isoline>& lines,
+                const Rgb& c, double width) {
+  setColour(cr, c);
+  cairo_set_line_width(cr, width);
+  for (const auto& l : lines) {
     std::vector<double> xs, ys;
-    double last = 0;
-    if (c.steps) {
-      xs.push_back(px(0));
-      ys.push_back(py(0));
+    for (const auto& p : l.points) {
+      xs.push_back(t.px(p.east + iso.dEast));
+      ys.push_back(t.py(p.north + iso.dNorth));
     }
-    for (std::size_t i = 0; i < c.t.size(); ++i) {
-      if (c.steps) {
-        xs.push_back(px(c.t[i]));
-        ys.push_back(py(last));
-      }
-      xs.push_back(px(c.t[i]));
-      ys.push_back(py(c.v[i]));
-      last = c.v[i];
-    }
-    if (c.steps) {
-      xs.push_back(px(xMax));
-      ys.push_back(py(last));
-    }
-    setColour(cr, c.legend.colour);
-    cairo_set_line_width(cr, c.width);
     polyline(cr, xs, ys);
   }
-  cairo_restore(cr);
-  drawAxes(cr, b, {0, xMax, "time since launch (s)"}, {0, yMax, yLabel}, font);
+}
+
+std::vector<LegendItem> isobathLegend(const Isobaths& iso, bool others) {
   std::vector<LegendItem> items;
-  items.reserve(curves.size());
-  for (const auto& c : curves) items.push_back(c.legend);
-  drawLegend(cr, b.x, b.y + b.h + font * 4.0, panel.x + panel.w - font, items, font);
+  if (iso.level && !iso.main.empty())
+    items.push_back({formatDouble(*iso.level) + " m isobath", kIsobath, Mark::Isobath, kIsobathWidth});
+  if (others && !iso.others.empty())
+    items.push_back(
+        {"isobaths every " + formatDouble(kOtherIsobathStepM) + " m", kOtherIsobaths, Mark::Line, kOtherIsobathWidth});
+  return items;
+}
+
+//! The track panel's extent: both tracks and the run's grid.
+Extent trackExtent(const Figure& fig) {
+  Extent e;
+  const io::CsvTable& track = *fig.track;
+  const auto& n = track.numbers("north");
+  const auto& ea = track.numbers("east");
+  const auto& nn = track.numbers("nav_north");
+  const auto& ne = track.numbers("nav_east");
+  for (std::size_t i = 0; i < track.rows(); ++i) {
+    e.add(ea[i], n[i]);
+    e.add(ne[i], nn[i]);
+  }
+  if (fig.grid) {
+    e.add(fig.grid->westM, fig.grid->southM);
+    e.add(fig.grid->eastM(), fig.grid->northM());
+  }
+  if (e.empty()) e = {0, 0, 0, 0};
+  return padded(e);
 }
 
 double endTime(const io::CsvTable& track) {
@@ -471,25 +475,177 @@ double endTime(const io::CsvTable& track) {
   return t;
 }
 
-void hitsPanel(cairo_t* cr, const Box& panel, double font, const io::RunDirectory& run, double tEnd, bool required) {
-  const std::string title = "feature hits";
-  if (!required && !std::filesystem::is_regular_file(run.dir / "hits.csv")) {
-    const Box area = plotArea(panel, font);
-    subtitle(cr, area, title, font);
-    note(cr, area, "this run has no hits.csv", font);
-    return;
-  }
-  const io::CsvTable hits = io::readCsvTable(run.file("hits.csv"), {}, {"t", "feature_cells", "true_cells_found"});
-  // Mapped under found and wider: where every mapped cell is a true one, it shows as an edge.
-  Curve mapped{hits.numbers("t"), hits.numbers("feature_cells"), {"feature cells mapped", kFeatureCurve}, true, 4.0};
-  Curve found{hits.numbers("t"), hits.numbers("true_cells_found"), {"true feature cells found", kFoundCurve}, true};
-  for (double t : hits.numbers("t")) tEnd = std::max(tEnd, t);
-  curvePanel(cr, panel, font, title, "cells", tEnd, {mapped, found});
+//! One panel's content, before it is laid out.
+struct PanelSpec {
+  PlotKind kind = PlotKind::Track;
+  std::string title;
+  std::string note;  //!< non-empty: the panel has nothing to draw but this
+  bool isMap = false;
+  Extent extent;  //!< map panels
+  Axis x{0, 1, ""}, y{0, 1, ""};
+  std::vector<Curve> curves;
+  std::vector<LegendItem> legend;
+};
+
+PanelSpec trackSpec(const Figure& fig) {
+  PanelSpec s;
+  s.kind = PlotKind::Track;
+  s.title = "true and navigated tracks";
+  s.isMap = true;
+  s.extent = trackExtent(fig);
+  s.legend = {{"true track", kTrueTrack, Mark::Line, kTrueTrackWidth},
+              {"navigated track", kNavTrack, Mark::Band, kNavTrackWidth}};
+  for (auto& i : isobathLegend(fig.iso, true)) s.legend.push_back(i);
+  return s;
 }
 
-void navErrorPanel(cairo_t* cr, const Box& panel, double font, const io::CsvTable& track) {
-  Curve c{track.numbers("t"), track.numbers("nav_error_m"), {"|true - navigated| (m)", kNavError}, false};
-  curvePanel(cr, panel, font, "navigation error", "error (m)", endTime(track), {c});
+PanelSpec mapsSpec(const Figure& fig) {
+  PanelSpec s;
+  s.kind = PlotKind::Maps;
+  s.title = "feature and visitation maps";
+  if (!fig.grid) {
+    s.note = "this run has no maps";
+    return s;
+  }
+  s.isMap = true;
+  const mapping::GridSpec& g = *fig.grid;
+  s.extent.add(g.westM, g.southM);
+  s.extent.add(g.eastM(), g.northM());
+  if (fig.judged) {
+    s.legend = {{"found (" + std::to_string(fig.found) + ")", kFound, Mark::Swatch},
+                {"missed (" + std::to_string(fig.missed) + ")", kMissed, Mark::Swatch},
+                {"false (" + std::to_string(fig.falseCells) + ")", kFalse, Mark::Swatch}};
+  } else {
+    s.legend = {{"feature cell", kFeature, Mark::Swatch}};
+  }
+  s.legend.push_back({"visited cell (" + formatDouble(g.cellM) + " m)", kVisited, Mark::Swatch});
+  for (auto& i : isobathLegend(fig.iso, false)) s.legend.push_back(i);
+  return s;
+}
+
+void finishCurveSpec(PanelSpec& s, double tEnd) {
+  double yMax = 0;
+  for (const auto& c : s.curves) {
+    for (double v : c.v) {
+      if (std::isfinite(v)) yMax = std::max(yMax, v);
+    }
+  }
+  s.x = {0, tEnd > 0 ? tEnd : 1.0, "time since launch (s)"};
+  s.y.lo = 0;
+  s.y.hi = yMax > 0 ? yMax * 1.08 : 1.0;
+  for (const auto& c : s.curves) s.legend.push_back(c.legend);
+}
+
+PanelSpec hitsSpec(const Figure& fig) {
+  PanelSpec s;
+  s.kind = PlotKind::Hits;
+  s.title = "feature hits";
+  if (!fig.hits) {
+    s.note = "this run has no hits.csv";
+    return s;
+  }
+  const io::CsvTable& hits = *fig.hits;
+  // Both on whole pixels at the same width; found dashed on top, so where every mapped cell
+  // is a true one the curve alternates the two colours.
+  s.curves.push_back({hits.numbers("t"),
+                      hits.numbers("feature_cells"),
+                      {"feature cells mapped", kFeatureCurve, Mark::Line, kCountCurveWidth},
+                      true});
+  s.curves.push_back({hits.numbers("t"),
+                      hits.numbers("true_cells_found"),
+                      {"true feature cells found", kFoundCurve, Mark::Dashed, kCountCurveWidth},
+                      true});
+  double tEnd = fig.tEnd;
+  for (double t : hits.numbers("t")) tEnd = std::max(tEnd, t);
+  finishCurveSpec(s, tEnd);
+  s.y.label = "cells";
+  s.y.integers = true;
+  return s;
+}
+
+PanelSpec navErrorSpec(const Figure& fig) {
+  PanelSpec s;
+  s.kind = PlotKind::NavError;
+  s.title = "navigation error";
+  const io::CsvTable& track = *fig.track;
+  s.curves.push_back(
+      {track.numbers("t"), track.numbers("nav_error_m"), {"|true - navigated| (m)", kNavError, Mark::Line, 1.8}});
+  finishCurveSpec(s, endTime(track));
+  s.y.label = "error (m)";
+  return s;
+}
+
+std::vector<PanelSpec> panelSpecs(PlotKind kind, const Figure& fig) {
+  switch (kind) {
+    case PlotKind::Track:
+      return {trackSpec(fig)};
+    case PlotKind::Maps:
+      return {mapsSpec(fig)};
+    case PlotKind::Hits:
+      return {hitsSpec(fig)};
+    case PlotKind::NavError:
+      return {navErrorSpec(fig)};
+    case PlotKind::All:
+      break;
+  }
+  return {trackSpec(fig), mapsSpec(fig), hitsSpec(fig), navErrorSpec(fig)};
+}
+
+// ---- layout ----
+
+constexpr double kLeftMargin = 5.5;   // fonts: tick labels and the axis label
+constexpr double kRightMargin = 1.0;  // fonts
+constexpr double kLegendRow = 1.3;    // fonts between legend rows
+constexpr double kLegendTop = 4.0;    // fonts from the frame's bottom to the first legend row's middle
+
+struct Laid {
+  PanelLayout layout;
+  LegendGeometry legend;
+  std::optional<ScaleBar> bar;
+};
+
+//! Lays out one panel: the legend's rows first (they wrap to the panel's width), then the
+//! frame in what is left, then the title and the scale bar above it; when those two do not
+//! fit side by side, the scale bar gets a row of its own and the frame is fitted again.
+Laid layoutPanel(cairo_t* cr, const Rect& panel, const PanelSpec& spec, double font) {
+  Laid out;
+  PanelLayout& L = out.layout;
+  L.kind = spec.kind;
+  L.panel = panel;
+  const double areaX = panel.x + kLeftMargin * font;
+  const double legendRight = panel.right() - kRightMargin * font;
+  const LegendGeometry probe = legendGeometry(cr, areaX, 0, legendRight, spec.legend, font);
+  const int rows =
+      probe.at.empty() ? 0 : static_cast<int>(std::lround(probe.at.back().second / (kLegendRow * font))) + 1;
+  const double bottom = rows == 0 ? 3.2 * font : (kLegendTop + (rows - 1) * kLegendRow + 0.8) * font;
+  cairo_set_font_size(cr, font);
+  for (int headerRows = 1; headerRows <= 2; ++headerRows) {
+    const double top = headerRows == 1 ? 2.0 * font : 3.4 * font;
+    const Rect area{areaX, panel.y + top, std::max(10.0, panel.w - (kLeftMargin + kRightMargin) * font),
+                    std::max(10.0, panel.h - top - bottom)};
+    L.frame = area;
+    if (spec.isMap) {
+      const MapTransform t = fitMap(area, spec.extent);
+      L.map = t;
+      L.frame = mapBox(t, spec.extent);
+    }
+    cairo_set_font_size(cr, font);
+    L.title = place(cr, area.x, L.frame.y - font * (headerRows == 1 ? 1.6 : 3.0), spec.title, 0, 0).box;
+    if (!spec.isMap) break;
+    out.bar = scaleBar(cr, L.frame.right(), L.frame.y - font * 1.0, *L.map, L.frame.w, font);
+    L.scaleBar = out.bar->box;
+    if (!L.scaleBar->overlaps({L.title.x, L.title.y, L.title.w + font, L.title.h})) break;
+  }
+  if (spec.note.empty()) {
+    const AxesGeometry g =
+        axesGeometry(cr, L.frame, spec.isMap ? Axis{spec.extent.x0, spec.extent.x1, "east (m)"} : spec.x,
+                     spec.isMap ? Axis{spec.extent.y0, spec.extent.y1, "north (m)"} : spec.y, font);
+    L.xAxis = g.xBand;
+    L.yAxis = g.yBand;
+  }
+  out.legend = legendGeometry(cr, areaX, L.frame.bottom() + kLegendTop * font, legendRight, spec.legend, font);
+  L.legend = out.legend.box;
+  return out;
 }
 
 struct SurfaceCloser {
@@ -498,6 +654,184 @@ struct SurfaceCloser {
 struct ContextCloser {
   void operator()(cairo_t* c) const { cairo_destroy(c); }
 };
+
+void selectFont(cairo_t* cr) {
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+}
+
+std::string pageTitle(const io::RunDirectory& run) {
+  return run.missionName.empty() ? run.dir.filename().string() : run.missionName;
+}
+
+struct Page {
+  PageLayout layout;
+  std::vector<PanelSpec> specs;
+  std::vector<Laid> laid;
+};
+
+Page layoutPage(cairo_t* cr, const io::RunDirectory& run, const Figure& fig, const PlotOptions& o) {
+  Page p;
+  const double font = fontSize(o.widthPx, o.heightPx);
+  cairo_set_font_size(cr, font * 1.3);
+  p.layout.title = place(cr, o.widthPx / 2.0, font * 0.6, pageTitle(run), 0.5, 0).box;
+  p.specs = panelSpecs(o.kind, fig);
+  const auto boxes = panelBoxes(o.kind, o.widthPx, o.heightPx);
+  for (std::size_t i = 0; i < p.specs.size(); ++i) {
+    p.laid.push_back(layoutPanel(cr, boxes[i], p.specs[i], font));
+    p.layout.panels.push_back(p.laid.back().layout);
+  }
+  return p;
+}
+
+// ---- drawing the panels ----
+
+void title(cairo_t* cr, const PanelLayout& L, const PanelSpec& s, double font) {
+  setColour(cr, kInk);
+  cairo_set_font_size(cr, font);
+  cairo_font_extents_t fe;
+  cairo_font_extents(cr, &fe);
+  cairo_move_to(cr, L.title.x, L.title.y + fe.ascent);
+  cairo_show_text(cr, s.title.c_str());
+}
+
+void clipTo(cairo_t* cr, const Rect& b) {
+  cairo_save(cr);
+  cairo_rectangle(cr, b.x, b.y, b.w, b.h);
+  cairo_clip(cr);
+}
+
+void drawTrack(cairo_t* cr, const Laid& laid, const Figure& fig) {
+  const MapTransform& t = *laid.layout.map;
+  const io::CsvTable& track = *fig.track;
+  clipTo(cr, laid.layout.frame);
+  addIsobath(cr, t, fig.iso, fig.iso.others, kOtherIsobaths, kOtherIsobathWidth);
+  const auto line = [&](const char* n, const char* ea, const Rgb& c, double width, double alpha) {
+    std::vector<double> xs, ys;
+    for (double v : track.numbers(ea)) xs.push_back(t.px(v));
+    for (double v : track.numbers(n)) ys.push_back(t.py(v));
+    setColour(cr, c, alpha);
+    cairo_set_line_width(cr, width);
+    polyline(cr, xs, ys);  // one stroke: where the path crosses itself the band is no darker
+  };
+  line("nav_north", "nav_east", kNavTrack, kNavTrackWidth, kNavTrackAlpha);
+  line("north", "east", kTrueTrack, kTrueTrackWidth, 1.0);
+  addIsobath(cr, t, fig.iso, fig.iso.main, kBackground, kIsobathCasingWidth);
+  addIsobath(cr, t, fig.iso, fig.iso.main, kIsobath, kIsobathWidth);
+  cairo_restore(cr);
+}
+
+void drawMaps(cairo_t* cr, const Laid& laid, const Figure& fig, double font) {
+  const MapTransform& t = *laid.layout.map;
+  const mapping::GridSpec& g = *fig.grid;
+  clipTo(cr, laid.layout.frame);
+  // Feature cells are drawn at least this big, centred on their cell, so a lone one shows;
+  // mapped ones (found, false, feature) get an ink outline around them.
+  const double minPx = std::max(3.0, 0.35 * font);
+  const auto fill = [&](CellClass which, const Rgb& colour, double grow) {
+    bool any = false;
+    for (int r = 0; r < g.rows; ++r) {
+      for (int c = 0; c < g.cols; ++c) {
+        if (fig.cells[static_cast<std::size_t>(g.index({r, c}))] != which) continue;
+        double x0 = t.px(g.westM + c * g.cellM), x1 = t.px(g.westM + (c + 1) * g.cellM);
+        double y0 = t.py(g.southM + (r + 1) * g.cellM), y1 = t.py(g.southM + r * g.cellM);
+        if (which != CellClass::Visited && x1 - x0 < minPx) {
+          const double cx = (x0 + x1) / 2, cy = (y0 + y1) / 2;
+          x0 = cx - minPx / 2;
+          x1 = cx + minPx / 2;
+          y0 = cy - minPx / 2;
+          y1 = cy + minPx / 2;
+        }
+        cairo_rectangle(cr, x0 - grow, y0 - grow, x1 - x0 + 2 * grow, y1 - y0 + 2 * grow);
+        any = true;
+      }
+    }
+    if (!any) return;
+    setColour(cr, colour);
+    cairo_fill(cr);  // one path per colour, filled once: adjacent cells join without seams
+  };
+  fill(CellClass::Visited, kVisited, 0);
+  // The most numerous kind first and the rarest last, so that where enlarged cells overlap
+  // the few (a lone false cell among many found ones, two found among many missed) show.
+  std::vector<std::pair<std::size_t, CellClass>> order;
+  if (fig.judged) {
+    order = {{fig.found, CellClass::Found}, {fig.missed, CellClass::Missed}, {fig.falseCells, CellClass::False}};
+  } else {
+    order = {{0, CellClass::Feature}};
+  }
+  std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  for (const auto& [count, which] : order) {
+    const Rgb colour = which == CellClass::Missed  ? kMissed
+                       : which == CellClass::False ? kFalse
+                       : which == CellClass::Found ? kFound
+                                                   : kFeature;
+    if (which != CellClass::Missed) fill(which, kInk, 1.0);
+    fill(which, colour, 0);
+  }
+  // The true isobath last and thin, over the cells, on a narrow white casing.
+  addIsobath(cr, t, fig.iso, fig.iso.main, kBackground, kMapsCasingWidth);
+  addIsobath(cr, t, fig.iso, fig.iso.main, kIsobath, kIsobathWidth);
+  cairo_restore(cr);
+}
+
+void drawCurves(cairo_t* cr, const PanelLayout& L, const PanelSpec& s) {
+  const Rect& b = L.frame;
+  const auto px = [&](double x) { return b.x + (x - s.x.lo) / (s.x.hi - s.x.lo) * b.w; };
+  const auto py = [&](double y) { return b.bottom() - (y - s.y.lo) / (s.y.hi - s.y.lo) * b.h; };
+  clipTo(cr, b);
+  for (const auto& c : s.curves) {
+    std::vector<double> xs, ys;
+    double last = 0;
+    const auto add = [&](double x, double y) {
+      xs.push_back(c.steps ? std::round(px(x)) : px(x));
+      ys.push_back(c.steps ? std::round(py(y)) : py(y));
+    };
+    if (c.steps) add(0, 0);
+    for (std::size_t i = 0; i < c.t.size(); ++i) {
+      if (c.steps) add(c.t[i], last);
+      add(c.t[i], c.v[i]);
+      last = c.v[i];
+    }
+    if (c.steps) add(s.x.hi, last);
+    setColour(cr, c.legend.colour);
+    cairo_set_line_width(cr, c.legend.width);
+    if (c.legend.mark == Mark::Dashed) {
+      const double dash[] = {kDashPx, kDashPx};
+      cairo_set_dash(cr, dash, 2, 0);
+    }
+    polyline(cr, xs, ys);
+    cairo_set_dash(cr, nullptr, 0, 0);
+  }
+  cairo_restore(cr);
+}
+
+void drawPanel(cairo_t* cr, const Laid& laid, const PanelSpec& s, const Figure& fig, double font) {
+  const PanelLayout& L = laid.layout;
+  title(cr, L, s, font);
+  if (!s.note.empty()) {
+    setColour(cr, kInk);
+    cairo_set_font_size(cr, font);
+    text(cr, L.frame.x + L.frame.w / 2, L.frame.y + L.frame.h / 2, s.note, 0.5, 0.5);
+    return;
+  }
+  switch (s.kind) {
+    case PlotKind::Track:
+      drawTrack(cr, laid, fig);
+      break;
+    case PlotKind::Maps:
+      drawMaps(cr, laid, fig, font);
+      break;
+    default:
+      drawCurves(cr, L, s);
+      break;
+  }
+  if (s.isMap) {
+    drawAxes(cr, L.frame, {s.extent.x0, s.extent.x1, "east (m)"}, {s.extent.y0, s.extent.y1, "north (m)"}, font);
+    drawScaleBar(cr, *laid.bar, font);
+  } else {
+    drawAxes(cr, L.frame, s.x, s.y, font);
+  }
+  drawLegend(cr, laid.legend, s.legend, font);
+}
 
 void checkCairo(cairo_status_t status, const std::filesystem::path& path) {
   if (status == CAIRO_STATUS_SUCCESS) return;
@@ -508,7 +842,102 @@ void checkCairo(cairo_status_t status, const std::filesystem::path& path) {
   throw Error("cannot draw '" + path.string() + "': Cairo reports " + why);
 }
 
+void checkSize(const PlotOptions& options) {
+  for (const auto& [what, v] : {std::pair{"--width-px", options.widthPx}, {"--height-px", options.heightPx}}) {
+    if (v < kMinSidePx || v > kMaxSidePx) {
+      throw UsageError(std::string(what) + " is " + std::to_string(v) + ", but should be from " +
+                       std::to_string(kMinSidePx) + " to " + std::to_string(kMaxSidePx));
+    }
+  }
+}
+
+//! Reads everything the kind needs first, so that a missing file fails before anything is drawn.
+Figure loadFigure(const io::RunDirectory& run, const PlotOptions& options) {
+  Figure fig;
+  const PlotKind kind = options.kind;
+  if (kind != PlotKind::Maps && kind != PlotKind::Hits) {
+    fig.track = run.track();
+    fig.tEnd = endTime(*fig.track);
+  }
+  if (run.hasMaps() && kind != PlotKind::Hits && kind != PlotKind::NavError) fig.grid = io::runGrid(run);
+  if (kind == PlotKind::Maps || (kind == PlotKind::All && fig.grid)) {
+    const io::RunGrid visits = io::runLayerGrid(run, io::RunLayer::Count);  // IoError for a run without maps
+    const io::RunGrid feature = io::runLayerGrid(run, io::RunLayer::Feature);
+    fig.grid = visits.grid;
+    const std::size_t n = visits.values.size();
+    const auto& truth = options.truthCells;
+    fig.judged = !truth.empty();
+    if (fig.judged && truth.size() != n) {
+      throw UsageError("the truth cells given for " + run.dir.string() + " number " + std::to_string(truth.size()) +
+                       ", but its grid has " + std::to_string(n) + " cells; judge the truth on the run's own grid");
+    }
+    fig.cells.assign(n, CellClass::None);
+    for (std::size_t k = 0; k < n; ++k) {
+      const bool isFeature = feature.values[k] > 0;
+      const bool isTrue = fig.judged && truth[k] != 0;
+      CellClass& c = fig.cells[k];
+      if (visits.values[k] > 0) c = CellClass::Visited;
+      if (!fig.judged) {
+        if (isFeature) c = CellClass::Feature;
+      } else if (isFeature && isTrue) {
+        c = CellClass::Found;
+        ++fig.found;
+      } else if (isFeature) {
+        c = CellClass::False;
+        ++fig.falseCells;
+      } else if (isTrue) {
+        c = CellClass::Missed;
+        ++fig.missed;
+      }
+    }
+  }
+  const bool hitsThere = std::filesystem::is_regular_file(run.dir / "hits.csv");
+  if (kind == PlotKind::Hits || (kind == PlotKind::All && hitsThere)) {
+    fig.hits = io::readCsvTable(run.file("hits.csv"), {}, {"t", "feature_cells", "true_cells_found"});
+  }
+
+  Isobaths& iso = fig.iso;
+  iso.level = isobathLevel(run, options);
+  if (options.truth != nullptr) {
+    const terrain::Tin& tin = *options.truth;
+    if (!tin.frame.crs.empty() && !run.frame.crs.empty() && !tin.frame.crs.equivalentTo(run.frame.crs)) {
+      throw CrsError("the truth TIN is in " + tin.frame.crs.name() + ", but the run " + run.dir.string() + " is in " +
+                     run.frame.crs.name() + "; give the TIN the run was simulated over");
+    }
+    iso.dEast = tin.frame.originX - run.frame.originX;
+    iso.dNorth = tin.frame.originY - run.frame.originY;
+    if (iso.level) iso.main = terrain::isolines(tin, {*iso.level});
+    std::vector<double> others = terrain::contourLevels(tin, {}, kOtherIsobathStepM, false);
+    others.erase(std::remove_if(others.begin(), others.end(),
+                                [&](double l) { return iso.level && std::abs(l - *iso.level) < 1e-9; }),
+                 others.end());
+    iso.others = terrain::isolines(tin, others);
+  }
+  return fig;
+}
+
 }  // namespace
+
+std::vector<Tick> axisTicks(double lo, double hi, int count, bool integers) {
+  std::vector<Tick> ticks;
+  if (!(hi > lo) || !std::isfinite(lo) || !std::isfinite(hi)) return ticks;
+  double step = niceStep(lo, hi, std::max(1, count));
+  if (integers) step = std::max(step, 1.0);
+  for (double k = std::ceil(lo / step - 1e-9); k * step <= hi + step * 1e-9; k += 1) {
+    ticks.push_back({k * step, tickLabel(k * step, step)});
+  }
+  return ticks;
+}
+
+std::optional<double> isobathLevel(const io::RunDirectory& run, const PlotOptions& options) {
+  if (options.levelM) return options.levelM;
+  const auto& s = run.summary;
+  if (s.contains("metrics") && s["metrics"].contains("feature") && s["metrics"]["feature"].contains("level_m") &&
+      s["metrics"]["feature"]["level_m"].is_number()) {
+    return s["metrics"]["feature"]["level_m"].get<double>();
+  }
+  return std::nullopt;
+}
 
 PlotKind parsePlotKind(std::string_view name) {
   for (PlotKind k : {PlotKind::Track, PlotKind::Maps, PlotKind::Hits, PlotKind::NavError, PlotKind::All}) {
@@ -543,50 +972,40 @@ ImageFormat imageFormatFor(const std::filesystem::path& path) {
                    "' does not end in .png, .svg or .pdf; the format follows the extension");
 }
 
+namespace {
+
+//! The page's layout measured on a scratch image surface with the figure's font.
+Page measurePage(const io::RunDirectory& run, const Figure& fig, const PlotOptions& options) {
+  std::unique_ptr<cairo_surface_t, SurfaceCloser> surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, 1, 1));
+  std::unique_ptr<cairo_t, ContextCloser> ctx(cairo_create(surface.get()));
+  checkCairo(cairo_status(ctx.get()), run.dir);
+  selectFont(ctx.get());
+  return layoutPage(ctx.get(), run, fig, options);
+}
+
+}  // namespace
+
+PageLayout pageLayout(const io::RunDirectory& run, const PlotOptions& options) {
+  checkSize(options);
+  const Figure fig = loadFigure(run, options);
+  return measurePage(run, fig, options).layout;
+}
+
 MapTransform trackTransform(const io::RunDirectory& run, const PlotOptions& options) {
-  const io::CsvTable track = run.track();
-  const Box panel = panelBoxes(options.kind, options.widthPx, options.heightPx).front();
-  return fitMap(plotArea(panel, fontSize(options.widthPx, options.heightPx)), trackExtent(run, track));
+  if (options.kind != PlotKind::Track && options.kind != PlotKind::All) {
+    throw UsageError(std::string("a '") + plotKindName(options.kind) + "' plot has no track panel");
+  }
+  for (const PanelLayout& p : pageLayout(run, options).panels) {
+    if (p.kind == PlotKind::Track && p.map) return *p.map;
+  }
+  throw Error("the track panel of " + run.dir.string() + " has no map");
 }
 
 nlohmann::json plotRun(const io::RunDirectory& run, const std::filesystem::path& path, const PlotOptions& options) {
   const ImageFormat format = imageFormatFor(path);
-  for (const auto& [what, v] : {std::pair{"--width-px", options.widthPx}, {"--height-px", options.heightPx}}) {
-    if (v < kMinSidePx || v > kMaxSidePx) {
-      throw UsageError(std::string(what) + " is " + std::to_string(v) + ", but should be from " +
-                       std::to_string(kMinSidePx) + " to " + std::to_string(kMaxSidePx));
-    }
-  }
-  // Read everything first, so that a missing file fails before anything is drawn.
-  const bool needsTrack = options.kind != PlotKind::Maps && options.kind != PlotKind::Hits;
-  std::optional<io::CsvTable> track;
-  if (needsTrack) track = run.track();
-  if (options.kind == PlotKind::Maps) (void)io::runLayerGrid(run, io::RunLayer::Count);
-  if (options.kind == PlotKind::Hits) (void)run.file("hits.csv");
-
-  Isobaths iso;
-  iso.level = options.levelM;
-  const auto& s = run.summary;
-  if (!iso.level && s.contains("metrics") && s["metrics"].contains("feature") &&
-      s["metrics"]["feature"].contains("level_m") && s["metrics"]["feature"]["level_m"].is_number()) {
-    iso.level = s["metrics"]["feature"]["level_m"].get<double>();
-  }
-  if (options.truth != nullptr) {
-    const terrain::Tin& tin = *options.truth;
-    if (!tin.frame.crs.empty() && !run.frame.crs.empty() && !tin.frame.crs.equivalentTo(run.frame.crs)) {
-      throw CrsError("the truth TIN is in " + tin.frame.crs.name() + ", but the run " + run.dir.string() + " is in " +
-                     run.frame.crs.name() + "; give the TIN the run was simulated over");
-    }
-    iso.dEast = tin.frame.originX - run.frame.originX;
-    iso.dNorth = tin.frame.originY - run.frame.originY;
-    if (iso.level) iso.main = terrain::isolines(tin, {*iso.level});
-    std::vector<double> others = terrain::contourLevels(tin, {}, kOtherIsobathStepM, false);
-    others.erase(std::remove_if(others.begin(), others.end(),
-                                [&](double l) { return iso.level && std::abs(l - *iso.level) < 1e-9; }),
-                 others.end());
-    iso.others = terrain::isolines(tin, others);
-  }
-
+  checkSize(options);
+  const Figure fig = loadFigure(run, options);
+  const Isobaths& iso = fig.iso;
   // Vector output goes to memory first: the SVG's surface id is fixed below, and the file
   // is then written atomically like every other output.
   std::string bytes;
@@ -620,34 +1039,14 @@ nlohmann::json plotRun(const io::RunDirectory& run, const std::filesystem::path&
     checkCairo(cairo_status(cr), path);
     setColour(cr, kBackground);
     cairo_paint(cr);
-    cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+    selectFont(cr);
     const double font = fontSize(w, h);
-    const std::string name = run.missionName.empty() ? run.dir.filename().string() : run.missionName;
+    // Laid out on the surface it is drawn on, so every text box is measured as it is drawn.
+    const Page page = layoutPage(cr, run, fig, options);
     setColour(cr, kInk);
     cairo_set_font_size(cr, font * 1.3);
-    text(cr, w / 2.0, font * 0.6, name, 0.5, 0);
-
-    const auto boxes = panelBoxes(options.kind, w, h);
-    switch (options.kind) {
-      case PlotKind::Track:
-        trackPanel(cr, boxes[0], font, run, *track, iso);
-        break;
-      case PlotKind::Maps:
-        mapsPanel(cr, boxes[0], font, run, iso);
-        break;
-      case PlotKind::Hits:
-        hitsPanel(cr, boxes[0], font, run, 0, true);
-        break;
-      case PlotKind::NavError:
-        navErrorPanel(cr, boxes[0], font, *track);
-        break;
-      case PlotKind::All:
-        trackPanel(cr, boxes[0], font, run, *track, iso);
-        mapsPanel(cr, boxes[1], font, run, iso);
-        hitsPanel(cr, boxes[2], font, run, endTime(*track), false);
-        navErrorPanel(cr, boxes[3], font, *track);
-        break;
-    }
+    text(cr, w / 2.0, font * 0.6, pageTitle(run), 0.5, 0);
+    for (std::size_t i = 0; i < page.specs.size(); ++i) drawPanel(cr, page.laid[i], page.specs[i], fig, font);
     checkCairo(cairo_status(cr), path);
   }
   if (format == ImageFormat::Png) {
@@ -674,6 +1073,7 @@ nlohmann::json plotRun(const io::RunDirectory& run, const std::filesystem::path&
   report["height"] = h;
   report["level_m"] = iso.level ? nlohmann::json(*iso.level) : nlohmann::json(nullptr);
   report["isobaths"] = {{"main", iso.main.size()}, {"others", iso.others.size()}};
+  if (fig.judged) report["cells"] = {{"found", fig.found}, {"missed", fig.missed}, {"false", fig.falseCells}};
   return report;
 }
 
