@@ -212,7 +212,7 @@ AxesGeometry axesGeometry(cairo_t* cr, const Rect& b, const Axis& x, const Axis&
   g.xBand = unite(g.xBand, place(cr, b.x + b.w / 2, b.bottom() + g.tick * 1.5 + font * 1.2, x.label, 0.5, 0).box);
   // The y label turned a quarter left, clear of the widest tick label.
   const Rect yl = place(cr, 0, 0, y.label, 0.5, 0.5).box;
-  g.yLabelX = std::min(b.x - font * 4.6, labelsLeft - font * 0.3 + yl.y);
+  g.yLabelX = std::min(b.x - font * 4.6, labelsLeft - font * 0.3 - yl.bottom());
   g.yBand = unite(g.yBand, {g.yLabelX + yl.y, b.y + b.h / 2 - yl.w / 2, yl.h, yl.w});
   return g;
 }
@@ -605,8 +605,10 @@ struct Laid {
 };
 
 //! Lays out one panel: the legend's rows first (they wrap to the panel's width), then the
-//! frame in what is left, then the title and the scale bar above it; when those two do not
-//! fit side by side, the scale bar gets a row of its own and the frame is fitted again.
+//! frame in what is left, its axes, and the title and the scale bar in the row above the
+//! frame and its top tick label. When the title and the scale bar would meet, the scale bar
+//! gets a row of its own under the title; when the tick labels would leave the panel, the
+//! frame is narrowed. Each change fits the frame again.
 Laid layoutPanel(cairo_t* cr, const Rect& panel, const PanelSpec& spec, double font) {
   Laid out;
   PanelLayout& L = out.layout;
@@ -618,30 +620,58 @@ Laid layoutPanel(cairo_t* cr, const Rect& panel, const PanelSpec& spec, double f
   const int rows =
       probe.at.empty() ? 0 : static_cast<int>(std::lround(probe.at.back().second / (kLegendRow * font))) + 1;
   const double bottom = rows == 0 ? 3.2 * font : (kLegendTop + (rows - 1) * kLegendRow + 0.8) * font;
-  cairo_set_font_size(cr, font);
-  for (int headerRows = 1; headerRows <= 2; ++headerRows) {
-    const double top = headerRows == 1 ? 2.0 * font : 3.4 * font;
-    const Rect area{areaX, panel.y + top, std::max(10.0, panel.w - (kLeftMargin + kRightMargin) * font),
+  const Axis xAxis = spec.isMap ? Axis{spec.extent.x0, spec.extent.x1, "east (m)"} : spec.x;
+  const Axis yAxis = spec.isMap ? Axis{spec.extent.y0, spec.extent.y1, "north (m)"} : spec.y;
+  double left = kLeftMargin * font, right = kRightMargin * font;
+  int headerRows = 1;
+  for (int pass = 0; pass < 8; ++pass) {
+    const double top = headerRows == 1 ? 2.4 * font : 3.8 * font;
+    const Rect area{panel.x + left, panel.y + top, std::max(10.0, panel.w - left - right),
                     std::max(10.0, panel.h - top - bottom)};
     L.frame = area;
     if (spec.isMap) {
-      const MapTransform t = fitMap(area, spec.extent);
-      L.map = t;
-      L.frame = mapBox(t, spec.extent);
+      L.map = fitMap(area, spec.extent);
+      L.frame = mapBox(*L.map, spec.extent);
     }
+    double rowBottom = L.frame.y - 0.15 * font;
+    if (spec.note.empty()) {
+      const AxesGeometry g = axesGeometry(cr, L.frame, xAxis, yAxis, font);
+      L.xAxis = g.xBand;
+      L.yAxis = g.yBand;
+      rowBottom = std::min(L.frame.y, g.yBand.y) - 0.15 * font;
+    }
+    // A text box put so that its bottom is at `y`.
+    const auto above = [](Rect box, double y) {
+      box.y += y - box.bottom();
+      return box;
+    };
     cairo_set_font_size(cr, font);
-    L.title = place(cr, area.x, L.frame.y - font * (headerRows == 1 ? 1.6 : 3.0), spec.title, 0, 0).box;
-    if (!spec.isMap) break;
-    out.bar = scaleBar(cr, L.frame.right(), L.frame.y - font * 1.0, *L.map, L.frame.w, font);
-    L.scaleBar = out.bar->box;
-    if (!L.scaleBar->overlaps({L.title.x, L.title.y, L.title.w + font, L.title.h})) break;
-  }
-  if (spec.note.empty()) {
-    const AxesGeometry g =
-        axesGeometry(cr, L.frame, spec.isMap ? Axis{spec.extent.x0, spec.extent.x1, "east (m)"} : spec.x,
-                     spec.isMap ? Axis{spec.extent.y0, spec.extent.y1, "north (m)"} : spec.y, font);
-    L.xAxis = g.xBand;
-    L.yAxis = g.yBand;
+    const Rect title = place(cr, areaX, 0, spec.title, 0, 0).box;
+    L.title = above(title, rowBottom);
+    if (spec.isMap) {
+      ScaleBar bar = scaleBar(cr, L.frame.right(), 0, *L.map, L.frame.w, font);
+      const double dy = rowBottom - bar.box.bottom();
+      bar.y += dy;
+      bar.box.y += dy;
+      out.bar = bar;
+      L.scaleBar = bar.box;
+      const bool meet = bar.box.overlaps({L.title.x, L.title.y, L.title.w + font, L.title.h});
+      if (headerRows == 1 && meet) {
+        headerRows = 2;
+        continue;
+      }
+      if (headerRows == 2) L.title = above(title, bar.box.y - 0.2 * font);
+    }
+    if (spec.note.empty()) {
+      const double overRight = L.xAxis.right() - (panel.right() - 0.2 * font);
+      const double overLeft = (panel.x + 0.2 * font) - std::min(L.yAxis.x, L.xAxis.x);
+      if (overRight > 0.25 || overLeft > 0.25) {
+        right += std::max(0.0, overRight) + 1;
+        left += std::max(0.0, overLeft) + 1;
+        continue;
+      }
+    }
+    break;
   }
   out.legend = legendGeometry(cr, areaX, L.frame.bottom() + kLegendTop * font, legendRight, spec.legend, font);
   L.legend = out.legend.box;
