@@ -125,6 +125,21 @@ TEST_F(CliPlot, TrackPngShowsTheIsobathAndTheTrackWhereTheyLie) {
   cairo_surface_destroy(png);
 }
 
+TEST_F(CliPlot, WithTheTruthTheMapsCountFoundMissedAndFalseCellsAsTheRunJudgedThem) {
+  const auto r = runAfm(dir_, "cells", "plot run --truth basin.afmtin --kind maps -o cells.png", dir_);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto cells = nlohmann::json::parse(r.out)["cells"];
+  const auto feature = nlohmann::json::parse(slurp(dir_ / "run" / "summary.json"))["metrics"]["feature"];
+  EXPECT_EQ(cells["found"], feature["found"]);
+  EXPECT_EQ(cells["missed"], feature["missed"]);
+  EXPECT_EQ(cells["false"], feature["false_positives"]);
+  EXPECT_GT(cells["found"].get<int>(), 0);
+  // Without the truth there is nothing to judge against.
+  const auto plain = runAfm(dir_, "plain", "plot run --kind maps -o plain.png", dir_);
+  ASSERT_EQ(plain.code, 0) << plain.err;
+  EXPECT_FALSE(nlohmann::json::parse(plain.out).contains("cells"));
+}
+
 TEST_F(CliPlot, EveryFormatIsWrittenAndRepeatsByteForByte) {
   for (const char* ext : {"png", "svg", "pdf"}) {
     const std::string a = std::string("all_a.") + ext, b = std::string("all_b.") + ext;

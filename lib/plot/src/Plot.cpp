@@ -743,8 +743,10 @@ void drawTrack(cairo_t* cr, const Laid& laid, const Figure& fig) {
     cairo_set_line_width(cr, width);
     polyline(cr, xs, ys);  // one stroke: where the path crosses itself the band is no darker
   };
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);  // the launch point is on the line, not at its edge
   line("nav_north", "nav_east", kNavTrack, kNavTrackWidth, kNavTrackAlpha);
   line("north", "east", kTrueTrack, kTrueTrackWidth, 1.0);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
   addIsobath(cr, t, fig.iso, fig.iso.main, kBackground, kIsobathCasingWidth);
   addIsobath(cr, t, fig.iso, fig.iso.main, kIsobath, kIsobathWidth);
   cairo_restore(cr);
