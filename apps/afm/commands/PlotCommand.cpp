@@ -2,6 +2,8 @@
 
 #include <filesystem>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "afm/analysis/TruthCells.hpp"
 #include "afm/core/Error.hpp"
