@@ -19,6 +19,7 @@ find_package(GDAL 3.6 REQUIRED)             # raster/vector input and output (ge
 find_package(PROJ 9.1 REQUIRED CONFIG)      # CRS and coordinate transformation (geo)
 find_package(CGAL 5.5 REQUIRED)             # Delaunay triangulation (terrain, one translation unit)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE) # least squares (sim, analysis)
+find_package(Ceres 2.1 REQUIRED)            # robust non-linear least squares: navigation-bias estimation (analysis)
 find_package(CLI11 REQUIRED)                # command-line parsing (apps/afm)
 find_package(nlohmann_json 3.10 REQUIRED)   # JSON reports
 find_package(ZLIB REQUIRED)                 # CRC-32 of the TIN file

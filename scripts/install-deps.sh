@@ -9,7 +9,7 @@ packages=(
   libgdal-dev gdal-bin
   libproj-dev proj-bin proj-data
   libcgal-dev libgmp-dev libmpfr-dev
-  libeigen3-dev
+  libeigen3-dev libceres-dev
   libcli11-dev nlohmann-json3-dev zlib1g-dev
   libcairo2-dev
   libgtest-dev libgmock-dev libbenchmark-dev

@@ -5,7 +5,9 @@ afm_module(analysis
     src/ContourFiles.cpp
     src/ContourRecon.cpp
     src/Metrics.cpp
+    src/NavCorrection.cpp
     src/RunEvaluation.cpp
     src/RunProducts.cpp
     src/TruthCells.cpp
-  PUBLIC_DEPS afm::core afm::geo afm::terrain afm::mapping afm::io afm::mission nlohmann_json::nlohmann_json)
+  PUBLIC_DEPS afm::core afm::geo afm::terrain afm::mapping afm::io afm::mission nlohmann_json::nlohmann_json
+  PRIVATE_DEPS Eigen3::Eigen Ceres::ceres)

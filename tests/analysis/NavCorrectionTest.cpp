@@ -1,0 +1,474 @@
+// Navigation-bias estimation on synthetic tracks with a known bias: the true track is integrated
+// sample by sample here (the navigator's rule: each sample's heading and speed held to the next),
+// independently of the estimator's cumulative integrals.
+#include "afm/analysis/NavCorrection.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "afm/core/Error.hpp"
+#include "afm/core/Random.hpp"
+
+namespace afm::analysis {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+struct Leg {
+  double headingDeg;
+  double speedMps;
+  double durationS;
+};
+
+struct Truth {
+  NorthEast e0;
+  double headingBiasRad = 0;
+  double speedScale = 0;
+  double speedOffsetMps = 0;
+  std::vector<NorthEast> currentMps{{0, 0}};
+  std::vector<double> segmentStartS{0};  // must fall on sample times
+};
+
+struct Scenario {
+  NavigationLog log;
+  std::vector<NorthEast> truth;       // true position at each sample
+  std::vector<std::size_t> legStart;  // sample index where each leg begins
+  double dtS = 1;
+
+  [[nodiscard]] NorthEast truthAt(double t) const {
+    const double x = t / dtS;
+    const auto i = std::min(static_cast<std::size_t>(std::floor(x)), truth.size() - 2);
+    const double f = x - static_cast<double>(i);
+    return {truth[i].northM + f * (truth[i + 1].northM - truth[i].northM),
+            truth[i].eastM + f * (truth[i + 1].eastM - truth[i].eastM)};
+  }
+};
+
+// A survey of 30 000 s (8 h 20 min): north-south lanes stepping east, then east-west cross lines
+// stepping north over them, so that the track crosses itself.
+std::vector<Leg> surveyLegs(double speedMps, bool varySpeed) {
+  std::vector<Leg> legs;
+  auto v = [&](std::size_t i) {
+    return varySpeed ? speedMps * (1.0 + 0.3 * std::sin(1.7 * static_cast<double>(i))) : speedMps;
+  };
+  auto add = [&](double hdg, double metres) {
+    const double s = v(legs.size());
+    legs.push_back({hdg, s, std::round(metres / s)});
+  };
+  for (int i = 0; i < 5; ++i) {
+    add(0, 1500);
+    add(90, 100);
+    add(180, 1500);
+    add(90, 100);
+  }
+  for (int i = 0; i < 6; ++i) {
+    add(0, 150);
+    add(270, 1000);
+    add(0, 150);
+    add(90, 1000);
+  }
+  double total = 0;
+  for (const auto& l : legs) total += l.durationS;
+  if (total < 30000) legs.push_back({180, v(legs.size()), 30000 - total});
+  return legs;
+}
+
+Scenario makeScenario(const std::vector<Leg>& legs, const Truth& th, double dtS = 1.0) {
+  Scenario sc;
+  sc.dtS = dtS;
+  sc.log.start = {100, 200};
+  std::size_t i = 0;
+  for (const auto& l : legs) {
+    sc.legStart.push_back(i);
+    const auto n = static_cast<std::size_t>(std::llround(l.durationS / dtS));
+    for (std::size_t k = 0; k < n; ++k, ++i) {
+      sc.log.samples.push_back({static_cast<double>(i) * dtS, l.headingDeg * kDeg, l.speedMps});
+    }
+  }
+  sc.log.samples.push_back({static_cast<double>(i) * dtS, legs.back().headingDeg * kDeg, legs.back().speedMps});
+  NorthEast p{sc.log.start.northM + th.e0.northM, sc.log.start.eastM + th.e0.eastM};
+  NorthEast nav = sc.log.start;
+  std::size_t seg = 0;
+  for (std::size_t k = 0; k < sc.log.samples.size(); ++k) {
+    sc.truth.push_back(p);
+    sc.log.navigated.push_back(nav);
+    if (k + 1 == sc.log.samples.size()) break;
+    const auto& s = sc.log.samples[k];
+    while (seg + 1 < th.segmentStartS.size() && s.timeS >= th.segmentStartS[seg + 1]) ++seg;
+    const double w = (1 + th.speedScale) * s.speedMps + th.speedOffsetMps;
+    p.northM += (w * std::cos(s.headingRad + th.headingBiasRad) + th.currentMps[seg].northM) * dtS;
+    p.eastM += (w * std::sin(s.headingRad + th.headingBiasRad) + th.currentMps[seg].eastM) * dtS;
+    nav.northM += s.speedMps * std::cos(s.headingRad) * dtS;
+    nav.eastM += s.speedMps * std::sin(s.headingRad) * dtS;
+  }
+  return sc;
+}
+
+std::vector<AbsoluteFix> fixesEvery(const Scenario& sc, double intervalS, double sigmaM, double noiseM,
+                                    std::uint64_t seed = 7) {
+  RandomStream rng(seed);
+  const double end = sc.log.samples.back().timeS;
+  std::vector<double> times;
+  for (double t = 0; t < end; t += intervalS) times.push_back(t);
+  times.push_back(end);
+  std::vector<AbsoluteFix> fixes;
+  for (double t : times) {
+    const NorthEast p = sc.truthAt(t);
+    fixes.push_back({t, {p.northM + noiseM * rng.normal(), p.eastM + noiseM * rng.normal()}, sigmaM, "gps"});
+  }
+  return fixes;
+}
+
+// Where the true track crosses itself: leg against leg (each leg is straight in the truth).
+std::vector<RelocationTie> crossings(const Scenario& sc, double sigmaM) {
+  std::vector<RelocationTie> ties;
+  const std::size_t n = sc.legStart.size();
+  auto end = [&](std::size_t leg) { return leg + 1 < n ? sc.legStart[leg + 1] : sc.truth.size() - 1; };
+  for (std::size_t a = 0; a < n; ++a) {
+    for (std::size_t b = a + 2; b < n; ++b) {
+      const NorthEast p = sc.truth[sc.legStart[a]], q = sc.truth[end(a)];
+      const NorthEast r = sc.truth[sc.legStart[b]], s = sc.truth[end(b)];
+      const double d1n = q.northM - p.northM, d1e = q.eastM - p.eastM;
+      const double d2n = s.northM - r.northM, d2e = s.eastM - r.eastM;
+      const double den = d1n * d2e - d1e * d2n;
+      if (std::abs(den) < 1e-9) continue;
+      const double wn = r.northM - p.northM, we = r.eastM - p.eastM;
+      const double u = (wn * d2e - we * d2n) / den;
+      const double v = (wn * d1e - we * d1n) / den;
+      if (u <= 0.01 || u >= 0.99 || v <= 0.01 || v >= 0.99) continue;
+      const double ta = sc.log.samples[sc.legStart[a]].timeS +
+                        u * (sc.log.samples[end(a)].timeS - sc.log.samples[sc.legStart[a]].timeS);
+      const double tb = sc.log.samples[sc.legStart[b]].timeS +
+                        v * (sc.log.samples[end(b)].timeS - sc.log.samples[sc.legStart[b]].timeS);
+      ties.push_back({ta, tb, sigmaM, std::nullopt});
+    }
+  }
+  return ties;
+}
+
+double trueRmsError(const Scenario& sc, const CorrectedTrack& track) {
+  double sum = 0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < sc.truth.size(); i += 10, ++n) {
+    const NorthEast p = track.at(sc.log.samples[i].timeS);
+    sum += std::pow(p.northM - sc.truth[i].northM, 2) + std::pow(p.eastM - sc.truth[i].eastM, 2);
+  }
+  return std::sqrt(sum / static_cast<double>(n));
+}
+
+const NavParameter& param(const NavCorrectionResult& r, const std::string& name) {
+  for (const auto& p : r.parameters) {
+    if (p.name == name) return p;
+  }
+  throw std::runtime_error("no parameter " + name);
+}
+
+bool named(const NavCorrectionResult& r, const std::string& name) {
+  return std::find(r.undetermined.begin(), r.undetermined.end(), name) != r.undetermined.end();
+}
+
+Truth combinedCase() {
+  Truth th;
+  th.headingBiasRad = -1.1 * kDeg;
+  th.speedOffsetMps = 0.05;
+  th.currentMps = {{0.004, 0.011}};
+  return th;
+}
+
+TEST(NavCorrection, NoiseFreeRecoversEveryParameter) {
+  Truth th;
+  th.e0 = {4.0, -3.0};
+  th.headingBiasRad = -1.1 * kDeg;
+  th.speedScale = 0.03;
+  th.speedOffsetMps = 0.05;
+  th.currentMps = {{0.004, 0.011}};
+  const Scenario sc = makeScenario(surveyLegs(1.0, true), th);
+  const auto fixes = fixesEvery(sc, 3600, 3.0, 0.0);
+  const auto r = estimateNavBias(sc.log, fixes, {});
+  EXPECT_TRUE(r.undetermined.empty());
+  EXPECT_EQ(r.rank, 7u);
+  EXPECT_EQ(r.parametersAsked, 7u);
+  EXPECT_NEAR(r.bias.initialOffset.northM, 4.0, 4e-6);
+  EXPECT_NEAR(r.bias.initialOffset.eastM, -3.0, 3e-6);
+  EXPECT_NEAR(r.bias.headingBiasRad, th.headingBiasRad, 1e-6 * std::abs(th.headingBiasRad));
+  EXPECT_NEAR(r.bias.speedScale, 0.03, 3e-8);
+  EXPECT_NEAR(r.bias.speedOffsetMps, 0.05, 5e-8);
+  ASSERT_EQ(r.bias.currentMps.size(), 1u);
+  EXPECT_NEAR(r.bias.currentMps[0].northM, 0.004, 1e-8);
+  EXPECT_NEAR(r.bias.currentMps[0].eastM, 0.011, 1e-8);
+  EXPECT_LT(r.after.fixRmsM, 1e-5);
+  EXPECT_GT(r.before.fixRmsM, 100.0);
+  EXPECT_TRUE(std::isfinite(r.conditionNumber));
+  EXPECT_GT(r.conditionNumber, 1.0);
+  // 1σ from the covariance: with σ = 3 m fixes the heading bias is known to a fraction of a degree.
+  EXPECT_GT(param(r, "heading bias").sigma, 0.0);
+  EXPECT_LT(param(r, "heading bias").sigma, 0.2 * kDeg);
+  // Re-integrated with θ, the track is the truth at every sample, and shift() moves the
+  // navigated position onto it.
+  const auto track = correctedTrack(sc.log, r.bias);
+  EXPECT_LT(trueRmsError(sc, *track), 1e-5);
+  const double t = 12345.5;
+  const NorthEast nav = sc.log.navigated[12345];
+  const NorthEast s = track->shift(12345.0);
+  EXPECT_NEAR(nav.northM + s.northM, sc.truth[12345].northM, 1e-5);
+  EXPECT_NEAR(nav.eastM + s.eastM, sc.truth[12345].eastM, 1e-5);
+  EXPECT_NEAR(track->at(t).northM, sc.truthAt(t).northM, 1e-5);
+}
+
+TEST(NavCorrection, NoiseFreePiecewiseCurrentBetweenFixes) {
+  Truth th;
+  th.headingBiasRad = 2.0 * kDeg;
+  th.speedScale = -0.02;
+  th.currentMps = {{0.01, 0.0}, {0.0, -0.02}, {-0.015, 0.005}, {0.02, 0.02}};
+  th.segmentStartS = {0, 7200, 14400, 21600};
+  const Scenario sc = makeScenario(surveyLegs(1.0, false), th);
+  const auto fixes = fixesEvery(sc, 1800, 3.0, 0.0);
+  NavCorrectionOptions opt;
+  opt.currentModel = CurrentModel::PiecewiseBetweenFixes;
+  opt.minCurrentSegmentS = 7200;
+  const auto r = estimateNavBias(sc.log, fixes, {}, opt);
+  ASSERT_EQ(r.bias.segmentStartS, th.segmentStartS);
+  // The speed is constant, so an offset is a scale: the offset is the one held and named.
+  EXPECT_EQ(r.undetermined, std::vector<std::string>{"speed offset"});
+  EXPECT_NEAR(r.bias.headingBiasRad, th.headingBiasRad, 1e-6 * th.headingBiasRad);
+  EXPECT_NEAR(r.bias.speedScale, -0.02, 2e-8);
+  for (std::size_t j = 0; j < 4; ++j) {
+    EXPECT_NEAR(r.bias.currentMps[j].northM, th.currentMps[j].northM, 1e-8) << j;
+    EXPECT_NEAR(r.bias.currentMps[j].eastM, th.currentMps[j].eastM, 1e-8) << j;
+  }
+  EXPECT_EQ(param(r, "current east, segment 3").unit, "m/s");
+}
+
+TEST(NavCorrection, ThesisCombinedCaseWithGpsEveryTwoHours) {
+  const Truth th = combinedCase();
+  const Scenario sc = makeScenario(surveyLegs(1.0, false), th);
+  const auto fixes = fixesEvery(sc, 7200, 3.0, 3.0);
+  const auto r = estimateNavBias(sc.log, fixes, {});
+  EXPECT_NEAR(r.bias.headingBiasRad, th.headingBiasRad, 0.1 * kDeg);
+  // +5 cm/s at 1 m/s is a 5 % scale; with a constant speed the offset cannot be told from it.
+  EXPECT_NEAR(r.bias.speedScale, 0.05, 0.005);
+  EXPECT_TRUE(named(r, "speed offset"));
+  EXPECT_EQ(r.undetermined.size(), 1u);
+  EXPECT_EQ(r.rank, 6u);
+  EXPECT_EQ(r.parametersAsked, 7u);
+  EXPECT_TRUE(std::isinf(r.conditionNumberAsked));
+  EXPECT_NEAR(r.bias.currentMps[0].northM, 0.004, 0.005);
+  EXPECT_NEAR(r.bias.currentMps[0].eastM, 0.011, 0.005);
+  EXPECT_LT(r.after.fixRmsM, 6.0);
+  EXPECT_GT(r.before.fixRmsM, 200.0);
+  const auto track = correctedTrack(sc.log, r.bias);
+  EXPECT_LT(trueRmsError(sc, *track), 5.0);
+}
+
+TEST(NavCorrection, StrongerCaseWithHourlyFixes) {
+  Truth th;
+  th.headingBiasRad = 2.5 * kDeg;
+  th.speedScale = -0.03;
+  th.currentMps = {{0.03 * std::cos(40 * kDeg), 0.03 * std::sin(40 * kDeg)}};
+  const Scenario sc = makeScenario(surveyLegs(1.2, false), th);
+  const auto fixes = fixesEvery(sc, 3600, 3.0, 3.0, 11);
+  const auto r = estimateNavBias(sc.log, fixes, {});
+  EXPECT_NEAR(r.bias.headingBiasRad, th.headingBiasRad, 0.1 * kDeg);
+  EXPECT_NEAR(r.bias.speedScale, -0.03, 0.005);
+  EXPECT_NEAR(r.bias.currentMps[0].northM, th.currentMps[0].northM, 0.005);
+  EXPECT_NEAR(r.bias.currentMps[0].eastM, th.currentMps[0].eastM, 0.005);
+  // The 1σ the solver reports is honest: the errors are within 4σ.
+  EXPECT_LT(std::abs(r.bias.headingBiasRad - th.headingBiasRad), 4 * param(r, "heading bias").sigma);
+  EXPECT_LT(std::abs(r.bias.speedScale - th.speedScale), 4 * param(r, "speed scale").sigma);
+}
+
+TEST(NavCorrection, LaunchAndRecoveryOnlyNamesWhatIsUndetermined) {
+  const Truth th = combinedCase();
+  const Scenario sc = makeScenario(surveyLegs(1.0, false), th);
+  const double end = sc.log.samples.back().timeS;
+  RandomStream rng(3);
+  std::vector<AbsoluteFix> fixes;
+  for (double t : {0.0, end}) {
+    const NorthEast p = sc.truthAt(t);
+    fixes.push_back({t, {p.northM + 3 * rng.normal(), p.eastM + 3 * rng.normal()}, 3.0, "gps"});
+  }
+  const auto r = estimateNavBias(sc.log, fixes, {});
+  EXPECT_TRUE(named(r, "heading bias"));
+  EXPECT_TRUE(named(r, "speed scale"));
+  EXPECT_TRUE(named(r, "speed offset"));
+  EXPECT_FALSE(named(r, "current north"));
+  EXPECT_EQ(r.bias.headingBiasRad, 0.0);
+  EXPECT_EQ(r.bias.speedScale, 0.0);
+  EXPECT_TRUE(param(r, "heading bias").undetermined);
+  EXPECT_FALSE(param(r, "heading bias").estimated);
+  EXPECT_EQ(param(r, "heading bias").sigma, 0.0);
+  EXPECT_TRUE(param(r, "current east").estimated);
+  EXPECT_LT(r.rank, r.parametersAsked);
+  EXPECT_LT(r.after.fixRmsM, 1e-3);
+  const auto before = correctedTrack(sc.log, NavBias{{}, 0, 0, 0, {{0, 0}}, {0}});
+  const auto after = correctedTrack(sc.log, r.bias);
+  EXPECT_LT(trueRmsError(sc, *after), 0.5 * trueRmsError(sc, *before));
+}
+
+TEST(NavCorrection, TiesAloneGiveTheCurrentButNotHeadingOrScale) {
+  const Truth th = combinedCase();
+  const Scenario sc = makeScenario(surveyLegs(1.0, false), th);
+  const auto ties = crossings(sc, 1.0);
+  ASSERT_GT(ties.size(), 20u);
+  const auto r = estimateNavBias(sc.log, {}, ties);
+  EXPECT_TRUE(named(r, "initial offset north"));
+  EXPECT_TRUE(named(r, "initial offset east"));
+  EXPECT_TRUE(named(r, "heading bias"));
+  EXPECT_TRUE(named(r, "speed scale"));
+  EXPECT_TRUE(param(r, "current north").estimated);
+  EXPECT_TRUE(param(r, "current east").estimated);
+  // Ties see the current in the dead-reckoned map's frame: R(−δψ)·c / (1 + k).
+  const double c = std::cos(-th.headingBiasRad), s = std::sin(-th.headingBiasRad), f = 1.0 / 1.05;
+  const NorthEast expected{f * (c * 0.004 - s * 0.011), f * (s * 0.004 + c * 0.011)};
+  EXPECT_NEAR(r.bias.currentMps[0].northM, expected.northM, 1e-6);
+  EXPECT_NEAR(r.bias.currentMps[0].eastM, expected.eastM, 1e-6);
+  EXPECT_NEAR(r.bias.currentMps[0].northM, 0.004, 0.005);
+  EXPECT_NEAR(r.bias.currentMps[0].eastM, 0.011, 0.005);
+  EXPECT_GT(r.before.tieRmsM, 10.0);
+  EXPECT_LT(r.after.tieRmsM, 1e-4);
+}
+
+TEST(NavCorrection, PointToLineTies) {
+  const Truth th = combinedCase();
+  const Scenario sc = makeScenario(surveyLegs(1.0, false), th);
+  auto ties = crossings(sc, 1.0);
+  // Each crossing as an edgel of one pass on the other pass's line: only across it.
+  std::vector<RelocationTie> lines;
+  for (const auto& t : ties) {
+    const auto i = static_cast<std::size_t>(t.timeBS);
+    const double hdg = sc.log.samples[i].headingRad;
+    lines.push_back({t.timeAS, t.timeBS, 1.0, NorthEast{-std::sin(hdg), std::cos(hdg)}});
+  }
+  const auto r = estimateNavBias(sc.log, {}, lines);
+  EXPECT_TRUE(named(r, "heading bias"));
+  EXPECT_TRUE(param(r, "current north").estimated);
+  EXPECT_NEAR(r.bias.currentMps[0].northM, 0.004, 0.005);
+  EXPECT_NEAR(r.bias.currentMps[0].eastM, 0.011, 0.005);
+  EXPECT_LT(r.after.tieRmsM, 1e-3);
+}
+
+TEST(NavCorrection, RobustLossRejectsAWrongTie) {
+  const Truth th = combinedCase();
+  const Scenario sc = makeScenario(surveyLegs(1.0, false), th);
+  const auto fixes = fixesEvery(sc, 7200, 3.0, 3.0);
+  auto ties = crossings(sc, 1.0);
+  const auto good = estimateNavBias(sc.log, fixes, ties);
+  // A wrong tie: two places about 800 m apart taken for one.
+  ties.push_back({3000, 20000, 1.0, std::nullopt});
+  const auto r = estimateNavBias(sc.log, fixes, ties);
+  EXPECT_EQ(good.downWeighted, 0u);
+  EXPECT_EQ(r.downWeighted, 1u);
+  // With the Cauchy loss the wrong tie moves no parameter by more than a twentieth of its 1σ.
+  for (const char* name : {"heading bias", "speed scale", "current north", "current east"}) {
+    EXPECT_NEAR(param(r, name).value, param(good, name).value, 0.05 * param(good, name).sigma) << name;
+  }
+  // Without the robust loss, the same tie drags the solution off.
+  NavCorrectionOptions plain;
+  plain.loss = RobustLoss::None;
+  const auto p = estimateNavBias(sc.log, fixes, ties, plain);
+  const auto robustTrack = correctedTrack(sc.log, r.bias);
+  const auto plainTrack = correctedTrack(sc.log, p.bias);
+  EXPECT_GT(trueRmsError(sc, *plainTrack), 5 * trueRmsError(sc, *robustTrack));
+}
+
+TEST(NavCorrection, LinearMethodMeetsEveryFixAndIsComparedWithTheEstimate) {
+  const Truth th = combinedCase();
+  const Scenario sc = makeScenario(surveyLegs(1.0, false), th);
+  const auto fixes = fixesEvery(sc, 7200, 3.0, 3.0);
+  const auto linear = linearCorrection(sc.log, fixes);
+  const auto st = residualStats(*linear, fixes, {});
+  EXPECT_LT(st.fixRmsM, 1e-9);
+  // Between fixes the jump is spread linearly: halfway between the first two fixes, half of each.
+  const NorthEast s0 = linear->shift(0), s1 = linear->shift(7200), sm = linear->shift(3600);
+  EXPECT_NEAR(sm.northM, 0.5 * (s0.northM + s1.northM), 1e-9);
+  EXPECT_NEAR(sm.eastM, 0.5 * (s0.eastM + s1.eastM), 1e-9);
+  const auto r = estimateNavBias(sc.log, fixes, {});
+  const auto model = correctedTrack(sc.log, r.bias);
+  const auto none = linearCorrection(sc.log, std::vector<AbsoluteFix>{fixes.front()});
+  const double eLinear = trueRmsError(sc, *linear), eModel = trueRmsError(sc, *model), eNone = trueRmsError(sc, *none);
+  EXPECT_LT(eLinear, eNone);
+  // The lawnmower's heading-dependent error between fixes is what the linear method cannot follow.
+  EXPECT_LT(eModel, 0.5 * eLinear);
+}
+
+// --- Bad inputs -------------------------------------------------------------------------------
+
+template <class E, class F>
+void expectError(F&& f, const std::string& message) {
+  try {
+    f();
+    ADD_FAILURE() << "no error; expected: " << message;
+  } catch (const E& e) {
+    EXPECT_EQ(std::string(e.what()), message);
+  }
+}
+
+NavigationLog tinyLog() {
+  NavigationLog log;
+  for (int i = 0; i <= 10; ++i) log.samples.push_back({static_cast<double>(i), 0.0, 1.0});
+  return log;
+}
+
+TEST(NavCorrection, NoFixesAndNoTiesIsAnError) {
+  expectError<GeometryError>([] { (void)estimateNavBias(tinyLog(), {}, {}); },
+                             "there are no absolute fixes and no relocation ties to estimate the navigation bias "
+                             "from; give at least one");
+}
+
+TEST(NavCorrection, FixOutsideTheTrackIsAnError) {
+  const std::vector<AbsoluteFix> fixes{{0, {0, 0}, 3, "gps_launch"}, {12.5, {0, 0}, 3, "gps_recovery"}};
+  expectError<GeometryError>([&] { (void)estimateNavBias(tinyLog(), fixes, {}); },
+                             "fix 2 (gps_recovery) at 12.5 s lies outside the navigation log's time span 0–10 s");
+  expectError<GeometryError>([&] { (void)linearCorrection(tinyLog(), fixes); },
+                             "fix 2 (gps_recovery) at 12.5 s lies outside the navigation log's time span 0–10 s");
+  const std::vector<RelocationTie> ties{{2, -1, 1, std::nullopt}};
+  expectError<GeometryError>([&] { (void)estimateNavBias(tinyLog(), {}, ties); },
+                             "tie 1's second time at -1 s lies outside the navigation log's time span 0–10 s");
+}
+
+TEST(NavCorrection, NonMonotonicTimeIsAnError) {
+  auto log = tinyLog();
+  log.samples[4].timeS = 3.0;
+  const std::vector<AbsoluteFix> fixes{{0, {0, 0}, 3, ""}};
+  expectError<ParseError>([&] { (void)estimateNavBias(log, fixes, {}); },
+                          "dead-reckoning sample 5 is at 3 s, not after sample 4 at 3 s; sample times must increase");
+}
+
+TEST(NavCorrection, OtherBadInputsAreErrors) {
+  const std::vector<AbsoluteFix> badSigma{{1, {0, 0}, 0, "lbl"}};
+  expectError<ParseError>([&] { (void)estimateNavBias(tinyLog(), badSigma, {}); },
+                          "fix 1 (lbl) has sigma 0 m, but it should be a number greater than 0");
+  const std::vector<RelocationTie> zeroNormal{{1, 5, 1, NorthEast{0, 0}}};
+  expectError<ParseError>([&] { (void)estimateNavBias(tinyLog(), {}, zeroNormal); },
+                          "tie 1 has a normal of zero length or not finite; give a direction");
+  NavigationLog one;
+  one.samples.push_back({0, 0, 1});
+  expectError<GeometryError>([&] { (void)estimateNavBias(one, badSigma, {}); },
+                             "the navigation log has 1 dead-reckoning samples, but at least 2 are needed");
+  NavCorrectionOptions opt;
+  opt.robustScale = -1;
+  const std::vector<AbsoluteFix> fixes{{1, {0, 0}, 3, ""}};
+  expectError<UsageError>([&] { (void)estimateNavBias(tinyLog(), fixes, {}, opt); },
+                          "the robust loss scale is -1, but should be greater than 0 (in units of σ)");
+  NavCorrectionOptions none;
+  none.estimateInitialOffset = none.estimateHeadingBias = none.estimateSpeedScale = none.estimateSpeedOffset =
+      none.estimateCurrent = false;
+  expectError<UsageError>([&] { (void)estimateNavBias(tinyLog(), fixes, {}, none); },
+                          "no parameter is to be estimated; ask for at least one of initial offset, heading bias, "
+                          "speed scale, speed offset and current");
+  expectError<GeometryError>([&] { (void)linearCorrection(tinyLog(), {}); },
+                             "the linear method needs at least one absolute fix");
+  expectError<GeometryError>(
+      [&] {
+        (void)correctedTrack(tinyLog(), NavBias{{}, 0, 0, 0, {{0, 0}}, {0}})->at(11);
+      },
+      "a corrected position at 11 s lies outside the navigation log's time span 0–10 s");
+}
+
+}  // namespace
+}  // namespace afm::analysis
