@@ -28,7 +28,7 @@ struct Integrals {
 
 class DeadReckoning {
  public:
-  explicit DeadReckoning(const NavigationLog& log) : log_(log) {
+  explicit DeadReckoning(const NavigationLog& log) : start_(log.start), navigated_(log.navigated) {
     const auto& smp = log.samples;
     const std::size_t n = smp.size();
     if (n < 2) {
@@ -44,34 +44,32 @@ class DeadReckoning {
     }
     t_.resize(n);
     cum_.resize(n);
-    dir_.resize(n);
-    speed_.resize(n);
+    Integrals c;
     for (std::size_t i = 0; i < n; ++i) {
       const auto& s = smp[i];
       if (!std::isfinite(s.timeS) || !std::isfinite(s.headingRad) || !std::isfinite(s.speedMps)) {
         throw ParseError("dead-reckoning sample " + std::to_string(i + 1) + " (time " + formatDouble(s.timeS) +
                          " s) has a time, heading or speed that is not a finite number");
       }
-      if (i > 0 && !(s.timeS > smp[i - 1].timeS)) {
-        throw ParseError("dead-reckoning sample " + std::to_string(i + 1) + " is at " + formatDouble(s.timeS) +
-                         " s, not after sample " + std::to_string(i) + " at " + formatDouble(smp[i - 1].timeS) +
-                         " s; sample times must increase");
+      if (i > 0) {
+        const auto& p = smp[i - 1];
+        if (!(s.timeS > p.timeS)) {
+          throw ParseError("dead-reckoning sample " + std::to_string(i + 1) + " is at " + formatDouble(s.timeS) +
+                           " s, not after sample " + std::to_string(i) + " at " + formatDouble(p.timeS) +
+                           " s; sample times must increase");
+        }
+        // The previous sample's heading and speed held over [t_{i-1}, t_i).
+        const double dt = s.timeS - p.timeS;
+        const double cn = std::cos(p.headingRad) * dt, ce = std::sin(p.headingRad) * dt;
+        c.u[0] += p.speedMps * cn;
+        c.u[1] += p.speedMps * ce;
+        c.s[0] += cn;
+        c.s[1] += ce;
       }
-      if (!log.navigated.empty() &&
-          (!std::isfinite(log.navigated[i].northM) || !std::isfinite(log.navigated[i].eastM))) {
+      if (!navigated_.empty() && (!std::isfinite(navigated_[i].northM) || !std::isfinite(navigated_[i].eastM))) {
         throw ParseError("navigated position " + std::to_string(i + 1) + " is not a finite number");
       }
       t_[i] = s.timeS;
-      dir_[i] = {std::cos(s.headingRad), std::sin(s.headingRad)};
-      speed_[i] = s.speedMps;
-    }
-    for (std::size_t i = 1; i < n; ++i) {
-      const double dt = t_[i] - t_[i - 1];
-      Integrals c = cum_[i - 1];
-      for (int a = 0; a < 2; ++a) {
-        c.u[a] += speed_[i - 1] * dir_[i - 1][static_cast<std::size_t>(a)] * dt;
-        c.s[a] += dir_[i - 1][static_cast<std::size_t>(a)] * dt;
-      }
       cum_[i] = c;
     }
   }
@@ -80,38 +78,43 @@ class DeadReckoning {
   [[nodiscard]] double endS() const { return t_.back(); }
   [[nodiscard]] bool covers(double t) const { return t >= t_.front() && t <= t_.back(); }
 
-  //! U and S at `t` (inside the span).
+  //! U and S at `t` (inside the span): linear between samples, as the held heading and speed make them.
   [[nodiscard]] Integrals at(double t) const {
     const std::size_t i = index(t);
-    const double dt = t - t_[i];
-    Integrals c = cum_[i];
-    for (int a = 0; a < 2; ++a) {
-      c.u[a] += speed_[i] * dir_[i][static_cast<std::size_t>(a)] * dt;
-      c.s[a] += dir_[i][static_cast<std::size_t>(a)] * dt;
+    if (i + 1 >= t_.size()) return cum_.back();
+    const double f = (t - t_[i]) / (t_[i + 1] - t_[i]);
+    const Integrals& a = cum_[i];
+    const Integrals& b = cum_[i + 1];
+    Integrals c;
+    for (std::size_t q = 0; q < 2; ++q) {
+      c.u[q] = a.u[q] + f * (b.u[q] - a.u[q]);
+      c.s[q] = a.s[q] + f * (b.s[q] - a.s[q]);
     }
     return c;
   }
 
   //! The navigated position at `t`: the logged one interpolated, or the integrated dead reckoning.
   [[nodiscard]] NorthEast navigated(double t) const {
-    if (log_.navigated.empty()) {
+    if (navigated_.empty()) {
       const Integrals c = at(t);
-      return {log_.start.northM + c.u[0], log_.start.eastM + c.u[1]};
+      return {start_.northM + c.u[0], start_.eastM + c.u[1]};
     }
     const std::size_t i = index(t);
-    if (i + 1 >= t_.size()) return log_.navigated.back();
+    if (i + 1 >= t_.size()) return navigated_.back();
     const double f = (t - t_[i]) / (t_[i + 1] - t_[i]);
-    const auto& a = log_.navigated[i];
-    const auto& b = log_.navigated[i + 1];
+    const auto& a = navigated_[i];
+    const auto& b = navigated_[i + 1];
     return {a.northM + f * (b.northM - a.northM), a.eastM + f * (b.eastM - a.eastM)};
   }
 
-  [[nodiscard]] const NavigationLog& log() const { return log_; }
+  [[nodiscard]] const NorthEast& start() const { return start_; }
 
-  void requireCovers(double t, const std::string& what) const {
+  template <class What>
+  void requireCovers(double t, What&& what) const {
     if (!std::isfinite(t) || !covers(t)) {
-      throw GeometryError(what + " at " + formatDouble(t) + " s lies outside the navigation log's time span " +
-                          formatDouble(startS()) + "–" + formatDouble(endS()) + " s");
+      throw GeometryError(std::string(what()) + " at " + formatDouble(t) +
+                          " s lies outside the navigation log's time span " + formatDouble(startS()) + "–" +
+                          formatDouble(endS()) + " s");
     }
   }
 
@@ -122,11 +125,10 @@ class DeadReckoning {
     return static_cast<std::size_t>(it - t_.begin()) - 1;
   }
 
-  NavigationLog log_;
+  NorthEast start_;
+  std::vector<NorthEast> navigated_;
   std::vector<double> t_;
   std::vector<Integrals> cum_;
-  std::vector<std::array<double, 2>> dir_;
-  std::vector<double> speed_;
 };
 
 // Time spent in each current segment between the segment starts and `t`.
@@ -139,20 +141,6 @@ double overlap(const std::vector<double>& starts, double endS, std::size_t j, do
 // ---------------------------------------------------------------------------------------------
 // Parameters: one scalar Ceres block each, so that any one can be held at zero.
 constexpr std::size_t kE0n = 0, kE0e = 1, kHeading = 2, kScale = 3, kOffset = 4, kCurrent0 = 5;
-
-std::vector<double> toVector(const NavBias& b) {
-  std::vector<double> v(kCurrent0 + 2 * b.currentMps.size(), 0.0);
-  v[kE0n] = b.initialOffset.northM;
-  v[kE0e] = b.initialOffset.eastM;
-  v[kHeading] = b.headingBiasRad;
-  v[kScale] = b.speedScale;
-  v[kOffset] = b.speedOffsetMps;
-  for (std::size_t j = 0; j < b.currentMps.size(); ++j) {
-    v[kCurrent0 + 2 * j] = b.currentMps[j].northM;
-    v[kCurrent0 + 2 * j + 1] = b.currentMps[j].eastM;
-  }
-  return v;
-}
 
 // One observation: residual = M · (f·e0 + R(δψ)((1+k)ΔU + bΔS) + Σ o_j c_j − z), with M the
 // whitening (rows × 2), ΔU, ΔS the integrals at t_A (minus those at t_B for a tie), f = 1 for a
@@ -239,7 +227,6 @@ ceres::LossFunction* makeLoss(RobustLoss loss, double a) {
 }
 
 struct Estimator {
-  const DeadReckoning& dr;
   const NavCorrectionOptions& opt;
   std::vector<Observation> obs;
   std::vector<double> theta;
@@ -339,16 +326,17 @@ double condition(const Eigen::VectorXd& sv) {
 
 class ModelTrack final : public CorrectedTrack {
  public:
-  ModelTrack(const NavigationLog& log, NavBias bias) : dr_(log), bias_(std::move(bias)), theta_(toVector(bias_)) {}
+  ModelTrack(std::shared_ptr<const DeadReckoning> dr, NavBias bias)
+      : drp_(std::move(dr)), dr_(*drp_), bias_(std::move(bias)) {}
   using CorrectedTrack::at;
   [[nodiscard]] NorthEast at(double timeS) const override {
-    dr_.requireCovers(timeS, "a corrected position");
+    dr_.requireCovers(timeS, [] { return "a corrected position"; });
     const Integrals c = dr_.at(timeS);
     const double cs = std::cos(bias_.headingBiasRad), sn = std::sin(bias_.headingBiasRad);
     const double k = bias_.speedScale, b = bias_.speedOffsetMps;
     const double v[2] = {(1 + k) * c.u[0] + b * c.s[0], (1 + k) * c.u[1] + b * c.s[1]};
-    NorthEast p{dr_.log().start.northM + bias_.initialOffset.northM + cs * v[0] - sn * v[1],
-                dr_.log().start.eastM + bias_.initialOffset.eastM + sn * v[0] + cs * v[1]};
+    NorthEast p{dr_.start().northM + bias_.initialOffset.northM + cs * v[0] - sn * v[1],
+                dr_.start().eastM + bias_.initialOffset.eastM + sn * v[0] + cs * v[1]};
     for (std::size_t j = 0; j < bias_.currentMps.size(); ++j) {
       const double o = overlap(bias_.segmentStartS, dr_.endS(), j, timeS);
       p.northM += o * bias_.currentMps[j].northM;
@@ -363,9 +351,9 @@ class ModelTrack final : public CorrectedTrack {
   }
 
  private:
-  DeadReckoning dr_;
+  std::shared_ptr<const DeadReckoning> drp_;
+  const DeadReckoning& dr_;
   NavBias bias_;
-  std::vector<double> theta_;
 };
 
 class LinearTrack final : public CorrectedTrack {
@@ -378,7 +366,8 @@ class LinearTrack final : public CorrectedTrack {
       if (!std::isfinite(f.position.northM) || !std::isfinite(f.position.eastM)) {
         throw ParseError("fix " + std::to_string(i + 1) + " has a position that is not a finite number");
       }
-      dr_.requireCovers(f.timeS, "fix " + std::to_string(i + 1) + (f.source.empty() ? "" : " (" + f.source + ")"));
+      dr_.requireCovers(
+          f.timeS, [&] { return "fix " + std::to_string(i + 1) + (f.source.empty() ? "" : " (" + f.source + ")"); });
       const NorthEast n = dr_.navigated(f.timeS);
       d.push_back({f.timeS, {f.position.northM - n.northM, f.position.eastM - n.eastM}});
     }
@@ -405,7 +394,7 @@ class LinearTrack final : public CorrectedTrack {
     return {n.northM + s.northM, n.eastM + s.eastM};
   }
   [[nodiscard]] NorthEast shift(double timeS) const override {
-    dr_.requireCovers(timeS, "a corrected position");
+    dr_.requireCovers(timeS, [] { return "a corrected position"; });
     if (timeS <= times_.front()) return jumps_.front();
     if (timeS >= times_.back()) return jumps_.back();
     const auto it = std::upper_bound(times_.begin(), times_.end(), timeS);
@@ -431,7 +420,7 @@ void validateFixes(const DeadReckoning& dr, std::span<const AbsoluteFix> fixes) 
     if (!(f.sigmaM > 0) || !std::isfinite(f.sigmaM)) {
       throw ParseError(what + " has sigma " + formatDouble(f.sigmaM) + " m, but it should be a number greater than 0");
     }
-    dr.requireCovers(f.timeS, what);
+    dr.requireCovers(f.timeS, [&] { return what; });
   }
 }
 
@@ -450,8 +439,8 @@ void validateTies(const DeadReckoning& dr, std::span<const RelocationTie> ties) 
     if (!(t.sigmaM > 0) || !std::isfinite(t.sigmaM)) {
       throw ParseError(what + " has sigma " + formatDouble(t.sigmaM) + " m, but it should be a number greater than 0");
     }
-    dr.requireCovers(t.timeAS, what + "'s first time");
-    dr.requireCovers(t.timeBS, what + "'s second time");
+    dr.requireCovers(t.timeAS, [&] { return what + "'s first time"; });
+    dr.requireCovers(t.timeBS, [&] { return what + "'s second time"; });
     if (t.normal) unitNormal(t, i);
   }
 }
@@ -495,7 +484,7 @@ std::unique_ptr<CorrectedTrack> correctedTrack(const NavigationLog& log, const N
     throw UsageError("the bias has " + std::to_string(bias.currentMps.size()) + " currents for " +
                      std::to_string(bias.segmentStartS.size()) + " segment starts; give one per segment");
   }
-  return std::make_unique<ModelTrack>(log, bias);
+  return std::make_unique<ModelTrack>(std::make_shared<const DeadReckoning>(log), bias);
 }
 
 std::unique_ptr<CorrectedTrack> linearCorrection(const NavigationLog& log, std::span<const AbsoluteFix> fixes) {
@@ -541,7 +530,8 @@ ResidualStats residualStats(const CorrectedTrack& track, std::span<const Absolut
 NavCorrectionResult estimateNavBias(const NavigationLog& log, std::span<const AbsoluteFix> fixes,
                                     std::span<const RelocationTie> ties, const NavCorrectionOptions& options) {
   validateOptions(options);
-  const DeadReckoning dr(log);
+  const auto drp = std::make_shared<const DeadReckoning>(log);
+  const DeadReckoning& dr = *drp;
   if (fixes.empty() && ties.empty()) {
     throw GeometryError(
         "there are no absolute fixes and no relocation ties to estimate the navigation bias from; give at least one");
@@ -567,7 +557,7 @@ NavCorrectionResult estimateNavBias(const NavigationLog& log, std::span<const Ab
   bias.currentMps.assign(nSeg, {});
   const std::size_t nPar = kCurrent0 + 2 * nSeg;
 
-  Estimator est{dr, options, {}, std::vector<double>(nPar, 0.0), std::vector<bool>(nPar, false), 0};
+  Estimator est{options, {}, std::vector<double>(nPar, 0.0), std::vector<bool>(nPar, false), 0};
   est.obs.reserve(fixes.size() + ties.size());
   auto addOverlaps = [&](Observation& o, double ta, std::optional<double> tb) {
     for (std::size_t j = 0; j < nSeg; ++j) {
@@ -770,9 +760,9 @@ NavCorrectionResult estimateNavBias(const NavigationLog& log, std::span<const Ab
   NavBias zero;
   zero.segmentStartS = bias.segmentStartS;
   zero.currentMps.assign(nSeg, {});
-  res.before = residualStats(ModelTrack(log, zero), fixes, ties);
+  res.before = residualStats(ModelTrack(drp, zero), fixes, ties);
   res.bias = std::move(bias);
-  res.after = residualStats(ModelTrack(log, res.bias), fixes, ties);
+  res.after = residualStats(ModelTrack(drp, res.bias), fixes, ties);
   return res;
 }
 
