@@ -49,32 +49,39 @@ struct Scenario {
   }
 };
 
-// A survey of 30 000 s (8 h 20 min): north-south lanes stepping east, then east-west cross lines
-// stepping north over them, so that the track crosses itself.
-std::vector<Leg> surveyLegs(double speedMps, bool varySpeed) {
+// A survey of 30 000 s (8 h 20 min): `pairs` pairs of north-south lanes `laneM` long stepping
+// `spacingM` east, then east-west cross lines over them stepping `crossStepM` north, so that the
+// track crosses itself; the last leg is cut at 30 000 s.
+struct Survey {
+  double laneM = 1500;
+  double spacingM = 100;
+  int pairs = 5;
+  double crossStepM = 150;
+};
+
+std::vector<Leg> surveyLegs(double speedMps, bool varySpeed, const Survey& sv = {}) {
   std::vector<Leg> legs;
-  auto v = [&](std::size_t i) {
-    return varySpeed ? speedMps * (1.0 + 0.3 * std::sin(1.7 * static_cast<double>(i))) : speedMps;
-  };
-  auto add = [&](double hdg, double metres) {
-    const double s = v(legs.size());
-    legs.push_back({hdg, s, std::round(metres / s)});
-  };
-  for (int i = 0; i < 5; ++i) {
-    add(0, 1500);
-    add(90, 100);
-    add(180, 1500);
-    add(90, 100);
-  }
-  for (int i = 0; i < 6; ++i) {
-    add(0, 150);
-    add(270, 1000);
-    add(0, 150);
-    add(90, 1000);
-  }
   double total = 0;
-  for (const auto& l : legs) total += l.durationS;
-  if (total < 30000) legs.push_back({180, v(legs.size()), 30000 - total});
+  auto add = [&](double hdg, double metres) {
+    const double i = static_cast<double>(legs.size());
+    const double s = varySpeed ? speedMps * (1.0 + 0.3 * std::sin(1.7 * i)) : speedMps;
+    const double d = std::min(std::round(metres / s), 30000 - total);
+    if (d > 0) legs.push_back({hdg, s, d});
+    total += std::max(d, 0.0);
+  };
+  for (int i = 0; i < sv.pairs; ++i) {
+    add(0, sv.laneM);
+    add(90, sv.spacingM);
+    add(180, sv.laneM);
+    add(90, sv.spacingM);
+  }
+  const double crossM = 2 * sv.pairs * sv.spacingM;
+  while (total < 30000) {
+    add(0, sv.crossStepM);
+    add(270, crossM);
+    add(0, sv.crossStepM);
+    add(90, crossM);
+  }
   return legs;
 }
 
@@ -244,25 +251,42 @@ TEST(NavCorrection, NoiseFreePiecewiseCurrentBetweenFixes) {
   EXPECT_EQ(param(r, "current east, segment 3").unit, "m/s");
 }
 
+// The acceptance tolerances: δψ within 0.1°, k within 0.5 %, each current component within
+// 0.5 cm/s, for each of ten noise draws (GPS σ 3 m per axis), and every error within 3.5 of the
+// 1σ the solver reports. The survey surfaces for its fixes at the lane ends: lanes one fix
+// interval long, so that the fixes lie alternately at the far and the near end. A heading bias
+// shows as a cross-track misfit of lane length × δψ (7.2 km × 0.1° = 12.6 m, 4 σ of a fix);
+// with fixes only near launch it would hide behind the current.
+void expectWithinTolerances(const Truth& th, double speedMps, double fixIntervalS) {
+  const double spacingM = 100;
+  const Survey lanesToFixes{speedMps * fixIntervalS - spacingM, spacingM, 10, 300};
+  const Scenario sc = makeScenario(surveyLegs(speedMps, false, lanesToFixes), th);
+  const double k = th.speedScale + th.speedOffsetMps / speedMps;  // the offset is a scale at one speed
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const auto fixes = fixesEvery(sc, fixIntervalS, 3.0, 3.0, seed);
+    const auto r = estimateNavBias(sc.log, fixes, {});
+    EXPECT_NEAR(r.bias.headingBiasRad, th.headingBiasRad, 0.1 * kDeg);
+    EXPECT_NEAR(r.bias.speedScale, k, 0.005);
+    EXPECT_NEAR(r.bias.currentMps[0].northM, th.currentMps[0].northM, 0.005);
+    EXPECT_NEAR(r.bias.currentMps[0].eastM, th.currentMps[0].eastM, 0.005);
+    EXPECT_LT(std::abs(r.bias.headingBiasRad - th.headingBiasRad), 3.5 * param(r, "heading bias").sigma);
+    EXPECT_LT(std::abs(r.bias.speedScale - k), 3.5 * param(r, "speed scale").sigma);
+    EXPECT_LT(std::abs(r.bias.currentMps[0].eastM - th.currentMps[0].eastM), 3.5 * param(r, "current east").sigma);
+    // With a constant speed log the offset cannot be told from the scale: it is held and named.
+    EXPECT_EQ(r.undetermined, std::vector<std::string>{"speed offset"});
+    EXPECT_EQ(r.rank, 6u);
+    EXPECT_EQ(r.parametersAsked, 7u);
+    EXPECT_TRUE(std::isinf(r.conditionNumberAsked));
+    EXPECT_TRUE(std::isfinite(r.conditionNumber));
+    EXPECT_LT(r.after.fixRmsM, 6.0);
+    EXPECT_GT(r.before.fixRmsM, 100.0);
+    EXPECT_LT(trueRmsError(sc, *correctedTrack(sc.log, r.bias)), 5.0);
+  }
+}
+
 TEST(NavCorrection, ThesisCombinedCaseWithGpsEveryTwoHours) {
-  const Truth th = combinedCase();
-  const Scenario sc = makeScenario(surveyLegs(1.0, false), th);
-  const auto fixes = fixesEvery(sc, 7200, 3.0, 3.0);
-  const auto r = estimateNavBias(sc.log, fixes, {});
-  EXPECT_NEAR(r.bias.headingBiasRad, th.headingBiasRad, 0.1 * kDeg);
-  // +5 cm/s at 1 m/s is a 5 % scale; with a constant speed the offset cannot be told from it.
-  EXPECT_NEAR(r.bias.speedScale, 0.05, 0.005);
-  EXPECT_TRUE(named(r, "speed offset"));
-  EXPECT_EQ(r.undetermined.size(), 1u);
-  EXPECT_EQ(r.rank, 6u);
-  EXPECT_EQ(r.parametersAsked, 7u);
-  EXPECT_TRUE(std::isinf(r.conditionNumberAsked));
-  EXPECT_NEAR(r.bias.currentMps[0].northM, 0.004, 0.005);
-  EXPECT_NEAR(r.bias.currentMps[0].eastM, 0.011, 0.005);
-  EXPECT_LT(r.after.fixRmsM, 6.0);
-  EXPECT_GT(r.before.fixRmsM, 200.0);
-  const auto track = correctedTrack(sc.log, r.bias);
-  EXPECT_LT(trueRmsError(sc, *track), 5.0);
+  expectWithinTolerances(combinedCase(), 1.0, 7200);
 }
 
 TEST(NavCorrection, StrongerCaseWithHourlyFixes) {
@@ -270,16 +294,7 @@ TEST(NavCorrection, StrongerCaseWithHourlyFixes) {
   th.headingBiasRad = 2.5 * kDeg;
   th.speedScale = -0.03;
   th.currentMps = {{0.03 * std::cos(40 * kDeg), 0.03 * std::sin(40 * kDeg)}};
-  const Scenario sc = makeScenario(surveyLegs(1.2, false), th);
-  const auto fixes = fixesEvery(sc, 3600, 3.0, 3.0, 11);
-  const auto r = estimateNavBias(sc.log, fixes, {});
-  EXPECT_NEAR(r.bias.headingBiasRad, th.headingBiasRad, 0.1 * kDeg);
-  EXPECT_NEAR(r.bias.speedScale, -0.03, 0.005);
-  EXPECT_NEAR(r.bias.currentMps[0].northM, th.currentMps[0].northM, 0.005);
-  EXPECT_NEAR(r.bias.currentMps[0].eastM, th.currentMps[0].eastM, 0.005);
-  // The 1σ the solver reports is honest: the errors are within 4σ.
-  EXPECT_LT(std::abs(r.bias.headingBiasRad - th.headingBiasRad), 4 * param(r, "heading bias").sigma);
-  EXPECT_LT(std::abs(r.bias.speedScale - th.speedScale), 4 * param(r, "speed scale").sigma);
+  expectWithinTolerances(th, 1.2, 3600);
 }
 
 TEST(NavCorrection, LaunchAndRecoveryOnlyNamesWhatIsUndetermined) {
