@@ -131,6 +131,15 @@ std::vector<AbsoluteFix> fixesEvery(const Scenario& sc, double intervalS, double
   return fixes;
 }
 
+RelocationTie tie(double ta, double tb, double sigmaM, std::optional<NorthEast> normal = std::nullopt) {
+  RelocationTie t;
+  t.timeAS = ta;
+  t.timeBS = tb;
+  t.sigmaM = sigmaM;
+  t.normal = normal;
+  return t;
+}
+
 // Where the true track crosses itself: leg against leg (each leg is straight in the truth).
 std::vector<RelocationTie> crossings(const Scenario& sc, double sigmaM) {
   std::vector<RelocationTie> ties;
@@ -152,7 +161,7 @@ std::vector<RelocationTie> crossings(const Scenario& sc, double sigmaM) {
                         u * (sc.log.samples[end(a)].timeS - sc.log.samples[sc.legStart[a]].timeS);
       const double tb = sc.log.samples[sc.legStart[b]].timeS +
                         v * (sc.log.samples[end(b)].timeS - sc.log.samples[sc.legStart[b]].timeS);
-      ties.push_back({ta, tb, sigmaM, std::nullopt});
+      ties.push_back(tie(ta, tb, sigmaM));
     }
   }
   return ties;
@@ -177,6 +186,16 @@ const NavParameter& param(const NavCorrectionResult& r, const std::string& name)
 
 bool named(const NavCorrectionResult& r, const std::string& name) {
   return std::find(r.undetermined.begin(), r.undetermined.end(), name) != r.undetermined.end();
+}
+
+template <class E, class F>
+void expectError(F&& f, const std::string& message) {
+  try {
+    f();
+    ADD_FAILURE() << "no error; expected: " << message;
+  } catch (const E& e) {
+    EXPECT_EQ(std::string(e.what()), message);
+  }
 }
 
 Truth combinedCase() {
@@ -357,7 +376,7 @@ TEST(NavCorrection, PointToLineTies) {
   for (const auto& t : ties) {
     const auto i = static_cast<std::size_t>(t.timeBS);
     const double hdg = sc.log.samples[i].headingRad;
-    lines.push_back({t.timeAS, t.timeBS, 1.0, NorthEast{-std::sin(hdg), std::cos(hdg)}});
+    lines.push_back(tie(t.timeAS, t.timeBS, 1.0, NorthEast{-std::sin(hdg), std::cos(hdg)}));
   }
   const auto r = estimateNavBias(sc.log, {}, lines);
   EXPECT_TRUE(named(r, "heading bias"));
@@ -374,7 +393,7 @@ TEST(NavCorrection, RobustLossRejectsAWrongTie) {
   auto ties = crossings(sc, 1.0);
   const auto good = estimateNavBias(sc.log, fixes, ties);
   // A wrong tie: two places about 800 m apart taken for one.
-  ties.push_back({3000, 20000, 1.0, std::nullopt});
+  ties.push_back(tie(3000, 20000, 1.0));
   const auto r = estimateNavBias(sc.log, fixes, ties);
   EXPECT_EQ(good.downWeighted, 0u);
   EXPECT_EQ(r.downWeighted, 1u);
@@ -411,17 +430,92 @@ TEST(NavCorrection, LinearMethodMeetsEveryFixAndIsComparedWithTheEstimate) {
   EXPECT_LT(eModel, 0.5 * eLinear);
 }
 
-// --- Bad inputs -------------------------------------------------------------------------------
-
-template <class E, class F>
-void expectError(F&& f, const std::string& message) {
-  try {
-    f();
-    ADD_FAILURE() << "no error; expected: " << message;
-  } catch (const E& e) {
-    EXPECT_EQ(std::string(e.what()), message);
+// A log whose true track runs through `waypoints` at about 1 m/s (the model inverted: the logged
+// heading and speed that, with the bias and a constant current, give each leg's ground velocity).
+// The first waypoint is the log's start; e0 must be zero.
+Scenario throughWaypoints(const std::vector<NorthEast>& wp, const Truth& th) {
+  std::vector<Leg> legs;
+  for (std::size_t i = 0; i + 1 < wp.size(); ++i) {
+    const double dn = wp[i + 1].northM - wp[i].northM, de = wp[i + 1].eastM - wp[i].eastM;
+    const double n = std::max(1.0, std::round(std::hypot(dn, de)));
+    const double wn = dn / n - th.currentMps[0].northM, we = de / n - th.currentMps[0].eastM;
+    const double course = std::atan2(we, wn);
+    legs.push_back(
+        {(course - th.headingBiasRad) / kDeg, (std::hypot(wn, we) - th.speedOffsetMps) / (1 + th.speedScale), n});
   }
+  Scenario sc = makeScenario(legs, th);
+  return sc;
 }
+
+TEST(NavCorrection, ContourPassesMatchedIntoTiesGiveTheCurrent) {
+  const Truth th = combinedCase();
+  // The contour: a circle of 300 m; each pass zigzags across it (±15 m, a crossing every 5°).
+  const NorthEast start{100, 200};
+  const NorthEast centre{start.northM - 285, start.eastM};
+  auto lap = [&](double phaseDeg, std::vector<NorthEast>& wp) {
+    for (int k = 0; k <= 72; ++k) {
+      const double phi = (phaseDeg + 5.0 * k) * kDeg, r = 300 + (k % 2 == 1 ? 15 : -15);
+      wp.push_back({centre.northM + r * std::cos(phi), centre.eastM + r * std::sin(phi)});
+    }
+  };
+  std::vector<NorthEast> wp;
+  lap(0, wp);
+  const std::size_t lap1Legs = wp.size() - 1;
+  // Away for 6000 s between the passes, then the second pass, half a zigzag out of phase.
+  for (const NorthEast d : {NorthEast{1500, 0}, NorthEast{1500, 1500}, NorthEast{0, 1500}, NorthEast{0, 0}}) {
+    wp.push_back({start.northM + d.northM, start.eastM + d.eastM});
+  }
+  const std::size_t lap2First = wp.size();
+  lap(2.5, wp);
+  const Scenario sc = throughWaypoints(wp, th);
+  ASSERT_NEAR(sc.truth[0].northM, start.northM, 1e-9);
+  // Edgels: where each zigzag leg of the true track crosses the circle.
+  auto edgels = [&](std::size_t firstLeg, std::size_t lastLeg) {
+    ContourPass pass;
+    for (std::size_t leg = firstLeg; leg < lastLeg; ++leg) {
+      const std::size_t i0 = sc.legStart[leg],
+                        i1 = leg + 1 < sc.legStart.size() ? sc.legStart[leg + 1] : sc.truth.size() - 1;
+      const NorthEast p = sc.truth[i0], q = sc.truth[i1];
+      const double dn = q.northM - p.northM, de = q.eastM - p.eastM;
+      const double fn = p.northM - centre.northM, fe = p.eastM - centre.eastM;
+      const double A = dn * dn + de * de, B = 2 * (fn * dn + fe * de), C = fn * fn + fe * fe - 300.0 * 300.0;
+      const double disc = std::sqrt(B * B - 4 * A * C);
+      for (const double u : {(-B - disc) / (2 * A), (-B + disc) / (2 * A)}) {
+        if (u > 0 && u < 1) {
+          pass.edgelTimesS.push_back(sc.log.samples[i0].timeS +
+                                     u * (sc.log.samples[i1].timeS - sc.log.samples[i0].timeS));
+        }
+      }
+    }
+    return pass;
+  };
+  const std::vector<ContourPass> passes{edgels(0, lap1Legs), edgels(lap2First - 1, sc.legStart.size())};
+  ASSERT_EQ(passes[0].edgelTimesS.size(), 72u);
+  ASSERT_EQ(passes[1].edgelTimesS.size(), 72u);
+  const std::vector<AbsoluteFix> launch{{0, start, 3.0, "gps_launch"}};
+  TieMatchOptions match;
+  match.maxDistanceM = 150;
+  const auto r = estimateWithContourTies(sc.log, launch, passes, {}, match);
+  EXPECT_TRUE(r.converged);
+  EXPECT_GE(r.iterations, 2);
+  EXPECT_GT(r.ties.size(), 60u);
+  EXPECT_TRUE(named(r.estimate, "heading bias"));
+  EXPECT_TRUE(named(r.estimate, "speed scale"));
+  EXPECT_TRUE(param(r.estimate, "current north").estimated);
+  EXPECT_NEAR(r.estimate.bias.currentMps[0].northM, 0.004, 0.005);
+  EXPECT_NEAR(r.estimate.bias.currentMps[0].eastM, 0.011, 0.005);
+  // The passes, tens of metres apart as navigated, lie on each other after the correction.
+  EXPECT_GT(r.estimate.before.tieRmsM, 20.0);
+  EXPECT_LT(r.estimate.after.tieRmsM, 0.5);
+  // Too small a search distance finds no tie, and without fixes that is an error.
+  TieMatchOptions near;
+  near.maxDistanceM = 1;
+  expectError<GeometryError>([&] { (void)estimateWithContourTies(sc.log, {}, passes, {}, near); },
+                             "no edgel lies within 1 m of another pass's contour and there are no fixes; give fixes or "
+                             "a larger distance");
+}
+
+// --- Bad inputs -------------------------------------------------------------------------------
 
 NavigationLog tinyLog() {
   NavigationLog log;
@@ -441,7 +535,7 @@ TEST(NavCorrection, FixOutsideTheTrackIsAnError) {
                              "fix 2 (gps_recovery) at 12.5 s lies outside the navigation log's time span 0–10 s");
   expectError<GeometryError>([&] { (void)linearCorrection(tinyLog(), fixes); },
                              "fix 2 (gps_recovery) at 12.5 s lies outside the navigation log's time span 0–10 s");
-  const std::vector<RelocationTie> ties{{2, -1, 1, std::nullopt}};
+  const std::vector<RelocationTie> ties{tie(2, -1, 1)};
   expectError<GeometryError>([&] { (void)estimateNavBias(tinyLog(), {}, ties); },
                              "tie 1's second time at -1 s lies outside the navigation log's time span 0–10 s");
 }
@@ -458,7 +552,7 @@ TEST(NavCorrection, OtherBadInputsAreErrors) {
   const std::vector<AbsoluteFix> badSigma{{1, {0, 0}, 0, "lbl"}};
   expectError<ParseError>([&] { (void)estimateNavBias(tinyLog(), badSigma, {}); },
                           "fix 1 (lbl) has sigma 0 m, but it should be a number greater than 0");
-  const std::vector<RelocationTie> zeroNormal{{1, 5, 1, NorthEast{0, 0}}};
+  const std::vector<RelocationTie> zeroNormal{tie(1, 5, 1, NorthEast{0, 0})};
   expectError<ParseError>([&] { (void)estimateNavBias(tinyLog(), {}, zeroNormal); },
                           "tie 1 has a normal of zero length or not finite; give a direction");
   NavigationLog one;

@@ -441,6 +441,12 @@ void validateTies(const DeadReckoning& dr, std::span<const RelocationTie> ties) 
     }
     dr.requireCovers(t.timeAS, [&] { return what + "'s first time"; });
     dr.requireCovers(t.timeBS, [&] { return what + "'s second time"; });
+    if (t.timeB2S) {
+      dr.requireCovers(*t.timeB2S, [&] { return what + "'s third time"; });
+      if (!(t.fractionB >= 0 && t.fractionB <= 1)) {
+        throw ParseError(what + " has the fraction " + formatDouble(t.fractionB) + ", but it should be from 0 to 1");
+      }
+    }
     if (t.normal) unitNormal(t, i);
   }
 }
@@ -507,7 +513,12 @@ ResidualStats residualStats(const CorrectedTrack& track, std::span<const Absolut
   }
   for (std::size_t i = 0; i < ties.size(); ++i) {
     const auto& t = ties[i];
-    const NorthEast a = track.at(t.timeAS), b = track.at(t.timeBS);
+    const NorthEast a = track.at(t.timeAS);
+    NorthEast b = track.at(t.timeBS);
+    if (t.timeB2S) {
+      const NorthEast b2 = track.at(*t.timeB2S);
+      b = {b.northM + t.fractionB * (b2.northM - b.northM), b.eastM + t.fractionB * (b2.eastM - b.eastM)};
+    }
     const double dn = a.northM - b.northM, de = a.eastM - b.eastM;
     double m2 = dn * dn + de * de;
     if (t.normal) {
@@ -559,10 +570,14 @@ NavCorrectionResult estimateNavBias(const NavigationLog& log, std::span<const Ab
 
   Estimator est{options, {}, std::vector<double>(nPar, 0.0), std::vector<bool>(nPar, false), 0};
   est.obs.reserve(fixes.size() + ties.size());
-  auto addOverlaps = [&](Observation& o, double ta, std::optional<double> tb) {
+  auto addOverlaps = [&](Observation& o, double ta, std::optional<double> tb, std::optional<double> tb2, double f) {
     for (std::size_t j = 0; j < nSeg; ++j) {
       double d = overlap(bias.segmentStartS, dr.endS(), j, ta);
-      if (tb) d -= overlap(bias.segmentStartS, dr.endS(), j, *tb);
+      if (tb) {
+        double ob = overlap(bias.segmentStartS, dr.endS(), j, *tb);
+        if (tb2) ob += f * (overlap(bias.segmentStartS, dr.endS(), j, *tb2) - ob);
+        d -= ob;
+      }
       if (d != 0) o.overlaps.push_back({j, d});
     }
     o.blocks = {kE0n, kE0e, kHeading, kScale, kOffset};
@@ -579,13 +594,21 @@ NavCorrectionResult estimateNavBias(const NavigationLog& log, std::span<const Ab
     o.e0Factor = 1;
     o.z[0] = f.position.northM - log.start.northM;
     o.z[1] = f.position.eastM - log.start.eastM;
-    addOverlaps(o, f.timeS, std::nullopt);
+    addOverlaps(o, f.timeS, std::nullopt, std::nullopt, 0);
     est.obs.push_back(std::move(o));
   }
   for (std::size_t i = 0; i < ties.size(); ++i) {
     const auto& t = ties[i];
     Observation o;
-    const Integrals a = dr.at(t.timeAS), b = dr.at(t.timeBS);
+    const Integrals a = dr.at(t.timeAS);
+    Integrals b = dr.at(t.timeBS);
+    if (t.timeB2S) {
+      const Integrals b2 = dr.at(*t.timeB2S);
+      for (int q = 0; q < 2; ++q) {
+        b.u[q] += t.fractionB * (b2.u[q] - b.u[q]);
+        b.s[q] += t.fractionB * (b2.s[q] - b.s[q]);
+      }
+    }
     for (int q = 0; q < 2; ++q) {
       o.d.u[q] = a.u[q] - b.u[q];
       o.d.s[q] = a.s[q] - b.s[q];
@@ -600,7 +623,7 @@ NavCorrectionResult estimateNavBias(const NavigationLog& log, std::span<const Ab
       o.rows = 2;
       o.m[0][0] = o.m[1][1] = 1.0 / t.sigmaM;
     }
-    addOverlaps(o, t.timeAS, t.timeBS);
+    addOverlaps(o, t.timeAS, t.timeBS, t.timeB2S, t.fractionB);
     est.obs.push_back(std::move(o));
   }
 
@@ -764,6 +787,105 @@ NavCorrectionResult estimateNavBias(const NavigationLog& log, std::span<const Ab
   res.bias = std::move(bias);
   res.after = residualStats(ModelTrack(drp, res.bias), fixes, ties);
   return res;
+}
+
+namespace {
+
+// The nearest point of the polyline `line` to `p`, as (segment, fraction along it, distance);
+// segment is npos when the nearest point is an end of the polyline (no normal there).
+struct Nearest {
+  std::size_t segment = static_cast<std::size_t>(-1);
+  double fraction = 0;
+  double distanceM = std::numeric_limits<double>::infinity();
+};
+
+Nearest nearestOnPolyline(const std::vector<NorthEast>& line, const NorthEast& p) {
+  Nearest best;
+  bool atEnd = true;
+  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+    const double dn = line[i + 1].northM - line[i].northM, de = line[i + 1].eastM - line[i].eastM;
+    const double len2 = dn * dn + de * de;
+    if (!(len2 > 0)) continue;
+    const double f = std::clamp(((p.northM - line[i].northM) * dn + (p.eastM - line[i].eastM) * de) / len2, 0.0, 1.0);
+    const double d = std::hypot(line[i].northM + f * dn - p.northM, line[i].eastM + f * de - p.eastM);
+    if (d < best.distanceM) {
+      best = {i, f, d};
+      atEnd = (i == 0 && f == 0.0) || (i + 2 == line.size() && f == 1.0);
+    }
+  }
+  if (atEnd) best.segment = static_cast<std::size_t>(-1);
+  return best;
+}
+
+}  // namespace
+
+ContourTieResult estimateWithContourTies(const NavigationLog& log, std::span<const AbsoluteFix> fixes,
+                                         std::span<const ContourPass> passes, const NavCorrectionOptions& options,
+                                         const TieMatchOptions& match) {
+  if (!(match.maxDistanceM > 0) || !std::isfinite(match.maxDistanceM)) {
+    throw UsageError("the largest tie distance is " + formatDouble(match.maxDistanceM) +
+                     " m, but should be greater than 0 m");
+  }
+  if (!(match.sigmaM > 0) || !std::isfinite(match.sigmaM)) {
+    throw UsageError("the tie sigma is " + formatDouble(match.sigmaM) + " m, but should be greater than 0 m");
+  }
+  if (match.maxIterations < 1) {
+    throw UsageError("the number of matching rounds is " + std::to_string(match.maxIterations) +
+                     ", but should be at least 1");
+  }
+  const DeadReckoning dr(log);  // validates the log
+  for (std::size_t k = 0; k < passes.size(); ++k) {
+    for (std::size_t e = 0; e < passes[k].edgelTimesS.size(); ++e) {
+      dr.requireCovers(passes[k].edgelTimesS[e],
+                       [&] { return "edgel " + std::to_string(e + 1) + " of pass " + std::to_string(k + 1); });
+    }
+  }
+  ContourTieResult out;
+  NavBias bias;
+  bias.segmentStartS = {dr.startS()};
+  bias.currentMps = {{0, 0}};
+  if (!fixes.empty()) {
+    out.estimate = estimateNavBias(log, fixes, {}, options);
+    bias = out.estimate.bias;
+  }
+  // (pass, edgel, other pass, segment) of each tie, to tell when the matching stops changing.
+  std::vector<std::array<std::size_t, 4>> previous;
+  for (int round = 1; round <= match.maxIterations; ++round) {
+    const auto track = correctedTrack(log, bias);
+    std::vector<std::vector<NorthEast>> lines(passes.size());
+    for (std::size_t k = 0; k < passes.size(); ++k) lines[k] = track->at(passes[k].edgelTimesS);
+    std::vector<RelocationTie> ties;
+    std::vector<std::array<std::size_t, 4>> keys;
+    for (std::size_t a = 0; a < passes.size(); ++a) {
+      for (std::size_t e = 0; e < passes[a].edgelTimesS.size(); ++e) {
+        for (std::size_t b = a + 1; b < passes.size(); ++b) {
+          if (lines[b].size() < 2) continue;
+          const Nearest n = nearestOnPolyline(lines[b], lines[a][e]);
+          if (n.segment == static_cast<std::size_t>(-1) || n.distanceM > match.maxDistanceM) continue;
+          const auto& tb = passes[b].edgelTimesS;
+          const NorthEast& p = lines[b][n.segment];
+          const NorthEast& q = lines[b][n.segment + 1];
+          ties.push_back({passes[a].edgelTimesS[e], tb[n.segment], match.sigmaM,
+                          NorthEast{-(q.eastM - p.eastM), q.northM - p.northM}, tb[n.segment + 1], n.fraction});
+          keys.push_back({a, e, b, n.segment});
+        }
+      }
+    }
+    if (ties.empty() && fixes.empty()) {
+      throw GeometryError("no edgel lies within " + formatDouble(match.maxDistanceM) +
+                          " m of another pass's contour and there are no fixes; give fixes or a larger distance");
+    }
+    out.estimate = estimateNavBias(log, fixes, ties, options);
+    bias = out.estimate.bias;
+    out.ties = std::move(ties);
+    out.iterations = round;
+    if (keys == previous) {
+      out.converged = true;
+      break;
+    }
+    previous = std::move(keys);
+  }
+  return out;
 }
 
 }  // namespace afm::analysis

@@ -56,6 +56,10 @@ struct RelocationTie {
   double timeBS = 0;
   double sigmaM = 1.0;
   std::optional<NorthEast> normal;  //!< need not be unit length; must not be zero
+  //! Optional: tie to the point `fractionB` (0–1) of the way from p(timeBS) to p(timeB2S), a point
+  //! on the chord between two edgels of the other pass, instead of to p(timeBS).
+  std::optional<double> timeB2S;
+  double fractionB = 0;
 };
 
 //! How the current is modelled.
@@ -166,6 +170,37 @@ std::unique_ptr<CorrectedTrack> correctedTrack(const NavigationLog& log, const N
 //! over the track since the previous fix (constant d before the first fix and after the last).
 //! The corrected track meets every fix exactly; fix σ is not used. Throws as estimateNavBias.
 std::unique_ptr<CorrectedTrack> linearCorrection(const NavigationLog& log, std::span<const AbsoluteFix> fixes);
+
+//! One pass over a contour: the times of its edgels (where the vehicle crossed the contour),
+//! in order along the contour; the edgel is taken to be at the vehicle's position at its time.
+struct ContourPass {
+  std::vector<double> edgelTimesS;
+};
+
+//! How edgels are matched to another pass's contour.
+struct TieMatchOptions {
+  double maxDistanceM = 50.0;  //!< an edgel farther than this from the other contour gets no tie
+  double sigmaM = 1.0;         //!< 1σ of each tie along the contour's normal
+  int maxIterations = 20;      //!< match and solve at most this often
+};
+
+//! What estimateWithContourTies found.
+struct ContourTieResult {
+  NavCorrectionResult estimate;
+  std::vector<RelocationTie> ties;  //!< the point-to-line ties of the last match
+  int iterations = 0;               //!< match-and-solve rounds
+  bool converged = false;           //!< the last round matched every edgel to the same segment as the one before
+};
+
+//! Estimates θ from fixes and relocation ties found in contour passes: each edgel of a pass is
+//! matched to the nearest point of every later pass's contour (the polyline through its edgels,
+//! on the track corrected so far), within maxDistanceM and not beyond the polyline's ends, as a
+//! tie along that segment's normal; then θ is estimated and the matching repeated until it no
+//! longer changes. Starts from the fixes' estimate (θ = 0 without fixes). Throws as
+//! estimateNavBias, and GeometryError when no edgel can be matched and there are no fixes.
+ContourTieResult estimateWithContourTies(const NavigationLog& log, std::span<const AbsoluteFix> fixes,
+                                         std::span<const ContourPass> passes, const NavCorrectionOptions& options = {},
+                                         const TieMatchOptions& match = {});
 
 //! Misfit statistics of `track` against fixes and ties (before/after figures, method comparison).
 ResidualStats residualStats(const CorrectedTrack& track, std::span<const AbsoluteFix> fixes,
