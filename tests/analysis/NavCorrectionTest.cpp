@@ -344,6 +344,21 @@ TEST(NavCorrection, LaunchAndRecoveryOnlyNamesWhatIsUndetermined) {
   EXPECT_LT(trueRmsError(sc, *after), 0.5 * trueRmsError(sc, *before));
 }
 
+TEST(NavCorrection, ALaunchFixAloneGivesOnlyTheInitialOffset) {
+  Truth th = combinedCase();
+  th.e0 = {6, -8};
+  const Scenario sc = makeScenario(surveyLegs(1.0, false), th);
+  const std::vector<AbsoluteFix> launch{{0, sc.truth[0], 3.0, "gps_launch"}};
+  const auto r = estimateNavBias(sc.log, launch, {});
+  EXPECT_EQ(r.undetermined,
+            (std::vector<std::string>{"current north", "current east", "heading bias", "speed scale", "speed offset"}));
+  EXPECT_EQ(r.rank, 2u);
+  EXPECT_NEAR(r.bias.initialOffset.northM, 6, 1e-6);
+  EXPECT_NEAR(r.bias.initialOffset.eastM, -8, 1e-6);
+  EXPECT_NEAR(param(r, "initial offset north").sigma, 3.0, 1e-6);
+  EXPECT_NEAR(r.conditionNumber, 1.0, 1e-9);
+}
+
 TEST(NavCorrection, TiesAloneGiveTheCurrentButNotHeadingOrScale) {
   const Truth th = combinedCase();
   const Scenario sc = makeScenario(surveyLegs(1.0, false), th);
@@ -555,6 +570,11 @@ TEST(NavCorrection, OtherBadInputsAreErrors) {
   const std::vector<RelocationTie> zeroNormal{tie(1, 5, 1, NorthEast{0, 0})};
   expectError<ParseError>([&] { (void)estimateNavBias(tinyLog(), {}, zeroNormal); },
                           "tie 1 has a normal of zero length or not finite; give a direction");
+  RelocationTie between = tie(1, 5, 1);
+  between.timeB2S = 6;
+  between.fractionB = 1.5;
+  expectError<ParseError>([&] { (void)estimateNavBias(tinyLog(), {}, std::vector<RelocationTie>{between}); },
+                          "tie 1 has the fraction 1.5, but it should be from 0 to 1");
   NavigationLog one;
   one.samples.push_back({0, 0, 1});
   expectError<GeometryError>([&] { (void)estimateNavBias(one, badSigma, {}); },
