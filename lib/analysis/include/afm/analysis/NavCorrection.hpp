@@ -109,7 +109,7 @@ struct NavBias {
 
 //! One scalar parameter of θ as estimated.
 struct NavParameter {
-  std::string name;  //!< "initial offset north", "heading bias", "current east [2]", ...
+  std::string name;  //!< "initial offset north", "heading bias", "current east, segment 2", ...
   std::string unit;  //!< "m", "rad", "1", "m/s"
   double value = 0;
   double sigma = 0;           //!< 1σ from the solver's covariance (0 when not estimated)
@@ -149,7 +149,7 @@ struct NavCorrectionResult {
   double conditionNumber = 0;                   //!< of the scaled Jacobian of the parameters finally estimated
   double conditionNumberAsked = 0;              //!< of all asked-for parameters (infinite when rank deficient)
   std::vector<std::vector<double>> covariance;  //!< of `parameters`, in their units (zero rows when held)
-  ResidualStats before;                         //!< with θ = 0: the dead reckoning as logged
+  ResidualStats before;                         //!< with θ = 0: the integrated dead reckoning
   ResidualStats after;
   std::size_t downWeighted = 0;  //!< observations whose whitened residual exceeds the robust scale
   std::size_t iterations = 0;    //!< solver iterations, all stages
@@ -163,7 +163,8 @@ struct NavCorrectionResult {
 NavCorrectionResult estimateNavBias(const NavigationLog& log, std::span<const AbsoluteFix> fixes,
                                     std::span<const RelocationTie> ties, const NavCorrectionOptions& options = {});
 
-//! The track `bias` gives: re-integrates the log with θ applied. Keeps a copy of the log.
+//! The track `bias` gives: re-integrates the log with θ applied. Keeps the log's cumulative
+//! integrals (and its navigated positions, if any), not the log itself.
 std::unique_ptr<CorrectedTrack> correctedTrack(const NavigationLog& log, const NavBias& bias);
 
 //! The `linear` method: the misfit d_f = fix − navigated at each fix is spread linearly in time
