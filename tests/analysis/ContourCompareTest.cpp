@@ -158,5 +158,113 @@ TEST(CompareContours, RejectsEmptySetsAndBadSteps) {
   EXPECT_THROW((void)compareContours({segment(0, 0, 1, 0)}, {segment(0, 0, 1, 0)}, o), UsageError);
 }
 
+TEST(ClipToRect, CutsSegmentsExactlyAtTheEdges) {
+  const Rect r{0, 0, 10, 10};
+  // Inside: unchanged, point for point.
+  auto c = clipToRect({{{1, 1}, {2, 3}, {4, 4}}}, r);
+  ASSERT_EQ(c.size(), 1U);
+  EXPECT_EQ(c[0].size(), 3U);
+  EXPECT_DOUBLE_EQ(c[0][1].y, 3.0);
+  // One crossing each way.
+  c = clipToRect({segment(-5, 5, 15, 5)}, r);
+  ASSERT_EQ(c.size(), 1U);
+  ASSERT_EQ(c[0].size(), 2U);
+  EXPECT_DOUBLE_EQ(c[0][0].x, 0.0);
+  EXPECT_DOUBLE_EQ(c[0][1].x, 10.0);
+  EXPECT_DOUBLE_EQ(c[0][1].y, 5.0);
+  // A diagonal cut at both ends.
+  c = clipToRect({segment(-2, -1, 12, 6)}, r);
+  ASSERT_EQ(c.size(), 1U);
+  EXPECT_DOUBLE_EQ(c[0][0].x, 0.0);
+  EXPECT_DOUBLE_EQ(c[0][0].y, 0.0);
+  EXPECT_DOUBLE_EQ(c[0][1].x, 10.0);
+  EXPECT_DOUBLE_EQ(c[0][1].y, 5.0);
+  // A line that leaves and comes back gives one polyline per stay inside.
+  c = clipToRect({{{2, 5}, {5, 5}, {5, 15}, {8, 15}, {8, 5}, {9, 5}}}, r);
+  ASSERT_EQ(c.size(), 2U);
+  EXPECT_EQ(c[0].size(), 3U);
+  EXPECT_DOUBLE_EQ(c[0][2].y, 10.0);
+  EXPECT_EQ(c[1].size(), 3U);
+  EXPECT_DOUBLE_EQ(c[1][0].x, 8.0);
+  EXPECT_DOUBLE_EQ(c[1][0].y, 10.0);
+  // Outside, and only touching a corner: nothing.
+  EXPECT_TRUE(clipToRect({segment(11, 0, 20, 5)}, r).empty());
+  EXPECT_TRUE(clipToRect({segment(12, 0, 20, 0)}, r).empty());  // along an edge's extension
+  EXPECT_EQ(clipToRect({segment(2, 0, 8, 0)}, r).size(), 1U);   // on an edge: edges are inside
+  EXPECT_TRUE(clipToRect({segment(-5, 5, 5, 15)}, r).empty());  // through the corner (0, 10) only
+  EXPECT_THROW((void)clipToRect({segment(0, 0, 1, 1)}, Rect{0, 0, 0, 5}), UsageError);
+}
+
+TEST(ClipToRect, ACircleHalfOutsideTheZoneKeepsItsInnerHalf) {
+  const auto c = clipToRect({circle(0, 0, 100, 720)}, Rect{0, -200, 300, 200});
+  double len = 0;
+  for (const auto& l : c) {
+    for (std::size_t i = 1; i < l.size(); ++i) len += std::hypot(l[i].x - l[i - 1].x, l[i].y - l[i - 1].y);
+    for (const auto& p : l) EXPECT_GE(p.x, 0.0);
+  }
+  EXPECT_NEAR(len, std::numbers::pi * 100, 0.01);
+}
+
+TEST(CompareContours, ACircleHalfOutsideTheZoneIsJudgedOnItsInsideHalf) {
+  // The true isobath is a circle of 100 m about the origin; the zone holds its eastern half
+  // (x >= 0), and the vehicle mapped exactly that half, 2 m outside the truth.
+  const Polyline truth = circle(0, 0, 100, 720);
+  Polyline recon;
+  for (int i = -180; i <= 180; ++i) {
+    const double a = std::numbers::pi / 2 * i / 180.0;
+    recon.push_back({102 * std::cos(a), 102 * std::sin(a)});
+  }
+  CompareOptions o;
+  o.toleranceM = 5;
+  // Against the whole circle, only the mapped half (and the tolerance past its ends) counts.
+  const auto whole = compareContours({recon}, {truth}, o);
+  EXPECT_NEAR(whole.truthToRecon.withinShare, 0.5, 0.02);
+  // Inside the zone the half is all there is: complete, every distance 2 m.
+  const Rect zone{0, -300, 300, 300};
+  const auto in = compareContours(clipToRect({recon}, zone), clipToRect({truth}, zone), o);
+  EXPECT_DOUBLE_EQ(in.truthToRecon.withinShare, 1.0);
+  EXPECT_NEAR(in.truthToRecon.lengthM, std::numbers::pi * 100, 0.01);
+  EXPECT_NEAR(in.truthToRecon.p95M, 2.0, 0.01);
+  EXPECT_NEAR(in.reconToTruth.p95M, 2.0, 0.01);
+}
+
+TEST(CompareContours, AnEmptyReconInTheZoneIsNotComplete) {
+  CompareOptions o;
+  o.allowEmptyRecon = true;
+  const auto r = compareContours({}, {segment(0, 0, 10, 0)}, o);
+  EXPECT_DOUBLE_EQ(r.truthToRecon.withinShare, 0.0);
+  EXPECT_EQ(r.reconToTruth.samples, 0U);
+  EXPECT_TRUE(std::isinf(r.truthToRecon.p95M));
+  const auto j = toJson(r);
+  EXPECT_DOUBLE_EQ(j["completeness"].get<double>(), 0.0);
+  EXPECT_TRUE(nlohmann::json::parse(j.dump())["truth_to_recon"]["p95_m"].is_null());
+}
+
+TEST(ZoneSpec, FourNumbersOrARunDirectory) {
+  const auto z = parseZoneSpec("1600, 200,2000,200");
+  EXPECT_TRUE(z.runDir.empty());
+  EXPECT_DOUBLE_EQ(z.north, 1600);
+  EXPECT_DOUBLE_EQ(z.south, 200);
+  EXPECT_DOUBLE_EQ(z.east, 2000);
+  EXPECT_DOUBLE_EQ(z.west, 200);
+  EXPECT_EQ(parseZoneSpec(".").runDir, ".");
+  auto message = [](const std::string& text) {
+    try {
+      (void)parseZoneSpec(text);
+    } catch (const UsageError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message("200,1600,2000,200"),
+            "--zone '200,1600,2000,200' is not a zone: give N,S,E,W with north > south and east > west (m)");
+  EXPECT_EQ(message("1600,200,x,200"),
+            "--zone '1600,200,x,200': 'x' is not a number; give N,S,E,W (the zone's limits in the local frame, m) or "
+            "a run directory");
+  EXPECT_EQ(message("no_such_run"),
+            "--zone 'no_such_run' is neither N,S,E,W (four numbers, the zone's limits in the local frame, m) nor a run "
+            "directory");
+}
+
 }  // namespace
 }  // namespace afm::analysis

@@ -267,6 +267,53 @@ TEST_F(CliVector, CompareARunReconAgainstTheTruthAndItsThresholds) {
   EXPECT_NE(r.err.find("exceeds --max-p95-m"), std::string::npos) << r.err;
 }
 
+TEST_F(CliVector, CompareInsideARunsZoneClipsTruthAndRecon) {
+  ASSERT_EQ(runAfm(dir_, "cz0", "contour run_tf -o reconz.gpkg", dir_).code, 0);
+  auto r = runAfm(dir_, "cz1", "contour-compare reconz.gpkg --truth basin.afmtin", dir_);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto whole = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(whole["zone"].is_null());
+  r = runAfm(dir_, "cz2", "contour-compare reconz.gpkg --truth basin.afmtin --zone run_tf", dir_);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto in = nlohmann::json::parse(r.out);
+  const auto& z = in["zone"];
+  EXPECT_EQ(z["source"], "run_tf (mission.msn trench_finder limits)");
+  EXPECT_DOUBLE_EQ(z["north_m"].get<double>(), 1600);
+  EXPECT_DOUBLE_EQ(z["west_m"].get<double>(), 200);
+  EXPECT_DOUBLE_EQ(z["map_bounds"]["min_x"].get<double>(), originX_ + 200);
+  EXPECT_DOUBLE_EQ(z["map_bounds"]["max_y"].get<double>(), originY_ + 1600);
+  // The basin's 7 m isobath lies wholly inside the appendix A zone: nothing changes.
+  EXPECT_DOUBLE_EQ(z["truth_length_in_zone_m"].get<double>(), z["truth_length_m"].get<double>());
+  EXPECT_EQ(in["completeness"], whole["completeness"]);
+  // The same zone given as limits in the TIN's local frame.
+  r = runAfm(dir_, "cz3", "contour-compare reconz.gpkg --truth basin.afmtin --zone 1600,200,2000,200", dir_);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["completeness"], in["completeness"]);
+  // The western half of the zone, where the 25-minute run started: only the truth there is judged.
+  r = runAfm(dir_, "cz5", "contour-compare reconz.gpkg --truth basin.afmtin --zone 1600,200,1100,200", dir_);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto west = nlohmann::json::parse(r.out);
+  EXPECT_LT(west["zone"]["truth_length_in_zone_m"].get<double>(), 0.8 * z["truth_length_m"].get<double>());
+  EXPECT_DOUBLE_EQ(west["truth_to_recon"]["length_m"].get<double>(),
+                   west["zone"]["truth_length_in_zone_m"].get<double>());
+  EXPECT_GT(west["completeness"].get<double>(), whole["completeness"].get<double>());
+  // A zone the recon never reaches: nothing of the truth there is mapped.
+  r = runAfm(dir_, "cz4", "contour-compare reconz.gpkg --truth basin.afmtin --zone 1500,1100,1900,1400", dir_);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto far = nlohmann::json::parse(r.out);
+  EXPECT_DOUBLE_EQ(far["completeness"].get<double>(), 0.0);
+  EXPECT_EQ(far["recon_to_truth"]["samples"], 0);
+  expectError("zonenone", "contour-compare reconz.gpkg --truth basin.afmtin --zone 10,60,60,10 -o q.json", 2, "q.json",
+              "afm contour-compare: error: --zone '10,60,60,10' is not a zone: give N,S,E,W with north > south and "
+              "east > west (m)");
+  expectError("zonedry", "contour-compare reconz.gpkg --truth basin.afmtin --zone 60,10,60,20 -o q.json", 6, "q.json",
+              "afm contour-compare: error: the true isobath at 7 m of 'basin.afmtin' does not enter the zone N 60, S "
+              "10, E 60, W 20 m; give a zone or level where it does");
+  expectError("zonevec", "contour-compare reconz.gpkg --truth reconz.gpkg --zone 1600,200,2000,200", 2, "",
+              "afm contour-compare: error: --zone N,S,E,W is in the local frame of a TIN, but the truth "
+              "'reconz.gpkg' is a vector file; give the truth as a .afmtin, or the zone as a run directory");
+}
+
 TEST_F(CliVector, CompareReprojectsTheReconAndRejectsAMissingCrs) {
   ASSERT_EQ(runAfm(dir_, "t7", "contour basin.afmtin --levels 7 -o t7.gpkg", dir_).code, 0);
   // The same lines in longitude/latitude (KML is always WGS 84) and without any CRS (a shapefile with no .prj).

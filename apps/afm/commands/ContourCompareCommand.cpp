@@ -24,6 +24,8 @@ void ContourCompareCommand::setup(CLI::App& app) {
   app.add_option("--densify-m", densifyM_, "Longest piece between sample points (m), default 1")
       ->check(CLI::PositiveNumber);
   app.add_option("--method", method_, "The recon's method to compare when it holds several (default edgels)");
+  app.add_option("--zone", zone_,
+                 "Judge inside this zone only: a run directory (its mission's zone) or N,S,E,W (local frame, m)");
   app.add_option("-o,--output", output_, "Also write the JSON report to this file");
 }
 
@@ -38,6 +40,7 @@ int ContourCompareCommand::run() {
   o.method = method_;
   o.maxP95M = maxP95M_;
   o.minCompleteness = minCompleteness_;
+  if (!zone_.empty()) o.zone = analysis::parseZoneSpec(zone_);
   auto outcome = analysis::compareContourFiles(o);
   if (!output_.empty()) outcome.report["output"] = output_;
   const std::string text = outcome.report.dump(2) + "\n";

@@ -26,6 +26,7 @@ class ContourCompareCommand final : public Command {
   std::optional<double> minCompleteness_;
   double densifyM_ = 1;
   std::string method_;
+  std::string zone_;
 };
 
 }  // namespace afm::cli

@@ -53,6 +53,59 @@ double s44HorizontalUncertaintyM(S44Order order, double depthM) {
   return 0;
 }
 
+std::vector<Polyline> clipToRect(const std::vector<Polyline>& lines, const Rect& r) {
+  if (!(r.minX < r.maxX) || !(r.minY < r.maxY)) {
+    throw UsageError("the zone [" + formatDouble(r.minX) + ", " + formatDouble(r.maxX) + "] x [" +
+                     formatDouble(r.minY) + ", " + formatDouble(r.maxY) +
+                     "] is empty; give west < east and south < north");
+  }
+  std::vector<Polyline> out;
+  for (const auto& line : lines) {
+    Polyline cur;
+    auto flush = [&] {
+      if (cur.size() >= 2) out.push_back(std::move(cur));
+      cur.clear();
+    };
+    for (std::size_t i = 1; i < line.size(); ++i) {
+      const geo::XY a = line[i - 1], b = line[i];
+      if (a.x == b.x && a.y == b.y) continue;
+      const double dx = b.x - a.x, dy = b.y - a.y;
+      const std::array<double, 4> p = {-dx, dx, -dy, dy};
+      const std::array<double, 4> q = {a.x - r.minX, r.maxX - a.x, a.y - r.minY, r.maxY - a.y};
+      double t0 = 0, t1 = 1;
+      bool inside = true;
+      for (std::size_t k = 0; k < 4 && inside; ++k) {
+        if (p[k] == 0) {
+          if (q[k] < 0) inside = false;
+          continue;
+        }
+        const double t = q[k] / p[k];
+        if (p[k] < 0) {
+          t0 = std::max(t0, t);
+        } else {
+          t1 = std::min(t1, t);
+        }
+        if (t0 > t1) inside = false;
+      }
+      if (!inside || !(t0 < t1)) {
+        flush();
+        continue;
+      }
+      const geo::XY p0 = t0 == 0 ? a : geo::XY{a.x + t0 * dx, a.y + t0 * dy};
+      const geo::XY p1 = t1 == 1 ? b : geo::XY{a.x + t1 * dx, a.y + t1 * dy};
+      if (!cur.empty() && t0 == 0) {
+        cur.push_back(p1);
+      } else {
+        flush();
+        cur = {p0, p1};
+      }
+      if (t1 < 1) flush();
+    }
+    flush();
+  }
+  return out;
+}
+
 std::vector<std::pair<geo::XY, double>> densify(const std::vector<Polyline>& lines, double stepM) {
   std::vector<std::pair<geo::XY, double>> out;
   for (const auto& line : lines) {
@@ -225,7 +278,9 @@ CompareResult compareContours(const std::vector<Polyline>& recon, const std::vec
     throw UsageError("--tolerance-m is " + formatDouble(options.toleranceM) + ", but should be greater than 0 m");
   }
   const double reconLen = totalLength(recon), truthLen = totalLength(truth);
-  if (!(reconLen > 0)) throw GeometryError("the reconstructed contour has no line of positive length");
+  if (!(reconLen > 0) && !options.allowEmptyRecon) {
+    throw GeometryError("the reconstructed contour has no line of positive length");
+  }
   if (!(truthLen > 0)) throw GeometryError("the true contour has no line of positive length");
   const SegmentIndex truthIdx(truth), reconIdx(recon);
   const auto rs = densify(recon, options.densifyM);

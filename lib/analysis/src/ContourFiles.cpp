@@ -1,13 +1,17 @@
 // Reading contour lines from vector files and TINs, and comparing two such files.
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <filesystem>
 #include <memory>
 #include <set>
 
 #include "afm/analysis/ContourCompare.hpp"
+#include "afm/analysis/RunProducts.hpp"
 #include "afm/core/Error.hpp"
 #include "afm/core/Numbers.hpp"
 #include "afm/core/Version.hpp"
+#include "afm/io/RunDirectory.hpp"
 #include "afm/terrain/Isolines.hpp"
 #include "afm/terrain/Terrain.hpp"
 #include "afm/terrain/TinFile.hpp"
@@ -35,6 +39,14 @@ std::string listLevels(const std::vector<double>& levels) {
 
 double m3(double v) {
   return roundDecimals(v, 3);
+}
+
+double totalLineLength(const std::vector<Polyline>& lines) {
+  double len = 0;
+  for (const auto& l : lines) {
+    for (std::size_t i = 1; i < l.size(); ++i) len += std::hypot(l[i].x - l[i - 1].x, l[i].y - l[i - 1].y);
+  }
+  return len;
 }
 
 nlohmann::json crsJson(const geo::Crs& crs) {
@@ -67,6 +79,7 @@ ContourSource loadContourSource(const std::string& path, double levelM, const st
     terrain::contourLevels(*tin, {levelM}, std::nullopt, true);  // throws when the level lies outside
     const auto frame = tin->frame;
     src.crs = frame.crs;
+    src.frame = frame;
     for (const auto& iso : terrain::isolines(*tin, {levelM})) {
       Polyline p;
       for (const auto& q : iso.points) p.push_back({frame.toX(q.east), frame.toY(q.north)});
@@ -129,6 +142,45 @@ ContourSource loadContourSource(const std::string& path, double levelM, const st
                         " m");
   }
   return src;
+}
+
+ZoneSpec parseZoneSpec(const std::string& text) {
+  ZoneSpec z;
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  while (true) {
+    const auto comma = text.find(',', start);
+    parts.emplace_back(trim(std::string_view(text).substr(start, comma - start)));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  if (parts.size() == 4) {
+    std::array<double, 4> v{};
+    for (std::size_t i = 0; i < 4; ++i) {
+      const auto d = parseDouble(parts[i]);
+      if (!d || !std::isfinite(*d)) {
+        throw UsageError(
+            "--zone '" + text + "': '" + parts[i] +
+            "' is not a number; give N,S,E,W (the zone's limits in the local frame, m) or a run directory");
+      }
+      v[i] = *d;
+    }
+    if (!(v[0] > v[1]) || !(v[2] > v[3])) {
+      throw UsageError("--zone '" + text + "' is not a zone: give N,S,E,W with north > south and east > west (m)");
+    }
+    z.north = v[0];
+    z.south = v[1];
+    z.east = v[2];
+    z.west = v[3];
+    return z;
+  }
+  if (!std::filesystem::is_directory(text)) {
+    throw UsageError(
+        "--zone '" + text +
+        "' is neither N,S,E,W (four numbers, the zone's limits in the local frame, m) nor a run directory");
+  }
+  z.runDir = text;
+  return z;
 }
 
 ContourCompareOutcome compareContourFiles(const ContourCompareOptions& o) {
@@ -197,6 +249,59 @@ ContourCompareOutcome compareContourFiles(const ContourCompareOptions& o) {
         "IHO S-44 (6th edition) order " + s44OrderName(o.order) + " THU at " + formatDouble(level) + " m: " + formula;
   }
   co.truthDepth = truth.depth;
+
+  nlohmann::json zoneJson = nullptr;
+  if (o.zone) {
+    double n = o.zone->north, sth = o.zone->south, e = o.zone->east, w = o.zone->west;
+    std::string source = "--zone limits";
+    geo::LocalFrame frame;
+    if (!o.zone->runDir.empty()) {
+      const auto run = io::openRunDirectory(o.zone->runDir);
+      const auto z = runZone(run);
+      if (!z) {
+        throw UsageError("--zone '" + o.zone->runDir +
+                         "': the run's mission.msn gives no zone limits and the run has no map grid; give N,S,E,W");
+      }
+      if (!truth.crs.empty() && !run.frame.crs.empty() && !run.frame.crs.equivalentTo(truth.crs)) {
+        throw CrsError("the zone of the run '" + o.zone->runDir + "' is in " + run.frame.crs.name() +
+                       " but the truth '" + truth.path + "' is in " + truth.crs.name() + "; compare in the run's CRS");
+      }
+      n = z->north;
+      sth = z->south;
+      e = z->east;
+      w = z->west;
+      source = o.zone->runDir + " (" + z->source + ")";
+      frame = run.frame;
+    } else {
+      if (!truth.frame) {
+        throw UsageError("--zone N,S,E,W is in the local frame of a TIN, but the truth '" + truth.path +
+                         "' is a vector file; give the truth as a .afmtin, or the zone as a run directory");
+      }
+      frame = *truth.frame;
+    }
+    const Rect rect{frame.toX(w), frame.toY(sth), frame.toX(e), frame.toY(n)};
+    const double truthBefore = totalLineLength(truth.lines), reconBefore = totalLineLength(recon.lines);
+    truth.lines = clipToRect(truth.lines, rect);
+    recon.lines = clipToRect(recon.lines, rect);
+    if (truth.lines.empty()) {
+      throw GeometryError("the true isobath at " + formatDouble(level) + " m of '" + truth.path +
+                          "' does not enter the zone N " + formatDouble(n) + ", S " + formatDouble(sth) + ", E " +
+                          formatDouble(e) + ", W " + formatDouble(w) + " m; give a zone or level where it does");
+    }
+    co.allowEmptyRecon = true;
+    zoneJson = {
+        {"north_m", n},
+        {"south_m", sth},
+        {"east_m", e},
+        {"west_m", w},
+        {"source", source},
+        {"map_bounds",
+         {{"min_x", m3(rect.minX)}, {"min_y", m3(rect.minY)}, {"max_x", m3(rect.maxX)}, {"max_y", m3(rect.maxY)}}},
+        {"truth_length_m", m3(truthBefore)},
+        {"truth_length_in_zone_m", m3(totalLineLength(truth.lines))},
+        {"recon_length_m", m3(reconBefore)},
+        {"recon_length_in_zone_m", m3(totalLineLength(recon.lines))}};
+  }
   const auto r = compareContours(recon.lines, truth.lines, co);
 
   ContourCompareOutcome out;
@@ -215,6 +320,7 @@ ContourCompareOutcome compareContourFiles(const ContourCompareOptions& o) {
   j["tolerance_m"] = m3(co.toleranceM);
   j["tolerance_source"] = tolSource;
   j["densify_m"] = co.densifyM;
+  j["zone"] = zoneJson;
   j.update(toJson(r));
 
   nlohmann::json thresholds = nlohmann::json::object();

@@ -56,6 +56,9 @@ struct CompareOptions {
   double densifyM = 1;    //!< longest piece between samples (m), > 0
   //! The true depth at a map point, when the truth is a surface (a TIN); nullopt off the data.
   std::function<std::optional<double>(double x, double y)> truthDepth;
+  //! Accept a recon without any line (a zone the vehicle never mapped): completeness 0, the
+  //! recon-to-truth figures empty and the truth-to-recon distances infinite.
+  bool allowEmptyRecon = false;
 };
 
 struct CompareResult {
@@ -70,6 +73,18 @@ struct CompareResult {
   std::size_t shoalViolations = 0;   //!< shoal-side samples farther than T from the truth
   double shoalViolationLengthM = 0;  //!< their length
 };
+
+//! An axis-aligned rectangle in map coordinates (m), edges included.
+struct Rect {
+  double minX = 0, minY = 0, maxX = 0, maxY = 0;
+};
+
+//! The parts of `lines` inside `rect`: every segment is clipped exactly to the rectangle
+//! (Liang-Barsky), and consecutive clipped pieces that meet are joined, so a line that leaves
+//! the rectangle and comes back gives one polyline per stay inside. Pieces of zero length (a
+//! line that only touches a corner or runs outside along an edge's extension) are left out.
+//! Throws UsageError when the rectangle is empty (minX >= maxX or minY >= maxY).
+std::vector<Polyline> clipToRect(const std::vector<Polyline>& lines, const Rect& rect);
 
 //! Splits every segment into equal pieces no longer than `stepM` and returns each piece's
 //! midpoint with its length as weight (pairs of (point, weight)).
@@ -109,7 +124,21 @@ struct ContourSource {
   std::string method;  //!< the `method` attribute chosen, "" when the file has none
   //! For a TIN: the depth at a map point of its CRS (nullopt off the data); empty otherwise.
   std::function<std::optional<double>(double x, double y)> depth;
+  //! For a TIN: its local frame (CRS and origin); nullopt otherwise.
+  std::optional<geo::LocalFrame> frame;
 };
+
+//! Where a comparison is judged: a search zone in the local frame (north, east in m), as
+//! a mission's north_lim, south_lim, east_lim and west_lim give it.
+struct ZoneSpec {
+  std::string runDir;  //!< the zone of this run directory's mission (analysis::runZone); or
+  double north = 0, south = 0, east = 0, west = 0;  //!< explicit limits, when runDir is empty
+};
+
+//! Reads `--zone`: "N,S,E,W" (four numbers, north > south, east > west: limits in the local
+//! frame, m) or else a run directory. Throws UsageError for four numbers out of order, or
+//! for text that is neither four numbers nor an existing directory.
+ZoneSpec parseZoneSpec(const std::string& text);
 
 //! The distinct values of the `level` attribute of a vector file's lines (sorted), empty when
 //! it has none or is a TIN.
@@ -130,6 +159,10 @@ struct ContourCompareOptions {
   std::string method;                     //!< recon method to pick; "" = edgels when several
   std::optional<double> maxP95M;          //!< fail when the larger p95 of both directions exceeds it
   std::optional<double> minCompleteness;  //!< fail when completeness falls below it
+  //! Clip truth and recon to this zone before comparing. Explicit limits are in the truth
+  //! TIN's local frame; a run directory's zone is in the run's frame (its CRS must be the
+  //! truth's).
+  std::optional<ZoneSpec> zone;
 };
 
 struct ContourCompareOutcome {
@@ -137,9 +170,12 @@ struct ContourCompareOutcome {
   std::vector<std::string> failures;  //!< one sentence per failed threshold; empty when all pass
 };
 
-//! Reads both files, reprojects the recon into the truth's CRS when they differ, compares them.
-//! Throws CrsError when one side has a CRS and the other none, or the truth's CRS is not
-//! projected; UsageError when no level is given or found.
+//! Reads both files, reprojects the recon into the truth's CRS when they differ, clips both to
+//! the zone when one is given, compares them. Throws CrsError when one side has a CRS and the
+//! other none, the truth's CRS is not projected, or a run's zone is in another CRS than the
+//! truth; UsageError when no level is given or found, or explicit zone limits come with a
+//! vector truth (which has no local frame); GeometryError when the true isobath does not
+//! enter the zone. A recon with no line in the zone has completeness 0.
 ContourCompareOutcome compareContourFiles(const ContourCompareOptions& options);
 
 }  // namespace afm::analysis
