@@ -203,6 +203,41 @@ TEST_F(CliSimulate, TheAppendixAScriptRunsAsPrinted) {
   EXPECT_DOUBLE_EQ(mj["recall"].get<double>(), feature["recall"].get<double>());
   ASSERT_FALSE(mj["reached"]["0.95"].is_null());
   EXPECT_LE(mj["reached"]["0.95"]["t_s"].get<double>(), 6 * 3600.0);
+
+  // Sensed and interpolated feature cells are counted apart, and together make the recall.
+  const auto& bySource = mj["cells_by_source"];
+  EXPECT_EQ(bySource["sensed_cells"].get<int>() + bySource["interpolated_cells"].get<int>(),
+            mj["mapped_cells"].get<int>());
+  EXPECT_EQ(bySource["found_sensed"].get<int>() + bySource["found_interpolated"].get<int>(), mj["found"].get<int>());
+  EXPECT_NEAR(bySource["recall_sensed"].get<double>() + bySource["recall_interpolated"].get<double>(),
+              mj["recall"].get<double>(), 2e-6);
+  EXPECT_GT(bySource["recall_sensed"].get<double>(), 0.3);
+  EXPECT_LE(bySource["sensed_outside_visited"].get<int>(), 2);
+
+  // The mapped isobath judged inside the run's zone: as afm contour and contour-compare --zone judge it.
+  const auto& zc = mj["contour"];
+  ASSERT_TRUE(zc.is_object()) << mj.dump();
+  EXPECT_EQ(zc["method"], "edgels");
+  EXPECT_DOUBLE_EQ(zc["tolerance_m"].get<double>(), 5.35);
+  EXPECT_EQ(zc["zone"]["source"], "mission.msn trench_finder limits");
+  ASSERT_EQ(runAfm(dir_, "tf_contour", "contour run_tf -o tf7.gpkg", dir_).code, 0);
+  const auto cc = runAfm(dir_, "tf_cmp", "contour-compare tf7.gpkg --truth basin.afmtin --zone run_tf", dir_);
+  ASSERT_EQ(cc.code, 0) << cc.err;
+  const auto ccj = nlohmann::json::parse(cc.out);
+  EXPECT_NEAR(zc["completeness"].get<double>(), ccj["completeness"].get<double>(), 1e-4);
+  EXPECT_NEAR(zc["truth_length_in_zone_m"].get<double>(), ccj["zone"]["truth_length_in_zone_m"].get<double>(), 0.01);
+  EXPECT_NEAR(zc["p95_m"].get<double>(),
+              std::max(ccj["truth_to_recon"]["p95_m"].get<double>(), ccj["recon_to_truth"]["p95_m"].get<double>()),
+              0.01);
+  // The curve ends at the whole run's completeness, its path grows, and 0.9 is reached on the way.
+  const auto& curve = zc["curve"];
+  ASSERT_EQ(curve.size(), 20U);
+  EXPECT_DOUBLE_EQ(curve.back()[2].get<double>(), zc["completeness"].get<double>());
+  for (std::size_t i = 1; i < curve.size(); ++i) EXPECT_GE(curve[i][0].get<double>(), curve[i - 1][0].get<double>());
+  if (zc["completeness"].get<double>() >= 0.9) {
+    ASSERT_TRUE(zc["reached"].is_object());
+    EXPECT_LE(zc["reached"]["path_m"].get<double>(), mj["path_length_m"].get<double>());
+  }
 }
 
 TEST_F(CliSimulate, MetricsMapARunWithoutMapsFromItsPingsAndCompareWithABaseline) {
@@ -228,6 +263,9 @@ TEST_F(CliSimulate, MetricsMapARunWithoutMapsFromItsPingsAndCompareWithABaseline
   EXPECT_TRUE(bj["metrics"].contains("hits"));
   ASSERT_GT(bj["metrics"]["found"].get<int>(), 0);  // its first 300 s cross the 5 m contour
   EXPECT_EQ(bj["versus_baseline"]["recall_ratio"], 1.0);
+  // A baseline's soundings are contoured through their TIN, the run's through its crossings.
+  EXPECT_EQ(bj["metrics"]["contour"]["method"], "edgels");
+  EXPECT_EQ(bj["baseline"]["contour"]["method"], "tin");
   EXPECT_EQ(bj["versus_baseline"]["path_ratio"], 1.0);
   EXPECT_TRUE(bj["versus_baseline"]["baseline_reached"].get<bool>());
   const auto missing = runAfm(dir_, "missing", "metrics no_such_run --truth basin.afmtin --level 5", dir_);

@@ -19,6 +19,9 @@ void MetricsCommand::setup(CLI::App& app) {
       ->capture_default_str();
   app.add_option("--follow-mode", follow_, "For a run without maps: contour, region or region_outside")
       ->capture_default_str();
+  app.add_option("--contour-from", contourFrom_,
+                 "How the run's pings become the contour judged in its zone: edgels or tin")
+      ->capture_default_str();
   app.add_option("--baseline", baseline_, "A baseline run (a lawnmower) judged the same way, to compare with");
   app.add_flag("--hits", withHits_, "Keep the feature-hits curves (hits, hits_path_m) in the report");
   addJsonOption(app);
@@ -31,6 +34,7 @@ int MetricsCommand::run() {
   o.cellM = cellM_;
   o.detectType = mapping::parseDetectType(detectType_);
   o.follow = mapping::parseFollowMode(follow_);
+  o.contourFrom = analysis::parseContourFrom(contourFrom_);
   const terrain::TinTerrain truth(terrain::readTin(truth_));
   const auto run = io::openRunDirectory(runDir_);
   nlohmann::json report;
@@ -42,6 +46,7 @@ int MetricsCommand::run() {
     analysis::EvaluationOptions ob = o;
     ob.levelM = metrics["level_m"].get<double>();
     ob.cellM = metrics["cell_size_m"].get<double>();
+    ob.contourFrom = analysis::ContourFrom::Tin;  // a survey's soundings are contoured through their TIN
     nlohmann::json base = analysis::evaluateRun(io::openRunDirectory(baseline_), truth, ob);
     report["versus_baseline"] = analysis::compareWithBaseline(metrics, base);
     if (!withHits_) {

@@ -16,7 +16,7 @@ class MetricsCommand final : public Command {
   int run() override;
 
  private:
-  std::string runDir_, truth_, baseline_, detectType_ = "contour", follow_ = "contour";
+  std::string runDir_, truth_, baseline_, detectType_ = "contour", follow_ = "contour", contourFrom_ = "edgels";
   std::optional<double> level_;
   double cellM_ = 10;
   bool withHits_ = false;

@@ -155,6 +155,16 @@ nlohmann::json evaluateRun(const io::RunDirectory& run, const terrain::TinTerrai
   nlohmann::json hitsPath = nlohmann::json::array();
   for (const auto& h : rm.hits) hitsPath.push_back(roundDecimals(pathAt(h[0]), 1));
   j["hits_path_m"] = std::move(hitsPath);
+  j["cells_by_source"] = cellsBySource(run, *maps, in.truth, *level);
+  try {
+    ZoneContourOptions zo;
+    zo.from = options.contourFrom;
+    j["contour"] = zoneContourMetrics(run, truth.tin(), *level, zo);
+  } catch (const Error& e) {
+    if (e.code() != ExitCode::Usage && e.code() != ExitCode::Geometry) throw;
+    j["contour"] = nullptr;
+    j["contour_unavailable"] = e.what();
+  }
   return j;
 }
 

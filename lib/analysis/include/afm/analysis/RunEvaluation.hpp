@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "afm/analysis/ZoneContour.hpp"
 #include "afm/io/RunDirectory.hpp"
 #include "afm/mapping/Detector.hpp"
 #include "afm/terrain/Terrain.hpp"
@@ -22,6 +23,8 @@ struct EvaluationOptions {
   double cellM = 10;
   mapping::DetectType detectType = mapping::DetectType::Contour;
   mapping::FollowMode follow = mapping::FollowMode::Contour;
+  //! How the pings become the contour judged in the zone (`contour` of the report).
+  ContourFrom contourFrom = ContourFrom::Edgels;
 };
 
 //! Evaluates `run` against `truth`: the run's maps when it has them (cells.csv on the grid
@@ -31,7 +34,11 @@ struct EvaluationOptions {
 //! hits), plus `level_m`, `mode`, `cell_size_m`, `source` ("run maps" or "pings"),
 //! `path_length_m`, `duration_s`, and `reached`: for recall 0.5, 0.9 and 0.95, the time
 //! (s) and true path length (m) at which the run reached it, null when it did not; and
-//! `hits_path_m`, the true path length at each point of `hits`.
+//! `hits_path_m`, the true path length at each point of `hits`; `cells_by_source`
+//! (analysis::cellsBySource: sensed and interpolated feature cells counted apart); and
+//! `contour`, the mapped isobath judged inside the run's zone at S-44 order 1a
+//! (analysis::zoneContourMetrics with `contourFrom`), or null with `contour_unavailable`
+//! saying why (no zone, the true isobath does not enter it).
 //! Throws afm::UsageError when the run has no maps and no level is given, afm::IoError /
 //! afm::ParseError for missing or malformed run files, afm::SimulationError when the
 //! mission has no zone to map.
