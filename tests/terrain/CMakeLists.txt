@@ -7,4 +7,5 @@ afm_test(afm_terrain_tests
     GdalContourTest.cpp
     TinFileTest.cpp
     RasterizeTest.cpp
+    SynthTest.cpp
   LIBS afm::terrain GDAL::GDAL ZLIB::ZLIB)

@@ -7,6 +7,11 @@ namespace afm::cli {
 
 void SynthCommand::setup(CLI::App& app) {
   app.add_option("-o,--output", output_, "The XYZ file to write")->required();
+  app.add_option("--kind", kind_, "The terrain: basin, trench, ridge, features, steep, rings or pit")
+      ->capture_default_str();
+  app.add_option("--roughness-m", options_.roughnessM, "Roughness of the kinds other than basin (m)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   app.add_option("--seed", options_.seed, "Seed of the basin's roughness and the survey tracks");
   app.add_option("--track-spacing-m", options_.trackSpacingM, "Mean spacing of the survey lines (m)")
       ->check(CLI::Range(2.0, 500.0));
@@ -16,15 +21,18 @@ void SynthCommand::setup(CLI::App& app) {
 }
 
 int SynthCommand::run() {
+  options_.kind = terrain::parseSynthKind(kind_);
+  const terrain::SynthTerrain terrainOfKind(options_.kind, options_.seed, options_.roughnessM);
   const auto points = terrain::synthSoundings(options_);
   writeFileAtomically(output_, terrain::synthXyz(points, options_));
   emit({{"afm_version", afm::version()},
         {"output", output_},
+        {"kind", kind_},
         {"seed", options_.seed},
         {"soundings", points.size()},
         {"crs", "EPSG:32619"},
         {"south_west_corner", {{"x", options_.originX}, {"y", options_.originY}}},
-        {"extent_m", {{"north", terrain::SynthBasin::kNorthExtentM}, {"east", terrain::SynthBasin::kEastExtentM}}}});
+        {"extent_m", {{"north", terrainOfKind.northExtentM()}, {"east", terrainOfKind.eastExtentM()}}}});
   return 0;
 }
 

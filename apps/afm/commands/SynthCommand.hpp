@@ -16,6 +16,7 @@ class SynthCommand final : public Command {
  private:
   terrain::SynthOptions options_;
   std::string output_;
+  std::string kind_ = "basin";
 };
 
 }  // namespace afm::cli

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "afm/core/Error.hpp"
 #include "afm/core/Numbers.hpp"
 #include "afm/core/Random.hpp"
 
@@ -93,28 +94,137 @@ double SynthBasin::depth(double north, double east) const {
   return std::max(0.0, bank * (floor + trenches + rough));
 }
 
+SynthKind parseSynthKind(const std::string& name) {
+  if (name == "basin") return SynthKind::Basin;
+  if (name == "trench") return SynthKind::Trench;
+  if (name == "ridge") return SynthKind::Ridge;
+  if (name == "features") return SynthKind::Features;
+  if (name == "steep") return SynthKind::Steep;
+  if (name == "rings") return SynthKind::Rings;
+  if (name == "pit") return SynthKind::Pit;
+  throw UsageError("--kind '" + name +
+                   "' is not a synthetic terrain; give basin, trench, ridge, features, steep, rings or pit");
+}
+
+std::string synthKindName(SynthKind kind) {
+  switch (kind) {
+    case SynthKind::Basin:
+      return "basin";
+    case SynthKind::Trench:
+      return "trench";
+    case SynthKind::Ridge:
+      return "ridge";
+    case SynthKind::Features:
+      return "features";
+    case SynthKind::Steep:
+      return "steep";
+    case SynthKind::Rings:
+      return "rings";
+    case SynthKind::Pit:
+      return "pit";
+  }
+  return "";
+}
+
+SynthTerrain::SynthTerrain(SynthKind kind, std::uint64_t seed, double roughnessM)
+    : kind_(kind), seed_(seed), roughnessM_(roughnessM), basin_(seed) {
+  if (!(roughnessM >= 0) || !std::isfinite(roughnessM)) {
+    throw UsageError("--roughness-m is " + formatDouble(roughnessM) + ", but should be at least 0 m");
+  }
+  if (kind == SynthKind::Features) {
+    // Four pits of different sizes and depths, well apart.
+    pits_ = {{{500, 450, 70, 7.5}}, {{600, 1450, 120, 8}}, {{1450, 600, 45, 6.5}}, {{1400, 1500, 160, 8.5}}};
+  }
+  if (kind == SynthKind::Rings) {
+    RandomStream rng = RandomStream::derive(seed, "synth.rings");
+    while (pits_.size() < 16) {
+      const double n = rng.uniform(200, 1800), e = rng.uniform(200, 1800);
+      const double sigma = rng.uniform(22, 30), amp = rng.uniform(4, 6);
+      bool apart = true;
+      for (const auto& p : pits_) apart = apart && std::hypot(p[0] - n, p[1] - e) > 180;
+      if (apart) pits_.push_back({n, e, sigma, amp});
+    }
+  }
+}
+
+double SynthTerrain::northExtentM() const {
+  return kind_ == SynthKind::Basin ? SynthBasin::kNorthExtentM : 2000.0;
+}
+double SynthTerrain::eastExtentM() const {
+  return kind_ == SynthKind::Basin ? SynthBasin::kEastExtentM : 2000.0;
+}
+
+double SynthTerrain::depth(double north, double east) const {
+  if (kind_ == SynthKind::Basin) return basin_.depth(north, east);
+  double d = 0;
+  // The distance across the diagonal north = east.
+  const double across = (north - east) / std::sqrt(2.0);
+  switch (kind_) {
+    case SynthKind::Basin:
+      break;
+    case SynthKind::Trench:
+      d = 4.0 + 8.0 * std::exp(-(across * across) / (2.0 * 45.0 * 45.0));
+      break;
+    case SynthKind::Ridge:
+      d = 12.0 - 9.0 * std::exp(-(across * across) / (2.0 * 60.0 * 60.0));
+      break;
+    case SynthKind::Features:
+    case SynthKind::Rings: {
+      double pit = 0;
+      for (const auto& p : pits_) {
+        const double r2 = (north - p[0]) * (north - p[0]) + (east - p[1]) * (east - p[1]);
+        pit = std::max(pit, p[3] * std::exp(-r2 / (2.0 * p[2] * p[2])));
+      }
+      d = 4.0 + pit;
+      break;
+    }
+    case SynthKind::Steep: {
+      const double r = std::hypot(north - 1000.0, east - 1000.0);
+      d = std::clamp(14.0 - (r - 150.0) * std::tan(30.0 * kPi / 180.0), 4.0, 14.0);
+      break;
+    }
+    case SynthKind::Pit: {
+      const double r2 = (north - 1500.0) * (north - 1500.0) + (east - 1500.0) * (east - 1500.0);
+      d = 4.0 + 8.0 * std::exp(-r2 / (200.0 * 200.0));
+      break;
+    }
+  }
+  if (roughnessM_ > 0) {
+    // Three octaves of the basin's value noise, scaled to the amplitude asked for.
+    double rough = 0, amp = 0.5, wave = 120.0;
+    for (std::uint64_t k = 0; k < 3; ++k) {
+      rough += amp * basin_.roughness(north, east, wave, 40 + k);
+      amp *= 0.5;
+      wave *= 0.5;
+    }
+    d += roughnessM_ * rough;
+  }
+  return std::max(0.0, d);
+}
+
 std::vector<Vertex> synthSoundings(const SynthOptions& options) {
-  const SynthBasin basin(options.seed);
+  const SynthTerrain basin(options.kind, options.seed, options.roughnessM);
+  const double northExtent = basin.northExtentM(), eastExtent = basin.eastExtentM();
   RandomStream rng = RandomStream::derive(options.seed, "synth.tracks");
   std::vector<Vertex> out;
   auto sample = [&](double n, double e) {
-    if (n < 0 || e < 0 || n > SynthBasin::kNorthExtentM || e > SynthBasin::kEastExtentM) return;
+    if (n < 0 || e < 0 || n > northExtent || e > eastExtent) return;
     const double d = basin.depth(n, e);
     if (d <= 0 && out.size() % 3 != 0) return;  // keep a few shore points, not a flat apron
     out.push_back({std::round(n * 100.0) / 100.0, std::round(e * 100.0) / 100.0, std::round(d * 100.0) / 100.0});
   };
   // East-west survey lines at irregular spacing, each with its own gentle wander.
-  for (double n0 = 5.0; n0 < SynthBasin::kNorthExtentM; n0 += options.trackSpacingM * rng.uniform(0.75, 1.25)) {
+  for (double n0 = 5.0; n0 < northExtent; n0 += options.trackSpacingM * rng.uniform(0.75, 1.25)) {
     const double phase = rng.uniform(0.0, 2.0 * kPi);
     const double amp = rng.uniform(1.0, 6.0);
-    for (double e = 0.0; e <= SynthBasin::kEastExtentM; e += options.pingSpacingM * rng.uniform(0.6, 1.4)) {
+    for (double e = 0.0; e <= eastExtent; e += options.pingSpacingM * rng.uniform(0.6, 1.4)) {
       sample(n0 + amp * std::sin(e / 140.0 + phase) + rng.normal(0.0, 0.4), e);
     }
   }
   // North-south tie lines every ~200 m.
-  for (double e0 = 100.0; e0 < SynthBasin::kEastExtentM; e0 += 200.0 * rng.uniform(0.85, 1.15)) {
+  for (double e0 = 100.0; e0 < eastExtent; e0 += 200.0 * rng.uniform(0.85, 1.15)) {
     const double phase = rng.uniform(0.0, 2.0 * kPi);
-    for (double n = 0.0; n <= SynthBasin::kNorthExtentM; n += options.pingSpacingM * rng.uniform(0.6, 1.4)) {
+    for (double n = 0.0; n <= northExtent; n += options.pingSpacingM * rng.uniform(0.6, 1.4)) {
       sample(n, e0 + 4.0 * std::sin(n / 120.0 + phase) + rng.normal(0.0, 0.4));
     }
   }
@@ -124,7 +234,12 @@ std::vector<Vertex> synthSoundings(const SynthOptions& options) {
 std::string synthXyz(const std::vector<Vertex>& pts, const SynthOptions& options) {
   std::string s;
   s.reserve(pts.size() * 32 + 256);
-  s += "# afm synth: synthetic Charles-River-like basin, seed " + std::to_string(options.seed) + "\n";
+  if (options.kind == SynthKind::Basin) {
+    s += "# afm synth: synthetic Charles-River-like basin, seed " + std::to_string(options.seed) + "\n";
+  } else {
+    s += "# afm synth: synthetic " + synthKindName(options.kind) + " terrain, seed " + std::to_string(options.seed) +
+         ", roughness " + formatDouble(options.roughnessM) + " m\n";
+  }
   s += "# crs: EPSG:32619\n";
   s += "# local frame of afm's example missions: north and east from the basin's south-west corner\n";
   s += "# origin: " + formatFixed(options.originX, 2) + "," + formatFixed(options.originY, 2) + "\n";
