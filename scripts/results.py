@@ -112,7 +112,9 @@ def main():
     w("and takes each figure from the runs' `summary.json`, `hits.csv` and `track.csv` or from")
     w("`afm metrics`; the command under each table reruns its rows. Recall is the share of the")
     w("true feature cells (the 10 m cells the true 7 m isobath crosses inside the zone) that")
-    w("the vehicle mapped; precision the share of its mapped cells that are true ones.\n")
+    w("the vehicle mapped; precision the share of its mapped cells that are true ones.")
+    w("These figures come from the terrain trench_finder was tuned on; [suite.md](suite.md) judges")
+    w("it on twelve terrains over many seeds (`scripts/suite.py`).\n")
 
     # ---------------------------------------------------------------- §4.1.1
     tf, tf_cmd = simulate("appendix_a", APPENDIX)

@@ -1,0 +1,358 @@
+#!/usr/bin/env python3
+"""Runs afm's terrain suite and writes docs/suite.md: trench_finder on every terrain of
+examples/suite/suite.tsv over many seeds, judged inside each mission's zone.
+
+For each terrain: its TIN from the recipe; trench_finder as the mission says (every tuning
+argument at its default) and with the thesis' cell-by-cell follow (contour_tracking 0); and
+the surveyor's lawnmower over the same zone, its lanes spaced so that it combs the whole zone
+in the same mission time, its soundings contoured through their TIN (a few other spacings
+too, for the best a lawnmower can do). Every run is judged by `afm metrics`: the mapped
+isobath inside the zone at the IHO S-44 order 1a tolerance, its p95 distance, and the path
+flown when the completeness first reached 0.9.
+
+    scripts/suite.py [--afm build/apps/afm/afm] [--seeds 10] [--jobs 2] [--out build/suite]
+                     [--only NAME,...] [--doc docs/suite.md] [--figures docs/figures]
+
+Only afm commands and options of this tree are used. A seed changes every noise source of a
+run; the suite's missions all have altimeter range noise (u_bottom_noise 0.05 m), and the
+basin's appendix A mission LBL timing noise as well.
+"""
+
+import argparse
+import concurrent.futures
+import json
+import math
+import resource
+import os
+import shlex
+import shutil
+import statistics
+import subprocess
+import sys
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SUITE = os.path.join(ROOT, "examples", "suite")
+TARGET = 0.9
+# Lawnmower lane spacings tried besides the surveyor's, as factors of it (seed 1 only).
+OTHER_SPACINGS = (0.5, 2.0)
+TURN_MARGIN = 0.9  # share of the path a lawnmower spends on its lanes (the rest turning)
+
+
+def read_manifest():
+    rows = []
+    with open(os.path.join(SUITE, "suite.tsv")) as f:
+        header = None
+        for line in f:
+            if line.startswith("#") or not line.strip():
+                continue
+            cells = line.rstrip("\n").split("\t")
+            if header is None:
+                header = cells
+                continue
+            rows.append(dict(zip(header, cells)))
+    return rows
+
+
+def mission_values(path):
+    """The zone, time, speed and level a suite mission gives (the first behavior with limits)."""
+    v = {}
+    behavior = None
+    with open(path) as f:
+        for line in f:
+            line = line.split("#", 1)[0].strip()
+            if line.startswith("behavior:"):
+                behavior = line.split()[1]
+            elif line.startswith("b_arg:"):
+                key = line.split()[1].split("(")[0]
+                val = float(line.split()[2])
+                if behavior == "trench_finder" and key in ("north_lim", "south_lim", "east_lim", "west_lim",
+                                                           "detect_thresh"):
+                    v[key] = val
+                if behavior == "mission_timer" and key == "time":
+                    v["time"] = val
+                if behavior == "setpoint" and key == "speed":
+                    v["speed"] = val
+    v.setdefault("speed", 1.0)
+    return v
+
+
+def lawnmower_mission(tf_path, spacing):
+    """The trench_finder mission with a lawnmower over the same zone instead."""
+    out = []
+    behavior = None
+    with open(tf_path) as f:
+        for raw in f:
+            line = raw.split("#", 1)[0].strip()
+            if line.startswith("behavior:"):
+                behavior = line.split()[1]
+                if behavior == "trench_finder":
+                    out.append("behavior: lawnmower " + line.split()[2] + "\n")
+                    out.append("b_arg: lane_spacing(m) %.2f\n" % spacing)
+                    continue
+            if behavior == "trench_finder" and line.startswith("b_arg:"):
+                key = line.split()[1].split("(")[0]
+                if key not in ("north_lim", "south_lim", "east_lim", "west_lim", "detect_thresh"):
+                    continue
+            out.append(raw)
+    return "".join(out)
+
+
+class Afm:
+    def __init__(self, binary):
+        self.binary = binary
+
+    def __call__(self, *args, cwd=ROOT):
+        r = subprocess.run([self.binary, *args], cwd=cwd, capture_output=True, text=True)
+        if r.returncode != 0:
+            raise RuntimeError("afm " + " ".join(args) + " failed (exit %d): %s" % (r.returncode, r.stderr.strip()))
+        return r.stdout
+
+
+def build_tin(afm, row, out):
+    tin = os.path.join(out, row["tin"])
+    if os.path.exists(tin):
+        return tin
+    xyz = os.path.join(out, row["name"] + ".xyz")
+    tmp = tin + ".part.afmtin"
+    for step in row["recipe"].split("&&"):
+        args = shlex.split(step.strip())
+        assert args[0] == "afm", step
+        args = [xyz if a == "XYZ" else tmp if a == "TIN" else a for a in args[1:]]
+        afm(*args)
+    os.replace(tmp, tin)
+    return tin
+
+
+def run_one(afm, job):
+    """Simulates one run and judges it; returns the figures of the table."""
+    run_dir = job["dir"]
+    if os.path.exists(run_dir):
+        shutil.rmtree(run_dir)
+    args = ["simulate", job["mission"], "--terrain", job["tin"], "-o", run_dir, "--seed", str(job["seed"])]
+    for s in job.get("sets", []):
+        args += ["--set", s]
+    afm(*args)
+    m = json.loads(afm("metrics", run_dir, "--truth", job["tin"], "--contour-from", job["contour_from"]))["metrics"]
+    c = m.get("contour")
+    res = {"key": job["key"], "seed": job["seed"], "recall": m["recall"],
+           "recall_sensed": m["cells_by_source"]["recall_sensed"],
+           "recall_interpolated": m["cells_by_source"]["recall_interpolated"],
+           "path_m": m["path_length_m"]}
+    if c is None:
+        res["error"] = m.get("contour_unavailable", "no contour")
+        return res
+    res.update({"completeness": c["completeness"], "p95_m": c["p95_m"], "truth_length_m": c["truth_length_in_zone_m"],
+                "path_to_target_m": c["reached"]["path_m"] if c["reached"] else None,
+                "curve": c["curve"]})
+    return res
+
+
+def median(xs):
+    return statistics.median(xs) if xs else None
+
+
+def median_path(values):
+    """The median path to the target over all runs, a run that never got there counting as infinite."""
+    vals = sorted(math.inf if v is None else v for v in values)
+    if not vals:
+        return None
+    m = statistics.median(vals)
+    return None if math.isinf(m) else m
+
+
+def fmt_share(x):
+    return "—" if x is None else "%.2f" % x
+
+
+def fmt_km(m):
+    return "never" if m is None else "%.1f" % (m / 1000.0)
+
+
+def fmt_m(m):
+    return "—" if m is None else "%.1f" % m
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--afm", default=os.path.join(ROOT, "build", "apps", "afm", "afm"))
+    ap.add_argument("--seeds", type=int, default=10)
+    ap.add_argument("--lawnmower-seeds", type=int, default=3)
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--out", default=os.path.join(ROOT, "build", "suite"))
+    ap.add_argument("--only", default="")
+    ap.add_argument("--doc", default=os.path.join(ROOT, "docs", "suite.md"))
+    ap.add_argument("--figures", default=os.path.join(ROOT, "docs", "figures"))
+    ap.add_argument("--figure-terrains", default="trench,rings,portsmouth")
+    a = ap.parse_args()
+    afm = Afm(os.path.abspath(a.afm))
+    os.makedirs(a.out, exist_ok=True)
+    rows = read_manifest()
+    if a.only:
+        keep = set(a.only.split(","))
+        rows = [r for r in rows if r["name"] in keep]
+    started = time.time()
+
+    tins = {}
+    for r in rows:
+        tins[r["name"]] = build_tin(afm, r, a.out)
+    print("TINs ready after %.0f s" % (time.time() - started), file=sys.stderr)
+
+    jobs = []
+    spacing = {}
+    for r in rows:
+        name = r["name"]
+        msn = os.path.join(SUITE, r["mission"])
+        v = mission_values(msn)
+        area = (v["north_lim"] - v["south_lim"]) * (v["east_lim"] - v["west_lim"])
+        s0 = area / (v["speed"] * v["time"] * TURN_MARGIN)
+        spacing[name] = s0
+        base = os.path.join(a.out, "runs", name)
+        os.makedirs(base, exist_ok=True)
+        for factor in (1.0,) + OTHER_SPACINGS:
+            path = os.path.join(base, "lawnmower_x%g.msn" % factor)
+            with open(path, "w") as f:
+                f.write(lawnmower_mission(msn, s0 * factor))
+        for seed in range(1, a.seeds + 1):
+            common = {"tin": tins[name], "seed": seed, "terrain": name}
+            jobs.append(dict(common, key=(name, "tf"), mission=msn, dir=os.path.join(base, "tf_%d" % seed),
+                             contour_from="edgels"))
+            jobs.append(dict(common, key=(name, "tf_cbc"), mission=msn, dir=os.path.join(base, "tf_cbc_%d" % seed),
+                             contour_from="edgels", sets=["trench_finder.contour_tracking=0"]))
+            if seed <= a.lawnmower_seeds:
+                jobs.append(dict(common, key=(name, "lm"), mission=os.path.join(base, "lawnmower_x1.msn"),
+                                 dir=os.path.join(base, "lm_%d" % seed), contour_from="tin"))
+        for factor in OTHER_SPACINGS:
+            jobs.append({"tin": tins[name], "seed": 1, "terrain": name, "key": (name, "lm_x%g" % factor),
+                         "mission": os.path.join(base, "lawnmower_x%g.msn" % factor),
+                         "dir": os.path.join(base, "lm_x%g_1" % factor), "contour_from": "tin"})
+
+    results = {}
+    failures = []
+    with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
+        futures = {pool.submit(run_one, afm, j): j for j in jobs}
+        for k, fut in enumerate(concurrent.futures.as_completed(futures), 1):
+            j = futures[fut]
+            try:
+                res = fut.result()
+            except RuntimeError as e:
+                failures.append(str(e))
+                res = {"key": j["key"], "seed": j["seed"], "error": str(e)}
+            results.setdefault(tuple(res["key"]), []).append(res)
+            if k % 20 == 0:
+                print("%d of %d runs after %.0f s" % (k, len(jobs), time.time() - started), file=sys.stderr)
+    elapsed = time.time() - started
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = usage.ru_utime + usage.ru_stime
+
+    table = []
+    for r in rows:
+        name = r["name"]
+
+        def ok(kind):
+            return [x for x in results.get((name, kind), []) if "completeness" in x]
+
+        tf, cbc, lm = ok("tf"), ok("tf_cbc"), ok("lm")
+        comp = [x["completeness"] for x in tf]
+        best_lm = [x["path_to_target_m"] for kind in ("lm",) + tuple("lm_x%g" % f for f in OTHER_SPACINGS)
+                   for x in ok(kind) if x["path_to_target_m"] is not None and (kind != "lm" or x["seed"] == 1)]
+        table.append({
+            "name": name, "what": r["what"], "level": r["level"],
+            "length": tf[0]["truth_length_m"] if tf else None,
+            "runs": len(tf), "errors": len(results.get((name, "tf"), [])) - len(tf),
+            "tf_median": median(comp), "tf_worst": min(comp) if comp else None,
+            "tf_p95": median_path([x["p95_m"] for x in tf]),  # a run that mapped nothing: infinite
+            "tf_path": median_path([x["path_to_target_m"] for x in tf]),
+            "tf_reached": sum(1 for x in tf if x["path_to_target_m"] is not None),
+            "tf_recall_sensed": median([x["recall_sensed"] for x in tf]),
+            "tf_recall_interp": median([x["recall_interpolated"] for x in tf]),
+            "cbc_median": median([x["completeness"] for x in cbc]),
+            "lm_spacing": spacing[name],
+            "lm_median": median([x["completeness"] for x in lm]),
+            "lm_path": median_path([x["path_to_target_m"] for x in lm]),
+            "lm_best_path": min(best_lm) if best_lm else None,
+        })
+
+    # Figures of three terrains: seed 1 of trench_finder over its truth.
+    figs = []
+    os.makedirs(a.figures, exist_ok=True)
+    for name in a.figure_terrains.split(","):
+        if name not in tins:
+            continue
+        run_dir = os.path.join(a.out, "runs", name, "tf_1")
+        if not os.path.isdir(run_dir):
+            continue
+        png = os.path.join(a.figures, "suite_%s.png" % name)
+        afm("plot", run_dir, "--truth", tins[name], "-o", png)
+        figs.append(name)
+
+    lines = []
+    w = lines.append
+    w("# The terrain suite\n")
+    w("trench_finder on terrains it was never tuned on, judged as a surveyor judges a chart of")
+    w("the zone it was sent to: the isobath it mapped inside the mission's zone against the true")
+    w("isobath inside that zone, at the IHO S-44 order 1a tolerance at the level (5 m + 5 % of")
+    w("the depth). Every terrain is one line of `examples/suite/suite.tsv`: its TIN recipe and one")
+    w("mission (`examples/suite/*.msn`) that gives the zone, the level, the start and the mission")
+    w("time; every trench_finder tuning argument is at its default. %d seeds a terrain; a seed" % a.seeds)
+    w("changes every noise source of the run (the altimeter's range noise of 5 cm in every")
+    w("mission, and the appendix A mission's LBL timing noise on the basin). The whole page is")
+    w("regenerated by the command below (%d runs, %.0f minutes of CPU; %.0f minutes on the shared" % (len(jobs), cpu / 60.0, elapsed / 60.0))
+    w("2-core machine with two runs at a time):\n")
+    w("    scripts/suite.py --seeds %d --lawnmower-seeds %d\n" % (a.seeds, a.lawnmower_seeds))
+    w("Columns: the true isobath's length inside the zone; trench_finder's zone-clipped")
+    w("completeness (median and worst over the seeds) and the median p95 distance of both")
+    w("directions (\"—\" when most runs mapped no line in the zone); the median true path flown when its completeness first reached 0.9 (\"never\"")
+    w("when most seeds did not; how many did in brackets); the same for the surveyor's lawnmower,")
+    w("whose lanes are spaced so that it combs the whole zone in the mission time (spacing in")
+    w("metres; median over %d seeds), its soundings contoured through their TIN, and the shortest" % a.lawnmower_seeds)
+    w("path to 0.9 of any")
+    w("lawnmower tried (%s of that spacing, seed 1); and the median completeness of the" %
+      ", ".join(["1×"] + ["%g×" % f for f in OTHER_SPACINGS]))
+    w("thesis-faithful cell-by-cell follow (`contour_tracking 0`). Path in km.\n")
+    w("| terrain | level (m) | contour in zone (m) | tf median | tf worst | tf p95 (m) | tf path to 0.9 | "
+      "lawnmower spacing (m) | lawnmower median | lawnmower path to 0.9 | best lawnmower path to 0.9 | "
+      "cell-by-cell median |")
+    w("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for t in table:
+        w("| %s (%s) | %s | %s | %s | %s | %s | %s (%d/%d) | %.0f | %s | %s | %s | %s |" % (
+            t["name"], t["what"], t["level"], "—" if t["length"] is None else "%.0f" % t["length"],
+            fmt_share(t["tf_median"]), fmt_share(t["tf_worst"]), fmt_m(t["tf_p95"]), fmt_km(t["tf_path"]),
+            t["tf_reached"], t["runs"], t["lm_spacing"], fmt_share(t["lm_median"]), fmt_km(t["lm_path"]),
+            fmt_km(t["lm_best_path"]), fmt_share(t["cbc_median"])))
+    passing = [t for t in table if t["tf_median"] is not None and t["tf_median"] >= 0.9 and t["tf_worst"] >= 0.8
+               and t["tf_p95"] is not None and t["tf_p95"] <= 5.35]
+    w("")
+    w("The acceptance the mapper is to meet on every terrain (median ≥ 0.90, worst ≥ 0.80, p95 ≤")
+    w("5.35 m, path to 0.9 at most half the best lawnmower's): today %d of %d terrains meet the" %
+      (len(passing), len(table)))
+    w("completeness and p95 part%s.\n" % ((": " + ", ".join(t["name"] for t in passing)) if passing else ""))
+    w("Feature cells, counted apart by where they came from (`afm metrics` `cells_by_source`,")
+    w("medians over the seeds): the cells whose true feature trench_finder sensed with its own")
+    w("pings, and those its contour tracking filled in between crossings.\n")
+    w("| terrain | recall, sensed | recall, interpolated |")
+    w("|---|---|---|")
+    for t in table:
+        w("| %s | %s | %s |" % (t["name"], fmt_share(t["tf_recall_sensed"]), fmt_share(t["tf_recall_interp"])))
+    w("")
+    if any(t["errors"] for t in table) or failures:
+        w("Runs that failed (they count in no figure above):\n")
+        for f in failures:
+            w("    " + f.replace(ROOT + "/", "")[:300])
+        w("")
+    for name in figs:
+        w("![trench_finder, seed 1, on %s](figures/suite_%s.png)\n" % (name, name))
+    w("Each run alone: `afm simulate examples/suite/NAME.msn --terrain TIN --seed S -o RUN`, then")
+    w("`afm metrics RUN --truth TIN` (its `contour` block); a lawnmower's with `--contour-from tin`.")
+    tmp = a.doc + ".part"
+    with open(tmp, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    os.replace(tmp, a.doc)
+    with open(os.path.join(a.out, "suite.json"), "w") as f:
+        runs = [dict(x, curve=None) for xs in results.values() for x in xs]
+        json.dump({"table": table, "runs": runs, "failures": failures, "elapsed_s": elapsed, "cpu_s": cpu}, f, indent=1)
+    print("wrote %s after %.0f s (%d runs, %d failed)" % (a.doc, elapsed, len(jobs), len(failures)), file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()
