@@ -7,4 +7,5 @@ afm_test(afm_analysis_tests
     TruthCellsTest.cpp
     MetricsTest.cpp
     NavCorrectionTest.cpp
+    ZoneContourTest.cpp
   LIBS afm::analysis)
