@@ -8,4 +8,5 @@ afm_module(analysis
     src/RunEvaluation.cpp
     src/RunProducts.cpp
     src/TruthCells.cpp
+    src/TruthCheck.cpp
   PUBLIC_DEPS afm::core afm::geo afm::terrain afm::mapping afm::io afm::mission nlohmann_json::nlohmann_json)

@@ -5,5 +5,6 @@ afm_test(afm_analysis_tests
     ContourReconTest.cpp
     RunProductsTest.cpp
     TruthCellsTest.cpp
+    TruthCheckTest.cpp
     MetricsTest.cpp
   LIBS afm::analysis)

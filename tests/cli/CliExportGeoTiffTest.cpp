@@ -113,19 +113,30 @@ TEST_F(CliExportGeoTiff, EveryRunLayerLandsOnTheRunsGridWithItsValues) {
   ASSERT_GE(known.size(), 20U);
   struct Layer {
     const char* name;
-    const char* band;    // the band description and LAYER item
+    const char* band;    // the LAYER item
     const char* column;  // nullptr: visitation (1 where visited)
+    const char* description;
+    const char* unit;
     GDALDataType type;
     double nodata;
     double unvisited;  // NaN: nodata
   };
   const double nan = std::nan("");
-  for (const Layer& l : {Layer{"feature", "feature", "feature_count", GDT_UInt16, 65535, nan},
-                         Layer{"feature-depth", "feature_depth", "feature_mean_depth_m", GDT_Float32, -9999, nan},
-                         Layer{"visitation", "visitation", nullptr, GDT_UInt16, 65535, 0},
-                         Layer{"count", "count", "visits", GDT_UInt16, 65535, 0},
-                         Layer{"depth", "depth", "mean_depth_m", GDT_Float32, -9999, nan},
-                         Layer{"first-visit", "first_visit", "first_visit_s", GDT_Float32, -9999, nan}}) {
+  // The basin's soundings name no vertical datum.
+  for (const Layer& l :
+       {Layer{"feature", "feature", "feature_count",
+              "feature samples per cell (a count; 0 = visited, not a feature cell)", "", GDT_UInt16, 65535, nan},
+        Layer{"feature-depth", "feature_depth", "feature_mean_depth_m",
+              "mean depth of the feature samples per cell below the survey's datum, metres, positive down", "metre",
+              GDT_Float32, -9999, nan},
+        Layer{"visitation", "visitation", nullptr, "visited cells (1 = visited, 0 = not visited)", "", GDT_UInt16,
+              65535, 0},
+        Layer{"count", "count", "visits", "pings per cell (a count)", "", GDT_UInt16, 65535, 0},
+        Layer{"depth", "depth", "mean_depth_m",
+              "mean filtered bottom depth per cell below the survey's datum, metres, positive down", "metre",
+              GDT_Float32, -9999, nan},
+        Layer{"first-visit", "first_visit", "first_visit_s", "time of the first visit, seconds since launch", "s",
+              GDT_Float32, -9999, nan}}) {
     const std::string out = std::string(l.name) + ".tif";
     const auto r = runAfm(dir_, l.name, "export-geotiff run --layer " + std::string(l.name) + " -o " + out, dir_);
     ASSERT_EQ(r.code, 0) << l.name << ": " << r.err;
@@ -153,7 +164,8 @@ TEST_F(CliExportGeoTiff, EveryRunLayerLandsOnTheRunsGridWithItsValues) {
     const char* predictor = ds->GetMetadataItem("PREDICTOR", "IMAGE_STRUCTURE");
     EXPECT_STREQ(predictor, l.type == GDT_Float32 ? "3" : "2") << l.name;
     EXPECT_STREQ(ds->GetMetadataItem("LAYER"), l.band) << l.name;
-    EXPECT_STREQ(band->GetDescription(), l.band) << l.name;
+    EXPECT_STREQ(band->GetDescription(), l.description) << l.name;
+    EXPECT_STREQ(band->GetUnitType(), l.unit) << l.name;
     EXPECT_STREQ(ds->GetMetadataItem("AFM_MISSION_HASH"), summary_["mission"]["hash"].get<std::string>().c_str());
     EXPECT_STREQ(ds->GetMetadataItem("AFM_LEVEL_M"), "7");
     EXPECT_STREQ(ds->GetMetadataItem("AFM_CELL_SIZE_M"), "10");
@@ -226,6 +238,8 @@ TEST_F(CliExportGeoTiff, ATinIsRasterisedAtPixelCentresOnItsCellGrid) {
   EXPECT_EQ(ds->GetRasterBand(1)->GetNoDataValue(&has), -9999.0);
   EXPECT_TRUE(has);
   EXPECT_STREQ(ds->GetMetadataItem("LAYER"), "depth");
+  EXPECT_STREQ(ds->GetRasterBand(1)->GetDescription(), "depth of the TIN below the survey's datum, metres, positive down");
+  EXPECT_STREQ(ds->GetRasterBand(1)->GetUnitType(), "metre");
   EXPECT_STREQ(ds->GetMetadataItem("AFM_CELL_SIZE_M"), "5");
   std::array<double, 6> gt{};
   ASSERT_EQ(ds->GetGeoTransform(gt.data()), CE_None);
@@ -311,6 +325,71 @@ TEST_F(CliExportGeoTiff, BadInputsGiveOneLineAndNoFile) {
   r = exportExpectingFailure("missing", "missing.afmtin --cell-size-m 5 -o x.tif", 3);
   EXPECT_EQ(r.errLines().at(0), "afm export-geotiff: error: cannot open 'missing.afmtin': no such file");
   (void)exportExpectingFailure("nodir", "basin.afmtin --cell-size-m 5 -o no/such/dir/x.tif", 3);
+}
+
+
+// The Portsmouth BAG is UTM 19N + MLLW depth: the TIN, its contours, its GeoTIFF and a run
+// over it keep the vertical datum; the horizontal work still happens in UTM 19N.
+TEST_F(CliExportGeoTiff, ABagKeepsItsVerticalDatumThroughTinContoursGeoTiffAndRuns) {
+  const std::string bag = shellQuote((dataDir() / "portsmouth_harbor_sh2007" / "sh2007.bag").string());
+  auto r = runAfm(dir_, "bag", "import " + bag + " --max-edge-m 1.5 -o bag.afmtin", dir_);
+  ASSERT_EQ(r.code, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["crs"]["vertical"], "MLLW depth");
+  const terrain::Tin tin = terrain::readTin(dir_ / "bag.afmtin");
+  EXPECT_EQ(tin.frame.crs.verticalName(), "MLLW depth");
+  EXPECT_EQ(tin.frame.crs.horizontal().authorityCode(), "EPSG:32619");
+  EXPECT_NE(tin.frame.crs.wkt().find("COMPOUNDCRS["), std::string::npos);
+
+  r = runAfm(dir_, "baginfo", "info bag.afmtin", dir_);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("MLLW"), std::string::npos) << r.out;
+
+  // The GeoTIFF: compound CRS read back by GDAL, band unit and description.
+  r = runAfm(dir_, "bagtif", "export-geotiff bag.afmtin --cell-size-m 10 -o bag.tif", dir_);
+  ASSERT_EQ(r.code, 0) << r.err;
+  {
+    Dataset ds = openRaster(dir_ / "bag.tif");
+    ASSERT_TRUE(ds);
+    const OGRSpatialReference* srs = ds->GetSpatialRef();
+    ASSERT_NE(srs, nullptr);
+    EXPECT_TRUE(srs->IsCompound());
+    EXPECT_TRUE(srs->IsProjected());
+    ASSERT_NE(srs->GetAuthorityCode("PROJCS"), nullptr);
+    EXPECT_STREQ(srs->GetAuthorityCode("PROJCS"), "32619");
+    char* wkt = nullptr;
+    srs->exportToWkt(&wkt);
+    EXPECT_NE(std::string(wkt).find("MLLW"), std::string::npos) << wkt;
+    CPLFree(wkt);
+    EXPECT_STREQ(ds->GetRasterBand(1)->GetUnitType(), "metre");
+    EXPECT_STREQ(ds->GetRasterBand(1)->GetDescription(), "depth of the TIN, metres, positive down, below MLLW");
+  }
+
+  // The contours carry the compound CRS too.
+  r = runAfm(dir_, "bagiso", "contour bag.afmtin --levels 12 -o bagiso.gpkg", dir_);
+  ASSERT_EQ(r.code, 0) << r.err;
+  {
+    GDALAllRegister();
+    std::unique_ptr<GDALDataset> ds(
+        GDALDataset::Open((dir_ / "bagiso.gpkg").c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY));
+    ASSERT_TRUE(ds);
+    const OGRSpatialReference* srs = ds->GetLayer(0)->GetSpatialRef();
+    ASSERT_NE(srs, nullptr);
+    EXPECT_TRUE(srs->IsCompound());
+    EXPECT_STREQ(srs->GetAuthorityCode("PROJCS"), "32619");
+  }
+
+  // A short run over it: the run's frame and its maps keep the datum.
+  writeText(dir_ / "bag.msn",
+            "P_state: one\nsensor: real_x(m) 0\nsensor: real_y(m) 0\nsensor: real_u(m/s) 1.0\n"
+            "behavior: mission_timer 1\nb_arg: time(s) 60\n"
+            "behavior: setpoint 2\nb_arg: depth(m) 1.5\nb_arg: speed(m/s) 1.0\n");
+  r = runAfm(dir_, "bagsim", "simulate bag.msn --terrain bag.afmtin -o bagrun", dir_);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto summary = nlohmann::json::parse(slurp(dir_ / "bagrun" / "summary.json"));
+  EXPECT_NE(summary["frame"]["crs_wkt"].get<std::string>().find("MLLW"), std::string::npos);
+  r = runAfm(dir_, "bagmet", "metrics bagrun --truth bag.afmtin --level 12", dir_);
+  EXPECT_NE(r.code, 2) << r.err;  // the run's own TIN is not refused
 }
 
 }  // namespace

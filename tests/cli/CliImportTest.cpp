@@ -320,5 +320,36 @@ TEST(CliImport, BostonChartWithRepeatedClipAndExcludeBeforeTheInput) {
   EXPECT_EQ(nlohmann::json::parse(info.out).at("masked_triangles"), report.at("masked_triangles"));
 }
 
+
+TEST(CliImport, SourceSrsOverridesTheFilesOwnCrsWithAWarningAndAnUnknownOneIsRefused) {
+  CliDirs d;
+  const std::string basin = shellQuote(kBasin.string());  // names EPSG:32619 on a '# crs:' line
+  // An unknown CRS is refused even though the file names its own.
+  auto r = d.run("unknown", "import " + basin + " --s-srs EPSG:999999 -o out/u.afmtin");
+  EXPECT_EQ(r.code, 5) << r.err;
+  ASSERT_EQ(r.errLines().size(), 1U) << r.err;
+  EXPECT_EQ(r.errLines()[0],
+            "afm import: error: --s-srs 'EPSG:999999' is not a known coordinate reference system; give e.g. "
+            "'EPSG:32619', a WKT string or a PROJ string");
+  EXPECT_FALSE(std::filesystem::exists(d.out / "u.afmtin"));
+  // Another CRS overrides the file's, as GDAL's -s_srs does, and says so on stderr.
+  r = d.run("other", "import " + basin + " --s-srs EPSG:32615 -o out/o.afmtin");
+  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_EQ(r.errLines().size(), 1U) << r.err;
+  EXPECT_EQ(r.errLines()[0], "afm import: warning: " + kBasin.string() +
+                                 " names its own CRS WGS 84 / UTM zone 19N, but --s-srs 'EPSG:32615' (WGS 84 / UTM "
+                                 "zone 15N) overrides it");
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["crs"]["code"], "EPSG:32615");
+  EXPECT_EQ(j["inputs"][0]["crs_in_file"]["name"], "WGS 84 / UTM zone 19N");
+  EXPECT_EQ(j["warnings"].size(), 1U);
+  // The file's own CRS given again: no warning, the same TIN as without --s-srs.
+  r = d.run("same", "import " + basin + " --s-srs EPSG:32619 -o out/s.afmtin");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  d.importBasin("plain.afmtin");
+  EXPECT_TRUE(slurp(d.out / "s.afmtin") == slurp(d.out / "plain.afmtin"));
+}
+
 }  // namespace
 }  // namespace afm::test

@@ -39,8 +39,9 @@ TEST_P(CliRealData, IsobathsOpenWithTheRightCrsAtTheRightPlace) {
   ASSERT_GT(layer->GetFeatureCount(), 0);
   const OGRSpatialReference* srs = layer->GetSpatialRef();
   ASSERT_NE(srs, nullptr);
-  ASSERT_NE(srs->GetAuthorityCode(nullptr), nullptr);
-  EXPECT_EQ(std::atoi(srs->GetAuthorityCode(nullptr)), p.epsg);
+  // The horizontal CRS (the Portsmouth BAG's is compound with its vertical datum, MLLW depth).
+  ASSERT_NE(srs->GetAuthorityCode("PROJCS"), nullptr);
+  EXPECT_EQ(std::atoi(srs->GetAuthorityCode("PROJCS")), p.epsg);
 
   // The centre of the isobaths' extent, in latitude and longitude, is at the survey.
   OGREnvelope env;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "CliTestUtil.hpp"
 
@@ -407,6 +408,162 @@ TEST_F(CliVector, ExportVectorAsGeoJsonAndKml) {
       "evx", "export-vector run_tf -o run.txt", 2, "run.txt",
       "afm export-vector: error: cannot write vector file 'run.txt': the extension '.txt' is not supported; use "
       ".gpkg, .geojson or .kml");
+}
+
+//! One expected attribute: a number (NaN: null) or a text.
+struct Expected {
+  bool isText = false;
+  double number = 0;
+  std::string text;
+};
+using ExpectedFeature = std::map<std::string, Expected>;
+
+Expected num(const std::string& csvField) {
+  return {false, csvField.empty() ? std::nan("") : std::stod(csvField), {}};
+}
+Expected num(double v) {
+  return {false, v, {}};
+}
+Expected txt(const std::string& v) {
+  return {true, 0, v};
+}
+
+//! Every attribute of every feature of `layer` (of a GeoJSON merge: those whose `layer` field
+//! names it) against `expected`, in order.
+void expectAttributes(OGRLayer* ogr, const std::string& layer, bool merged,
+                      const std::vector<ExpectedFeature>& expected, const std::string& format) {
+  ASSERT_NE(ogr, nullptr) << format << " " << layer;
+  std::size_t k = 0;
+  ogr->ResetReading();
+  for (auto& f : *ogr) {
+    if (merged && std::string(f->GetFieldAsString("layer")) != layer) continue;
+    ASSERT_LT(k, expected.size()) << format << " " << layer << ": more features than the run's files give";
+    for (const auto& [name, want] : expected[k]) {
+      const int idx = f->GetFieldIndex(name.c_str());
+      ASSERT_GE(idx, 0) << format << " " << layer << " has no field " << name;
+      const std::string where = format + " " + layer + " feature " + std::to_string(k) + " field " + name;
+      if (want.isText) {
+        EXPECT_EQ(std::string(f->GetFieldAsString(idx)), want.text) << where;
+      } else if (std::isnan(want.number)) {
+        EXPECT_FALSE(f->IsFieldSetAndNotNull(idx)) << where;
+      } else {
+        ASSERT_TRUE(f->IsFieldSetAndNotNull(idx)) << where;
+        EXPECT_NEAR(f->GetFieldAsDouble(idx), want.number, 1e-9 * std::max(1.0, std::abs(want.number))) << where;
+      }
+    }
+    ++k;
+  }
+  EXPECT_EQ(k, expected.size()) << format << " " << layer;
+}
+
+TEST_F(CliVector, ExportVectorRoundTripsEveryAttributeInKmlGeoPackageAndGeoJson) {
+  // What each layer must hold, from the run's CSV files.
+  std::map<std::string, std::vector<ExpectedFeature>> want;
+  const auto track = readCsv(dir_ / "run_tf" / "track.csv");
+  const auto ct = col(track[0], "t");
+  const ExpectedFeature span = {{"start_t", num(track[1][ct])}, {"end_t", num(track.back()[ct])}};
+  want["track_true"] = {span};
+  want["track_nav"] = {span};
+  const auto pings = readCsv(dir_ / "run_tf" / "pings.csv");
+  {
+    const auto& h = pings[0];
+    const auto t = col(h, "t"), st = col(h, "status"), fd = col(h, "filtered_depth_m"), bd = col(h, "bottom_depth_m"),
+               n = col(h, "north"), e = col(h, "east"), nn = col(h, "nav_north"), ne = col(h, "nav_east");
+    // The edgels: crossings of 7 m between consecutive valid pings at most 30 m apart.
+    bool have = false;
+    double pt = 0, pn = 0, pe = 0, pd = 0;
+    for (std::size_t i = 1; i < pings.size(); ++i) {
+      const auto& r = pings[i];
+      if (r[nn].empty() || r[ne].empty()) continue;
+      want["pings"].push_back({{"t", num(r[t])},
+                               {"status", txt(r[st])},
+                               {"filtered_depth_m", num(r[fd])},
+                               {"bottom_depth_m", num(r[bd])},
+                               {"true_x", num(originX_ + std::stod(r[e]))},
+                               {"true_y", num(originY_ + std::stod(r[n]))}});
+      if (r[st] != "valid" || r[fd].empty()) continue;
+      const double ti = std::stod(r[t]), ni = std::stod(r[nn]), ei = std::stod(r[ne]), di = std::stod(r[fd]);
+      if (have && (pd >= 7.0) != (di >= 7.0) && std::hypot(ni - pn, ei - pe) <= 30.0) {
+        const double f = (7.0 - pd) / (di - pd);
+        want["edgels"].push_back(
+            {{"t", num(pt + f * (ti - pt))}, {"level", num(7.0)}, {"deepening", num(di >= 7.0 ? 1.0 : 0.0)}});
+      }
+      have = true;
+      pt = ti;
+      pn = ni;
+      pe = ei;
+      pd = di;
+    }
+  }
+  const auto fixes = readCsv(dir_ / "run_tf" / "fixes.csv");
+  for (std::size_t i = 1; i < fixes.size(); ++i) {
+    const auto& h = fixes[0];
+    const auto& r = fixes[i];
+    if (r[col(h, "north")].empty() || r[col(h, "east")].empty()) continue;
+    want["fixes"].push_back({{"t", num(r[col(h, "t")])},
+                             {"kind", txt(r[col(h, "kind")])},
+                             {"status", txt(r[col(h, "status")])},
+                             {"error_m", num(r[col(h, "error_m")])}});
+  }
+  want["zone"] = {{{"source", txt("mission.msn trench_finder limits")}}};
+  ASSERT_GT(want["pings"].size(), 1000U);
+  ASSERT_GT(want["edgels"].size(), 2U);
+  ASSERT_GT(want["fixes"].size(), 0U);
+
+  for (const std::string ext : {"kml", "gpkg", "geojson"}) {
+    const std::string out = "rt." + ext;
+    const auto r = runAfm(dir_, "rt" + ext, "export-vector run_tf --pings -o " + out, dir_);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto ds = openVector(dir_ / out);
+    ASSERT_NE(ds, nullptr) << out;
+    for (const auto& [layer, features] : want) {
+      const bool merged = ext == "geojson";
+      expectAttributes(merged ? ds->GetLayer(0) : ds->GetLayerByName(layer.c_str()), layer, merged, features, ext);
+    }
+  }
+}
+
+TEST_F(CliVector, ExportVectorStylesEachKmlLayerApartAndLeavesThePingsOutByDefault) {
+  auto r = runAfm(dir_, "sty", "export-vector run_tf -o styled.kml", dir_);
+  ASSERT_EQ(r.code, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(j["layers"].contains("pings"));
+  EXPECT_NE(j["omitted"]["pings"].get<std::string>().find("--pings"), std::string::npos);
+  const std::string kml = slurp(dir_ / "styled.kml");
+  // One shared style per layer, each different, and every placemark of a layer refers to its own.
+  std::set<std::string> looks;
+  for (const std::string layer : {"track_true", "track_nav", "edgels", "fixes", "zone"}) {
+    const std::string open = "<Style id=\"" + layer + "\">";
+    const auto at = kml.find(open);
+    ASSERT_NE(at, std::string::npos) << layer;
+    const auto end = kml.find("</Style>", at);
+    ASSERT_NE(end, std::string::npos) << layer;
+    looks.insert(kml.substr(at + open.size(), end - at - open.size()));
+    EXPECT_NE(kml.find("<styleUrl>#" + layer + "</styleUrl>"), std::string::npos) << layer;
+  }
+  EXPECT_EQ(looks.size(), 5U) << "two layers look the same";
+  // The true track black, the navigated one orange (KML colours are aabbggrr).
+  const auto block = [&](const std::string& layer) {
+    const auto at = kml.find("<Style id=\"" + layer + "\">");
+    return kml.substr(at, kml.find("</Style>", at) - at);
+  };
+  EXPECT_NE(block("track_true").find("<color>ff000000</color>"), std::string::npos) << block("track_true");
+  EXPECT_NE(block("track_nav").find("<color>ff0066ff</color>"), std::string::npos) << block("track_nav");
+  EXPECT_NE(block("zone").find("<PolyStyle>"), std::string::npos) << block("zone");
+  EXPECT_EQ(kml.find("<name>pings</name>"), std::string::npos);
+
+  // With --pings the file holds a placemark a ping, as large again as the rest many times over.
+  r = runAfm(dir_, "styp", "export-vector run_tf --pings -o withpings.kml", dir_);
+  ASSERT_EQ(r.code, 0) << r.err;
+  j = nlohmann::json::parse(r.out);
+  EXPECT_GT(j["layers"]["pings"].get<std::size_t>(), 1000U);
+  EXPECT_GT(fs::file_size(dir_ / "withpings.kml"), 5 * fs::file_size(dir_ / "styled.kml"));
+  // Other formats keep the pings unless told otherwise.
+  r = runAfm(dir_, "nop", "export-vector run_tf --no-pings -o nopings.gpkg", dir_);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto ds = openVector(dir_ / "nopings.gpkg");
+  ASSERT_NE(ds, nullptr);
+  EXPECT_EQ(ds->GetLayerByName("pings"), nullptr);
 }
 
 }  // namespace

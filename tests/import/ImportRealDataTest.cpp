@@ -133,8 +133,11 @@ TEST(ImportRealData, PortsmouthBagDepthsCrsAndBounds) {
   auto result = importTin(optionsFor(bag, nullptr));
   const auto& report = result.report;
   expectValidTin(result.tin, bag.string());
-  EXPECT_EQ(report.at("crs").at("code"), "EPSG:32619");
-  EXPECT_EQ(result.tin.frame.crs.authorityCode(), "EPSG:32619");
+  // UTM 19N with the BAG's vertical datum: the TIN's CRS is compound, its horizontal part EPSG:32619.
+  EXPECT_EQ(result.tin.frame.crs.horizontal().authorityCode(), "EPSG:32619");
+  EXPECT_EQ(result.tin.frame.crs.verticalName(), "MLLW depth");
+  EXPECT_EQ(report.at("crs").at("vertical"), "MLLW depth");
+  EXPECT_NE(result.tin.frame.crs.wkt().find("COMPOUNDCRS["), std::string::npos);
   EXPECT_TRUE(result.tin.frame.crs.isProjected());
   EXPECT_EQ(report.at("inputs")[0].at("driver"), "BAG");
   EXPECT_EQ(report.at("inputs")[0].at("z_positive"), "up");

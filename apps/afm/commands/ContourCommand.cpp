@@ -75,7 +75,7 @@ int ContourCommand::runDirectory() {
   options.maxGapM = maxGapM_;
   const auto run = io::openRunDirectory(input_);
   const auto contour = analysis::reconstructRunContour(run, options);
-  analysis::writeRunContour(output_, run.frame, contour);
+  analysis::writeRunContour(output_, run, contour);
   nlohmann::json report = analysis::describeRunContour(contour);
   report["afm_version"] = afm::version();
   report["input"] = input_;

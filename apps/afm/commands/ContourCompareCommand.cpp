@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "afm/analysis/ContourCompare.hpp"
+#include "afm/analysis/TruthCheck.hpp"
 #include "afm/core/AtomicFile.hpp"
 #include "afm/core/Error.hpp"
 
@@ -24,6 +25,8 @@ void ContourCompareCommand::setup(CLI::App& app) {
   app.add_option("--densify-m", densifyM_, "Longest piece between sample points (m), default 1")
       ->check(CLI::PositiveNumber);
   app.add_option("--method", method_, "The recon's method to compare when it holds several (default edgels)");
+  app.add_flag("--allow-other-truth", allowOtherTruth_,
+               "Only warn when --truth is not the TIN the run was simulated over (hash, CRS or origin differ)");
   app.add_option("-o,--output", output_, "Also write the JSON report to this file");
 }
 
@@ -38,7 +41,12 @@ int ContourCompareCommand::run() {
   o.method = method_;
   o.maxP95M = maxP95M_;
   o.minCompleteness = minCompleteness_;
+  std::string warning;
+  warning = analysis::refuseOtherTruth(analysis::reconTruthMismatch(recon_, truth_), truth_,
+                                       "of the recon '" + recon_ + "'", allowOtherTruth_);
+  if (!warning.empty()) std::cerr << "afm contour-compare: warning: " << warning << "\n";
   auto outcome = analysis::compareContourFiles(o);
+  if (!warning.empty()) outcome.report["warnings"].push_back(warning);
   if (!output_.empty()) outcome.report["output"] = output_;
   const std::string text = outcome.report.dump(2) + "\n";
   if (!output_.empty()) writeFileAtomically(output_, text);

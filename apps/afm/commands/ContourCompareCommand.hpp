@@ -18,6 +18,7 @@ class ContourCompareCommand final : public Command {
  private:
   std::string recon_;
   std::string truth_;
+  bool allowOtherTruth_ = false;
   std::string output_;
   std::optional<double> level_;
   std::optional<double> toleranceM_;

@@ -78,6 +78,8 @@ int ExportGeoTiffCommand::run() {
     grid = mapping::GridSpec{d.southM, d.westM, d.cellM, d.rows, d.cols};
     values = std::move(d.depths);
     meta.layerName = "depth";
+    meta.description = io::depthBandDescription("depth of the TIN", frame.crs);
+    meta.unit = "metre";
     meta.type = io::RasterType::Float32;
     meta.nodata = -9999;
     meta.tags = {{"AFM_VERSION", afm::version()},

@@ -10,6 +10,8 @@ void ExportVectorCommand::setup(CLI::App& app) {
   app.add_option("input", input_, "A run directory written by afm simulate")->required();
   app.add_option("-o,--output", output_, "The file to write: .gpkg, .geojson or .kml")->required();
   app.add_option("--level", level_, "Depth of the edgels (m); default: the run's feature level");
+  auto* pings = app.add_flag("--pings", pings_, "Write the pings layer (default: yes, except to a .kml)");
+  app.add_flag("--no-pings", noPings_, "Leave the pings layer out")->excludes(pings);
   addJsonOption(app);
 }
 
@@ -22,7 +24,11 @@ int ExportVectorCommand::run() {
   report["output"] = output_;
   report["crs"] = {{"name", run.frame.crs.name()}};
   if (!run.frame.crs.authorityCode().empty()) report["crs"]["code"] = run.frame.crs.authorityCode();
-  const auto layers = analysis::runVectorLayers(run, level_, report);
+  const auto layers = analysis::runVectorLayers(run, output_,
+                                                {level_, pings_     ? std::optional<bool>(true)
+                                                         : noPings_ ? std::optional<bool>(false)
+                                                                    : std::nullopt},
+                                                report);
   geo::writeVectorLayers(output_, run.frame.crs, layers, "run");
   emit(report);
   return 0;

@@ -19,6 +19,8 @@ class ExportVectorCommand final : public Command {
   std::string input_;
   std::string output_;
   std::optional<double> level_;
+  bool pings_ = false;
+  bool noPings_ = false;
 };
 
 }  // namespace afm::cli

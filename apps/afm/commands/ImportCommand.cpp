@@ -1,5 +1,7 @@
 #include "ImportCommand.hpp"
 
+#include <iostream>
+
 #include "afm/core/Error.hpp"
 #include "afm/core/Numbers.hpp"
 #include "afm/terrain/TinFile.hpp"
@@ -14,7 +16,8 @@ void ImportCommand::setup(CLI::App& app) {
   app.add_flag("--skip-bad-lines", options_.skipBadLines, "Text inputs: skip and count malformed lines");
   app.add_option("--z-positive", zPositive_, "up: values are elevations (depth = -z); down: depths; auto: up for BAG")
       ->check(CLI::IsMember({"auto", "up", "down"}));
-  app.add_option("--s-srs", options_.sourceSrs, "CRS of inputs that carry none (e.g. EPSG:32619)");
+  app.add_option("--s-srs", options_.sourceSrs,
+                 "CRS of the inputs (e.g. EPSG:32619); overrides, with a warning, a CRS a file names itself");
   app.add_option("--t-srs", options_.targetSrs, "Projected working CRS (default: the input's, or its UTM zone)");
   app.add_option("--band", options_.band, "Raster band to read (1-based)")->check(CLI::PositiveNumber);
   app.add_option("--layer", options_.layers, "Vector layers to read (default: every layer with depths)")
@@ -44,6 +47,10 @@ int ImportCommand::run() {
     options_.origin = std::make_pair(*x, *y);
   }
   auto result = terrain::importTin(options_);
+  if (result.report.contains("warnings")) {
+    for (const auto& w : result.report["warnings"])
+      std::cerr << "afm import: warning: " << w.get<std::string>() << "\n";
+  }
   terrain::writeTin(output_, result.tin);
   result.report["output"] = output_;
   emit(result.report);

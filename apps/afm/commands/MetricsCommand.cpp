@@ -1,6 +1,9 @@
 #include "MetricsCommand.hpp"
 
+#include <iostream>
+
 #include "afm/analysis/RunEvaluation.hpp"
+#include "afm/analysis/TruthCheck.hpp"
 #include "afm/core/Error.hpp"
 #include "afm/core/Numbers.hpp"
 #include "afm/io/RunDirectory.hpp"
@@ -20,6 +23,8 @@ void MetricsCommand::setup(CLI::App& app) {
   app.add_option("--follow-mode", follow_, "For a run without maps: contour, region or region_outside")
       ->capture_default_str();
   app.add_option("--baseline", baseline_, "A baseline run (a lawnmower) judged the same way, to compare with");
+  app.add_flag("--allow-other-truth", allowOtherTruth_,
+               "Only warn when --truth is not the TIN the run was simulated over (hash, CRS or origin differ)");
   app.add_flag("--hits", withHits_, "Keep the feature-hits curves (hits, hits_path_m) in the report");
   addJsonOption(app);
 }
@@ -36,13 +41,26 @@ int MetricsCommand::run() {
   nlohmann::json report;
   report["run"] = runDir_;
   report["truth"] = truth_;
+  auto checkTruth = [&](const io::RunDirectory& r, const std::string& name) {
+    const std::string w =
+        analysis::refuseOtherTruth(analysis::truthMismatch(r, truth_, truth.tin()), truth_, name, allowOtherTruth_);
+    if (w.empty()) return;
+    std::cerr << "afm metrics: warning: " << w << "\n";
+    report["warnings"].push_back(w);
+  };
+  checkTruth(run, runDir_);
+  std::optional<io::RunDirectory> baseRun;
+  if (!baseline_.empty()) {
+    baseRun = io::openRunDirectory(baseline_);
+    checkTruth(*baseRun, baseline_);
+  }
   nlohmann::json metrics = analysis::evaluateRun(run, truth, o);
   if (!baseline_.empty()) {
     // The baseline is judged at the run's level and cell size.
     analysis::EvaluationOptions ob = o;
     ob.levelM = metrics["level_m"].get<double>();
     ob.cellM = metrics["cell_size_m"].get<double>();
-    nlohmann::json base = analysis::evaluateRun(io::openRunDirectory(baseline_), truth, ob);
+    nlohmann::json base = analysis::evaluateRun(*baseRun, truth, ob);
     report["versus_baseline"] = analysis::compareWithBaseline(metrics, base);
     if (!withHits_) {
       base.erase("hits");

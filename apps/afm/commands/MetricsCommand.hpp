@@ -18,6 +18,7 @@ class MetricsCommand final : public Command {
  private:
   std::string runDir_, truth_, baseline_, detectType_ = "contour", follow_ = "contour";
   std::optional<double> level_;
+  bool allowOtherTruth_ = false;
   double cellM_ = 10;
   bool withHits_ = false;
 };

@@ -1,8 +1,10 @@
 #include "PlotCommand.hpp"
 
 #include <filesystem>
+#include <iostream>
 #include <optional>
 
+#include "afm/analysis/TruthCheck.hpp"
 #include "afm/core/Error.hpp"
 #include "afm/core/Version.hpp"
 #include "afm/io/RunDirectory.hpp"
@@ -15,6 +17,8 @@ void PlotCommand::setup(CLI::App& app) {
   app.add_option("input", input_, "A run directory (afm simulate -o)")->required();
   app.add_option("-o,--output", output_, "The figure to write: .png, .svg or .pdf")->required();
   app.add_option("--truth", truth_, "The TIN the run flew over (.afmtin), for the isobaths");
+  app.add_flag("--allow-other-truth", allowOtherTruth_,
+               "Only warn when --truth is not the TIN the run was simulated over (hash, CRS or origin differ)");
   app.add_option("--kind", kind_, "track, maps, hits, nav-error or all (default all, four panels)");
   levelOption_ =
       app.add_option("--level", level_, "The isobath drawn in colour (m); default the run's detect threshold");
@@ -35,11 +39,16 @@ int PlotCommand::run() {
   }
   const io::RunDirectory run = io::openRunDirectory(input_);
   std::optional<terrain::Tin> truth;
+  std::string warning;
   if (!truth_.empty()) {
     truth = terrain::readTin(truth_);
     opts.truth = &*truth;
+    warning =
+        analysis::refuseOtherTruth(analysis::truthMismatch(run, truth_, *truth), truth_, input_, allowOtherTruth_);
+    if (!warning.empty()) std::cerr << "afm plot: warning: " << warning << "\n";
   }
   nlohmann::json report;
+  if (!warning.empty()) report["warnings"].push_back(warning);
   report["afm_version"] = afm::version();
   report["input"] = input_;
   report["output"] = output_;

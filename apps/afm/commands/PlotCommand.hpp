@@ -19,6 +19,7 @@ class PlotCommand final : public Command {
   std::string input_;
   std::string output_;
   std::string truth_;
+  bool allowOtherTruth_ = false;
   std::string kind_ = "all";
   double level_ = 0;
   CLI::Option* levelOption_ = nullptr;

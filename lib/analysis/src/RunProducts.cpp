@@ -1,5 +1,7 @@
 #include "afm/analysis/RunProducts.hpp"
 
+#include "afm/analysis/TruthCheck.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -156,7 +158,8 @@ RunContour reconstructRunContour(const io::RunDirectory& run, const RunContourOp
   return rc;
 }
 
-void writeRunContour(const fs::path& path, const geo::LocalFrame& frame, const RunContour& contour) {
+void writeRunContour(const fs::path& path, const io::RunDirectory& run, const RunContour& contour) {
+  const geo::LocalFrame& frame = run.frame;
   const std::vector<geo::FieldDef> fields = {{"level", geo::FieldDef::Type::Real},
                                              {"method", geo::FieldDef::Type::String},
                                              {"length_m", geo::FieldDef::Type::Real},
@@ -177,7 +180,13 @@ void writeRunContour(const fs::path& path, const geo::LocalFrame& frame, const R
   };
   add(contour.edgelLines, "edgels");
   add(contour.gridLines, "grid");
-  geo::writeLineLayer(path, frame.crs, "isobaths", fields, features);
+  std::string description;
+  const auto& s = run.summary;
+  if (s.contains("terrain") && s["terrain"].is_object() && s["terrain"].contains("hash") &&
+      s["terrain"]["hash"].is_string()) {
+    description = describeRunTerrain(run.dir.string(), s["terrain"]["hash"].get<std::string>());
+  }
+  geo::writeLineLayer(path, frame.crs, "isobaths", fields, features, description);
 }
 
 nlohmann::json describeRunContour(const RunContour& c) {
@@ -223,8 +232,21 @@ std::optional<RunZone> runZone(const io::RunDirectory& run) {
   return std::nullopt;
 }
 
-std::vector<geo::VectorLayer> runVectorLayers(const io::RunDirectory& run, std::optional<double> levelM,
-                                              nlohmann::json& report) {
+namespace {
+
+// The layers' looks in KML (OGR style strings; colours #RRGGBBAA): the truth in black, what the
+// vehicle believed in orange, the zone as a blue outline over a faint fill, points as small dots.
+constexpr const char* kDot = "http://maps.google.com/mapfiles/kml/shapes/shaded_dot.png";
+std::string pointStyle(const char* colour, double scale) {
+  return std::string("SYMBOL(id:\"") + kDot + "\",c:" + colour + ",s:" + formatDouble(scale) + ")";
+}
+
+}  // namespace
+
+std::vector<geo::VectorLayer> runVectorLayers(const io::RunDirectory& run, const fs::path& output,
+                                              const RunVectorOptions& options, nlohmann::json& report) {
+  const std::optional<double>& levelM = options.levelM;
+  const bool withPings = options.pings.value_or(geo::multiLayerDriverFor(output).find("KML") == std::string::npos);
   using geo::FieldDef;
   using Geometry = geo::VectorLayer::Geometry;
   const auto& fr = run.frame;
@@ -241,6 +263,7 @@ std::vector<geo::VectorLayer> runVectorLayers(const io::RunDirectory& run, std::
       l.name = name;
       l.geometry = Geometry::LineString;
       l.fields = {{"start_t", FieldDef::Type::Real}, {"end_t", FieldDef::Type::Real}};
+      l.style = std::string(name) == "track_true" ? "PEN(c:#000000FF,w:2px)" : "PEN(c:#FF6600FF,w:2px)";
       geo::Feature f;
       const auto& n = track.numbers(nn);
       const auto& e = track.numbers(ee);
@@ -258,11 +281,14 @@ std::vector<geo::VectorLayer> runVectorLayers(const io::RunDirectory& run, std::
     }
   }
 
-  const auto pings = run.pings();
-  {
+  if (!withPings) {
+    omitted["pings"] = "a KML file leaves the pings out (a placemark each); give --pings to include them";
+  } else {
+    const auto pings = run.pings();
     geo::VectorLayer l;
     l.name = "pings";
     l.geometry = Geometry::Point;
+    l.style = pointStyle("#1E90FFFF", 0.3);
     l.fields = {{"t", FieldDef::Type::Real},
                 {"status", FieldDef::Type::String},
                 {"filtered_depth_m", FieldDef::Type::Real},
@@ -293,6 +319,7 @@ std::vector<geo::VectorLayer> runVectorLayers(const io::RunDirectory& run, std::
     l.name = "edgels";
     l.geometry = Geometry::Point;
     l.fields = {{"t", FieldDef::Type::Real}, {"level", FieldDef::Type::Real}, {"deepening", FieldDef::Type::Integer}};
+    l.style = pointStyle("#FF00FFFF", 0.5);
     const double gap = run.hasMaps() ? 3 * gridForContours(run).cellM : 30.0;
     for (const auto& ed : findEdgels(validPings(run), level->levelM, gap)) {
       geo::Feature f;
@@ -313,6 +340,7 @@ std::vector<geo::VectorLayer> runVectorLayers(const io::RunDirectory& run, std::
     geo::VectorLayer l;
     l.name = "fixes";
     l.geometry = Geometry::Point;
+    l.style = pointStyle("#00C000FF", 0.7);
     l.fields = {{"t", FieldDef::Type::Real},
                 {"kind", FieldDef::Type::String},
                 {"status", FieldDef::Type::String},
@@ -339,6 +367,7 @@ std::vector<geo::VectorLayer> runVectorLayers(const io::RunDirectory& run, std::
     l.name = "zone";
     l.geometry = Geometry::SimplePolygon;
     l.fields = {{"source", FieldDef::Type::String}};
+    l.style = "PEN(c:#0000FFFF,w:3px);BRUSH(fc:#0000FF20)";
     geo::Feature f;
     f.points = {{fr.toX(z->west), fr.toY(z->south)},
                 {fr.toX(z->east), fr.toY(z->south)},

@@ -1,6 +1,7 @@
 #include "afm/geo/Crs.hpp"
 
 #include <proj.h>
+#include <proj_experimental.h>
 
 #include <algorithm>
 #include <cmath>
@@ -146,6 +147,23 @@ Crs Crs::horizontal() const {
   return fromPj(h.get(), "the horizontal CRS");
 }
 
+Crs Crs::withVerticalOf(const Crs& source) const {
+  if (empty() || source.verticalName().empty()) return *this;
+  PjPtr src(proj_create(context(), source.wkt().c_str()));
+  if (src && proj_get_type(src.get()) == PJ_TYPE_BOUND_CRS) src.reset(proj_get_source_crs(context(), src.get()));
+  if (!src || proj_get_type(src.get()) != PJ_TYPE_COMPOUND_CRS) return *this;
+  PjPtr vertical(proj_crs_get_sub_crs(context(), src.get(), 1));
+  PjPtr self(proj_create(context(), wkt_.c_str()));
+  PjPtr horiz = self ? horizontalOf(self.get()) : PjPtr();
+  if (!vertical || !horiz) return *this;
+  const char* hn = proj_get_name(horiz.get());
+  const char* vn = proj_get_name(vertical.get());
+  const std::string name = std::string(hn != nullptr ? hn : "") + " + " + (vn != nullptr ? vn : "");
+  PjPtr compound(proj_create_compound_crs(context(), name.c_str(), horiz.get(), vertical.get()));
+  if (!compound) return *this;
+  return fromPj(compound.get(), "the compound CRS " + name);
+}
+
 bool Crs::equivalentTo(const Crs& other) const {
   if (empty() || other.empty()) return empty() == other.empty();
   if (wkt_ == other.wkt_) return true;
@@ -160,7 +178,10 @@ struct Transformer::Impl {
   std::string description;
 };
 
-Transformer::Transformer(const Crs& source, const Crs& target) {
+Transformer::Transformer(const Crs& sourceCrs, const Crs& targetCrs) {
+  // afm transforms map coordinates only: a vertical datum (BAG: MLLW depth) stays as it is.
+  const Crs source = sourceCrs.verticalName().empty() ? sourceCrs : sourceCrs.horizontal();
+  const Crs target = targetCrs.verticalName().empty() ? targetCrs : targetCrs.horizontal();
   if (source.equivalentTo(target)) return;
   PjPtr s(proj_create(context(), source.wkt().c_str()));
   PjPtr t(proj_create(context(), target.wkt().c_str()));

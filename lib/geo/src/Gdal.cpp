@@ -167,7 +167,11 @@ std::string multiLayerDriverFor(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (ext == ".kml") return "KML";
+  if (ext == ".kml") {
+    ensureGdal();
+    // LIBKML writes typed ExtendedData and shared styles; the older KML driver is the fallback.
+    return GetGDALDriverManager()->GetDriverByName("LIBKML") != nullptr ? "LIBKML" : "KML";
+  }
   if (ext == ".gpkg" || ext == ".geojson" || ext == ".json") return vectorDriverFor(path);
   throw UsageError("cannot write vector file '" + path.string() + "': the extension '" + ext +
                    "' is not supported; use .gpkg, .geojson or .kml");
@@ -244,9 +248,10 @@ struct OutLayer {
   std::string name;
   OGRwkbGeometryType type = wkbUnknown;
   std::vector<FieldDef> fields;
-  // Per source layer: its index in `layers`, and for each of its fields the output field index.
-  std::vector<std::pair<size_t, std::vector<int>>> sources;
-  int layerField = -1;  // the `layer` field of a merged layer
+  // Per source layer: its index in `layers`, and for each of its fields the output field's name.
+  std::vector<std::pair<size_t, std::vector<std::string>>> sources;
+  bool layerField = false;  // whether a merged layer has the `layer` field
+  std::string description;
 };
 
 }  // namespace
@@ -261,29 +266,27 @@ void writeVectorLayers(const std::filesystem::path& path, const Crs& crs, const 
     OutLayer merged;
     merged.name = mergedName;
     merged.fields.push_back({"layer", FieldDef::Type::String});
-    merged.layerField = 0;
+    merged.layerField = true;
     std::set<VectorLayer::Geometry> kinds;
     for (size_t i = 0; i < layers.size(); ++i) {
       kinds.insert(layers[i].geometry);
-      std::vector<int> map;
+      std::vector<std::string> map;
       for (const auto& f : layers[i].fields) {
-        int idx = -1;
-        for (size_t k = 0; k < merged.fields.size(); ++k) {
-          if (merged.fields[k].name != f.name) continue;
-          if (merged.fields[k].type != f.type) {
+        bool known = false;
+        for (const auto& m : merged.fields) {
+          if (m.name != f.name) continue;
+          if (m.type != f.type) {
             throw UsageError("cannot merge the layers into one GeoJSON collection: field '" + f.name +
                              "' has two types; write a .gpkg instead");
           }
-          idx = static_cast<int>(k);
+          known = true;
         }
-        if (idx < 0) {
-          idx = static_cast<int>(merged.fields.size());
-          merged.fields.push_back(f);
-        }
-        map.push_back(idx);
+        if (!known) merged.fields.push_back(f);
+        map.push_back(f.name);
       }
       merged.sources.emplace_back(i, map);
     }
+    if (layers.size() == 1) merged.description = layers[0].description;
     merged.type = kinds.size() == 1 ? ogrGeometry(*kinds.begin(), false) : wkbUnknown;
     plan.push_back(std::move(merged));
   } else {
@@ -294,8 +297,9 @@ void writeVectorLayers(const std::filesystem::path& path, const Crs& crs, const 
       for (const auto& f : layers[i].features) measured = measured || !f.m.empty();
       one.type = ogrGeometry(layers[i].geometry, supportsM && measured);
       one.fields = layers[i].fields;
-      std::vector<int> map;
-      for (size_t k = 0; k < layers[i].fields.size(); ++k) map.push_back(static_cast<int>(k));
+      one.description = layers[i].description;
+      std::vector<std::string> map;
+      for (const auto& f : layers[i].fields) map.push_back(f.name);
       one.sources.emplace_back(i, map);
       plan.push_back(std::move(one));
     }
@@ -308,26 +312,60 @@ void writeVectorLayers(const std::filesystem::path& path, const Crs& crs, const 
     std::unique_ptr<GDALDataset, GdalDatasetCloser> ds(
         driver->Create(out.tempPath().c_str(), 0, 0, 0, GDT_Unknown, nullptr));
     if (!ds) throw IoError("cannot create '" + path.string() + "': " + takeGdalError());
-    OGRSpatialReference srs = toOsr(crs);
+    const bool kml = driverName == "LIBKML" || driverName == "KML";
+    // KML is always WGS 84 longitude/latitude: GDAL reprojects from the horizontal part. A
+    // GeoJSON file names its CRS by code only, so a compound CRS without one (a horizontal CRS
+    // and a vertical datum) is written as its horizontal part rather than lost.
+    const bool horizontalOnly = kml || (driverName == "GeoJSON" && crs.authorityCode().empty());
+    OGRSpatialReference srs = toOsr(horizontalOnly ? crs.horizontal() : crs);
+    if (driverName == "LIBKML") {
+      // One shared style per layer (placemarks refer to it by name) rather than one per placemark.
+      OGRStyleTable table;
+      for (const auto& vl : layers) {
+        if (!vl.style.empty()) table.AddStyle(vl.name.c_str(), vl.style.c_str());
+      }
+      ds->SetStyleTable(&table);
+    }
     for (const auto& pl : plan) {
-      OGRLayer* layer = ds->CreateLayer(pl.name.c_str(), crs.empty() ? nullptr : &srs, pl.type, nullptr);
+      CPLStringList layerOptions;
+      if (!pl.description.empty() && (driverName == "GPKG" || driverName == "GeoJSON")) {
+        layerOptions.SetNameValue("DESCRIPTION", pl.description.c_str());
+      }
+      OGRLayer* layer = ds->CreateLayer(pl.name.c_str(), crs.empty() ? nullptr : &srs, pl.type, layerOptions.List());
       if (layer == nullptr) throw IoError("cannot create layer '" + pl.name + "' in '" + path.string() + "'");
       for (const auto& f : pl.fields) {
         OGRFieldDefn defn(f.name.c_str(), ogrType(f.type));
         if (layer->CreateField(&defn) != OGRERR_NONE) throw IoError("cannot create field '" + f.name + "'");
       }
+      // A driver may put fields of its own before afm's (LIBKML: Name, description, …), so
+      // every value is set at the index the layer reports for its field's name.
+      OGRFeatureDefn* defn = layer->GetLayerDefn();
+      auto indexOf = [&](const std::string& name) {
+        const int idx = defn->GetFieldIndex(name.c_str());
+        if (idx < 0) {
+          throw IoError("cannot write field '" + name + "' to layer '" + pl.name + "' of '" + path.string() +
+                        "': the " + driverName + " driver does not keep the field");
+        }
+        return idx;
+      };
+      const int layerFieldIdx = pl.layerField ? indexOf("layer") : -1;
       if (driverName == "GPKG" && layer->StartTransaction() != OGRERR_NONE) {
         throw IoError("cannot start writing '" + path.string() + "': " + takeGdalError());
       }
-      for (const auto& [src, fieldMap] : pl.sources) {
+      for (const auto& [src, fieldNames] : pl.sources) {
         const VectorLayer& vl = layers[src];
+        std::vector<int> fieldIdx;
+        for (const auto& name : fieldNames) fieldIdx.push_back(indexOf(name));
         const bool measured =
             supportsM && (pl.type == wkbPointM || pl.type == wkbLineStringM || pl.type == wkbPolygonM);
+        const std::string style = !kml || vl.style.empty() ? std::string()
+                                  : driverName == "LIBKML" ? "@" + vl.name
+                                                           : vl.style;
         for (const auto& vf : vl.features) {
-          OGRFeature feat(layer->GetLayerDefn());
-          if (pl.layerField >= 0) feat.SetField(pl.layerField, vl.name.c_str());
+          OGRFeature feat(defn);
+          if (layerFieldIdx >= 0) feat.SetField(layerFieldIdx, vl.name.c_str());
           for (size_t i = 0; i < vl.fields.size() && i < vf.values.size(); ++i) {
-            const int idx = fieldMap[i];
+            const int idx = fieldIdx[i];
             switch (vl.fields[i].type) {
               case FieldDef::Type::Real:
                 if (std::isfinite(vf.values[i].number)) {
@@ -344,6 +382,7 @@ void writeVectorLayers(const std::filesystem::path& path, const Crs& crs, const 
                 break;
             }
           }
+          if (!style.empty()) feat.SetStyleString(style.c_str());
           if (vf.points.empty()) throw Error("a feature of layer '" + vl.name + "' has no point");
           feat.SetGeometryDirectly(makeGeometry(vl.geometry, vf, measured).release());
           if (layer->CreateFeature(&feat) != OGRERR_NONE) {
@@ -361,15 +400,24 @@ void writeVectorLayers(const std::filesystem::path& path, const Crs& crs, const 
 }
 
 void writeLineLayer(const std::filesystem::path& path, const Crs& crs, const std::string& layerName,
-                    const std::vector<FieldDef>& fields, const std::vector<LineFeature>& features) {
+                    const std::vector<FieldDef>& fields, const std::vector<LineFeature>& features,
+                    const std::string& description) {
   vectorDriverFor(path);  // .gpkg or .geojson only, as documented for the isobaths
   VectorLayer layer;
   layer.name = layerName;
   layer.geometry = VectorLayer::Geometry::LineString;
   layer.fields = fields;
+  layer.description = description;
   layer.features.reserve(features.size());
   for (const auto& lf : features) layer.features.push_back({lf.points, {}, lf.values});
   writeVectorLayers(path, crs, {layer}, layerName);
+}
+
+std::string layerDescription(const std::string& spec) {
+  const OpenedLayers opened = openLayers(spec, "");
+  if (opened.layers.empty()) return "";
+  const char* d = opened.layers.front()->GetMetadataItem("DESCRIPTION");
+  return d != nullptr ? d : "";
 }
 
 LineSet readLines(const std::string& spec) {

@@ -71,7 +71,10 @@ void fill(GDALDataset& ds, const std::filesystem::path& path, const mapping::Gri
   if (band->SetNoDataValue(meta.nodata) != CE_None) {
     throw IoError("cannot set the nodata value of '" + path.string() + "': " + gdalMessage());
   }
-  band->SetDescription(meta.layerName.c_str());
+  band->SetDescription(meta.description.empty() ? meta.layerName.c_str() : meta.description.c_str());
+  if (!meta.unit.empty() && band->SetUnitType(meta.unit.c_str()) != CE_None) {
+    throw IoError("cannot set the unit of '" + path.string() + "': " + gdalMessage());
+  }
 
   const std::size_t cols = static_cast<std::size_t>(grid.cols);
   const std::size_t rows = static_cast<std::size_t>(grid.rows);
@@ -115,6 +118,17 @@ GDALDriver* driverOrThrow(const char* name) {
 }
 
 }  // namespace
+
+std::string depthBandDescription(const std::string& what, const geo::Crs& crs) {
+  std::string datum = crs.verticalName();
+  for (const std::string suffix : {" depth", " height"}) {
+    if (datum.size() > suffix.size() && datum.compare(datum.size() - suffix.size(), suffix.size(), suffix) == 0) {
+      datum.erase(datum.size() - suffix.size());
+    }
+  }
+  if (datum.empty()) return what + " below the survey's datum, metres, positive down";
+  return what + ", metres, positive down, below " + datum;
+}
 
 void writeGridGeoTiff(const std::filesystem::path& path, const mapping::GridSpec& grid,
                       const std::vector<double>& values, const geo::LocalFrame& frame, const RasterMeta& meta) {

@@ -145,6 +145,29 @@ RunGrid runLayerGrid(const RunDirectory& run, RunLayer layer) {
   }
 
   out.meta.layerName = li.band;
+  switch (layer) {
+    case RunLayer::Feature:
+      out.meta.description = "feature samples per cell (a count; 0 = visited, not a feature cell)";
+      break;
+    case RunLayer::FeatureDepth:
+      out.meta.description = depthBandDescription("mean depth of the feature samples per cell", run.frame.crs);
+      out.meta.unit = "metre";
+      break;
+    case RunLayer::Visitation:
+      out.meta.description = "visited cells (1 = visited, 0 = not visited)";
+      break;
+    case RunLayer::Count:
+      out.meta.description = "pings per cell (a count)";
+      break;
+    case RunLayer::Depth:
+      out.meta.description = depthBandDescription("mean filtered bottom depth per cell", run.frame.crs);
+      out.meta.unit = "metre";
+      break;
+    case RunLayer::FirstVisit:
+      out.meta.description = "time of the first visit, seconds since launch";
+      out.meta.unit = "s";
+      break;
+  }
   out.meta.type = li.type;
   out.meta.nodata = li.nodata;
   out.meta.tags = {

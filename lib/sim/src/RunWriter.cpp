@@ -164,9 +164,12 @@ nlohmann::json writeRunDirectory(const fs::path& dir, const mission::Mission& mi
     fs::create_directories(tmp / "maps");
     const auto& frame = terrain.tin().frame;
     const auto& maps = *run.maps;
-    auto tif = [&](const char* name, std::vector<double> values, io::RasterType type, double nodata, const char* what) {
+    auto tif = [&](const char* name, std::vector<double> values, io::RasterType type, double nodata, const char* what,
+                   std::string description, const char* unit) {
       io::RasterMeta meta;
       meta.layerName = name;
+      meta.description = std::move(description);
+      meta.unit = unit;
       meta.type = type;
       meta.nodata = nodata;
       meta.tags = {{"AFM_VERSION", version()},
@@ -180,12 +183,17 @@ nlohmann::json writeRunDirectory(const fs::path& dir, const mission::Mission& mi
       for (std::size_t i = 0; i < v.size(); ++i) d[i] = (zeroIsNone && v[i] == 0) ? std::nan("") : v[i];
       return d;
     };
-    tif("visitation", asDouble(maps.visitCounts(), false), io::RasterType::UInt16, 65535, "pings per cell");
-    tif("feature", asDouble(maps.featureCounts(), false), io::RasterType::UInt16, 65535, "feature samples per cell");
+    tif("visitation", asDouble(maps.visitCounts(), false), io::RasterType::UInt16, 65535, "pings per cell",
+        "pings per cell (a count)", "");
+    tif("feature", asDouble(maps.featureCounts(), false), io::RasterType::UInt16, 65535, "feature samples per cell",
+        "feature samples per cell (a count)", "");
     tif("feature_depth", maps.featureMeanDepths(), io::RasterType::Float32, -9999,
-        "mean depth of the feature samples (m)");
-    tif("depth", maps.meanDepths(), io::RasterType::Float32, -9999, "mean filtered bottom depth (m)");
-    tif("first_visit", maps.firstVisitTimes(), io::RasterType::Float32, -9999, "time of the first visit (s)");
+        "mean depth of the feature samples (m)",
+        io::depthBandDescription("mean depth of the feature samples per cell", frame.crs), "metre");
+    tif("depth", maps.meanDepths(), io::RasterType::Float32, -9999, "mean filtered bottom depth (m)",
+        io::depthBandDescription("mean filtered bottom depth per cell", frame.crs), "metre");
+    tif("first_visit", maps.firstVisitTimes(), io::RasterType::Float32, -9999, "time of the first visit (s)",
+        "time of the first visit, seconds since launch", "s");
     // Every visited or feature cell as a CSV row (row 0 = south): what afm metrics and the
     // contour of a run read back.
     const auto& spec = run.maps->spec();

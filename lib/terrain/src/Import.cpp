@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <utility>
 #include "afm/core/Memory.hpp"
 #include "afm/core/Numbers.hpp"
@@ -72,9 +73,23 @@ ImportResult importTin(const ImportOptions& options) {
   if (options.maxEdgeM && !(*options.maxEdgeM > 0)) {
     throw UsageError("value of --max-edge-m is " + formatDouble(*options.maxEdgeM) + ", but should be > 0");
   }
+  // An unknown --s-srs is refused whether or not the inputs name their own CRS.
+  std::optional<geo::Crs> given;
+  if (options.sourceSrs) given = geo::Crs::fromUserText(*options.sourceSrs, "--s-srs");
+  std::vector<std::string> warnings;
   std::vector<RawPoints> inputs;
   for (const auto& path : options.inputs) {
     RawPoints pts = isTextInput(path) ? readTextPoints(path, options) : readGdalPoints(path, options);
+    if (given && !pts.crs.empty() && !pts.crs.equivalentTo(*given)) {
+      // As GDAL's -s_srs: the given CRS overrides the file's own, but not silently. A given
+      // CRS that is the file's horizontal part keeps the file's CRS (and its vertical datum).
+      if (!given->verticalName().empty() || !pts.crs.horizontal().equivalentTo(*given)) {
+        warnings.push_back(path + " names its own CRS " + pts.crs.name() + ", but --s-srs '" + *options.sourceSrs +
+                           "' (" + given->name() + ") overrides it");
+        pts.info["crs_in_file"] = {{"name", pts.crs.name()}};
+        pts.crs = *given;
+      }
+    }
     if (pts.crs.empty()) {
       throw CrsError(path + " carries no CRS; give its CRS with --s-srs (for example --s-srs EPSG:32619)");
     }
@@ -102,7 +117,13 @@ ImportResult importTin(const ImportOptions& options) {
     }
   }
   Tin tin;
+  // The depths keep their vertical datum (BAG: MLLW) when every input names the same one.
   tin.frame.crs = target;
+  const auto& vertical = inputs.front().crs.verticalName();
+  if (!vertical.empty() && std::all_of(inputs.begin(), inputs.end(),
+                                       [&](const RawPoints& in) { return in.crs.verticalName() == vertical; })) {
+    tin.frame.crs = target.withVerticalOf(inputs.front().crs);
+  }
   const auto& hint = inputs.front().originHint;
   if (options.origin || hint) {
     tin.frame.originX = options.origin ? options.origin->first : hint->first;
@@ -209,7 +230,7 @@ ImportResult importTin(const ImportOptions& options) {
   nlohmann::json ins = nlohmann::json::array();
   for (auto& in : inputs) ins.push_back(std::move(in.info));
   report["inputs"] = ins;
-  report["crs"] = crsJson(target);
+  report["crs"] = crsJson(tin.frame.crs);
   report["origin"] = {{"x", tin.frame.originX},
                       {"y", tin.frame.originY},
                       {"from", options.origin ? "--origin"
@@ -228,6 +249,7 @@ ImportResult importTin(const ImportOptions& options) {
   report["bounds_map"] = {{"x", {mm(minE + tin.frame.originX), mm(maxE + tin.frame.originX)}},
                           {"y", {mm(minN + tin.frame.originY), mm(maxN + tin.frame.originY)}}};
   report["depth_range_m"] = {mm(minD), mm(maxD)};
+  if (!warnings.empty()) report["warnings"] = warnings;
   nlohmann::json meta = report;
   meta.erase("crs");  // the file holds the CRS itself
   tin.metadata = meta.dump();

@@ -67,8 +67,9 @@ struct RunContour {
 RunContour reconstructRunContour(const io::RunDirectory& run, const RunContourOptions& options);
 
 //! Writes the lines as layer `isobaths` (fields level, method, length_m, edgels, closed) in map
-//! coordinates of `frame`, to .gpkg or .geojson, atomically.
-void writeRunContour(const std::filesystem::path& path, const geo::LocalFrame& frame, const RunContour& contour);
+//! coordinates of the run's frame, to .gpkg or .geojson, atomically. The layer's description
+//! names the run and its terrain hash, so `afm contour-compare` can tell a wrong truth TIN.
+void writeRunContour(const std::filesystem::path& path, const io::RunDirectory& run, const RunContour& contour);
 
 //! The JSON report of a reconstruction (without input and output paths).
 nlohmann::json describeRunContour(const RunContour& contour);
@@ -81,10 +82,20 @@ struct RunZone {
 };
 std::optional<RunZone> runZone(const io::RunDirectory& run);
 
-//! The layers of `afm export-vector`, in map coordinates: track_true, track_nav (one line each,
-//! M = t), pings, edgels (when a level is given or known), fixes, zone (when known). `report`
-//! receives the feature count per layer and what was left out and why.
-std::vector<geo::VectorLayer> runVectorLayers(const io::RunDirectory& run, std::optional<double> levelM,
-                                              nlohmann::json& report);
+//! What `afm export-vector` writes: the edgels' level (default: the run's) and whether the
+//! pings layer is written (nullopt: yes, except to a KML file, where a placemark a ping would
+//! make a file of tens of MB that Google Earth struggles with).
+struct RunVectorOptions {
+  std::optional<double> levelM;
+  std::optional<bool> pings;
+};
+
+//! The layers of `afm export-vector` for `output` (its extension decides the pings' default),
+//! in map coordinates: track_true, track_nav (one line each, M = t), pings (see
+//! RunVectorOptions), edgels (when a level is given or known), fixes, zone (when known), each
+//! with its own style. `report` receives the feature count per layer and what was left out
+//! and why.
+std::vector<geo::VectorLayer> runVectorLayers(const io::RunDirectory& run, const std::filesystem::path& output,
+                                              const RunVectorOptions& options, nlohmann::json& report);
 
 }  // namespace afm::analysis

@@ -32,6 +32,9 @@ class Crs {
   [[nodiscard]] Crs horizontal() const;
   //! The vertical part's name when the CRS is compound ("MLLW depth"), else "".
   [[nodiscard]] const std::string& verticalName() const noexcept { return vertical_; }
+  //! This CRS's horizontal part compounded with the vertical part of `source` ("WGS 84 /
+  //! UTM zone 19N + MLLW depth"); this CRS itself when `source` has no vertical part.
+  [[nodiscard]] Crs withVerticalOf(const Crs& source) const;
   //! Whether two CRSs are the same (equivalent, ignoring metadata).
   [[nodiscard]] bool equivalentTo(const Crs& other) const;
 
@@ -45,7 +48,8 @@ class Crs {
 };
 
 //! Transforms coordinates between two CRSs in GIS axis order (x = longitude or easting,
-//! y = latitude or northing), in batches. Throws afm::CrsError.
+//! y = latitude or northing), in batches, between their horizontal parts (a compound CRS's
+//! vertical datum leaves the depths alone). Throws afm::CrsError.
 class Transformer {
  public:
   Transformer(const Crs& source, const Crs& target);

@@ -67,10 +67,17 @@ struct VectorLayer {
   Geometry geometry = Geometry::LineString;
   std::vector<FieldDef> fields;
   std::vector<Feature> features;
+  //! An OGR feature style string for the whole layer (e.g. "PEN(c:#000000FF,w:2px)"), or "".
+  //! KML turns it into one shared KML style per layer; GeoPackage and GeoJSON do not keep it.
+  std::string style;
+  //! A description of the layer, kept by GeoPackage and GeoJSON (read back by layerDescription).
+  std::string description;
 };
 
 //! Writes `layers` with `crs` to one file, atomically. GeoPackage (.gpkg) and KML (.kml) hold
-//! one layer each (KML in WGS 84 longitude/latitude, as KML requires; GDAL reprojects); a
+//! one layer each (KML in WGS 84 longitude/latitude, as KML requires; GDAL reprojects; each
+//! layer's `style` becomes a shared KML style); values are set by field name, so a driver's
+//! own fields (KML's Name, description, …) never shift them; a
 //! GeoJSON file (.geojson, .json) holds one feature collection, so the layers are merged into
 //! one layer named `mergedName` whose first field `layer` names each feature's layer,
 //! followed by the union of the layers' fields (a field missing from a feature's layer is
@@ -79,7 +86,8 @@ struct VectorLayer {
 void writeVectorLayers(const std::filesystem::path& path, const Crs& crs, const std::vector<VectorLayer>& layers,
                        const std::string& mergedName = "layers");
 
-//! The OGR driver of a multi-layer output (.gpkg, .geojson/.json, .kml), or throws UsageError
+//! The OGR driver of a multi-layer output (.gpkg: GPKG, .geojson/.json: GeoJSON, .kml: LIBKML,
+//! or KML when GDAL was built without libkml), or throws UsageError
 //! naming the accepted extensions.
 std::string multiLayerDriverFor(const std::filesystem::path& path);
 
@@ -106,7 +114,12 @@ LineSet readLines(const std::string& spec);
 //! Writes one line layer to a GeoPackage (.gpkg) or GeoJSON (.geojson, .json) file with
 //! `crs`, atomically (temporary name, then rename). Throws UsageError for another extension.
 void writeLineLayer(const std::filesystem::path& path, const Crs& crs, const std::string& layerName,
-                    const std::vector<FieldDef>& fields, const std::vector<LineFeature>& features);
+                    const std::vector<FieldDef>& fields, const std::vector<LineFeature>& features,
+                    const std::string& description = "");
+
+//! The description of the first layer of a vector file "FILE[:LAYER]" (GeoPackage and GeoJSON
+//! keep one), or "" when it has none. Throws IoError for a missing or unreadable file.
+std::string layerDescription(const std::string& spec);
 
 //! The OGR driver name for an output extension, or throws UsageError naming the accepted ones.
 std::string vectorDriverFor(const std::filesystem::path& path);

@@ -19,15 +19,23 @@ enum class RasterType {
 
 //! What describes a layer besides its values.
 struct RasterMeta {
-  std::string layerName;                    //!< the band description and the LAYER metadata item
+  std::string layerName;    //!< the LAYER metadata item (and the band description when `description` is "")
+  std::string description;  //!< the band description: what a value is, in words
+  std::string unit;         //!< the band's unit ("metre", "s"), or "" for counts
   std::map<std::string, std::string> tags;  //!< dataset metadata items (may override LAYER)
   double nodata = 0;                        //!< written for NaN cells; may be NaN for Float32
   RasterType type = RasterType::Float32;
   bool cog = false;  //!< Cloud-Optimised GeoTIFF (COG driver, with overviews) instead of a plain tiled GeoTIFF
 };
 
+//! The band description of a depth layer: "WHAT, metres, positive down, below MLLW" when
+//! `crs` is compound with a vertical datum (its name without " depth"), else "WHAT below the
+//! survey's datum, metres, positive down".
+std::string depthBandDescription(const std::string& what, const geo::Crs& crs);
+
 //! Writes `values` (one per cell, row-major, row 0 = south: the GridMaps layout) as a
-//! single-band GeoTIFF in `frame`'s projected CRS (none written when the CRS is empty).
+//! single-band GeoTIFF in `frame`'s projected CRS, compound with its vertical datum when it
+//! has one (none written when the CRS is empty), with the band's description and unit.
 //!
 //! The raster is north-up: pixel row 0 is the grid's northern row. The geotransform is
 //! (originX + westM, cellM, 0, originY + northM, 0, −cellM), so pixel (i, j) covers grid cell

@@ -26,7 +26,9 @@ struct ImportOptions {
   std::optional<std::string> columns;  //!< text: "x,y,z" as header names or 1-based indices
   bool skipBadLines = false;           //!< text: skip and count malformed lines instead of failing
   ZPositive zPositive = ZPositive::Auto;
-  std::optional<std::string> sourceSrs;             //!< CRS for inputs that carry none
+  //! The inputs' CRS: for inputs that carry none, and (as GDAL's -s_srs) instead of an input's
+  //! own CRS, which the report's `warnings` then names. An unknown CRS is always a CrsError.
+  std::optional<std::string> sourceSrs;
   std::optional<std::string> targetSrs;             //!< projected working CRS
   int band = 1;                                     //!< raster band, 1-based
   std::vector<std::string> layers;                  //!< vector layers to read (all with depths when empty)
@@ -40,7 +42,8 @@ struct ImportOptions {
 
 struct ImportResult {
   Tin tin;
-  nlohmann::json report;  //!< what was read, rejected, merged and masked (also in tin.metadata)
+  nlohmann::json report;  //!< what was read, rejected, merged and masked (also in tin.metadata);
+                          //!< `warnings` (when present): sentences for standard error
 };
 
 //! Runs the whole import. Throws UsageError, IoError, ParseError, CrsError, GeometryError.
