@@ -29,7 +29,7 @@ class CliTruth : public ::testing::Test {
     ASSERT_EQ(r.code, 0) << r.err;
     r = runAfm(dir_, "sim",
                "simulate " + shellQuote((dataDir().parent_path() / "examples" / "thesis_appendix_a.msn").string()) +
-                   " --terrain basin.afmtin -o run --set mission_timer.time=600",
+                   " --terrain basin.afmtin -o run --set mission_timer.time=1500",
                dir_);
     ASSERT_EQ(r.code, 0) << r.err;
     r = runAfm(dir_, "simo",
@@ -50,7 +50,7 @@ class CliTruth : public ::testing::Test {
     const auto r = runAfm(dir_, tag, command + " " + args, dir_);
     EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
     ASSERT_EQ(r.errLines().size(), 1U) << r.err;
-    const std::string& line = r.errLines()[0];
+    const std::string line = r.errLines()[0];
     EXPECT_EQ(line.rfind("afm " + command + ": error: --truth '" + tin + "' is not the TIN the run ", 0), 0U) << line;
     EXPECT_NE(line.find(why), std::string::npos) << line;
     EXPECT_NE(line.find("; give that TIN, or --allow-other-truth to use this one anyway"), std::string::npos) << line;
