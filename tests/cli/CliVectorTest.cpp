@@ -521,12 +521,15 @@ TEST_F(CliVector, ExportVectorRoundTripsEveryAttributeInKmlGeoPackageAndGeoJson)
       expectAttributes(merged ? ds->GetLayer(0) : ds->GetLayerByName(layer.c_str()), layer, merged, features, ext);
     }
   }
+  // With --pings a KML file holds a placemark a ping: many times the size of one without.
+  ASSERT_EQ(runAfm(dir_, "rtnop", "export-vector run_tf -o rt_nopings.kml", dir_).code, 0);
+  EXPECT_GT(fs::file_size(dir_ / "rt.kml"), 5 * fs::file_size(dir_ / "rt_nopings.kml"));
 }
 
 TEST_F(CliVector, ExportVectorStylesEachKmlLayerApartAndLeavesThePingsOutByDefault) {
   auto r = runAfm(dir_, "sty", "export-vector run_tf -o styled.kml", dir_);
   ASSERT_EQ(r.code, 0) << r.err;
-  auto j = nlohmann::json::parse(r.out);
+  const auto j = nlohmann::json::parse(r.out);
   EXPECT_FALSE(j["layers"].contains("pings"));
   EXPECT_NE(j["omitted"]["pings"].get<std::string>().find("--pings"), std::string::npos);
   const std::string kml = slurp(dir_ / "styled.kml");
@@ -552,12 +555,6 @@ TEST_F(CliVector, ExportVectorStylesEachKmlLayerApartAndLeavesThePingsOutByDefau
   EXPECT_NE(block("zone").find("<PolyStyle>"), std::string::npos) << block("zone");
   EXPECT_EQ(kml.find("<name>pings</name>"), std::string::npos);
 
-  // With --pings the file holds a placemark a ping, as large again as the rest many times over.
-  r = runAfm(dir_, "styp", "export-vector run_tf --pings -o withpings.kml", dir_);
-  ASSERT_EQ(r.code, 0) << r.err;
-  j = nlohmann::json::parse(r.out);
-  EXPECT_GT(j["layers"]["pings"].get<std::size_t>(), 1000U);
-  EXPECT_GT(fs::file_size(dir_ / "withpings.kml"), 5 * fs::file_size(dir_ / "styled.kml"));
   // Other formats keep the pings unless told otherwise.
   r = runAfm(dir_, "nop", "export-vector run_tf --no-pings -o nopings.gpkg", dir_);
   ASSERT_EQ(r.code, 0) << r.err;
