@@ -239,7 +239,8 @@ TEST_F(CliExportGeoTiff, ATinIsRasterisedAtPixelCentresOnItsCellGrid) {
   EXPECT_EQ(ds->GetRasterBand(1)->GetNoDataValue(&has), -9999.0);
   EXPECT_TRUE(has);
   EXPECT_STREQ(ds->GetMetadataItem("LAYER"), "depth");
-  EXPECT_STREQ(ds->GetRasterBand(1)->GetDescription(), "depth of the TIN below the survey's datum, metres, positive down");
+  EXPECT_STREQ(ds->GetRasterBand(1)->GetDescription(),
+               "depth of the TIN below the survey's datum, metres, positive down");
   EXPECT_STREQ(ds->GetRasterBand(1)->GetUnitType(), "metre");
   EXPECT_STREQ(ds->GetMetadataItem("AFM_CELL_SIZE_M"), "5");
   std::array<double, 6> gt{};
@@ -327,7 +328,6 @@ TEST_F(CliExportGeoTiff, BadInputsGiveOneLineAndNoFile) {
   EXPECT_EQ(r.errLines().at(0), "afm export-geotiff: error: cannot open 'missing.afmtin': no such file");
   (void)exportExpectingFailure("nodir", "basin.afmtin --cell-size-m 5 -o no/such/dir/x.tif", 3);
 }
-
 
 // The Portsmouth BAG is UTM 19N + MLLW depth: the TIN, its contours, its GeoTIFF and a run
 // over it keep the vertical datum; the horizontal work still happens in UTM 19N.

@@ -320,7 +320,6 @@ TEST(CliImport, BostonChartWithRepeatedClipAndExcludeBeforeTheInput) {
   EXPECT_EQ(nlohmann::json::parse(info.out).at("masked_triangles"), report.at("masked_triangles"));
 }
 
-
 TEST(CliImport, SourceSrsOverridesTheFilesOwnCrsWithAWarningAndAnUnknownOneIsRefused) {
   CliDirs d;
   const std::string basin = shellQuote(kBasin.string());  // names EPSG:32619 on a '# crs:' line
