@@ -9,6 +9,7 @@ afm_module(analysis
     src/RunEvaluation.cpp
     src/RunProducts.cpp
     src/TruthCells.cpp
+    src/TruthCheck.cpp
     src/ZoneContour.cpp
   PUBLIC_DEPS afm::core afm::geo afm::terrain afm::mapping afm::io afm::mission nlohmann_json::nlohmann_json
   PRIVATE_DEPS Eigen3::Eigen Ceres::ceres)

@@ -5,6 +5,7 @@ afm_test(afm_analysis_tests
     ContourReconTest.cpp
     RunProductsTest.cpp
     TruthCellsTest.cpp
+    TruthCheckTest.cpp
     MetricsTest.cpp
     NavCorrectionTest.cpp
     ZoneContourTest.cpp

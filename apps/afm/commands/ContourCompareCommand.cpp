@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "afm/analysis/ContourCompare.hpp"
+#include "afm/analysis/TruthCheck.hpp"
 #include "afm/core/AtomicFile.hpp"
 #include "afm/core/Error.hpp"
 
@@ -26,6 +27,8 @@ void ContourCompareCommand::setup(CLI::App& app) {
   app.add_option("--method", method_, "The recon's method to compare when it holds several (default edgels)");
   app.add_option("--zone", zone_,
                  "Judge inside this zone only: a run directory (its mission's zone) or N,S,E,W (local frame, m)");
+  app.add_flag("--allow-other-truth", allowOtherTruth_,
+               "Only warn when --truth is not the TIN the run was simulated over (hash, CRS or origin differ)");
   app.add_option("-o,--output", output_, "Also write the JSON report to this file");
 }
 
@@ -41,7 +44,12 @@ int ContourCompareCommand::run() {
   o.maxP95M = maxP95M_;
   o.minCompleteness = minCompleteness_;
   if (!zone_.empty()) o.zone = analysis::parseZoneSpec(zone_);
+  std::string warning;
+  warning = analysis::refuseOtherTruth(analysis::reconTruthMismatch(recon_, truth_), truth_,
+                                       "of the recon '" + recon_ + "'", allowOtherTruth_);
+  if (!warning.empty()) std::cerr << "afm contour-compare: warning: " << warning << "\n";
   auto outcome = analysis::compareContourFiles(o);
+  if (!warning.empty()) outcome.report["warnings"].push_back(warning);
   if (!output_.empty()) outcome.report["output"] = output_;
   const std::string text = outcome.report.dump(2) + "\n";
   if (!output_.empty()) writeFileAtomically(output_, text);
