@@ -14,3 +14,5 @@ add_executable(afm
 target_include_directories(afm PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(afm PRIVATE afm::sim afm::analysis afm::io afm::terrain afm::geo afm::core CLI11::CLI11 nlohmann_json::nlohmann_json afm_warnings)
 target_link_libraries(afm PRIVATE afm::plot)
+# --debug names the functions of its stack trace: they must be in the dynamic symbol table.
+set_target_properties(afm PROPERTIES ENABLE_EXPORTS ON)

@@ -1,9 +1,16 @@
 // afm: one binary, one command class per subcommand, one place where errors become exit codes.
+#include <cxxabi.h>
+#include <execinfo.h>
+
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <clocale>
+#include <cstdlib>
+#include <exception>
 #include <iostream>
+#include <map>
 #include <memory>
+#include <typeinfo>
 #include <vector>
 
 #include "afm/core/Error.hpp"
@@ -37,6 +44,83 @@ std::vector<std::unique_ptr<afm::cli::Command>> makeCommands() {
   return commands;
 }
 
+//! One example per command, shown at the end of `afm COMMAND --help`.
+const std::map<std::string, std::string>& examples() {
+  static const std::map<std::string, std::string> e = {
+      {"import", "afm import data/synthetic/charles_basin.xyz -o basin.afmtin"},
+      {"info", "afm info basin.afmtin"},
+      {"simulate", "afm simulate examples/thesis_appendix_a.msn --terrain basin.afmtin -o runs/appendix_a"},
+      {"metrics", "afm metrics runs/appendix_a --truth basin.afmtin --baseline runs/lawnmower"},
+      {"contour", "afm contour basin.afmtin --levels 6,7 -o isobaths.gpkg"},
+      {"contour-compare", "afm contour-compare mapped.gpkg --truth basin.afmtin --level 7 --json compare.json"},
+      {"export-geotiff", "afm export-geotiff runs/appendix_a --layer feature -o feature.tif"},
+      {"export-vector", "afm export-vector runs/appendix_a -o appendix_a.gpkg"},
+      {"plot", "afm plot runs/appendix_a --truth basin.afmtin -o appendix_a.png"},
+      {"synth", "afm synth -o soundings.xyz --seed 7"},
+  };
+  return e;
+}
+
+// --debug: the command whose error is being traced, for the first line of the trace.
+std::string debugWhere = "afm";
+
+std::string demangle(const char* mangled) {
+  int status = 0;
+  char* s = abi::__cxa_demangle(mangled, nullptr, nullptr, &status);
+  std::string out = status == 0 && s != nullptr ? s : mangled;
+  std::free(s);
+  return out;
+}
+
+//! `afm --debug`: an error escapes the command and ends here, at the point where it was
+//! thrown, with the stack still in place. Prints the error, its type and the stack, and
+//! exits with the error's code.
+[[noreturn]] void debugTerminate() {
+  void* frames[64];
+  const int n = ::backtrace(frames, 64);
+  std::string type = "an unknown exception";
+  std::string what;
+  int code = static_cast<int>(afm::ExitCode::Internal);
+  if (auto ep = std::current_exception()) {
+    try {
+      std::rethrow_exception(ep);
+    } catch (const afm::Error& e) {
+      type = demangle(typeid(e).name());
+      what = e.what();
+      code = static_cast<int>(e.code());
+    } catch (const std::exception& e) {
+      type = demangle(typeid(e).name());
+      what = e.what();
+    } catch (...) {
+    }
+  }
+  std::cerr << debugWhere << ": error (" << type << ", exit " << code << "): " << what << "\n";
+  std::cerr << "stack trace, innermost first:\n";
+  char** symbols = ::backtrace_symbols(frames, n);
+  for (int i = 0; i < n; ++i) {
+    std::string line = symbols != nullptr ? symbols[i] : "?";
+    // "binary(mangled+0x1f) [0x...]": demangle the function's name.
+    const auto open = line.find('(');
+    const auto plus = line.find('+', open == std::string::npos ? 0 : open);
+    if (open != std::string::npos && plus != std::string::npos && plus > open + 1) {
+      line = line.substr(0, open + 1) + demangle(line.substr(open + 1, plus - open - 1).c_str()) + line.substr(plus);
+    }
+    std::cerr << "  #" << i << " " << line << "\n";
+  }
+  std::free(symbols);
+  std::cerr << std::flush;
+  std::_Exit(code);
+}
+
+//! CLI11's message for a bad option value, in afm's words: "--interval: is '0', but …"
+//! (from afm's checks) becomes "--interval is '0', but …".
+std::string optionMessage(const CLI::ParseError& e) {
+  std::string what = e.what();
+  const auto colon = what.find(": is '");
+  if (colon != std::string::npos) what.erase(colon, 1);
+  return what;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -47,14 +131,36 @@ int main(int argc, char** argv) {
   CLI::App app{"afm: adaptive feature mapping for autonomous underwater vehicles", "afm"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("afm ") + afm::version());
+  app.option_defaults()->always_capture_default();
   bool debug = false;
-  app.add_flag("--debug", debug, "Let errors escape for a stack trace");
+  bool quiet = false;
+  app.add_flag("--debug", debug, "On an error, print its type and a stack trace (for a bug report)");
+  app.add_flag("--quiet", quiet, "No progress bar and no warnings (errors are still printed)");
   auto commands = makeCommands();
   std::vector<std::pair<CLI::App*, afm::cli::Command*>> subs;
+  std::string names;
   for (auto& c : commands) {
     CLI::App* sub = app.add_subcommand(c->name(), c->description());
     c->setup(*sub);
+    afm::cli::addNumberChecks(*sub);
+    const auto ex = examples().find(c->name());
+    if (ex != examples().end()) sub->footer("Example:\n  " + ex->second + "\n");
     subs.emplace_back(sub, c.get());
+    names += (names.empty() ? "" : ", ") + std::string(c->name());
+  }
+
+  // The first word that is not an option names the command: an unknown one is an error even
+  // with --help, which would otherwise print the main help as if all were well.
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg.empty() || arg.front() == '-') continue;
+    const bool known = std::any_of(commands.begin(), commands.end(), [&](const auto& c) { return arg == c->name(); });
+    if (!known) {
+      std::cerr << "afm: error: unknown command '" << arg << "'; the commands are: " << names
+                << "; run 'afm --help' for the options\n";
+      return static_cast<int>(afm::ExitCode::Usage);
+    }
+    break;
   }
 
   try {
@@ -68,39 +174,30 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     // One line on stderr, as for every other error (docs/errors.md).
     std::string where = "afm";
-    bool inCommand = false;
     for (auto& [sub, cmd] : subs) {
-      if (sub->parsed()) {
-        where += std::string(" ") + cmd->name();
-        inCommand = true;
-      }
+      if (sub->parsed()) where += std::string(" ") + cmd->name();
     }
-    std::string what = e.what();
-    if (!inCommand) {
-      // "afm frobnicate": CLI11 says only that a subcommand is required; name the stranger.
-      for (int i = 1; i < argc; ++i) {
-        const std::string arg = argv[i];
-        if (arg.empty() || arg.front() == '-') continue;
-        std::string names;
-        bool known = false;
-        for (auto& c : commands) {
-          names += (names.empty() ? "" : ", ") + std::string(c->name());
-          known = known || arg == c->name();
-        }
-        if (!known) what = "unknown command '" + arg + "'; the commands are: " + names;
-        break;
-      }
-    }
+    std::string what = optionMessage(e);
     std::replace(what.begin(), what.end(), '\n', ' ');
     std::cerr << where << ": error: " << what << "; run '" << where << " --help' for the options\n";
     return static_cast<int>(afm::ExitCode::Usage);
   }
 
+  if (quiet) {
+    afm::cli::Command::setQuiet(true);
+    ::setenv("AFM_NO_PROGRESS", "1", 1);
+  }
   for (auto& [sub, cmd] : subs) {
     if (!sub->parsed()) continue;
     const std::string where = std::string("afm ") + cmd->name();
-    if (debug) return cmd->run();
+    if (debug) {
+      debugWhere = where;
+      std::set_terminate(debugTerminate);
+      cmd->createOutputParents();
+      return cmd->run();
+    }
     try {
+      cmd->createOutputParents();
       return cmd->run();
     } catch (const afm::Error& e) {
       std::cerr << where << ": error: " << e.what() << "\n";

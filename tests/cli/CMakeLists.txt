@@ -1,6 +1,6 @@
 # Tests of cli: see afm_test() in tests/CMakeLists.txt. They run the afm binary itself.
 afm_test(afm_cli_tests
-  SOURCES CliErrorsTest.cpp CliImportTest.cpp CliRealDataTest.cpp CliSimulateTest.cpp CliVectorTest.cpp
+  SOURCES CliConventionsTest.cpp CliErrorsTest.cpp CliImportTest.cpp CliRealDataTest.cpp CliSimulateTest.cpp CliVectorTest.cpp
   LIBS nlohmann_json::nlohmann_json GDAL::GDAL)
 add_dependencies(afm_cli_tests afm)
 
@@ -17,3 +17,10 @@ afm_test(afm_cli_plot_tests
 add_dependencies(afm_cli_plot_tests afm)
 set_property(TEST afm_cli_plot_tests APPEND PROPERTY ENVIRONMENT
   "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan-suppressions.txt:print_suppressions=0")
+
+# The walkthrough: every afm command of README.md and docs/guide.md, in order, in a fresh
+# temporary folder (the commands are read from the documents, so the docs cannot drift).
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME afm_cli_walkthrough
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/walkthrough.py $<TARGET_FILE:afm> ${PROJECT_SOURCE_DIR})
+set_tests_properties(afm_cli_walkthrough PROPERTIES ENVIRONMENT "AFM_NO_PROGRESS=1" TIMEOUT 600)

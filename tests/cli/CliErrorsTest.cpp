@@ -156,14 +156,19 @@ TEST(CliBadImport, ExitsWithTheDocumentedCodeAndOneLineAndWritesNothing) {
   }
 }
 
-TEST(CliBadImport, OutputDirectoryThatDoesNotExistIsAnIoError) {
+TEST(CliBadImport, OutputDirectoryThatDoesNotExistIsCreated) {
   CliDirs d;
   writeText(d.scratch / "good.xyz", kGood);
-  const auto r = d.run("import", "import good.xyz --s-srs EPSG:32619 -o out/no/such/dir/t.afmtin");
-  expectFailure(r, 3,
-                "afm import: error: cannot write 'out/no/such/dir/t.afmtin': the directory 'out/no/such/dir' does "
-                "not exist; create it first");
-  EXPECT_TRUE(filesIn(d.out).empty());
+  auto r = d.run("import", "import good.xyz --s-srs EPSG:32619 -o out/no/such/dir/t.afmtin");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(filesIn(d.out / "no" / "such" / "dir"), std::vector<std::string>{"t.afmtin"});
+  // A file where a directory should be cannot be made one: an I/O error naming both.
+  writeText(d.out / "plain", "a file\n");
+  r = d.run("import-blocked", "import good.xyz --s-srs EPSG:32619 -o out/plain/t.afmtin");
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_EQ(r.err.rfind("afm import: error: cannot create the directory 'out/plain' for 'out/plain/t.afmtin': ", 0), 0U)
+      << r.err;
+  EXPECT_EQ(r.out, "");
 }
 
 TEST(CliBadImport, SkipBadLinesImportsTheRest) {

@@ -310,7 +310,9 @@ TEST_F(CliExportGeoTiff, BadInputsGiveOneLineAndNoFile) {
   r = exportExpectingFailure("corrupt", "corrupt.afmtin --cell-size-m 5 -o x.tif", 4);
   r = exportExpectingFailure("missing", "missing.afmtin --cell-size-m 5 -o x.tif", 3);
   EXPECT_EQ(r.errLines().at(0), "afm export-geotiff: error: cannot open 'missing.afmtin': no such file");
-  (void)exportExpectingFailure("nodir", "basin.afmtin --cell-size-m 5 -o no/such/dir/x.tif", 3);
+  // A missing directory is created; a file in its way is an I/O error.
+  writeText(dir_ / "blocker", "a file\n");
+  (void)exportExpectingFailure("blocked", "basin.afmtin --cell-size-m 5 -o blocker/x.tif", 3);
 }
 
 }  // namespace

@@ -200,7 +200,9 @@ TEST(CliContour, BadLevelsAreUsageErrorsOnOneLine) {
 
   r = d.run("nan", "contour out/basin.afmtin --levels 6,nan -o out/x.gpkg");
   EXPECT_EQ(r.code, 2);
-  EXPECT_EQ(r.err, "afm contour: error: contour level 'nan' is not a number\n");
+  EXPECT_EQ(r.err,
+            "afm contour: error: --levels is 'nan', but should be a number; run 'afm contour --help' for the "
+            "options\n");
 
   r = d.run("none", "contour out/basin.afmtin -o out/x.gpkg");
   EXPECT_EQ(r.code, 2);

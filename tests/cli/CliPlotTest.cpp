@@ -148,7 +148,9 @@ TEST_F(CliPlot, BadInputsGiveOneLineAndNoFile) {
   EXPECT_NE(r.err.find("the run directory run_nomaps has no maps"), std::string::npos) << r.err;
   (void)plotExpectingFailure("corrupt", "run --truth corrupt.afmtin -o fig.png", 4);
   (void)plotExpectingFailure("notdir", "basin.afmtin -o fig.png", 2);
-  (void)plotExpectingFailure("nodir", "run -o no/such/dir/fig.png", 3);
+  // A missing directory is created; a file in its way is an I/O error.
+  writeText(dir_ / "blocker", "a file\n");
+  (void)plotExpectingFailure("blocked", "run -o blocker/fig.png", 3);
   // `all` on a run without maps draws a note in their panel instead of failing.
   EXPECT_EQ(runAfm(dir_, "allnomaps", "plot run_nomaps -o nomaps.png", dir_).code, 0);
 }

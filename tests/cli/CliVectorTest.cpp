@@ -216,10 +216,11 @@ TEST_F(CliVector, ContourErrorsAreOneLineAndLeaveNoFile) {
 
 TEST_F(CliVector, CompareATinContourWithItsTinIsExact) {
   ASSERT_EQ(runAfm(dir_, "t", "contour basin.afmtin --levels 6,7 -o truth.gpkg", dir_).code, 0);
-  const auto r = runAfm(dir_, "cmp", "contour-compare truth.gpkg --truth basin.afmtin --level 7 -o rep.json", dir_);
+  const auto r = runAfm(dir_, "cmp", "contour-compare truth.gpkg --truth basin.afmtin --level 7 --json rep.json", dir_);
   ASSERT_EQ(r.code, 0) << r.err;
-  const auto j = nlohmann::json::parse(r.out);
-  EXPECT_EQ(nlohmann::json::parse(slurp(dir_ / "rep.json")), j);
+  EXPECT_EQ(r.out, "");  // --json FILE: the report goes to the file alone
+  const auto j = nlohmann::json::parse(slurp(dir_ / "rep.json"));
+  EXPECT_EQ(j["afm_version"], "0.1.0");
   EXPECT_DOUBLE_EQ(j["hausdorff_m"].get<double>(), 0.0);
   EXPECT_DOUBLE_EQ(j["completeness"].get<double>(), 1.0);
   EXPECT_DOUBLE_EQ(j["correctness"].get<double>(), 1.0);
@@ -252,12 +253,13 @@ TEST_F(CliVector, CompareARunReconAgainstTheTruthAndItsThresholds) {
   EXPECT_LT(j["completeness"].get<double>(), 0.5);
   const double p95 = std::max(j["recon_to_truth"]["p95_m"].get<double>(), j["truth_to_recon"]["p95_m"].get<double>());
   r = runAfm(dir_, "cmp3",
-             "contour-compare recon.gpkg --truth basin.afmtin --min-completeness 0.9 --max-p95-m 1e6 -o f.json", dir_);
+             "contour-compare recon.gpkg --truth basin.afmtin --min-completeness 0.9 --max-p95-m 1e6 --json f.json",
+             dir_);
   EXPECT_EQ(r.code, 1) << r.err;
   ASSERT_EQ(r.errLines().size(), 1U) << r.err;
   EXPECT_EQ(r.errLines()[0].rfind("afm contour-compare: no: the completeness ", 0), 0U) << r.err;
   EXPECT_NE(r.errLines()[0].find("is below --min-completeness 0.9"), std::string::npos) << r.err;
-  j = nlohmann::json::parse(r.out);
+  j = nlohmann::json::parse(slurp(dir_ / "f.json"));  // the report is written even when the answer is no
   EXPECT_FALSE(j["pass"].get<bool>());
   EXPECT_TRUE(j["thresholds"]["max_p95_m"]["pass"].get<bool>());
   EXPECT_TRUE(fs::exists(dir_ / "f.json"));
@@ -303,7 +305,7 @@ TEST_F(CliVector, CompareReprojectsTheReconAndRejectsAMissingCrs) {
   EXPECT_LT(j["hausdorff_m"].get<double>(), 0.01);  // GeoJSON keeps 15 digits: far below a millimetre in degrees
   EXPECT_DOUBLE_EQ(j["completeness"].get<double>(), 1.0);
   expectError(
-      "nocrs", "contour-compare t7_nocrs.shp --truth basin.afmtin --level 7 -o x.json", 5, "x.json",
+      "nocrs", "contour-compare t7_nocrs.shp --truth basin.afmtin --level 7 --json x.json", 5, "x.json",
       "afm contour-compare: error: 't7_nocrs.shp' carries no CRS but 'basin.afmtin' is in EPSG:32619; write both "
       "files with their CRS");
   // A site grid (an engineering CRS) cannot be transformed into UTM.
@@ -312,9 +314,9 @@ TEST_F(CliVector, CompareReprojectsTheReconAndRejectsAMissingCrs) {
   }
   writeText(dir_ / "t7_local.prj",
             "LOCAL_CS[\"site grid\",UNIT[\"Meter\",1.0],AXIS[\"Easting\",EAST],AXIS[\"Northing\",NORTH]]");
-  expectError("local", "contour-compare t7_local.shp --truth basin.afmtin --level 7 -o z.json", 5, "z.json");
+  expectError("local", "contour-compare t7_local.shp --truth basin.afmtin --level 7 --json z.json", 5, "z.json");
   expectError(
-      "nolevel", "contour-compare t7.gpkg --truth basin.afmtin --level 9.5 -o y.json", 6, "y.json",
+      "nolevel", "contour-compare t7.gpkg --truth basin.afmtin --level 9.5 --json y.json", 6, "y.json",
       "afm contour-compare: error: the recon 't7.gpkg' has no line at level 9.5 m (its levels: 7); give --level "
       "one of its levels");
   expectError("outside", "contour-compare t7_nocrs.shp --truth basin.afmtin --level 99", 6, "");

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "afm/core/Random.hpp"
+#include "afm/core/ReportRounding.hpp"
 
 namespace afm {
 namespace {
@@ -145,6 +146,30 @@ TEST(Numbers, GivesTheSameResultsUnderAGermanLocale) {
   std::snprintf(buf, sizeof buf, "%.1f", 1.5);
   ASSERT_STREQ(buf, "1,5");
   expectLocaleIndependentResults();
+}
+
+}  // namespace
+}  // namespace afm
+
+namespace afm {
+namespace {
+
+TEST(ReportRounding, RoundsEveryNumberUnderAKeyEndingInMToTheMillimetre) {
+  nlohmann::json j = {{"path_length_m", 22990.16649},
+                      {"hits_path_m", {{1.5, 2880.23456}}},
+                      {"reached", {{"0.5", {{"path_m", 2.0004}, {"t_s", 3199.43219}}}}},
+                      {"recall", 0.96311475},
+                      {"count_m", 3},
+                      {"levels", {{{"level", 7.0}, {"length_m", 0.12345}}}}};
+  roundLengths(j);
+  EXPECT_DOUBLE_EQ(j["path_length_m"].get<double>(), 22990.166);
+  EXPECT_DOUBLE_EQ(j["hits_path_m"][0][1].get<double>(), 2880.235);
+  EXPECT_DOUBLE_EQ(j["hits_path_m"][0][0].get<double>(), 1.5);
+  EXPECT_DOUBLE_EQ(j["reached"]["0.5"]["path_m"].get<double>(), 2.0);
+  EXPECT_DOUBLE_EQ(j["reached"]["0.5"]["t_s"].get<double>(), 3199.43219);  // a time is no length
+  EXPECT_DOUBLE_EQ(j["recall"].get<double>(), 0.96311475);
+  EXPECT_TRUE(j["count_m"].is_number_integer());
+  EXPECT_DOUBLE_EQ(j["levels"][0]["length_m"].get<double>(), 0.123);
 }
 
 }  // namespace

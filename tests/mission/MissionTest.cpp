@@ -180,6 +180,24 @@ TEST(Mission, OverridesReplaceValuesAndCheckThem) {
   EXPECT_THROW(applyOverride(m, "real_u"), UsageError);
 }
 
+TEST(Mission, AnErrorCausedByAnOverrideNamesTheOverrideNotTheLine) {
+  Mission m = parseMission(kMinimal +
+                               "behavior: lawnmower 3\nb_arg: north_lim(m) 500\nb_arg: south_lim(m) 0\n"
+                               "b_arg: east_lim(m) 500\nb_arg: west_lim(m) 0\n",
+                           "m.msn");
+  try {
+    applyOverride(m, "lawnmower.north_lim=-100");
+    FAIL() << "no error";
+  } catch (const UsageError& e) {
+    EXPECT_STREQ(
+        e.what(),
+        "--set 'lawnmower.north_lim=-100': behavior lawnmower has north_lim -100 m not north of south_lim 0 m");
+  }
+  applyOverride(m, "real_x=40");
+  EXPECT_EQ(m.where("real_x"), "--set 'real_x=40'");
+  EXPECT_EQ(m.where("real_y"), "m.msn");  // a default: no line to name
+}
+
 TEST(Mission, ScriptRoundTripsThroughToScript) {
   Mission m = parseMission(kMinimal + "sensor: real_current_east(cm/s) 15\n", "m.msn");
   const Mission again = parseMission(m.toScript(), "again.msn");

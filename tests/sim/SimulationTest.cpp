@@ -158,6 +158,25 @@ TEST(Run, StartOffTheTerrainIsASimulationErrorNamingTheLine) {
   }
 }
 
+TEST(ZoneCoverage, MeasuresTheShareOfAZoneOverTheTerrain) {
+  // The terrain spans [-3000, 3000] m both ways: a zone reaching 3000 m past its east edge
+  // lies a quarter over it, one inside it wholly, one beyond it not at all.
+  EXPECT_NEAR(zoneShareOverTerrain({-3000, 3000, 2000, 6000}, flatTerrain()), 0.25, 1e-9);
+  EXPECT_DOUBLE_EQ(zoneShareOverTerrain({-100, 100, -100, 100}, flatTerrain()), 1.0);
+  EXPECT_DOUBLE_EQ(zoneShareOverTerrain({4000, 5000, 4000, 5000}, flatTerrain()), 0.0);
+  const auto mission = mission::parseMission(kLeg +
+                                                 "behavior: trench_finder 3\nb_arg: north_lim(m) 1000\n"
+                                                 "b_arg: south_lim(m) -1000\nb_arg: east_lim(m) 9000\n"
+                                                 "b_arg: west_lim(m) 1000\nb_arg: detect_thresh(m) 7\n",
+                                             "test.msn");
+  const auto zones = missionZoneCoverage(mission, flatTerrain());
+  ASSERT_EQ(zones.size(), 1U);
+  EXPECT_EQ(zones[0].behavior, "trench_finder");
+  EXPECT_DOUBLE_EQ(zones[0].zone.east, 9000.0);
+  EXPECT_NEAR(zones[0].shareOverTerrain, 0.25, 1e-9);
+  EXPECT_LT(zones[0].shareOverTerrain, kZoneMinShareOverTerrain);
+}
+
 TEST(Run, RefusesToReplaceADirectoryThatIsNotARun) {
   afm::test::ScratchDir dir;
   std::filesystem::create_directories(dir / "precious");

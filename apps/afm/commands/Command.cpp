@@ -1,21 +1,154 @@
 #include "Command.hpp"
 
+#include <filesystem>
 #include <iostream>
+#include <limits>
 
 #include "afm/core/AtomicFile.hpp"
+#include "afm/core/Error.hpp"
+#include "afm/core/Numbers.hpp"
+#include "afm/core/ReportRounding.hpp"
+#include "afm/core/Version.hpp"
+#include "afm/geo/Crs.hpp"
 
 namespace afm::cli {
+namespace {
 
-void Command::addJsonOption(CLI::App& app) {
-  app.add_option("--json", jsonPath_, "Write the JSON report to FILE instead of standard output");
+bool quietFlag = false;
+
+std::string inQuotes(const std::string& v) {
+  return "'" + v + "'";
 }
 
-void Command::emit(const nlohmann::json& report) const {
+}  // namespace
+
+void Command::setQuiet(bool quiet) noexcept {
+  quietFlag = quiet;
+}
+
+bool Command::quiet() noexcept {
+  return quietFlag;
+}
+
+CLI::Option* Command::addJsonOption(CLI::App& app) {
+  outputs_.push_back(&jsonPath_);
+  return app.add_option("--json", jsonPath_, "Write the JSON report to FILE instead of standard output");
+}
+
+CLI::Option* Command::addOutputOption(CLI::App& app, const std::string& flags, std::string& path,
+                                      const std::string& help) {
+  outputs_.push_back(&path);
+  return app.add_option(flags, path, help);
+}
+
+void Command::createOutputParents() const {
+  namespace fs = std::filesystem;
+  for (const std::string* out : outputs_) {
+    if (out->empty()) continue;
+    const fs::path parent = fs::path(*out).parent_path();
+    if (parent.empty()) continue;
+    std::error_code ec;
+    if (fs::is_directory(parent, ec)) continue;
+    fs::create_directories(parent, ec);
+    if (ec || !fs::is_directory(parent)) {
+      throw IoError("cannot create the directory '" + parent.string() + "' for '" + *out +
+                    "': " + (ec ? ec.message() : std::string("a file of that name is in the way")));
+    }
+  }
+}
+
+void Command::emit(nlohmann::json report) const {
+  if (report.is_object()) report["afm_version"] = afm::version();
+  roundLengths(report);
   const std::string text = report.dump(2) + "\n";
   if (jsonPath_.empty()) {
     std::cout << text << std::flush;
   } else {
     writeFileAtomically(jsonPath_, text);
+  }
+}
+
+void Command::warn(const std::string& message) const {
+  if (!quietFlag) std::cerr << "afm " << name() << ": warning: " << message << "\n";
+}
+
+nlohmann::json crsReport(const geo::Crs& crs) {
+  if (crs.empty()) return nullptr;
+  nlohmann::json j = {{"name", crs.name()}, {"wkt", crs.wkt()}};
+  if (!crs.authorityCode().empty()) j["code"] = crs.authorityCode();
+  return j;
+}
+
+CLI::Validator numberCheck(bool integer) {
+  return CLI::Validator(
+      [integer](std::string& v) -> std::string {
+        if (integer) {
+          if (!parseInteger(v)) return "is " + inQuotes(v) + ", but should be a whole number";
+          return "";
+        }
+        const auto d = parseDouble(v);
+        if (!d || !std::isfinite(*d)) return "is " + inQuotes(v) + ", but should be a number";
+        return "";
+      },
+      "", "afm number");
+}
+
+CLI::Validator positiveCheck() {
+  return CLI::Validator(
+      [](std::string& v) -> std::string {
+        const auto d = parseDouble(v);
+        if (!d || !std::isfinite(*d) || !(*d > 0))
+          return "is " + inQuotes(v) + ", but should be a number greater than 0";
+        return "";
+      },
+      "> 0", "afm positive");
+}
+
+CLI::Validator nonNegativeCheck() {
+  return CLI::Validator(
+      [](std::string& v) -> std::string {
+        const auto d = parseDouble(v);
+        if (!d || !std::isfinite(*d) || !(*d >= 0))
+          return "is " + inQuotes(v) + ", but should be a number of at least 0";
+        return "";
+      },
+      ">= 0", "afm non-negative");
+}
+
+CLI::Validator rangeCheck(double lo, double hi) {
+  const std::string span = formatDouble(lo) + " to " + formatDouble(hi);
+  return CLI::Validator(
+      [lo, hi, span](std::string& v) -> std::string {
+        const auto d = parseDouble(v);
+        if (!d || !(*d >= lo && *d <= hi)) return "is " + inQuotes(v) + ", but should be a number from " + span;
+        return "";
+      },
+      span, "afm range");
+}
+
+CLI::Validator oneOfCheck(std::vector<std::string> choices) {
+  std::string list;
+  for (std::size_t i = 0; i < choices.size(); ++i) {
+    list += (i == 0 ? "" : (i + 1 == choices.size() ? " or " : ", ")) + choices[i];
+  }
+  return CLI::Validator(
+      [choices, list](std::string& v) -> std::string {
+        for (const auto& c : choices) {
+          if (v == c) return "";
+        }
+        return "is " + inQuotes(v) + ", but should be one of " + list;
+      },
+      list, "afm choice");
+}
+
+void addNumberChecks(CLI::App& app) {
+  for (CLI::Option* opt : app.get_options()) {
+    const std::string type = opt->get_type_name();
+    const bool isFloat = type.rfind("FLOAT", 0) == 0;
+    const bool isInt = type.rfind("INT", 0) == 0 || type.rfind("UINT", 0) == 0;
+    if (isFloat || isInt) opt->check(numberCheck(isInt));
+    // An empty list or a 0 meaning "not given" is no default worth showing in --help.
+    if (opt->get_default_str() == "[]") opt->default_str("");
   }
 }
 

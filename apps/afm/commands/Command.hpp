@@ -1,10 +1,18 @@
 #pragma once
 // One subcommand of afm: declares its options on a CLI11 sub-app, then calls one library function.
+// What every command shares lives here: the --json report, output paths whose parent
+// directories are created, warnings that --quiet silences, afm's own option checks and the
+// one shape of a CRS in a report.
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
+
+namespace afm::geo {
+class Crs;
+}
 
 namespace afm::cli {
 
@@ -18,14 +26,46 @@ class Command {
   //! Runs after parsing; returns the exit code (errors are thrown as afm::Error).
   virtual int run() = 0;
 
+  //! Creates the missing parent directories of every output given on the command line
+  //! (files and run directories alike), as `mkdir -p` would. Called before run().
+  void createOutputParents() const;
+  //! Whether --quiet was given: no progress bar, no warnings (errors are still printed).
+  static void setQuiet(bool quiet) noexcept;
+  [[nodiscard]] static bool quiet() noexcept;
+
  protected:
   //! Adds --json FILE to the command.
-  void addJsonOption(CLI::App& app);
-  //! Prints the report on stdout, or writes it to the --json file atomically.
-  void emit(const nlohmann::json& report) const;
+  CLI::Option* addJsonOption(CLI::App& app);
+  //! Adds an output option (e.g. "-o,--output") whose parent directories are created.
+  CLI::Option* addOutputOption(CLI::App& app, const std::string& flags, std::string& path, const std::string& help);
+  //! Prints the report on stdout, or writes it to the --json file atomically. Adds
+  //! afm_version and rounds every length and distance (a key ending in _m) to the millimetre.
+  void emit(nlohmann::json report) const;
+  //! Prints "afm NAME: warning: MESSAGE" on stderr unless --quiet.
+  void warn(const std::string& message) const;
+  //! Sets the --json path (for a deprecated alias of --json).
+  void setJsonPath(const std::string& path) { jsonPath_ = path; }
 
  private:
   std::string jsonPath_;
+  std::vector<const std::string*> outputs_;
 };
+
+//! The one shape of a CRS in every report: {"name", "code" (when it has one), "wkt"}; null
+//! when there is none.
+nlohmann::json crsReport(const geo::Crs& crs);
+
+//! afm's option checks, with messages naming the value and what is accepted (the option's
+//! name is put in front by main.cpp): a number, a number greater than 0, at least 0, or
+//! within [lo, hi].
+CLI::Validator numberCheck(bool integer);
+CLI::Validator positiveCheck();
+CLI::Validator nonNegativeCheck();
+CLI::Validator rangeCheck(double lo, double hi);
+CLI::Validator oneOfCheck(std::vector<std::string> choices);
+
+//! Adds afm's number check to every option of `app` that takes numbers (CLI11's FLOAT, INT,
+//! UINT types), so a value such as "x" is refused in afm's words, not the parser's.
+void addNumberChecks(CLI::App& app);
 
 }  // namespace afm::cli

@@ -4,7 +4,6 @@
 
 #include "afm/analysis/RunProducts.hpp"
 #include "afm/core/Error.hpp"
-#include "afm/core/Version.hpp"
 #include "afm/geo/Gdal.hpp"
 #include "afm/terrain/Isolines.hpp"
 #include "afm/terrain/TinFile.hpp"
@@ -14,10 +13,10 @@ namespace afm::cli {
 
 void ContourCommand::setup(CLI::App& app) {
   app.add_option("input", input_, "A TIN file (.afmtin) or a run directory of afm simulate")->required();
-  app.add_option("-o,--output", output_, "The isobaths to write (.gpkg or .geojson)")->required();
+  addOutputOption(app, "-o,--output", output_, "The isobaths to write (.gpkg or .geojson)")->required();
   app.add_option("--levels", levels_, "Depths of the isobaths (m), comma-separated")->delimiter(',');
   app.add_option("--interval", interval_, "Also every multiple of this depth interval (m) inside the data")
-      ->check(CLI::PositiveNumber);
+      ->check(positiveCheck());
   app.add_option(
       "--level", level_,
       "Run directory: the depth of the isobath (m); default: the run's feature level. TIN: added to --levels");
@@ -42,11 +41,9 @@ int ContourCommand::run() {
   const auto lines = terrain::isolines(tin, levels);
   terrain::writeIsolines(output_, tin.frame, lines);
   nlohmann::json report;
-  report["afm_version"] = afm::version();
   report["input"] = input_;
   report["output"] = output_;
-  report["crs"] = {{"name", tin.frame.crs.name()}};
-  if (!tin.frame.crs.authorityCode().empty()) report["crs"]["code"] = tin.frame.crs.authorityCode();
+  report["crs"] = crsReport(tin.frame.crs);
   nlohmann::json per = nlohmann::json::array();
   for (double l : levels) {
     std::size_t n = 0, closed = 0;
@@ -77,11 +74,9 @@ int ContourCommand::runDirectory() {
   const auto contour = analysis::reconstructRunContour(run, options);
   analysis::writeRunContour(output_, run.frame, contour);
   nlohmann::json report = analysis::describeRunContour(contour);
-  report["afm_version"] = afm::version();
   report["input"] = input_;
   report["output"] = output_;
-  report["crs"] = {{"name", run.frame.crs.name()}};
-  if (!run.frame.crs.authorityCode().empty()) report["crs"]["code"] = run.frame.crs.authorityCode();
+  report["crs"] = crsReport(run.frame.crs);
   emit(report);
   return 0;
 }

@@ -3,7 +3,6 @@
 #include <iostream>
 
 #include "afm/analysis/ContourCompare.hpp"
-#include "afm/core/AtomicFile.hpp"
 #include "afm/core/Error.hpp"
 
 namespace afm::cli {
@@ -14,20 +13,26 @@ void ContourCompareCommand::setup(CLI::App& app) {
   app.add_option("--truth", truth_, "The true contour: a vector file of lines, or a TIN (.afmtin)")->required();
   app.add_option("--level", level_, "Depth of the isobath (m); default: the recon's single level attribute");
   auto* tol = app.add_option("--tolerance-m", toleranceM_, "Tolerance T (m); default: the S-44 THU at the level")
-                  ->check(CLI::PositiveNumber);
+                  ->check(positiveCheck());
   app.add_option("--s44-order", order_, "IHO S-44 order for the default tolerance: exclusive, special, 1a, 1b, 2")
       ->excludes(tol);
   app.add_option("--max-p95-m", maxP95M_, "Exit 1 when the larger p95 distance of both directions exceeds this (m)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(nonNegativeCheck());
   app.add_option("--min-completeness", minCompleteness_, "Exit 1 when the completeness falls below this share")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(rangeCheck(0.0, 1.0));
   app.add_option("--densify-m", densifyM_, "Longest piece between sample points (m), default 1")
-      ->check(CLI::PositiveNumber);
+      ->check(positiveCheck());
   app.add_option("--method", method_, "The recon's method to compare when it holds several (default edgels)");
-  app.add_option("-o,--output", output_, "Also write the JSON report to this file");
+  auto* json = addJsonOption(app);
+  // Before --json, -o wrote the report; it is kept as a deprecated alias of --json.
+  addOutputOption(app, "-o,--output", output_, "Deprecated: use --json FILE")->group("")->excludes(json);
 }
 
 int ContourCompareCommand::run() {
+  if (!output_.empty()) {
+    warn("-o is deprecated for the report; use --json " + output_);
+    setJsonPath(output_);
+  }
   analysis::ContourCompareOptions o;
   o.reconPath = recon_;
   o.truthPath = truth_;
@@ -39,10 +44,7 @@ int ContourCompareCommand::run() {
   o.maxP95M = maxP95M_;
   o.minCompleteness = minCompleteness_;
   auto outcome = analysis::compareContourFiles(o);
-  if (!output_.empty()) outcome.report["output"] = output_;
-  const std::string text = outcome.report.dump(2) + "\n";
-  if (!output_.empty()) writeFileAtomically(output_, text);
-  std::cout << text << std::flush;
+  emit(outcome.report);
   if (outcome.failures.empty()) return 0;
   std::string line;
   for (const auto& f : outcome.failures) line += (line.empty() ? "" : "; ") + f;

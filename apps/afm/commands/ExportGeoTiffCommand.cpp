@@ -30,7 +30,7 @@ void requireTiffExtension(const std::string& path) {
 
 void ExportGeoTiffCommand::setup(CLI::App& app) {
   app.add_option("input", input_, "A run directory (afm simulate -o) or a TIN file (.afmtin)")->required();
-  app.add_option("-o,--output", output_, "The GeoTIFF to write (.tif or .tiff)")->required();
+  addOutputOption(app, "-o,--output", output_, "The GeoTIFF to write (.tif or .tiff)")->required();
   app.add_option("--layer", layer_, "Run directories: the layer, one of " + io::runLayerNames());
   cellSizeOption_ = app.add_option("--cell-size-m", cellSizeM_, "TIN files: the side of a pixel (m), > 0");
   app.add_flag("--cog", cog_, "Write a Cloud-Optimised GeoTIFF with overviews");
@@ -41,7 +41,6 @@ int ExportGeoTiffCommand::run() {
   requireTiffExtension(output_);
   const bool cellSizeGiven = cellSizeOption_->count() > 0;
   nlohmann::json report;
-  report["afm_version"] = afm::version();
   report["input"] = input_;
   report["output"] = output_;
   geo::LocalFrame frame;
@@ -98,12 +97,10 @@ int ExportGeoTiffCommand::run() {
   report["rows"] = grid.rows;
   report["cols"] = grid.cols;
   report["valid_pixels"] = valid;
-  report["crs"] = {{"name", frame.crs.name()}};
-  if (!frame.crs.authorityCode().empty()) report["crs"]["code"] = frame.crs.authorityCode();
-  report["bounds"] = {{"west", frame.toX(grid.westM)},
-                      {"south", frame.toY(grid.southM)},
-                      {"east", frame.toX(grid.eastM())},
-                      {"north", frame.toY(grid.northM())}};
+  report["crs"] = crsReport(frame.crs);
+  report["bounds_local"] = {{"north", {grid.southM, grid.northM()}}, {"east", {grid.westM, grid.eastM()}}};
+  report["bounds_map"] = {{"x", {frame.toX(grid.westM), frame.toX(grid.eastM())}},
+                          {"y", {frame.toY(grid.southM), frame.toY(grid.northM())}}};
   report["tags"] = meta.tags;
   emit(report);
   return 0;

@@ -1,14 +1,13 @@
 #include "ExportVectorCommand.hpp"
 
 #include "afm/analysis/RunProducts.hpp"
-#include "afm/core/Version.hpp"
 #include "afm/geo/Gdal.hpp"
 
 namespace afm::cli {
 
 void ExportVectorCommand::setup(CLI::App& app) {
   app.add_option("input", input_, "A run directory written by afm simulate")->required();
-  app.add_option("-o,--output", output_, "The file to write: .gpkg, .geojson or .kml")->required();
+  addOutputOption(app, "-o,--output", output_, "The file to write: .gpkg, .geojson or .kml")->required();
   app.add_option("--level", level_, "Depth of the edgels (m); default: the run's feature level");
   addJsonOption(app);
 }
@@ -17,11 +16,9 @@ int ExportVectorCommand::run() {
   geo::multiLayerDriverFor(output_);  // reject an unsupported extension before any work
   const auto run = io::openRunDirectory(input_);
   nlohmann::json report;
-  report["afm_version"] = afm::version();
   report["input"] = input_;
   report["output"] = output_;
-  report["crs"] = {{"name", run.frame.crs.name()}};
-  if (!run.frame.crs.authorityCode().empty()) report["crs"]["code"] = run.frame.crs.authorityCode();
+  report["crs"] = crsReport(run.frame.crs);
   const auto layers = analysis::runVectorLayers(run, level_, report);
   geo::writeVectorLayers(output_, run.frame.crs, layers, "run");
   emit(report);

@@ -9,26 +9,25 @@ namespace afm::cli {
 void ImportCommand::setup(CLI::App& app) {
   app.add_option("inputs", options_.inputs, "XYZ/CSV text, GDAL rasters, OGR vector files (FILE or FILE:LAYER)")
       ->required();
-  app.add_option("-o,--output", output_, "The TIN file to write (.afmtin)")->required();
+  addOutputOption(app, "-o,--output", output_, "The TIN file to write (.afmtin)")->required();
   app.add_option("--columns", options_.columns, "Text inputs: the x,y,z columns, by header name or 1-based index");
   app.add_flag("--skip-bad-lines", options_.skipBadLines, "Text inputs: skip and count malformed lines");
   app.add_option("--z-positive", zPositive_, "up: values are elevations (depth = -z); down: depths; auto: up for BAG")
-      ->check(CLI::IsMember({"auto", "up", "down"}));
+      ->check(oneOfCheck({"auto", "up", "down"}));
   app.add_option("--s-srs", options_.sourceSrs, "CRS of inputs that carry none (e.g. EPSG:32619)");
   app.add_option("--t-srs", options_.targetSrs, "Projected working CRS (default: the input's, or its UTM zone)");
-  app.add_option("--band", options_.band, "Raster band to read (1-based)")->check(CLI::PositiveNumber);
+  app.add_option("--band", options_.band, "Raster band to read (1-based)")->check(positiveCheck());
   app.add_option("--layer", options_.layers, "Vector layers to read (default: every layer with depths)")
       ->allow_extra_args(false);
   app.add_option("--depth-field", options_.depthField, "Vector attribute holding the depth (default: DEPTH, VALDCO)");
   app.add_option("--origin", origin_, "Local origin X,Y in the working CRS (default: the data's centre, rounded)");
-  app.add_option("--max-edge-m", maxEdge_, "Mask triangles with an edge longer than this (m)")
-      ->check(CLI::PositiveNumber);
+  app.add_option("--max-edge-m", maxEdge_, "Mask triangles with an edge longer than this (m)")->check(positiveCheck());
   app.add_option("--clip", options_.clip, "Keep only triangles inside these polygons (FILE[:LAYER], e.g. DEPARE)")
       ->allow_extra_args(false);
   app.add_option("--exclude", options_.exclude, "Mask triangles inside these polygons (FILE[:LAYER], e.g. LNDARE)")
       ->allow_extra_args(false);
   app.add_option("--duplicates", duplicates_, "Rule for soundings at the same position: shoalest, mean or first")
-      ->check(CLI::IsMember({"shoalest", "mean", "first"}));
+      ->check(oneOfCheck({"shoalest", "mean", "first"}));
   addJsonOption(app);
 }
 

@@ -4,7 +4,6 @@
 #include <optional>
 
 #include "afm/core/Error.hpp"
-#include "afm/core/Version.hpp"
 #include "afm/io/RunDirectory.hpp"
 #include "afm/plot/Plot.hpp"
 #include "afm/terrain/TinFile.hpp"
@@ -13,7 +12,7 @@ namespace afm::cli {
 
 void PlotCommand::setup(CLI::App& app) {
   app.add_option("input", input_, "A run directory (afm simulate -o)")->required();
-  app.add_option("-o,--output", output_, "The figure to write: .png, .svg or .pdf")->required();
+  addOutputOption(app, "-o,--output", output_, "The figure to write: .png, .svg or .pdf")->required();
   app.add_option("--truth", truth_, "The TIN the run flew over (.afmtin), for the isobaths");
   app.add_option("--kind", kind_, "track, maps, hits, nav-error or all (default all, four panels)");
   levelOption_ =
@@ -40,7 +39,6 @@ int PlotCommand::run() {
     opts.truth = &*truth;
   }
   nlohmann::json report;
-  report["afm_version"] = afm::version();
   report["input"] = input_;
   report["output"] = output_;
   if (!truth_.empty()) report["truth"] = truth_;

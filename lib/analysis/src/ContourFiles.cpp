@@ -39,7 +39,7 @@ double m3(double v) {
 
 nlohmann::json crsJson(const geo::Crs& crs) {
   if (crs.empty()) return nullptr;
-  nlohmann::json j = {{"name", crs.name()}};
+  nlohmann::json j = {{"name", crs.name()}, {"wkt", crs.wkt()}};
   if (!crs.authorityCode().empty()) j["code"] = crs.authorityCode();
   return j;
 }

@@ -197,8 +197,9 @@ bool isRequired(std::string_view type, const KeySpec& k) {
          (type == "trench_finder" && n == "detect_thresh");
 }
 
-void checkBehavior(const Behavior& b, const std::string& source) {
-  const std::string where = source + ":" + std::to_string(b.line) + ": ";
+//! `cause`, when given, names what made the behavior what it is now (a --set) in place of its line.
+void checkBehavior(const Behavior& b, const std::string& source, const std::string& cause = "") {
+  const std::string where = (cause.empty() ? source + ":" + std::to_string(b.line) : cause) + ": ";
   for (const auto& k : b.spec->args) {
     if (isRequired(b.type, k) && !b.has(k.name)) {
       throw ParseError(where + "behavior " + b.type + " needs 'b_arg: " + k.name + unitSuffix(k) + " VALUE'");
@@ -299,6 +300,8 @@ std::string Mission::sensorChoice(std::string_view key) const {
 std::string Mission::where(std::string_view key) const {
   auto it = sensors.find(key);
   if (it != sensors.end() && it->second.line > 0) return source + ":" + std::to_string(it->second.line);
+  // A value given by an override is named by it ("--set 'real_x=9000'"), not by the script.
+  if (it != sensors.end() && !it->second.asWritten.empty()) return it->second.asWritten;
   return source;
 }
 
@@ -511,6 +514,7 @@ void applyOverride(Mission& mission, std::string_view assignment) {
   const auto vals = words(assignment.substr(eq + 1));
   const auto dot = lhs.find('.');
   const std::string prefix = what + ": ";
+  const Behavior* changed = nullptr;
   if (dot == std::string_view::npos || lhs.find('(') < dot) {
     const auto [key, unit] = splitKey(lhs);
     const KeySpec* k = findSensorKey(key);
@@ -540,9 +544,16 @@ void applyOverride(Mission& mission, std::string_view assignment) {
     Value v = parseValue(*k, unit, vals, prefix, std::string(lhs.substr(dot + 1)), fail);
     v.asWritten = what;
     it->args.insert_or_assign(k->name, std::move(v));
-    checkBehavior(*it, mission.source);
+    changed = &*it;
   }
-  checkMission(mission);
+  try {
+    if (changed != nullptr) checkBehavior(*changed, mission.source, what);
+    checkMission(mission);
+  } catch (const ParseError& e) {
+    // A check that fails because of this override is the command line's fault.
+    if (std::string_view(e.what()).rfind(what, 0) == 0) throw UsageError(e.what());
+    throw;
+  }
 }
 
 }  // namespace afm::mission

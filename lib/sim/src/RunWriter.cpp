@@ -6,6 +6,7 @@
 #include "afm/core/AtomicFile.hpp"
 #include "afm/core/Error.hpp"
 #include "afm/core/Numbers.hpp"
+#include "afm/core/ReportRounding.hpp"
 #include "afm/core/Units.hpp"
 #include "afm/core/Version.hpp"
 #include "afm/io/GeoTiff.hpp"
@@ -249,6 +250,7 @@ nlohmann::json writeRunDirectory(const fs::path& dir, const mission::Mission& mi
     }
     summary["files"].push_back("cells.csv");
   }
+  roundLengths(summary);  // the rule of every report: lengths to the millimetre
   writeText(tmp / "summary.json", summary.dump(2) + "\n");
   out.commit();
   return summary;

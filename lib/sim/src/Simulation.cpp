@@ -536,7 +536,7 @@ RunResult simulate(const mission::Mission& m, const terrain::TinTerrain& terrain
         {"accepted", lblOk},
         {"gated", lblGated},
         {"failed", lblFailed},
-        {"mean_residual_m", roundDecimals(lblOk > 0 ? lblResidualSum / static_cast<double>(lblOk) : 0.0, 4)}}},
+        {"mean_residual_m", roundDecimals(lblOk > 0 ? lblResidualSum / static_cast<double>(lblOk) : 0.0, 3)}}},
       {"gps_surface_fixes", gpsFixes},
       {"groundings", {{"count", groundings}, {"time_on_bottom_s", roundDecimals(groundedTime, 3)}}},
       {"heading_control_share", control},

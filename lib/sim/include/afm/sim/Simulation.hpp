@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "afm/behavior/Patterns.hpp"
 #include "afm/mapping/GridMaps.hpp"
 #include "afm/mission/Mission.hpp"
 #include "afm/sim/Altimeter.hpp"
@@ -141,7 +142,27 @@ struct SimulateOptions {
   std::filesystem::path outputDir;
   std::uint64_t seed = 1;
   std::vector<std::string> overrides;  //!< "KEY=VALUE", applied in order
+  //! Called with a one-sentence warning (e.g. a zone mostly off the terrain) before flying.
+  std::function<void(const std::string&)> warning;
 };
+
+//! A zone a behavior of the mission searches or surveys (its north_lim, south_lim, east_lim,
+//! west_lim) and the share of its area over the terrain's data.
+struct ZoneCoverage {
+  std::string behavior;
+  behavior::Zone zone;
+  double shareOverTerrain = 0;
+};
+
+//! The share (0-1) of the zone's area over data of the terrain (not off the surface, not in
+//! a masked triangle), sampled at the centres of a 100 x 100 grid over the zone.
+double zoneShareOverTerrain(const behavior::Zone& zone, const terrain::Terrain& terrain);
+
+//! Every zone the mission's behaviors name, in script order, with its share over the terrain.
+std::vector<ZoneCoverage> missionZoneCoverage(const mission::Mission& mission, const terrain::Terrain& terrain);
+
+//! Below this share over the terrain, `afm simulate` warns before flying a zone.
+inline constexpr double kZoneMinShareOverTerrain = 0.5;
 
 //! Loads the mission and the terrain, applies the overrides, flies the mission and writes
 //! the run directory. Returns summary.json. Nothing is written when anything fails.
