@@ -46,7 +46,7 @@ rm -rf "$out/runs" && mkdir -p "$out/runs"
 
 echo "== the 7 m isobath as the vehicle mapped it, against the truth (IHO S-44 order 1a)"
 "$afm" contour "$out/runs/trench_finder" --level 7 --method both -o "$out/mapped_7m.gpkg" --json "$out/mapped_7m.json"
-"$afm" contour-compare "$out/mapped_7m.gpkg" --truth "$out/basin.afmtin" --level 7 -o "$out/compare_7m.json" > /dev/null
+"$afm" contour-compare "$out/mapped_7m.gpkg" --truth "$out/basin.afmtin" --level 7 --json "$out/compare_7m.json"
 "$afm" export-vector "$out/runs/trench_finder" -o "$out/trench_finder_run.gpkg" > /dev/null
 
 echo "== maps and figures"

@@ -178,6 +178,9 @@ int main(int argc, char** argv) {
       if (sub->parsed()) where += std::string(" ") + cmd->name();
     }
     std::string what = optionMessage(e);
+    if (where == "afm" && dynamic_cast<const CLI::RequiredError*>(&e) != nullptr && app.get_subcommands().empty()) {
+      what = "no command given; the commands are: " + names;
+    }
     std::replace(what.begin(), what.end(), '\n', ' ');
     std::cerr << where << ": error: " << what << "; run '" << where << " --help' for the options\n";
     return static_cast<int>(afm::ExitCode::Usage);

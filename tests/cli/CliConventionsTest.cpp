@@ -141,7 +141,7 @@ TEST_F(CliConventions, ContourCompareTakesJsonAndKeepsMinusOAsADeprecatedAlias) 
   EXPECT_EQ(r.err, "") << "--quiet silences warnings";
   r = run("both", "contour-compare out/alias.gpkg --truth basin.afmtin -o a.json --json b.json");
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("excludes"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err, "afm contour-compare: error: -o is a deprecated alias of --json; give --json alone\n");
 }
 
 TEST_F(CliConventions, OptionErrorsNameTheOptionTheValueAndWhatIsAccepted) {

@@ -32,7 +32,8 @@ bool Command::quiet() noexcept {
 
 CLI::Option* Command::addJsonOption(CLI::App& app) {
   outputs_.push_back(&jsonPath_);
-  return app.add_option("--json", jsonPath_, "Write the JSON report to FILE instead of standard output");
+  return app.add_option("--json", jsonPath_, "Write the JSON report to FILE instead of standard output")
+      ->type_name("FILE");
 }
 
 CLI::Option* Command::addOutputOption(CLI::App& app, const std::string& flags, std::string& path,

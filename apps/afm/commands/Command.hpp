@@ -43,6 +43,7 @@ class Command {
   void emit(nlohmann::json report) const;
   //! Prints "afm NAME: warning: MESSAGE" on stderr unless --quiet.
   void warn(const std::string& message) const;
+  [[nodiscard]] const std::string& jsonPath() const { return jsonPath_; }
   //! Sets the --json path (for a deprecated alias of --json).
   void setJsonPath(const std::string& path) { jsonPath_ = path; }
 

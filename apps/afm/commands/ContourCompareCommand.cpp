@@ -23,13 +23,14 @@ void ContourCompareCommand::setup(CLI::App& app) {
   app.add_option("--densify-m", densifyM_, "Longest piece between sample points (m), default 1")
       ->check(positiveCheck());
   app.add_option("--method", method_, "The recon's method to compare when it holds several (default edgels)");
-  auto* json = addJsonOption(app);
+  addJsonOption(app);
   // Before --json, -o wrote the report; it is kept as a deprecated alias of --json.
-  addOutputOption(app, "-o,--output", output_, "Deprecated: use --json FILE")->group("")->excludes(json);
+  addOutputOption(app, "-o,--output", output_, "Deprecated: use --json FILE")->group("");
 }
 
 int ContourCompareCommand::run() {
   if (!output_.empty()) {
+    if (!jsonPath().empty()) throw UsageError("-o is a deprecated alias of --json; give --json alone");
     warn("-o is deprecated for the report; use --json " + output_);
     setJsonPath(output_);
   }
