@@ -49,7 +49,7 @@ int MetricsCommand::run() {
     const std::string w =
         analysis::refuseOtherTruth(analysis::truthMismatch(r, truth_, truth.tin()), truth_, name, allowOtherTruth_);
     if (w.empty()) return;
-    std::cerr << "afm metrics: warning: " << w << "\n";
+    warn(w);
     report["warnings"].push_back(w);
   };
   checkTruth(run, runDir_);

@@ -9,7 +9,6 @@
 #include "afm/analysis/TruthCells.hpp"
 #include "afm/analysis/TruthCheck.hpp"
 #include "afm/core/Error.hpp"
-#include "afm/core/Version.hpp"
 #include "afm/io/RunDirectory.hpp"
 #include "afm/io/RunRaster.hpp"
 #include "afm/plot/Plot.hpp"
@@ -41,7 +40,7 @@ std::vector<unsigned char> truthCells(const io::RunDirectory& run, const terrain
 
 void PlotCommand::setup(CLI::App& app) {
   app.add_option("input", input_, "A run directory (afm simulate -o)")->required();
-  app.add_option("-o,--output", output_, "The figure to write: .png, .svg or .pdf")->required();
+  addOutputOption(app, "-o,--output", output_, "The figure to write: .png, .svg or .pdf")->required();
   app.add_option("--truth", truth_, "The TIN the run flew over (.afmtin), for the isobaths");
   app.add_flag("--allow-other-truth", allowOtherTruth_,
                "Only warn when --truth is not the TIN the run was simulated over (hash, CRS or origin differ)");
@@ -71,12 +70,11 @@ int PlotCommand::run() {
     opts.truth = &*truth;
     warning =
         analysis::refuseOtherTruth(analysis::truthMismatch(run, truth_, *truth), truth_, input_, allowOtherTruth_);
-    if (!warning.empty()) std::cerr << "afm plot: warning: " << warning << "\n";
+    if (!warning.empty()) warn(warning);
     opts.truthCells = truthCells(run, *truth, plot::isobathLevel(run, opts));
   }
   nlohmann::json report;
   if (!warning.empty()) report["warnings"].push_back(warning);
-  report["afm_version"] = afm::version();
   report["input"] = input_;
   report["output"] = output_;
   if (!truth_.empty()) report["truth"] = truth_;

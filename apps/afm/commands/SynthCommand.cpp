@@ -1,22 +1,22 @@
 #include "SynthCommand.hpp"
 
 #include "afm/core/AtomicFile.hpp"
-#include "afm/core/Version.hpp"
+#include "afm/geo/Crs.hpp"
 
 namespace afm::cli {
 
 void SynthCommand::setup(CLI::App& app) {
-  app.add_option("-o,--output", output_, "The XYZ file to write")->required();
+  addOutputOption(app, "-o,--output", output_, "The XYZ file to write")->required();
   app.add_option("--kind", kind_, "The terrain: basin, trench, ridge, features, steep, rings or pit")
       ->capture_default_str();
   app.add_option("--roughness-m", options_.roughnessM, "Roughness of the kinds other than basin (m)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(nonNegativeCheck())
       ->capture_default_str();
   app.add_option("--seed", options_.seed, "Seed of the basin's roughness and the survey tracks");
   app.add_option("--track-spacing-m", options_.trackSpacingM, "Mean spacing of the survey lines (m)")
-      ->check(CLI::Range(2.0, 500.0));
+      ->check(rangeCheck(2.0, 500.0));
   app.add_option("--ping-spacing-m", options_.pingSpacingM, "Mean spacing of soundings along a line (m)")
-      ->check(CLI::Range(0.5, 100.0));
+      ->check(rangeCheck(0.5, 100.0));
   addJsonOption(app);
 }
 
@@ -25,12 +25,11 @@ int SynthCommand::run() {
   const terrain::SynthTerrain terrainOfKind(options_.kind, options_.seed, options_.roughnessM);
   const auto points = terrain::synthSoundings(options_);
   writeFileAtomically(output_, terrain::synthXyz(points, options_));
-  emit({{"afm_version", afm::version()},
-        {"output", output_},
+  emit({{"output", output_},
         {"kind", kind_},
         {"seed", options_.seed},
         {"soundings", points.size()},
-        {"crs", "EPSG:32619"},
+        {"crs", crsReport(geo::Crs::fromUserText("EPSG:32619", "the synthetic basin"))},
         {"south_west_corner", {{"x", options_.originX}, {"y", options_.originY}}},
         {"extent_m", {{"north", terrainOfKind.northExtentM()}, {"east", terrainOfKind.eastExtentM()}}}});
   return 0;
