@@ -112,7 +112,7 @@ TEST_F(CliTruth, ContourCompareRefusesAnotherTinForARunsReconAndWarnsWhenAllowed
     const auto ok = runAfm(dir_, "cok", "contour-compare " + recon + " --truth basin.afmtin", dir_);
     ASSERT_EQ(ok.code, 0) << ok.err;
     EXPECT_TRUE(ok.err.empty()) << ok.err;
-    expectRefused("cedge", "contour-compare", recon + " --truth edges.afmtin -o c.json", "edges.afmtin",
+    expectRefused("cedge", "contour-compare", recon + " --truth edges.afmtin --json c.json", "edges.afmtin",
                   "its hash is fnv1a64:", "c.json");
     EXPECT_NE(runAfm(dir_, "cedge2", "contour-compare " + recon + " --truth edges.afmtin", dir_)
                   .err.find("the run of the recon '" + recon + "' was simulated over"),
