@@ -1,15 +1,29 @@
 # The GoogleTest suite. Each folder holds the tests of one module or command
 # group; afm_test() builds one test program and registers its tests with CTest.
 
-# afm_test(NAME SOURCES ... LIBS ...)
+# afm_test(NAME SOURCES ... LIBS ... [LABELS ...] [TIMEOUT SECONDS])
+# LABELS say what kind of test the program is (docs/development.md): `unit` (the library, in
+# process, seconds), `cli` (runs the afm binary), `slow` (over about 20 s in Release; left out
+# of the fast subset `ctest -LE slow`). Default: unit. TIMEOUT (default 120 s) is the limit in
+# a Release build; an AFM_SANITIZERS build, several times slower, gets four times as long.
 function(afm_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  if(NOT ARG_LABELS)
+    set(ARG_LABELS unit)
+  endif()
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 120)
+  endif()
+  if(AFM_SANITIZERS)
+    math(EXPR ARG_TIMEOUT "${ARG_TIMEOUT} * 4")
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} afm_test_support GTest::gtest GTest::gtest_main afm_warnings)
   # One CTest test per program: each process start loads GDAL's ~100 shared
   # libraries, so a process per GoogleTest case would cost minutes under ASan.
   add_test(NAME ${name} COMMAND ${name} --gtest_brief=1 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "AFM_NO_PROGRESS=1")
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "AFM_NO_PROGRESS=1" LABELS "${ARG_LABELS}"
+                                          TIMEOUT ${ARG_TIMEOUT})
 endfunction()
 
 # Paths every test may need: the bundled data and the afm binary.
@@ -31,3 +45,4 @@ add_subdirectory(analysis)
 add_subdirectory(behavior)
 add_subdirectory(sim)
 add_subdirectory(plot)
+add_subdirectory(golden)
