@@ -86,6 +86,25 @@ TEST_F(CliSimulate, SetOverridesAKeyAndIsRecorded) {
   EXPECT_NE(script.find("b_arg: lane_spacing(m) 20\n"), std::string::npos) << script;
 }
 
+TEST_F(CliSimulate, SetOverridesAreCheckedTogether) {
+  // The zone (north 800, south 500) moved 400 m south: north_lim=400 alone would put it south of south_lim.
+  const auto r = runAfm(dir_, "setzone",
+                        "simulate m.msn --terrain basin.afmtin -o run_setzone --set lawnmower.north_lim=400 --set "
+                        "lawnmower.south_lim=100",
+                        dir_);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string script = slurp(dir_ / "run_setzone" / "mission.msn");
+  EXPECT_NE(script.find("b_arg: north_lim(m) 400\nb_arg: south_lim(m) 100\n"), std::string::npos) << script;
+  const auto bad =
+      runAfm(dir_, "setinverted",
+             "simulate m.msn --terrain basin.afmtin -o run_setinverted --set lawnmower.north_lim=400", dir_);
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_EQ(bad.errLines(), std::vector<std::string>{"afm simulate: error: with --set 'lawnmower.north_lim=400': "
+                                                     "m.msn:7: behavior lawnmower has north_lim 400 m not north of "
+                                                     "south_lim 500 m"});
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "run_setinverted"));
+}
+
 std::string replaced(const std::string& from, const std::string& to) {
   std::string s = kMission;
   s.replace(s.find(from), from.size(), to);

@@ -12,6 +12,8 @@
 namespace afm::mission {
 namespace {
 
+using test::messageOf;
+
 const std::string kMinimal =
     "P_state: one\n"
     "sensor: real_u(m/s) 1.4\n"
@@ -178,6 +180,93 @@ TEST(Mission, OverridesReplaceValuesAndCheckThem) {
   EXPECT_THROW(applyOverride(m, "setpoint.speed=-2"), UsageError);
   EXPECT_THROW(applyOverride(m, "lawnmower.lane_spacing=5"), UsageError);
   EXPECT_THROW(applyOverride(m, "real_u"), UsageError);
+}
+
+// A trench_finder zone (north 1600, south 200) moved 5.4 km south by two overrides: the
+// first alone would leave north_lim south of south_lim.
+const std::string kZoned =
+    "behavior: mission_timer 1\nb_arg: time(s) 9\n"
+    "behavior: trench_finder 2\nb_arg: north_lim(m) 1600\nb_arg: south_lim(m) 200\nb_arg: east_lim(m) 2000\n"
+    "b_arg: west_lim(m) 200\nb_arg: detect_thresh(m) 7\n";
+
+TEST(Mission, OverridesAreAppliedTogetherAndCheckedOnce) {
+  for (const auto& order :
+       {std::vector<std::string>{"trench_finder.north_lim=-3800", "trench_finder.south_lim=-5800"},
+        std::vector<std::string>{"trench_finder.south_lim=-5800", "trench_finder.north_lim=-3800"}}) {
+    Mission m = parseMission(kZoned, "m.msn");
+    applyOverrides(m, order);
+    EXPECT_DOUBLE_EQ(m.behaviors[1].number("north_lim"), -3800.0);
+    EXPECT_DOUBLE_EQ(m.behaviors[1].number("south_lim"), -5800.0);
+  }
+  // A later override of the same key wins, and only the final values are checked.
+  Mission m = parseMission(kZoned, "m.msn");
+  applyOverrides(m, {"trench_finder.north_lim=-3800", "trench_finder.north_lim=1700"});
+  EXPECT_DOUBLE_EQ(m.behaviors[1].number("north_lim"), 1700.0);
+  // Beacons given with the count that needs them.
+  applyOverrides(m, {"nav_mode=lbl", "u_lbl_beacon_number=3", "u_lbl_1north=0", "u_lbl_1east=0", "u_lbl_1depth=5",
+                     "u_lbl_2north=0", "u_lbl_2east=100", "u_lbl_2depth=5", "u_lbl_3north=100", "u_lbl_3east=0",
+                     "u_lbl_3depth=5"});
+  EXPECT_EQ(m.sensorChoice("nav_mode"), "lbl");
+}
+
+TEST(Mission, OverridesThatLeaveTheMissionInvalidAreRefusedTogether) {
+  Mission m = parseMission(kZoned, "m.msn");
+  const Mission before = m;
+  EXPECT_EQ(messageOf([&] {
+              applyOverrides(m, {"trench_finder.north_lim=-3800", "trench_finder.east_lim=900"});
+            }),
+            "with --set 'trench_finder.north_lim=-3800' --set 'trench_finder.east_lim=900': m.msn:3: behavior "
+            "trench_finder has north_lim -3800 m not north of south_lim 200 m");
+  EXPECT_THROW(applyOverrides(m, {"trench_finder.north_lim=-3800"}), UsageError);
+  EXPECT_EQ(m.toScript(), before.toScript()) << "a refused set of overrides changes nothing";
+  // A bad value is named by its own override, before any other is looked at.
+  EXPECT_EQ(messageOf([&] {
+              applyOverrides(m, {"trench_finder.north_lim=-3800", "real_u=9"});
+            }),
+            "--set 'real_u=9': real_u(m/s) is 9, but should be between 0 and 3 m/s");
+  EXPECT_EQ(messageOf([&] { applyOverrides(m, {"nav_mode=lbl"}); }),
+            "with --set 'nav_mode=lbl': m.msn: nav_mode lbl needs at least 3 beacons, but u_lbl_beacon_number is 0");
+  // One override at a time checks its value only; checkMission then finds the inverted zone.
+  applyOverride(m, "trench_finder.north_lim=-3800");
+  EXPECT_THROW(checkMission(m), ParseError);
+  applyOverride(m, "trench_finder.south_lim=-5800");
+  EXPECT_NO_THROW(checkMission(m));
+}
+
+TEST(Mission, AskingForAnUndeclaredKeyIsAnInternalError) {
+  const Mission m =
+      loadMission(std::filesystem::path(AFM_TEST_DATA_DIR).parent_path() / "examples" / "thesis_appendix_a.msn");
+  const Behavior& tf = m.behaviors[1];
+  EXPECT_EQ(messageOf([&] { (void)tf.number("search_intervl"); }),
+            "afm asked behavior trench_finder for the argument 'search_intervl' (via number()), which trench_finder "
+            "does not declare (did you mean 'search_interval'?); this is a bug in afm");
+  try {
+    (void)tf.number("search_intervl");
+    FAIL() << "no error";
+  } catch (const UsageError&) {
+    FAIL() << "a bug in afm is not a usage error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ExitCode::Internal);
+  }
+  EXPECT_THROW((void)tf.choice("search_mod"), Error);
+  EXPECT_THROW((void)tf.points("point"), Error);  // an argument of waypoint, not of trench_finder
+  EXPECT_EQ(messageOf([&] { (void)tf.choice("cell_size"); }),
+            "afm asked behavior trench_finder for 'cell_size' via choice(), but it is a number; this is a bug in afm");
+  EXPECT_EQ(messageOf([&] { (void)m.sensor("real_uu"); }),
+            "afm asked the mission for the sensor key 'real_uu' (via sensor()), which is not a sensor key (did you "
+            "mean 'real_u'?); this is a bug in afm");
+  EXPECT_THROW((void)m.has("real_uu"), Error);
+  EXPECT_THROW((void)m.where("real_uu"), Error);
+  EXPECT_THROW((void)m.sensorChoice("real_u"), Error);  // a number, not a choice
+  // has(): an argument of another behavior type is simply not given; a name no type declares is a bug.
+  EXPECT_FALSE(m.behaviors[0].has("north_lim"));
+  EXPECT_TRUE(tf.has("north_lim"));
+  EXPECT_FALSE(tf.has("survey_interval"));
+  EXPECT_THROW((void)tf.has("nort_lim"), Error);
+  // Declared keys without a default still read as NaN ("not set"), and defaults as defaults.
+  EXPECT_TRUE(std::isnan(tf.number("detect_thresh2")));
+  EXPECT_DOUBLE_EQ(tf.number("cell_size"), 10.0);
+  EXPECT_TRUE(std::isnan(m.sensor("u_lbl_5north")));
 }
 
 TEST(Mission, ScriptRoundTripsThroughToScript) {

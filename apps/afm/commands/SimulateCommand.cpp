@@ -1,6 +1,7 @@
 #include "SimulateCommand.hpp"
 
 #include "afm/core/Progress.hpp"
+#include "afm/mission/Mission.hpp"
 #include "afm/sim/Simulation.hpp"
 
 namespace afm::cli {
@@ -17,6 +18,12 @@ void SimulateCommand::setup(CLI::App& app) {
 }
 
 int SimulateCommand::run() {
+  // The overrides are checked together, before the run: two that move a zone's limits at
+  // once leave it valid only after both (simulateToDirectory applies them one by one).
+  if (!overrides_.empty()) {
+    auto checked = mission::loadMission(mission_);
+    mission::applyOverrides(checked, overrides_);
+  }
   sim::SimulateOptions o;
   o.missionPath = mission_;
   o.terrainPath = terrain_;

@@ -221,7 +221,7 @@ void checkBehavior(const Behavior& b, const std::string& source) {
   }
 }
 
-void checkMission(const Mission& m) {
+void checkSensors(const Mission& m) {
   const int beacons = static_cast<int>(m.sensor("u_lbl_beacon_number"));
   for (int i = 1; i <= beacons; ++i) {
     for (const char* axis : {"north", "east", "depth"}) {
@@ -255,48 +255,119 @@ void checkMission(const Mission& m) {
 
 }  // namespace
 
-double Behavior::number(std::string_view name) const {
-  auto it = args.find(name);
-  if (it != args.end()) return it->second.number;
-  const KeySpec* k = findArg(*spec, name);
-  return k != nullptr ? k->defaultValue : std::nan("");
+namespace {
+
+std::string kindName(ValueKind k) {
+  switch (k) {
+    case ValueKind::Real:
+      return "a number";
+    case ValueKind::Integer:
+      return "a whole number";
+    case ValueKind::Bool:
+      return "a flag";
+    case ValueKind::Choice:
+      return "a choice";
+    case ValueKind::Points:
+      return "a list of points";
+  }
+  return "a value";
 }
 
-std::string Behavior::choice(std::string_view name) const {
-  auto it = args.find(name);
-  if (it != args.end()) return it->second.choice;
-  const KeySpec* k = findArg(*spec, name);
-  if (k == nullptr) return {};
-  for (const auto& c : k->choices) {
-    if (c.code == static_cast<int>(k->defaultValue)) return c.name;
+//! The declared argument `name` of `b`, or an afm::Error naming the bug.
+const KeySpec& declaredArg(const Behavior& b, std::string_view name, const char* accessor) {
+  if (b.spec == nullptr) {
+    throw Error("afm asked a behavior without a type for its argument '" + std::string(name) + "' (via " + accessor +
+                "); this is a bug in afm");
+  }
+  const KeySpec* k = findArg(*b.spec, name);
+  if (k == nullptr) {
+    const std::string c = closestName(name, argNames(*b.spec));
+    const std::string hint = c.empty() ? std::string() : " (did you mean '" + c + "'?)";
+    throw Error("afm asked behavior " + b.type + " for the argument '" + std::string(name) + "' (via " + accessor +
+                "), which " + b.type + " does not declare" + hint + "; this is a bug in afm");
+  }
+  return *k;
+}
+
+//! The declared sensor key `key`, or an afm::Error naming the bug.
+const KeySpec& declaredSensor(std::string_view key, const char* accessor) {
+  const KeySpec* k = findSensorKey(key);
+  if (k == nullptr) {
+    const std::string c = closestName(key, sensorNames());
+    const std::string hint = c.empty() ? std::string() : " (did you mean '" + c + "'?)";
+    throw Error("afm asked the mission for the sensor key '" + std::string(key) + "' (via " + accessor +
+                "), which is not a sensor key" + hint + "; this is a bug in afm");
+  }
+  return *k;
+}
+
+void requireKind(const KeySpec& k, bool ok, const std::string& owner, const char* accessor) {
+  if (!ok) {
+    throw Error("afm asked " + owner + " for '" + k.name + "' via " + accessor + ", but it is " + kindName(k.kind) +
+                "; this is a bug in afm");
+  }
+}
+
+std::string defaultChoice(const KeySpec& k) {
+  for (const auto& c : k.choices) {
+    if (c.code == static_cast<int>(k.defaultValue)) return c.name;
   }
   return {};
 }
 
+}  // namespace
+
+double Behavior::number(std::string_view name) const {
+  const KeySpec& k = declaredArg(*this, name, "number()");
+  requireKind(k, k.kind != ValueKind::Points, "behavior " + type, "number()");
+  auto it = args.find(name);
+  return it != args.end() ? it->second.number : k.defaultValue;
+}
+
+std::string Behavior::choice(std::string_view name) const {
+  const KeySpec& k = declaredArg(*this, name, "choice()");
+  requireKind(k, k.kind == ValueKind::Choice, "behavior " + type, "choice()");
+  auto it = args.find(name);
+  return it != args.end() ? it->second.choice : defaultChoice(k);
+}
+
+bool Behavior::has(std::string_view name) const {
+  if (spec != nullptr && findArg(*spec, name) != nullptr) return args.find(name) != args.end();
+  for (const auto& other : behaviorTypes()) {
+    if (findArg(other, name) != nullptr) return false;
+  }
+  (void)declaredArg(*this, name, "has()");  // throws, naming the closest argument of this type
+  return false;
+}
+
 const std::vector<std::array<double, 2>>& Behavior::points(std::string_view name) const {
+  const KeySpec& k = declaredArg(*this, name, "points()");
+  requireKind(k, k.kind == ValueKind::Points, "behavior " + type, "points()");
   auto it = args.find(name);
   return it != args.end() ? it->second.points : kNoPoints;
 }
 
 double Mission::sensor(std::string_view key) const {
+  const KeySpec& k = declaredSensor(key, "sensor()");
+  requireKind(k, k.kind != ValueKind::Points, "the mission", "sensor()");
   auto it = sensors.find(key);
-  if (it != sensors.end()) return it->second.number;
-  const KeySpec* k = findSensorKey(key);
-  return k != nullptr ? k->defaultValue : std::nan("");
+  return it != sensors.end() ? it->second.number : k.defaultValue;
 }
 
 std::string Mission::sensorChoice(std::string_view key) const {
+  const KeySpec& k = declaredSensor(key, "sensorChoice()");
+  requireKind(k, k.kind == ValueKind::Choice, "the mission", "sensorChoice()");
   auto it = sensors.find(key);
-  if (it != sensors.end()) return it->second.choice;
-  const KeySpec* k = findSensorKey(key);
-  if (k == nullptr) return {};
-  for (const auto& c : k->choices) {
-    if (c.code == static_cast<int>(k->defaultValue)) return c.name;
-  }
-  return {};
+  return it != sensors.end() ? it->second.choice : defaultChoice(k);
+}
+
+bool Mission::has(std::string_view key) const {
+  (void)declaredSensor(key, "has()");
+  return sensors.find(key) != sensors.end();
 }
 
 std::string Mission::where(std::string_view key) const {
+  (void)declaredSensor(key, "where()");
   auto it = sensors.find(key);
   if (it != sensors.end() && it->second.line > 0) return source + ":" + std::to_string(it->second.line);
   return source;
@@ -489,7 +560,6 @@ Mission parseMission(std::string_view text, const std::string& source) {
   if (m.behavior("mission_timer") == nullptr) {
     throw ParseError(source + " has no mission_timer; add 'behavior: mission_timer 1' and 'b_arg: time(s) SECONDS'");
   }
-  for (const auto& b : m.behaviors) checkBehavior(b, source);
   checkMission(m);
   return m;
 }
@@ -500,6 +570,11 @@ Mission loadMission(const std::filesystem::path& path) {
   if (std::filesystem::is_directory(path, ec))
     throw IoError("'" + path.string() + "' is a directory, not a mission script");
   return parseMission(readFile(path), path.string());
+}
+
+void checkMission(const Mission& mission) {
+  for (const auto& b : mission.behaviors) checkBehavior(b, mission.source);
+  checkSensors(mission);
 }
 
 void applyOverride(Mission& mission, std::string_view assignment) {
@@ -540,9 +615,21 @@ void applyOverride(Mission& mission, std::string_view assignment) {
     Value v = parseValue(*k, unit, vals, prefix, std::string(lhs.substr(dot + 1)), fail);
     v.asWritten = what;
     it->args.insert_or_assign(k->name, std::move(v));
-    checkBehavior(*it, mission.source);
   }
-  checkMission(mission);
+}
+
+void applyOverrides(Mission& mission, const std::vector<std::string>& assignments) {
+  if (assignments.empty()) return;
+  Mission changed = mission;
+  for (const auto& a : assignments) applyOverride(changed, a);
+  try {
+    checkMission(changed);
+  } catch (const ParseError& e) {
+    std::string given;
+    for (const auto& a : assignments) given += (given.empty() ? "" : " ") + std::string("--set '") + a + "'";
+    throw UsageError("with " + given + ": " + e.what());
+  }
+  mission = std::move(changed);
 }
 
 }  // namespace afm::mission

@@ -2,7 +2,9 @@
 //! The validated mission: what a mission script (.msn) says, with every value
 //! converted to the unit its key names, checked against its range, and tied to
 //! the line it came from. Parsing throws afm::ParseError naming file and line;
-//! overrides (`--set`) throw afm::UsageError naming the override.
+//! overrides (`--set`) throw afm::UsageError naming the override. Asking for a key
+//! the schema does not declare (a misspelt name in code) throws afm::Error with
+//! ExitCode::Internal: it is a bug in the caller, never an answer of NaN.
 
 #include <array>
 #include <filesystem>
@@ -34,11 +36,18 @@ struct Behavior {
   int line = 0;
   ValueMap args;
 
-  //! The argument in its canonical unit, or its default (NaN when it has none).
+  //! A Real, Integer, Bool or Choice (its code) argument in its canonical unit, or its
+  //! default; NaN for an argument that has no default and is not given ("not set").
+  //! Throws afm::Error when this behavior type declares no such argument, or it is a list.
   [[nodiscard]] double number(std::string_view name) const;
-  //! A Choice argument's name, or its default's.
+  //! A Choice argument's name, or its default's. Throws afm::Error when this behavior type
+  //! declares no such argument, or it is not a Choice.
   [[nodiscard]] std::string choice(std::string_view name) const;
-  [[nodiscard]] bool has(std::string_view name) const { return args.find(name) != args.end(); }
+  //! Whether the script (or an override) gives the argument. False for an argument of
+  //! other behavior types only; a name no behavior type declares throws afm::Error.
+  [[nodiscard]] bool has(std::string_view name) const;
+  //! A Points argument's pairs (empty when not given). Throws afm::Error when this behavior
+  //! type declares no such argument, or it is not a Points list.
   [[nodiscard]] const std::vector<std::array<double, 2>>& points(std::string_view name) const;
 };
 
@@ -51,10 +60,15 @@ class Mission {
   std::vector<Behavior> behaviors;  //!< in script order
 
   //! A sensor key's value in its canonical unit, or its default (NaN when it has none).
+  //! Throws afm::Error for a key the schema does not declare.
   [[nodiscard]] double sensor(std::string_view key) const;
+  //! A Choice sensor key's name, or its default's. Throws afm::Error for a key the schema
+  //! does not declare, or one that is not a Choice.
   [[nodiscard]] std::string sensorChoice(std::string_view key) const;
-  [[nodiscard]] bool has(std::string_view key) const { return sensors.find(key) != sensors.end(); }
-  //! The line a key came from, for messages ("mission.msn:12"); the file alone when it is a default.
+  //! Whether the script (or an override) gives the sensor key; throws afm::Error for an undeclared key.
+  [[nodiscard]] bool has(std::string_view key) const;
+  //! The line a key came from, for messages ("mission.msn:12"); the file alone when it is a
+  //! default. Throws afm::Error for an undeclared key.
   [[nodiscard]] std::string where(std::string_view key) const;
   //! Keys given in the script that afm accepts but does not simulate.
   [[nodiscard]] std::vector<std::string> unmodelledKeys() const;
@@ -69,8 +83,19 @@ Mission parseMission(std::string_view text, const std::string& source);
 //! Reads and parses a mission file.
 Mission loadMission(const std::filesystem::path& path);
 
-//! Applies one override "KEY[(UNIT)]=VALUE" (a sensor key) or "BEHAVIOR.ARG[(UNIT)]=VALUE"
-//! (an argument of the first behavior of that type), as `--set` gives it.
+//! Checks what the parser checks across keys: required arguments, zone limits the right
+//! way round, beacons for the beacon count, distinct priorities, … Throws afm::ParseError.
+void checkMission(const Mission& mission);
+
+//! Applies overrides "KEY[(UNIT)]=VALUE" (a sensor key) or "BEHAVIOR.ARG[(UNIT)]=VALUE" (an
+//! argument of the first behavior of that type), as `--set` gives them, in order (a later one
+//! wins), then checks the mission once: each value is checked as it is applied, the rules
+//! between keys only after all of them, so overrides that move a zone's two limits together
+//! work whatever the order. Throws afm::UsageError; the mission is unchanged when it throws.
+void applyOverrides(Mission& mission, const std::vector<std::string>& assignments);
+
+//! Applies one override and checks its value (unit, range, choice), but not the rules between
+//! keys: call checkMission() after the last one, or use applyOverrides(), which does both.
 void applyOverride(Mission& mission, std::string_view assignment);
 
 }  // namespace afm::mission
