@@ -4,4 +4,5 @@ afm_test(afm_core_tests
     AtomicFileTest.cpp
     RandomTest.cpp
     ErrorTest.cpp
+    UnitsTest.cpp
   LIBS afm::core)

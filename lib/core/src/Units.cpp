@@ -58,9 +58,18 @@ constexpr std::array kUnits = {
 }  // namespace
 
 std::optional<Unit> parseUnit(std::string_view text) {
+  // Blanks at the ends and around '/', '^' and '-' are dropped ("m / s^2"); a blank between
+  // two letters is kept, so "m s" is not read as "ms".
   std::string t;
-  for (char c : text) {
-    if (c != ' ') t.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(c))));
+  const auto joins = [](char c) { return c == '/' || c == '^' || c == '-'; };
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == ' ') {
+      std::size_t j = i;
+      while (j < text.size() && text[j] == ' ') ++j;
+      if (t.empty() || j == text.size() || joins(t.back()) || joins(text[j])) continue;
+    }
+    t.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(c))));
   }
   for (const auto& a : kUnits) {
     if (t == a.spelling) return Unit{a.symbol, a.dimension, a.toBase};
@@ -112,7 +121,8 @@ double wrapPi(double a) {
 double wrapTwoPi(double a) {
   a = std::fmod(a, 2.0 * kPi);
   if (a < 0.0) a += 2.0 * kPi;
-  return a;
+  // A negative angle smaller than half an ulp of 2π rounds up to 2π itself, which is 0.
+  return a < 2.0 * kPi ? a : 0.0;
 }
 
 }  // namespace afm
