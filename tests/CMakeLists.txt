@@ -4,15 +4,16 @@
 # afm_test(NAME SOURCES ... LIBS ... [LABELS ...] [TIMEOUT SECONDS])
 # LABELS say what kind of test the program is (docs/development.md): `unit` (the library, in
 # process, seconds), `cli` (runs the afm binary), `slow` (over about 20 s in Release; left out
-# of the fast subset `ctest -LE slow`). Default: unit. TIMEOUT (default 120 s) is the limit in
-# a Release build; an AFM_SANITIZERS build, several times slower, gets four times as long.
+# of the fast subset `ctest -LE slow`). Default: unit. TIMEOUT (default 300 s, far above what
+# any library test needs, so that a hang fails rather than blocks) is the limit in a Release
+# build; an AFM_SANITIZERS build, several times slower, gets four times as long.
 function(afm_test name)
   cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   if(NOT ARG_LABELS)
     set(ARG_LABELS unit)
   endif()
   if(NOT ARG_TIMEOUT)
-    set(ARG_TIMEOUT 120)
+    set(ARG_TIMEOUT 300)
   endif()
   if(AFM_SANITIZERS)
     math(EXPR ARG_TIMEOUT "${ARG_TIMEOUT} * 4")

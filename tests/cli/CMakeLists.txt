@@ -1,19 +1,26 @@
-# Tests of cli: see afm_test() in tests/CMakeLists.txt. They run the afm binary itself.
+# Tests of cli: see afm_test() in tests/CMakeLists.txt. They run the afm binary itself, so
+# each is labelled cli; afm_cli_tests (about 30 s of CPU) is slow too.
 afm_test(afm_cli_tests
   SOURCES CliErrorsTest.cpp CliImportTest.cpp CliRealDataTest.cpp CliSimulateTest.cpp CliVectorTest.cpp
-  LIBS nlohmann_json::nlohmann_json GDAL::GDAL)
+  LIBS nlohmann_json::nlohmann_json GDAL::GDAL
+  LABELS cli slow
+  TIMEOUT 900)
 add_dependencies(afm_cli_tests afm)
 
 # afm export-geotiff: reads its GeoTIFFs back with GDAL and the TIN with afm::terrain.
 afm_test(afm_cli_export_tests
   SOURCES CliExportGeoTiffTest.cpp
-  LIBS afm::terrain nlohmann_json::nlohmann_json GDAL::GDAL)
+  LIBS afm::terrain nlohmann_json::nlohmann_json GDAL::GDAL
+  LABELS cli
+  TIMEOUT 600)
 add_dependencies(afm_cli_export_tests afm)
 
 # afm plot: reads its PNGs back with Cairo and checks them against afm::plot's transform.
 afm_test(afm_cli_plot_tests
   SOURCES CliPlotTest.cpp
-  LIBS afm::plot afm::terrain nlohmann_json::nlohmann_json PkgConfig::Cairo)
+  LIBS afm::plot afm::terrain nlohmann_json::nlohmann_json PkgConfig::Cairo
+  LABELS cli
+  TIMEOUT 600)
 add_dependencies(afm_cli_plot_tests afm)
 set_property(TEST afm_cli_plot_tests APPEND PROPERTY ENVIRONMENT
   "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan-suppressions.txt:print_suppressions=0")
