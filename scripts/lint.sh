@@ -1,18 +1,55 @@
 #!/usr/bin/env bash
-# Formats afm's sources with the committed .clang-format and runs clang-tidy
-# with the committed .clang-tidy over the library and the command.
-#   scripts/lint.sh          check only (exit 1 when a file needs formatting)
-#   scripts/lint.sh --fix    rewrite files in place
+# Checks afm's sources: their formatting with the committed .clang-format, and clang-tidy
+# with the committed .clang-tidy over the library and the command (their headers through
+# the sources that include them). Exits 1 when a file needs formatting or clang-tidy has a
+# finding, and prints how many of each.
+#   scripts/lint.sh              check everything (clang-tidy takes several minutes on 2 cores)
+#   scripts/lint.sh --fix        reformat the files in place (clang-tidy's findings are left to you)
+#   AFM_TIDY=0 scripts/lint.sh   formatting only
+#   AFM_LINT_REPORT=FILE         also write clang-tidy's findings there, one a line
+#   AFM_BUILD_DIR=DIR            the build whose compile_commands.json clang-tidy reads (default build)
+#   AFM_JOBS=N                   clang-tidy processes at once (default: the number of cores)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+root=$(pwd)
+build=${AFM_BUILD_DIR:-build}
+jobs=${AFM_JOBS:-$(nproc)}
+status=0
+
 mapfile -t files < <(git ls-files 'lib/*.cpp' 'lib/*.hpp' 'apps/*.cpp' 'apps/*.hpp' 'tests/*.cpp' 'tests/*.hpp')
 if [ "${1:-}" = --fix ]; then
   clang-format -i "${files[@]}"
+  echo "lint: formatted ${#files[@]} files" >&2
 else
-  clang-format --dry-run --Werror "${files[@]}"
+  unformatted=$({ clang-format --dry-run --Werror "${files[@]}" 2>&1 || true; } |
+    sed -n 's/^\([^:]*\):[0-9]*:[0-9]*: error: code should be clang-formatted.*/\1/p' | sort -u)
+  if [ -n "$unformatted" ]; then
+    echo "$unformatted" | sed 's/^/needs formatting: /'
+    echo "lint: $(echo "$unformatted" | wc -l) files need formatting; scripts/lint.sh --fix formats them" >&2
+    status=1
+  fi
 fi
+
 if [ "${AFM_TIDY:-1}" != 0 ]; then
-  [ -f build/compile_commands.json ] || cmake -S . -B build -G Ninja >/dev/null
+  [ -f "$build/compile_commands.json" ] || cmake -S . -B "$build" -G Ninja >/dev/null
   mapfile -t srcs < <(git ls-files 'lib/*.cpp' 'apps/*.cpp')
-  clang-tidy -p build --quiet "${srcs[@]}" 2>/dev/null | grep -E 'warning:|error:' || true
+  out=$(mktemp -d)
+  trap 'rm -rf "$out"' EXIT
+  # One clang-tidy process per source, each writing its own file, so parallel output never interleaves.
+  printf '%s\n' "${srcs[@]}" |
+    xargs -P "$jobs" -I{} sh -c 'clang-tidy -p "$1" --quiet --extra-arg=-Wno-unknown-warning-option "$2" > "$3/$(echo "$2" | tr / _).txt" 2>/dev/null || true' \
+      sh "$build" {} "$out"
+  # A header's finding is reported once per source that includes it: keep one of each.
+  findings=$(cat "$out"/*.txt | grep -E '^[^ ].*:[0-9]+:[0-9]+: (warning|error):' | sed "s|^$root/||" | sort -u || true)
+  if [ -n "${AFM_LINT_REPORT:-}" ]; then printf '%s\n' "$findings" | sed '/^$/d' > "$AFM_LINT_REPORT"; fi
+  if [ -n "$findings" ]; then
+    echo "$findings"
+    count=$(echo "$findings" | wc -l)
+    echo "lint: $count clang-tidy findings:" >&2
+    echo "$findings" | sed -n 's/.*\[\([^]]*\)\]$/\1/p' | sort | uniq -c | sort -rn >&2
+    status=1
+  fi
 fi
+
+[ "$status" = 0 ] && echo "lint: clean" >&2
+exit "$status"
