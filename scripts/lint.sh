@@ -9,6 +9,9 @@
 #   AFM_LINT_REPORT=FILE         also write clang-tidy's findings there, one a line
 #   AFM_BUILD_DIR=DIR            the build whose compile_commands.json clang-tidy reads (default build)
 #   AFM_JOBS=N                   clang-tidy processes at once (default: the number of cores)
+#   AFM_TIDY_CHECKS=LIST         change the committed checks for this run, as clang-tidy's --checks
+#                                takes them: '-clang-analyzer-*' skips the static analyser, which
+#                                takes two thirds of the time
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
@@ -33,12 +36,16 @@ fi
 if [ "${AFM_TIDY:-1}" != 0 ]; then
   [ -f "$build/compile_commands.json" ] || cmake -S . -B "$build" -G Ninja >/dev/null
   mapfile -t srcs < <(git ls-files 'lib/*.cpp' 'apps/*.cpp')
+  checks=()
+  [ -n "${AFM_TIDY_CHECKS:-}" ] && checks=(--checks="$AFM_TIDY_CHECKS")
   out=$(mktemp -d)
   trap 'rm -rf "$out"' EXIT
   # One clang-tidy process per source, each writing its own file, so parallel output never interleaves.
   printf '%s\n' "${srcs[@]}" |
-    xargs -P "$jobs" -I{} sh -c 'clang-tidy -p "$1" --quiet --extra-arg=-Wno-unknown-warning-option "$2" > "$3/$(echo "$2" | tr / _).txt" 2>/dev/null || true' \
-      sh "$build" {} "$out"
+    xargs -P "$jobs" -I{} sh -c \
+      'f=$1; d=$2; b=$3; shift 3; clang-tidy -p "$b" --quiet --extra-arg=-Wno-unknown-warning-option "$@" "$f" \
+         > "$d/$(echo "$f" | tr / _).txt" 2>/dev/null || true' \
+      sh {} "$out" "$build" "${checks[@]}"
   # A header's finding is reported once per source that includes it: keep one of each.
   findings=$(cat "$out"/*.txt | grep -E '^[^ ].*:[0-9]+:[0-9]+: (warning|error):' | sed "s|^$root/||" | sort -u || true)
   if [ -n "${AFM_LINT_REPORT:-}" ]; then printf '%s\n' "$findings" | sed '/^$/d' > "$AFM_LINT_REPORT"; fi
