@@ -34,7 +34,7 @@ std::vector<ZoneCoverage> missionZoneCoverage(const mission::Mission& mission, c
 
 nlohmann::json simulateToDirectory(const SimulateOptions& o, const std::function<void(double, double)>& progress) {
   auto mission = mission::loadMission(o.missionPath);
-  for (const auto& s : o.overrides) mission::applyOverride(mission, s);
+  mission::applyOverrides(mission, o.overrides);
   // Check the output before the (long) run: an existing non-run path is refused up front.
   std::error_code ec;
   if (std::filesystem::exists(o.outputDir, ec) && !std::filesystem::exists(o.outputDir / "summary.json", ec) &&
