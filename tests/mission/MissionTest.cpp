@@ -180,6 +180,38 @@ TEST(Mission, OverridesReplaceValuesAndCheckThem) {
   EXPECT_THROW(applyOverride(m, "real_u"), UsageError);
 }
 
+TEST(Mission, AnOverrideTheMissionChecksRejectLeavesTheMissionAsItWas) {
+  // Found by fuzzing: an override the checks of the whole mission refused (nav_mode lbl with
+  // one beacon) stayed in the mission, which then wrote a script that does not parse.
+  Mission m = parseMission(kMinimal, "m.msn");
+  const std::string before = m.toScript();
+  try {
+    applyOverride(m, "nav_mode=lbl");
+    FAIL() << "no error";
+  } catch (const UsageError& e) {
+    EXPECT_STREQ(e.what(),
+                 "--set 'nav_mode=lbl': m.msn: nav_mode lbl needs at least 3 beacons, but u_lbl_beacon_number is 0");
+  }
+  EXPECT_EQ(m.toScript(), before);
+  EXPECT_NO_THROW(parseMission(m.toScript(), "again.msn"));
+
+  // A behavior's own checks name the override too, and leave the behavior unchanged.
+  Mission zone = parseMission(kMinimal +
+                                  "behavior: boundary 3\nb_arg: north_lim(m) 100\nb_arg: south_lim(m) 0\n"
+                                  "b_arg: east_lim(m) 100\nb_arg: west_lim(m) 0\n",
+                              "m.msn");
+  const std::string zoneBefore = zone.toScript();
+  try {
+    applyOverride(zone, "boundary.north_lim=-5");
+    FAIL() << "no error";
+  } catch (const UsageError& e) {
+    EXPECT_STREQ(e.what(),
+                 "--set 'boundary.north_lim=-5': m.msn:8: behavior boundary has north_lim -5 m not north of "
+                 "south_lim 0 m");
+  }
+  EXPECT_EQ(zone.toScript(), zoneBefore);
+}
+
 TEST(Mission, ScriptRoundTripsThroughToScript) {
   Mission m = parseMission(kMinimal + "sensor: real_current_east(cm/s) 15\n", "m.msn");
   const Mission again = parseMission(m.toScript(), "again.msn");

@@ -511,6 +511,8 @@ void applyOverride(Mission& mission, std::string_view assignment) {
   const auto vals = words(assignment.substr(eq + 1));
   const auto dot = lhs.find('.');
   const std::string prefix = what + ": ";
+  // Changed on a copy: an override that is rejected leaves the mission as it was.
+  Mission next = mission;
   if (dot == std::string_view::npos || lhs.find('(') < dot) {
     const auto [key, unit] = splitKey(lhs);
     const KeySpec* k = findSensorKey(key);
@@ -521,14 +523,14 @@ void applyOverride(Mission& mission, std::string_view assignment) {
     }
     Value v = parseValue(*k, unit, vals, prefix, std::string(lhs), fail);
     v.asWritten = what;
-    mission.sensors.insert_or_assign(k->name, std::move(v));
+    next.sensors.insert_or_assign(k->name, std::move(v));
   } else {
     const std::string_view type = lhs.substr(0, dot);
-    auto it = std::find_if(mission.behaviors.begin(), mission.behaviors.end(),
-                           [&](const Behavior& b) { return b.type == type; });
-    if (it == mission.behaviors.end()) {
+    auto it =
+        std::find_if(next.behaviors.begin(), next.behaviors.end(), [&](const Behavior& b) { return b.type == type; });
+    if (it == next.behaviors.end()) {
       std::string names;
-      for (const auto& b : mission.behaviors) names += (names.empty() ? "" : ", ") + b.type;
+      for (const auto& b : next.behaviors) names += (names.empty() ? "" : ", ") + b.type;
       fail(prefix + "the mission has no behavior '" + std::string(type) + "'; it has " + names);
     }
     const auto [key, unit] = splitKey(lhs.substr(dot + 1));
@@ -540,9 +542,20 @@ void applyOverride(Mission& mission, std::string_view assignment) {
     Value v = parseValue(*k, unit, vals, prefix, std::string(lhs.substr(dot + 1)), fail);
     v.asWritten = what;
     it->args.insert_or_assign(k->name, std::move(v));
-    checkBehavior(*it, mission.source);
+    try {
+      checkBehavior(*it, next.source);
+    } catch (const ParseError& e) {
+      fail(prefix + e.what());
+    }
   }
-  checkMission(mission);
+  // The checks of the whole mission (beacons, speeds, priorities) name the override too:
+  // the script was valid before it.
+  try {
+    checkMission(next);
+  } catch (const ParseError& e) {
+    fail(prefix + e.what());
+  }
+  mission = std::move(next);
 }
 
 }  // namespace afm::mission
