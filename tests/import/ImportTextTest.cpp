@@ -109,6 +109,20 @@ TEST(ImportText, HeaderNamesAreRecognisedAndCrlfAndByteOrderMarkIgnored) {
   EXPECT_EQ(pts.info.at("delimiter"), "semicolon");
 }
 
+TEST(ImportText, TextInMemoryReadsAsTheSameTextInAFile) {
+  ScratchDir dir;
+  const auto path = dir / "soundings.csv";
+  const std::string body = "# crs: EPSG:32619\n" + table(",", "x,y,depth");
+  writeText(path, body);
+  const auto fromFile = readTextPoints(path.string(), optionsFor(path));
+  const auto fromText = terrain::parseTextPoints(body, path.string(), optionsFor(path));
+  expectPoints(fromText);
+  EXPECT_EQ(fromText.info, fromFile.info);
+  EXPECT_EQ(fromText.crs.wkt(), fromFile.crs.wkt());
+  // A text that is only a byte order mark holds no points, like an empty file.
+  EXPECT_THROW(terrain::parseTextPoints("\xEF\xBB", "bom.xyz", ImportOptions{}), ParseError);
+}
+
 TEST(ImportText, ColumnsByHeaderNameAndByIndex) {
   ScratchDir dir;
   // id, depth, north, east, quality: neither the order nor the names afm guesses.

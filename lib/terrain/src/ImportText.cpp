@@ -140,7 +140,10 @@ bool isTextInput(const std::string& path) {
 }
 
 RawPoints readTextPoints(const std::string& path, const ImportOptions& options) {
-  const std::string text = readFile(path);
+  return parseTextPoints(readFile(path), path, options);
+}
+
+RawPoints parseTextPoints(std::string_view text, const std::string& path, const ImportOptions& options) {
   RawPoints pts;
   {
     // Room for the points without reallocation (a line is rarely under 16 bytes), on
@@ -214,11 +217,11 @@ RawPoints readTextPoints(const std::string& path, const ImportOptions& options) 
   };
 
   // A UTF-8 byte order mark (as spreadsheets write) is not part of the first header name.
-  if (text.rfind("\xEF\xBB\xBF", 0) == 0) pos = 3;
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") pos = 3;
   while (pos < text.size()) {
     std::size_t end = text.find('\n', pos);
-    if (end == std::string::npos) end = text.size();
-    std::string_view line = trim(std::string_view(text).substr(pos, end - pos));
+    if (end == std::string_view::npos) end = text.size();
+    std::string_view line = trim(text.substr(pos, end - pos));
     pos = end + 1;
     ++lineNo;
     if (line.empty()) continue;

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "afm/geo/Crs.hpp"
@@ -56,6 +57,8 @@ struct RawPoints {
 
 //! Text reader (XYZ/CSV). `sourceSrs` is used when the file has no "# crs:" line.
 RawPoints readTextPoints(const std::string& path, const ImportOptions& options);
+//! The text reader on text already in memory; `path` names it in messages and the report.
+RawPoints parseTextPoints(std::string_view text, const std::string& path, const ImportOptions& options);
 //! Whether afm reads `path` as text (by extension: .xyz .csv .txt .tsv .dat .asc excluded).
 bool isTextInput(const std::string& path);
 //! GDAL raster or OGR vector reader.
