@@ -16,6 +16,9 @@ packages=(
   locales hyperfine clang-format clang-tidy python3
 )
 
+# The fuzz build (clang-14, libclang-rt-14-dev) is installed by scripts/fuzz.sh, which
+# alone needs it.
+
 missing=()
 for p in "${packages[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then

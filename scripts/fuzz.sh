@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# Builds afm's libFuzzer targets (tests/fuzz) in build-fuzz/ with clang and runs each for
+# SECONDS (default 30), one after the other on one core. Fails on the first finding; the
+# input that found it is left in build-fuzz/findings/<target>/. docs/reliability.md.
+#
+#   scripts/fuzz.sh [SECONDS]
+#
+# Not part of scripts/test.sh: the fuzz build needs clang and libFuzzer, which the normal
+# build does not; this script installs them when they are missing.
+set -euo pipefail
+
+seconds="${1:-30}"
+root="$(cd "$(dirname "$0")/.." && pwd)"
+build="$root/build-fuzz"
+corpus="$root/tests/fuzz/corpus"
+dicts="$root/tests/fuzz"
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+need=()
+command -v clang++-14 >/dev/null || need+=(clang-14)
+dpkg-query -W -f='${Status}' libclang-rt-14-dev 2>/dev/null | grep -q "install ok installed" || need+=(libclang-rt-14-dev)
+if [ "${#need[@]}" -gt 0 ]; then
+  echo "fuzz: installing ${need[*]}" >&2
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${need[@]}" >/dev/null
+fi
+bash "$root/scripts/install-deps.sh"
+
+launcher=()
+if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
+cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
+  -DAFM_FUZZ=ON -DAFM_BUILD_TESTS=OFF -DAFM_BUILD_BENCHMARKS=OFF "${launcher[@]}" >/dev/null
+cmake --build "$build" -j"${AFM_JOBS:-2}" --target afm_fuzz
+
+# target  max_len  dictionary
+targets=(
+  "fuzz_text 4096 text.dict"
+  "fuzz_mission 4096 mission.dict"
+  "fuzz_override 512 mission.dict"
+  "fuzz_afmtin 16384 -"
+  "fuzz_units 64 units.dict"
+)
+
+export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}"
+export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$root/tests/lsan-suppressions.txt}"
+export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+
+status=0
+for entry in "${targets[@]}"; do
+  read -r name maxlen dict <<<"$entry"
+  work="$build/corpus/$name"        # the grown corpus, kept between runs, never committed
+  findings="$build/findings/$name"
+  mkdir -p "$work" "$findings"
+  args=(-max_len="$maxlen" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048
+        -print_final_stats=1 -artifact_prefix="$findings/")
+  if [ "$dict" != "-" ]; then args+=(-dict="$dicts/$dict"); fi
+  echo "fuzz: $name for ${seconds}s (max_len $maxlen)" >&2
+  log="$build/$name.log"
+  if ! (cd "$build" && "$build/tests/fuzz/$name" "${args[@]}" "$work" "$corpus/$name" >"$log" 2>&1); then
+    echo "fuzz: $name found a problem; see $log and $findings/" >&2
+    tail -n 40 "$log" >&2
+    status=1
+    break
+  fi
+  # The last status line, e.g. "#123456 DONE cov: 812 ft: 2345 corp: 210/30Kb exec/s: 4115 ...".
+  grep -E '^#[0-9]+[[:space:]]+DONE' "$log" | tail -n 1 | sed "s/^/fuzz: $name /" >&2 || true
+done
+exit $status

@@ -1,0 +1,25 @@
+# libFuzzer targets for the readers of outside input (docs/reliability.md). Built only with
+# -DAFM_FUZZ=ON under clang; scripts/fuzz.sh configures, builds and runs them.
+#
+# The terrain readers are compiled here from their own sources rather than by linking
+# afm_terrain, so that the fuzz build need not compile the CGAL translation unit.
+add_library(afm_fuzz_terrain_readers STATIC
+  ${PROJECT_SOURCE_DIR}/lib/terrain/src/ImportText.cpp
+  ${PROJECT_SOURCE_DIR}/lib/terrain/src/Tin.cpp
+  ${PROJECT_SOURCE_DIR}/lib/terrain/src/TinFile.cpp)
+target_include_directories(afm_fuzz_terrain_readers PUBLIC ${PROJECT_SOURCE_DIR}/lib/terrain/include)
+target_link_libraries(afm_fuzz_terrain_readers PUBLIC afm::core afm::geo nlohmann_json::nlohmann_json ZLIB::ZLIB)
+
+function(afm_fuzz_target name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${ARGN})
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  add_dependencies(afm_fuzz ${name})
+endfunction()
+
+add_custom_target(afm_fuzz)
+afm_fuzz_target(fuzz_text afm_fuzz_terrain_readers)
+afm_fuzz_target(fuzz_afmtin afm_fuzz_terrain_readers)
+afm_fuzz_target(fuzz_mission afm::mission)
+afm_fuzz_target(fuzz_override afm::mission)
+afm_fuzz_target(fuzz_units afm::core)
