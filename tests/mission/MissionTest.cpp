@@ -106,6 +106,25 @@ TEST(Mission, BehaviorWithoutPriorityIsAnError) {
             "stronger)");
 }
 
+TEST(Mission, PriorityOutsideTheRangeOfAnIntIsAnErrorNotAWrappedNumber) {
+  // Found by fuzzing: a priority too large for an int was converted with undefined behaviour
+  // (as a double) or wrapped to another priority (as an integer).
+  const std::string range = "', but a priority is a whole number from -2147483648 to 2147483647 (lower is stronger)";
+  EXPECT_EQ(errorOf("behavior: waypoint 15555555555555555555555555\n"),
+            "m.msn:1: behavior waypoint has the priority '15555555555555555555555555" + range);
+  EXPECT_EQ(errorOf("behavior: waypoint 4294967297\n"),
+            "m.msn:1: behavior waypoint has the priority '4294967297" + range);
+  EXPECT_EQ(errorOf("behavior: waypoint -1e300\n"), "m.msn:1: behavior waypoint has the priority '-1e300" + range);
+  EXPECT_EQ(errorOf("behavior: waypoint nan\n"),
+            "m.msn:1: behavior waypoint has the priority 'nan', but a priority is a whole number (lower is stronger)");
+  // The ends of the range are priorities like any other.
+  const Mission m = parseMission(
+      "behavior: mission_timer 2147483647\nb_arg: time(s) 10\nbehavior: setpoint -2147483648\nb_arg: depth(m) 1\n",
+      "m.msn");
+  EXPECT_EQ(m.behaviors[0].priority, 2147483647);
+  EXPECT_EQ(m.behaviors[1].priority, -2147483648);
+}
+
 TEST(Mission, UnitOfAnotherDimensionIsRejected) {
   EXPECT_EQ(errorOf("sensor: real_u(m) 1.4\n"),
             "m.msn:1: real_u is a speed in m/s, but '(m)' is a length; write real_u(m/s)");

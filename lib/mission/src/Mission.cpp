@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 #include "afm/core/AtomicFile.hpp"
@@ -431,13 +432,21 @@ Mission parseMission(std::string_view text, const std::string& source) {
         fail(where + "behavior " + spec->name + " has no priority; write 'behavior: " + spec->name +
              " PRIORITY' (a whole number, lower is stronger)");
       }
+      // A whole number, written as an integer or as "2.0"; one outside int's range would not
+      // survive the conversion (found by fuzzing: "15555…5" was undefined behaviour).
       const auto prio = parseInteger(rest[1]);
       const auto prioD = parseDouble(rest[1]);
+      constexpr double kMinPriority = std::numeric_limits<int>::min();
+      constexpr double kMaxPriority = std::numeric_limits<int>::max();
       int priority = 0;
-      if (prio) {
+      if (prio && *prio >= std::numeric_limits<int>::min() && *prio <= std::numeric_limits<int>::max()) {
         priority = static_cast<int>(*prio);
-      } else if (prioD && *prioD == std::floor(*prioD)) {
+      } else if (!prio && prioD && *prioD == std::floor(*prioD) && *prioD >= kMinPriority && *prioD <= kMaxPriority) {
         priority = static_cast<int>(*prioD);
+      } else if (prio || (prioD && *prioD == std::floor(*prioD))) {
+        fail(where + "behavior " + spec->name + " has the priority '" + std::string(rest[1]) +
+             "', but a priority is a whole number from " + std::to_string(std::numeric_limits<int>::min()) + " to " +
+             std::to_string(std::numeric_limits<int>::max()) + " (lower is stronger)");
       } else {
         fail(where + "behavior " + spec->name + " has the priority '" + std::string(rest[1]) +
              "', but a priority is a whole number (lower is stronger)");
