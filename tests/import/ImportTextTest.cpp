@@ -123,6 +123,21 @@ TEST(ImportText, TextInMemoryReadsAsTheSameTextInAFile) {
   EXPECT_THROW(terrain::parseTextPoints("\xEF\xBB", "bom.xyz", ImportOptions{}), ParseError);
 }
 
+TEST(ImportText, ColumnIndexOutsideOneToAHundredThousandIsAUsageError) {
+  // An index near INT_MAX made the reader's column count overflow an int.
+  const std::string body = table(" ", "");
+  for (const char* columns : {"1,2,2147483648", "0,1,2", "1,2,100001"}) {
+    ImportOptions o;
+    o.columns = columns;
+    try {
+      terrain::parseTextPoints(body, "c.xyz", o);
+      FAIL() << columns;
+    } catch (const UsageError& e) {
+      EXPECT_NE(std::string(e.what()).find("in --columns should be from 1 to 100000"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(ImportText, ColumnsByHeaderNameAndByIndex) {
   ScratchDir dir;
   // id, depth, north, east, quality: neither the order nor the names afm guesses.

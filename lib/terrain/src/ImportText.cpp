@@ -186,7 +186,12 @@ RawPoints parseTextPoints(std::string_view text, const std::string& path, const 
       for (int k = 0; k < 3; ++k) {
         auto idx = parseInteger(parts[static_cast<std::size_t>(k)]);
         if (idx) {
-          if (*idx < 1) throw UsageError("column index " + std::to_string(*idx) + " in --columns should be 1 or more");
+          // Bounded so that the column count computed from it cannot overflow an int.
+          constexpr long long kMaxColumn = 100000;
+          if (*idx < 1 || *idx > kMaxColumn) {
+            throw UsageError("column index " + std::to_string(*idx) + " in --columns should be from 1 to " +
+                             std::to_string(kMaxColumn));
+          }
           col[static_cast<std::size_t>(k)] = static_cast<int>(*idx - 1);
         } else {
           const std::string name = lower(parts[static_cast<std::size_t>(k)]);
