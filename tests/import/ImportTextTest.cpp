@@ -109,6 +109,35 @@ TEST(ImportText, HeaderNamesAreRecognisedAndCrlfAndByteOrderMarkIgnored) {
   EXPECT_EQ(pts.info.at("delimiter"), "semicolon");
 }
 
+TEST(ImportText, TextInMemoryReadsAsTheSameTextInAFile) {
+  ScratchDir dir;
+  const auto path = dir / "soundings.csv";
+  const std::string body = "# crs: EPSG:32619\n" + table(",", "x,y,depth");
+  writeText(path, body);
+  const auto fromFile = readTextPoints(path.string(), optionsFor(path));
+  const auto fromText = terrain::parseTextPoints(body, path.string(), optionsFor(path));
+  expectPoints(fromText);
+  EXPECT_EQ(fromText.info, fromFile.info);
+  EXPECT_EQ(fromText.crs.wkt(), fromFile.crs.wkt());
+  // A text that is only a byte order mark holds no points, like an empty file.
+  EXPECT_THROW(terrain::parseTextPoints("\xEF\xBB", "bom.xyz", ImportOptions{}), ParseError);
+}
+
+TEST(ImportText, ColumnIndexOutsideOneToAHundredThousandIsAUsageError) {
+  // An index near INT_MAX made the reader's column count overflow an int.
+  const std::string body = table(" ", "");
+  for (const char* columns : {"1,2,2147483648", "0,1,2", "1,2,100001"}) {
+    ImportOptions o;
+    o.columns = columns;
+    try {
+      terrain::parseTextPoints(body, "c.xyz", o);
+      FAIL() << columns;
+    } catch (const UsageError& e) {
+      EXPECT_NE(std::string(e.what()).find("in --columns should be from 1 to 100000"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(ImportText, ColumnsByHeaderNameAndByIndex) {
   ScratchDir dir;
   // id, depth, north, east, quality: neither the order nor the names afm guesses.

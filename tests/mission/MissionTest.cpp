@@ -108,6 +108,25 @@ TEST(Mission, BehaviorWithoutPriorityIsAnError) {
             "stronger)");
 }
 
+TEST(Mission, PriorityOutsideTheRangeOfAnIntIsAnErrorNotAWrappedNumber) {
+  // Found by fuzzing: a priority too large for an int was converted with undefined behaviour
+  // (as a double) or wrapped to another priority (as an integer).
+  const std::string range = "', but a priority is a whole number from -2147483648 to 2147483647 (lower is stronger)";
+  EXPECT_EQ(errorOf("behavior: waypoint 15555555555555555555555555\n"),
+            "m.msn:1: behavior waypoint has the priority '15555555555555555555555555" + range);
+  EXPECT_EQ(errorOf("behavior: waypoint 4294967297\n"),
+            "m.msn:1: behavior waypoint has the priority '4294967297" + range);
+  EXPECT_EQ(errorOf("behavior: waypoint -1e300\n"), "m.msn:1: behavior waypoint has the priority '-1e300" + range);
+  EXPECT_EQ(errorOf("behavior: waypoint nan\n"),
+            "m.msn:1: behavior waypoint has the priority 'nan', but a priority is a whole number (lower is stronger)");
+  // The ends of the range are priorities like any other.
+  const Mission m = parseMission(
+      "behavior: mission_timer 2147483647\nb_arg: time(s) 10\nbehavior: setpoint -2147483648\nb_arg: depth(m) 1\n",
+      "m.msn");
+  EXPECT_EQ(m.behaviors[0].priority, 2147483647);
+  EXPECT_EQ(m.behaviors[1].priority, -2147483648);
+}
+
 TEST(Mission, UnitOfAnotherDimensionIsRejected) {
   EXPECT_EQ(errorOf("sensor: real_u(m) 1.4\n"),
             "m.msn:1: real_u is a speed in m/s, but '(m)' is a length; write real_u(m/s)");
@@ -285,6 +304,38 @@ TEST(Mission, AskingForAnUndeclaredKeyIsAnInternalError) {
   EXPECT_TRUE(std::isnan(tf.number("detect_thresh2")));
   EXPECT_DOUBLE_EQ(tf.number("cell_size"), 10.0);
   EXPECT_TRUE(std::isnan(m.sensor("u_lbl_5north")));
+}
+
+TEST(Mission, AnOverrideTheMissionChecksRejectLeavesTheMissionAsItWas) {
+  // Found by fuzzing: an override the checks of the whole mission refused (nav_mode lbl with
+  // one beacon) stayed in the mission, which then wrote a script that does not parse.
+  Mission m = parseMission(kMinimal, "m.msn");
+  const std::string before = m.toScript();
+  try {
+    applyOverrides(m, {"nav_mode=lbl"});
+    FAIL() << "no error";
+  } catch (const UsageError& e) {
+    EXPECT_STREQ(e.what(),
+                 "with --set 'nav_mode=lbl': m.msn: nav_mode lbl needs at least 3 beacons, but u_lbl_beacon_number is 0");
+  }
+  EXPECT_EQ(m.toScript(), before);
+  EXPECT_NO_THROW(parseMission(m.toScript(), "again.msn"));
+
+  // A behavior's own checks name the override too, and leave the behavior unchanged.
+  Mission zone = parseMission(kMinimal +
+                                  "behavior: boundary 3\nb_arg: north_lim(m) 100\nb_arg: south_lim(m) 0\n"
+                                  "b_arg: east_lim(m) 100\nb_arg: west_lim(m) 0\n",
+                              "m.msn");
+  const std::string zoneBefore = zone.toScript();
+  try {
+    applyOverrides(zone, {"boundary.north_lim=-5"});
+    FAIL() << "no error";
+  } catch (const UsageError& e) {
+    EXPECT_STREQ(e.what(),
+                 "with --set 'boundary.north_lim=-5': m.msn:8: behavior boundary has north_lim -5 m not north "
+                 "of south_lim 0 m");
+  }
+  EXPECT_EQ(zone.toScript(), zoneBefore);
 }
 
 TEST(Mission, ScriptRoundTripsThroughToScript) {

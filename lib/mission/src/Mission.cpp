@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 #include "afm/core/AtomicFile.hpp"
@@ -504,13 +505,21 @@ Mission parseMission(std::string_view text, const std::string& source) {
         fail(where + "behavior " + spec->name + " has no priority; write 'behavior: " + spec->name +
              " PRIORITY' (a whole number, lower is stronger)");
       }
+      // A whole number, written as an integer or as "2.0"; one outside int's range would not
+      // survive the conversion (found by fuzzing: "15555…5" was undefined behaviour).
       const auto prio = parseInteger(rest[1]);
       const auto prioD = parseDouble(rest[1]);
+      constexpr double kMinPriority = std::numeric_limits<int>::min();
+      constexpr double kMaxPriority = std::numeric_limits<int>::max();
       int priority = 0;
-      if (prio) {
+      if (prio && *prio >= std::numeric_limits<int>::min() && *prio <= std::numeric_limits<int>::max()) {
         priority = static_cast<int>(*prio);
-      } else if (prioD && *prioD == std::floor(*prioD)) {
+      } else if (!prio && prioD && *prioD == std::floor(*prioD) && *prioD >= kMinPriority && *prioD <= kMaxPriority) {
         priority = static_cast<int>(*prioD);
+      } else if (prio || (prioD && *prioD == std::floor(*prioD))) {
+        fail(where + "behavior " + spec->name + " has the priority '" + std::string(rest[1]) +
+             "', but a priority is a whole number from " + std::to_string(std::numeric_limits<int>::min()) + " to " +
+             std::to_string(std::numeric_limits<int>::max()) + " (lower is stronger)");
       } else {
         fail(where + "behavior " + spec->name + " has the priority '" + std::string(rest[1]) +
              "', but a priority is a whole number (lower is stronger)");
@@ -588,6 +597,8 @@ void applyOverride(Mission& mission, std::string_view assignment) {
   const auto vals = words(assignment.substr(eq + 1));
   const auto dot = lhs.find('.');
   const std::string prefix = what + ": ";
+  // Changed on a copy: an override that is rejected leaves the mission as it was.
+  Mission next = mission;
   if (dot == std::string_view::npos || lhs.find('(') < dot) {
     const auto [key, unit] = splitKey(lhs);
     const KeySpec* k = findSensorKey(key);
@@ -598,14 +609,14 @@ void applyOverride(Mission& mission, std::string_view assignment) {
     }
     Value v = parseValue(*k, unit, vals, prefix, std::string(lhs), fail);
     v.asWritten = what;
-    mission.sensors.insert_or_assign(k->name, std::move(v));
+    next.sensors.insert_or_assign(k->name, std::move(v));
   } else {
     const std::string_view type = lhs.substr(0, dot);
-    auto it = std::find_if(mission.behaviors.begin(), mission.behaviors.end(),
-                           [&](const Behavior& b) { return b.type == type; });
-    if (it == mission.behaviors.end()) {
+    auto it =
+        std::find_if(next.behaviors.begin(), next.behaviors.end(), [&](const Behavior& b) { return b.type == type; });
+    if (it == next.behaviors.end()) {
       std::string names;
-      for (const auto& b : mission.behaviors) names += (names.empty() ? "" : ", ") + b.type;
+      for (const auto& b : next.behaviors) names += (names.empty() ? "" : ", ") + b.type;
       fail(prefix + "the mission has no behavior '" + std::string(type) + "'; it has " + names);
     }
     const auto [key, unit] = splitKey(lhs.substr(dot + 1));
