@@ -37,6 +37,7 @@ add_subdirectory(lib/analysis)
 add_subdirectory(lib/behavior)
 add_subdirectory(lib/sim)
 add_subdirectory(lib/plot)
+add_subdirectory(lib/sweep)
 add_subdirectory(apps/afm)
 
 if(AFM_BUILD_TESTS)

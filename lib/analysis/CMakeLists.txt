@@ -6,6 +6,7 @@ afm_module(analysis
     src/ContourRecon.cpp
     src/Metrics.cpp
     src/RunEvaluation.cpp
+    src/RunJudge.cpp
     src/RunProducts.cpp
     src/TruthCells.cpp
   PUBLIC_DEPS afm::core afm::geo afm::terrain afm::mapping afm::io afm::mission nlohmann_json::nlohmann_json)

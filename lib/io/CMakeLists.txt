@@ -4,5 +4,6 @@ afm_module(io
     src/GeoTiff.cpp
     src/RunDirectory.cpp
     src/RunRaster.cpp
+    src/RunWriter.cpp
   PUBLIC_DEPS afm::core afm::geo afm::mapping nlohmann_json::nlohmann_json
   PRIVATE_DEPS GDAL::GDAL)

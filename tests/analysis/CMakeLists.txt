@@ -6,4 +6,5 @@ afm_test(afm_analysis_tests
     RunProductsTest.cpp
     TruthCellsTest.cpp
     MetricsTest.cpp
+    RunJudgeTest.cpp
   LIBS afm::analysis)

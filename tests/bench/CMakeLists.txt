@@ -6,5 +6,5 @@ target_link_libraries(afm_terrain_bench PRIVATE CGAL::CGAL)
 
 # The simulator: the appendix A mission length flown as the lawnmower baseline.
 add_executable(afm_sim_bench SimBench.cpp)
-target_link_libraries(afm_sim_bench PRIVATE afm::sim afm::terrain benchmark::benchmark afm_warnings)
+target_link_libraries(afm_sim_bench PRIVATE afm::sim afm::sweep afm::terrain benchmark::benchmark afm_warnings)
 target_compile_definitions(afm_sim_bench PRIVATE AFM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

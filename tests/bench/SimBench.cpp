@@ -7,6 +7,7 @@
 
 #include "afm/mission/Mission.hpp"
 #include "afm/sim/Simulation.hpp"
+#include "afm/sweep/SimulateRun.hpp"
 #include "afm/terrain/Import.hpp"
 
 namespace {
@@ -76,17 +77,33 @@ void BM_SimulateTrenchFinderAppendixA(benchmark::State& state) {
 }
 BENCHMARK(BM_SimulateTrenchFinderAppendixA)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
-void BM_WriteRunDirectory(benchmark::State& state) {
+// The same run with the sweep's recorder: only the metrics kept, the passive map judged.
+void BM_SimulateLawnmowerMetricsOnly(benchmark::State& state) {
   const auto& terrain = basin();
   const auto& mission = baseline();
-  const auto run = afm::sim::simulate(mission, terrain, 1);
-  const auto dir = std::filesystem::temp_directory_path() / "afm-bench-run";
   for (auto _ : state) {
-    afm::sim::writeRunDirectory(dir, mission, run, {}, terrain);
+    auto metrics = afm::sweep::simulateMetrics(mission, terrain, 1);
+    benchmark::DoNotOptimize(metrics);
+  }
+  state.counters["sim_s_per_wall_s"] =
+      benchmark::Counter(24000.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_SimulateLawnmowerMetricsOnly)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+// The same run streamed to a run directory, as afm simulate writes it.
+void BM_SimulateLawnmowerToDirectory(benchmark::State& state) {
+  const auto& terrain = basin();
+  const auto& mission = baseline();
+  const auto dir = std::filesystem::temp_directory_path() / "afm-bench-run";
+  afm::sweep::RunInputs in;
+  in.seed = 1;
+  for (auto _ : state) {
+    auto summary = afm::sweep::simulateToDirectory(dir, mission, terrain, in);
+    benchmark::DoNotOptimize(summary);
   }
   std::filesystem::remove_all(dir);
 }
-BENCHMARK(BM_WriteRunDirectory)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_SimulateLawnmowerToDirectory)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 }  // namespace
 

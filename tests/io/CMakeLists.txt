@@ -4,4 +4,5 @@ afm_test(afm_io_tests
     GeoTiffTest.cpp
     RunDirectoryTest.cpp
     RunRasterTest.cpp
+    RunWriterTest.cpp
   LIBS afm::io GDAL::GDAL)

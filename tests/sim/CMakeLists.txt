@@ -1,1 +1,2 @@
-afm_test(afm_sim_tests SOURCES LblTest.cpp AltimeterTest.cpp SimulationTest.cpp NavErrorCasesTest.cpp LIBS afm::sim afm::terrain)
+afm_test(afm_sim_tests SOURCES LblTest.cpp AltimeterTest.cpp SimulationTest.cpp NavErrorCasesTest.cpp RecorderTest.cpp
+  LIBS afm::sim afm::sweep afm::terrain)

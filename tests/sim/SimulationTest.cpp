@@ -129,21 +129,60 @@ TEST(LblNavigation, KeepsTheErrorWithinAFewMetresDespiteACurrent) {
   EXPECT_GT(dr.metrics["navigation_error_m"]["final"].get<double>(), 50.0);
 }
 
-TEST(Run, SameMissionAndSeedGiveAByteIdenticalRunDirectory) {
-  afm::test::ScratchDir dir;
+TEST(Run, SameMissionAndSeedGiveTheSameRecords) {
   const auto mission =
       mission::parseMission(kLeg + "sensor: compass_noise(deg) 0.5\nsensor: u_bottom_noise(m) 0.1\n", "test.msn");
-  RunInputs in;
-  in.seed = 7;
-  for (const char* name : {"a", "b"}) {
-    const RunResult run = simulate(mission, flatTerrain(), 7);
-    writeRunDirectory(dir / name, mission, run, in, flatTerrain());
+  const RunResult a = simulate(mission, flatTerrain(), 7);
+  const RunResult b = simulate(mission, flatTerrain(), 7);
+  ASSERT_EQ(a.track.size(), b.track.size());
+  ASSERT_EQ(a.pings.size(), b.pings.size());
+  ASSERT_EQ(a.fixes.size(), b.fixes.size());
+  for (std::size_t i = 0; i < a.track.size(); ++i) {
+    EXPECT_EQ(a.track[i].navNorth, b.track[i].navNorth) << i;
+    EXPECT_EQ(a.track[i].navHeadingRad, b.track[i].navHeadingRad) << i;
   }
-  for (const char* f : {"mission.msn", "summary.json", "track.csv", "pings.csv", "fixes.csv", "events.jsonl"}) {
-    EXPECT_EQ(readFile(dir / "a" / f), readFile(dir / "b" / f)) << f;
-  }
+  for (std::size_t i = 0; i < a.pings.size(); ++i) EXPECT_EQ(a.pings[i].slantRangeM, b.pings[i].slantRangeM) << i;
+  EXPECT_EQ(a.metrics, b.metrics);
   const RunResult other = simulate(mission, flatTerrain(), 8);
-  EXPECT_NE(other.track.back().navNorth, simulate(mission, flatTerrain(), 7).track.back().navNorth);
+  EXPECT_NE(other.track.back().navNorth, a.track.back().navNorth);
+}
+
+//! Counts what it is handed, keeping nothing.
+struct CountingRecorder final : Recorder {
+  std::size_t tracks = 0, pings = 0, fixes = 0, events = 0, ends = 0;
+  std::vector<std::string> states;
+  double endTime = -1;
+  void track(const TrackRow& row, const std::string& state) override {
+    ++tracks;
+    if (row.state >= states.size()) states.resize(row.state + 1u);
+    states[row.state] = state;
+  }
+  void ping(const PingRow&) override { ++pings; }
+  void fix(const FixRow&) override { ++fixes; }
+  void event(const RunEvent&) override { ++events; }
+  void end(const RunEnd& e) override {
+    ++ends;
+    endTime = e.endTimeS;
+  }
+};
+
+TEST(Run, ARecorderIsHandedWhatTheMemoryRecorderKeeps) {
+  const auto mission = mission::parseMission(kLeg, "test.msn");
+  CountingRecorder counts;
+  simulate(mission, flatTerrain(), 3, counts);
+  const RunResult run = simulate(mission, flatTerrain(), 3);
+  EXPECT_EQ(counts.tracks, run.track.size());
+  EXPECT_EQ(counts.pings, run.pings.size());
+  EXPECT_EQ(counts.fixes, run.fixes.size());
+  EXPECT_EQ(counts.events, run.events.size());
+  EXPECT_EQ(counts.ends, 1U);
+  EXPECT_EQ(counts.endTime, run.endTimeS);
+  EXPECT_EQ(counts.states, run.states);
+  EXPECT_EQ(run.metrics["pings"]["total"].get<std::size_t>(), run.pings.size());
+  // 714.29 s at 5 Hz, and one track row a second.
+  EXPECT_EQ(run.track.size(), 715U);
+  EXPECT_EQ(run.pings.size(), 3572U);
+  EXPECT_FALSE(run.maps.has_value());
 }
 
 TEST(Run, StartOffTheTerrainIsASimulationErrorNamingTheLine) {
@@ -156,16 +195,6 @@ TEST(Run, StartOffTheTerrainIsASimulationErrorNamingTheLine) {
               0U)
         << e.what();
   }
-}
-
-TEST(Run, RefusesToReplaceADirectoryThatIsNotARun) {
-  afm::test::ScratchDir dir;
-  std::filesystem::create_directories(dir / "precious");
-  writeFileAtomically(dir / "precious" / "notes.txt", "keep me");
-  const auto mission = mission::parseMission(kLeg, "test.msn");
-  const RunResult run = fly(kLeg);
-  EXPECT_THROW(writeRunDirectory(dir / "precious", mission, run, {}, flatTerrain()), UsageError);
-  EXPECT_EQ(readFile(dir / "precious" / "notes.txt"), "keep me");
 }
 
 }  // namespace

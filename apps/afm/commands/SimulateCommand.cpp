@@ -1,7 +1,7 @@
 #include "SimulateCommand.hpp"
 
 #include "afm/core/Progress.hpp"
-#include "afm/sim/Simulation.hpp"
+#include "afm/sweep/SimulateRun.hpp"
 
 namespace afm::cli {
 
@@ -17,14 +17,14 @@ void SimulateCommand::setup(CLI::App& app) {
 }
 
 int SimulateCommand::run() {
-  sim::SimulateOptions o;
+  sweep::SimulateOptions o;
   o.missionPath = mission_;
   o.terrainPath = terrain_;
   o.outputDir = output_;
   o.seed = seed_;
   o.overrides = overrides_;
   Progress bar("simulate", 1000);
-  auto summary = sim::simulateToDirectory(
+  auto summary = sweep::simulateToDirectory(
       o, [&](double t, double total) { bar.update(static_cast<std::uint64_t>(1000.0 * t / std::max(total, 1e-9))); });
   bar.finish();
   summary["output"] = output_;

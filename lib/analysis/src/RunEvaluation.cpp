@@ -26,25 +26,17 @@ double numberAt(const nlohmann::json& j, const char* key, const std::string& whe
 mapping::GridMaps mapsFromCells(const io::RunDirectory& run) {
   const mapping::GridSpec spec = io::runGrid(run);
   mapping::GridMaps maps(spec);
-  const io::CsvTable cells = io::readCsvTable(
-      run.file("cells.csv"), {},
-      {"row", "col", "visits", "first_visit_s", "feature_count", "feature_mean_depth_m", "first_feature_s"});
-  const auto& row = cells.numbers("row");
-  const auto& col = cells.numbers("col");
-  const auto& visits = cells.numbers("visits");
-  const auto& firstVisit = cells.numbers("first_visit_s");
-  const auto& features = cells.numbers("feature_count");
-  const auto& featureDepth = cells.numbers("feature_mean_depth_m");
-  const auto& firstFeature = cells.numbers("first_feature_s");
-  for (std::size_t i = 0; i < cells.rows(); ++i) {
-    const mapping::Cell c{static_cast<int>(row[i]), static_cast<int>(col[i])};
+  const std::vector<io::CellRecord> cells = run.cells();
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const io::CellRecord& cell = cells[i];
+    const mapping::Cell c{cell.row, cell.col};
     if (!spec.contains(c)) {
-      throw ParseError(cells.path().string() + ":" + std::to_string(i + 2) + ": cell (" + formatDouble(row[i]) + ", " +
-                       formatDouble(col[i]) + ") lies outside the run's " + std::to_string(spec.rows) + " × " +
-                       std::to_string(spec.cols) + " grid");
+      throw ParseError((run.dir / "cells.csv").string() + ":" + std::to_string(i + 2) + ": cell (" +
+                       std::to_string(cell.row) + ", " + std::to_string(cell.col) + ") lies outside the run's " +
+                       std::to_string(spec.rows) + " × " + std::to_string(spec.cols) + " grid");
     }
-    if (visits[i] > 0) maps.visit(c, firstVisit[i]);
-    if (features[i] > 0) maps.addFeature(c, featureDepth[i], firstFeature[i]);
+    if (cell.visits > 0) maps.visit(c, cell.firstVisitS);
+    if (cell.featureCount > 0) maps.addFeature(c, cell.featureMeanDepthM, cell.firstFeatureS);
   }
   return maps;
 }
@@ -86,18 +78,16 @@ nlohmann::json evaluateRun(const io::RunDirectory& run, const terrain::TinTerrai
                            const EvaluationOptions& options) {
   const auto& s = run.summary;
   const bool hasMaps = run.hasMaps();
-  const nlohmann::json* own = nullptr;
-  if (s.contains("metrics") && s["metrics"].contains("feature")) own = &s["metrics"]["feature"];
   std::optional<double> level = options.levelM;
-  if (!level && own != nullptr && (*own).contains("level_m")) level = (*own)["level_m"].get<double>();
+  if (!level) level = run.featureLevelM();
   if (!level) {
     throw UsageError("the run " + run.dir.string() +
                      " has no feature map of its own; give the feature's depth with --level (for example --level 7)");
   }
   TruthMode mode = TruthMode::Contour;
   std::string modeName = "contour";
-  if (hasMaps && own != nullptr && (*own).contains("mode")) {
-    modeName = (*own)["mode"].get<std::string>();
+  if (hasMaps && run.featureModeName()) {
+    modeName = *run.featureModeName();
   } else if (!hasMaps) {
     modeName = mapping::followModeName(options.follow);
   }

@@ -30,12 +30,7 @@ double m3(double v) {
 
 std::optional<LevelChoice> runLevel(const io::RunDirectory& run, std::optional<double> given) {
   if (given) return LevelChoice{*given, "--level"};
-  const auto& s = run.summary;
-  if (s.contains("metrics") && s["metrics"].is_object() && s["metrics"].contains("feature") &&
-      s["metrics"]["feature"].is_object() && s["metrics"]["feature"].contains("level_m") &&
-      s["metrics"]["feature"]["level_m"].is_number()) {
-    return LevelChoice{s["metrics"]["feature"]["level_m"].get<double>(), "summary.json metrics.feature.level_m"};
-  }
+  if (const auto level = run.featureLevelM()) return LevelChoice{*level, "summary.json metrics.feature.level_m"};
   if (const auto m = runMission(run)) {
     if (const auto* b = m->behavior("trench_finder")) {
       const double v = b->number("detect_thresh");
@@ -71,19 +66,16 @@ mapping::GridSpec gridForContours(const io::RunDirectory& run) {
 }
 
 std::vector<double> runCellDepths(const io::RunDirectory& run, const mapping::GridSpec& grid) {
-  const auto t = io::readCsvTable(run.file("cells.csv"), {}, {"row", "col", "mean_depth_m"});
-  const auto& rows = t.numbers("row");
-  const auto& cols = t.numbers("col");
-  const auto& depth = t.numbers("mean_depth_m");
+  const std::vector<io::CellRecord> cells = run.cells();
   std::vector<double> out(grid.cellCount(), std::numeric_limits<double>::quiet_NaN());
-  for (std::size_t i = 0; i < t.rows(); ++i) {
-    const mapping::Cell c{static_cast<int>(rows[i]), static_cast<int>(cols[i])};
-    if (!std::isfinite(rows[i]) || !std::isfinite(cols[i]) || !grid.contains(c)) {
-      throw ParseError(t.path().string() + ":" + std::to_string(i + 2) + ": cell (row " + formatDouble(rows[i]) +
-                       ", col " + formatDouble(cols[i]) + ") lies outside the " + std::to_string(grid.rows) + " × " +
-                       std::to_string(grid.cols) + " grid of summary.json");
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const mapping::Cell c{cells[i].row, cells[i].col};
+    if (!grid.contains(c)) {
+      throw ParseError((run.dir / "cells.csv").string() + ":" + std::to_string(i + 2) + ": cell (row " +
+                       std::to_string(c.row) + ", col " + std::to_string(c.col) + ") lies outside the " +
+                       std::to_string(grid.rows) + " × " + std::to_string(grid.cols) + " grid of summary.json");
     }
-    out[static_cast<std::size_t>(grid.index(c))] = depth[i];
+    out[static_cast<std::size_t>(grid.index(c))] = cells[i].meanDepthM;
   }
   return out;
 }

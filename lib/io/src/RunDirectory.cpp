@@ -1,5 +1,6 @@
 #include "afm/io/RunDirectory.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <string_view>
@@ -148,6 +149,47 @@ CsvTable RunDirectory::pings() const {
 CsvTable RunDirectory::fixes() const {
   return readCsvTable(file("fixes.csv"), {"kind", "status"},
                       {"t", "kind", "status", "north", "east", "true_north", "true_east", "error_m"});
+}
+
+std::vector<CellRecord> RunDirectory::cells() const {
+  const CsvTable t = readCsvTable(file("cells.csv"), {}, {"row", "col"});
+  // The columns beyond row and col may be left out of a hand-made table: NaN, or 0 for counts.
+  const std::vector<double> none(t.rows(), std::nan(""));
+  auto column = [&](const char* name) -> const std::vector<double>& { return t.has(name) ? t.numbers(name) : none; };
+  const auto& row = t.numbers("row");
+  const auto& col = t.numbers("col");
+  const auto& north = column("north");
+  const auto& east = column("east");
+  const auto& visits = column("visits");
+  const auto& firstVisit = column("first_visit_s");
+  const auto& features = column("feature_count");
+  const auto& featureDepth = column("feature_mean_depth_m");
+  const auto& firstFeature = column("first_feature_s");
+  const auto& depth = column("mean_depth_m");
+  auto whole = [&](double v, std::size_t i, const char* what) {
+    if (!(std::isfinite(v) && std::floor(v) == v && std::abs(v) < 1e9)) {
+      throw ParseError(t.path().string() + ":" + std::to_string(i + 2) + ": " + what + " is '" + formatDouble(v) +
+                       "', but should be a whole number");
+    }
+    return static_cast<int>(v);
+  };
+  std::vector<CellRecord> out;
+  out.reserve(t.rows());
+  for (std::size_t i = 0; i < t.rows(); ++i) {
+    CellRecord c;
+    c.row = whole(row[i], i, "row");
+    c.col = whole(col[i], i, "col");
+    c.north = north[i];
+    c.east = east[i];
+    c.visits = std::isfinite(visits[i]) ? whole(visits[i], i, "visits") : 0;
+    c.firstVisitS = firstVisit[i];
+    c.featureCount = std::isfinite(features[i]) ? whole(features[i], i, "feature_count") : 0;
+    c.featureMeanDepthM = featureDepth[i];
+    c.firstFeatureS = firstFeature[i];
+    c.meanDepthM = depth[i];
+    out.push_back(c);
+  }
+  return out;
 }
 
 RunDirectory openRunDirectory(const fs::path& dir) {

@@ -101,47 +101,44 @@ RunGrid runLayerGrid(const RunDirectory& run, RunLayer layer) {
   const LayerInfo& li = info(layer);
   RunGrid out;
   out.grid = runGrid(run);
-  const CsvTable cells =
-      readCsvTable(run.file("cells.csv"), {},
-                   {"row", "col", "visits", "first_visit_s", "feature_count", "feature_mean_depth_m", "mean_depth_m"});
+  const std::vector<CellRecord> cells = run.cells();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   // Unvisited cells: no data, except for the layers where "none" is a value (0 pings, not visited).
   const bool zeroWhereUnvisited = layer == RunLayer::Visitation || layer == RunLayer::Count;
   out.values.assign(out.grid.cellCount(), zeroWhereUnvisited ? 0.0 : nan);
-  const auto& rows = cells.numbers("row");
-  const auto& cols = cells.numbers("col");
-  const std::vector<double>* column = nullptr;
-  switch (layer) {
-    case RunLayer::Feature:
-      column = &cells.numbers("feature_count");
-      break;
-    case RunLayer::Visitation:
-    case RunLayer::Count:
-      column = &cells.numbers("visits");
-      break;
-    case RunLayer::FeatureDepth:
-      column = &cells.numbers("feature_mean_depth_m");
-      break;
-    case RunLayer::Depth:
-      column = &cells.numbers("mean_depth_m");
-      break;
-    case RunLayer::FirstVisit:
-      column = &cells.numbers("first_visit_s");
-      break;
-  }
-  for (std::size_t i = 0; i < cells.rows(); ++i) {
-    const double r = rows[i];
-    const double c = cols[i];
-    if (!(r >= 0 && r < out.grid.rows && c >= 0 && c < out.grid.cols && std::floor(r) == r && std::floor(c) == c)) {
-      throw ParseError(cells.path().string() + ":" + std::to_string(i + 2) + ": cell (row " + formatDouble(r) +
-                       ", col " + formatDouble(c) + ") is outside the run's grid of " + std::to_string(out.grid.rows) +
-                       " rows and " + std::to_string(out.grid.cols) + " columns");
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const CellRecord& cell = cells[i];
+    const mapping::Cell at{cell.row, cell.col};
+    if (!out.grid.contains(at)) {
+      throw ParseError((run.dir / "cells.csv").string() + ":" + std::to_string(i + 2) + ": cell (row " +
+                       std::to_string(cell.row) + ", col " + std::to_string(cell.col) +
+                       ") is outside the run's grid of " + std::to_string(out.grid.rows) + " rows and " +
+                       std::to_string(out.grid.cols) + " columns");
     }
-    const std::size_t k = static_cast<std::size_t>(out.grid.index({static_cast<int>(r), static_cast<int>(c)}));
-    double v = layer == RunLayer::Visitation ? 1.0 : (*column)[i];
+    double v = 0;
+    switch (layer) {
+      case RunLayer::Feature:
+        v = cell.featureCount;
+        break;
+      case RunLayer::Visitation:
+        v = 1.0;
+        break;
+      case RunLayer::Count:
+        v = cell.visits;
+        break;
+      case RunLayer::FeatureDepth:
+        v = cell.featureMeanDepthM;
+        break;
+      case RunLayer::Depth:
+        v = cell.meanDepthM;
+        break;
+      case RunLayer::FirstVisit:
+        v = cell.firstVisitS;
+        break;
+    }
     // A count never reads as nodata: the largest one stored is one below it.
     if (li.type == RasterType::UInt16 && v > kNoCount - 1) v = kNoCount - 1;
-    out.values[k] = v;
+    out.values[static_cast<std::size_t>(out.grid.index(at))] = v;
   }
 
   out.meta.layerName = li.band;
@@ -156,10 +153,7 @@ RunGrid runLayerGrid(const RunDirectory& run, RunLayer layer) {
     }
     if (!run.missionName.empty()) out.meta.tags["AFM_MISSION_NAME"] = run.missionName;
   }
-  if (s.contains("metrics") && s["metrics"].contains("feature") && s["metrics"]["feature"].contains("level_m") &&
-      s["metrics"]["feature"]["level_m"].is_number()) {
-    out.meta.tags["AFM_LEVEL_M"] = formatDouble(s["metrics"]["feature"]["level_m"].get<double>());
-  }
+  if (const auto level = run.featureLevelM()) out.meta.tags["AFM_LEVEL_M"] = formatDouble(*level);
   return out;
 }
 

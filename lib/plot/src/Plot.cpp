@@ -566,11 +566,7 @@ nlohmann::json plotRun(const io::RunDirectory& run, const std::filesystem::path&
 
   Isobaths iso;
   iso.level = options.levelM;
-  const auto& s = run.summary;
-  if (!iso.level && s.contains("metrics") && s["metrics"].contains("feature") &&
-      s["metrics"]["feature"].contains("level_m") && s["metrics"]["feature"]["level_m"].is_number()) {
-    iso.level = s["metrics"]["feature"]["level_m"].get<double>();
-  }
+  if (!iso.level) iso.level = run.featureLevelM();
   if (options.truth != nullptr) {
     const terrain::Tin& tin = *options.truth;
     if (!tin.frame.crs.empty() && !run.frame.crs.empty() && !tin.frame.crs.equivalentTo(run.frame.crs)) {

@@ -1,14 +1,10 @@
 #include "afm/sim/Simulation.hpp"
 
-#include "afm/mapping/PingMapper.hpp"
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
 
-#include "afm/analysis/Metrics.hpp"
-#include "afm/analysis/TruthCells.hpp"
 #include "afm/behavior/Basic.hpp"
 #include "afm/behavior/Patterns.hpp"
 #include "afm/behavior/TrenchFinder.hpp"
@@ -259,310 +255,365 @@ SimConfig configure(const mission::Mission& m, const terrain::TinTerrain& terrai
   return c;
 }
 
-RunResult simulate(const mission::Mission& m, const terrain::TinTerrain& terrain, std::uint64_t seed,
-                   const std::function<void(double)>& progress, StepTimings* timings) {
-  RunResult run;
-  run.config = configure(m, terrain);
-  const SimConfig& c = run.config;
+namespace {
 
-  auto rCurN = RandomStream::derive(seed, "current_north");
-  auto rCurE = RandomStream::derive(seed, "current_east");
-  auto rSurge = RandomStream::derive(seed, "surge");
-  auto rDepth = RandomStream::derive(seed, "depth_sensor");
-  auto rCompass = RandomStream::derive(seed, "compass");
-  auto rSpeed = RandomStream::derive(seed, "speed_log");
-  auto rSonar = RandomStream::derive(seed, "altimeter");
-  auto rLbl = RandomStream::derive(seed, "lbl");
-  auto rGps = RandomStream::derive(seed, "gps");
+//! One flight: the world, the vehicle, its navigator and behaviors, stepped at a fixed
+//! step. Each record goes to the recorder as it happens; only running totals stay here.
+class Flight {
+ public:
+  Flight(const mission::Mission& m, const terrain::TinTerrain& terrain, std::uint64_t seed, SimConfig config,
+         Recorder& rec)
+      : c_(std::move(config)),
+        terrain_(terrain),
+        rec_(rec),
+        rCurN_(RandomStream::derive(seed, "current_north")),
+        rCurE_(RandomStream::derive(seed, "current_east")),
+        rSurge_(RandomStream::derive(seed, "surge")),
+        rDepth_(RandomStream::derive(seed, "depth_sensor")),
+        rCompass_(RandomStream::derive(seed, "compass")),
+        rSpeed_(RandomStream::derive(seed, "speed_log")),
+        rSonar_(RandomStream::derive(seed, "altimeter")),
+        rLbl_(RandomStream::derive(seed, "lbl")),
+        rGps_(RandomStream::derive(seed, "gps")),
+        vehicle_(c_.vehicle, c_.start),
+        nav_(c_.navNorth, c_.navEast, navigatorParams(c_)),
+        arbiter_(makeBehaviors(m, c_, seed), c_.navHeadingRad, c_.startDepthCmd, c_.startSpeedCmd),
+        filter_(static_cast<std::size_t>(c_.filterWindow)),
+        steps_(static_cast<std::uint64_t>(std::llround(c_.durationS / c_.dtS))),
+        pingPeriod_(1.0 / c_.sonarRateHz),
+        nextLbl_(c_.lblIntervalS),
+        gmA_(std::exp(-c_.dtS / c_.currentNoiseTauS)),
+        gmB_(c_.currentNoiseMps * std::sqrt(1 - gmA_ * gmA_)),
+        depthCommand_(c_.startDepthCmd),
+        headingSteps_(arbiter_.behaviors().size() + 1, 0) {}
 
-  Vehicle vehicle(c.vehicle, c.start);
-  NavigatorParams np;
-  np.useLbl = c.useLbl;
-  np.beacons = c.beacons;
-  np.lbl = c.lbl;
-  np.driftMps = c.navDriftMps;
-  np.gateSigma = c.lblGateSigma;
-  np.initialSigmaM = c.gpsNoiseM;
-  Navigator nav(c.navNorth, c.navEast, np);
-  behavior::Arbiter arbiter(makeBehaviors(m, c, seed), c.navHeadingRad, c.startDepthCmd, c.startSpeedCmd);
-  const auto& behaviors = arbiter.behaviors();
-  std::vector<behavior::Event> events;
-  MovingWindow filter(static_cast<std::size_t>(c.filterWindow));
+  //! Launch: the first event and the launch fix.
+  void launch() {
+    rec_.event({0, "sim", "launch",
+                "launched at north " + formatFixed(c_.start.north, 2) + " m, east " + formatFixed(c_.start.east, 2) +
+                    " m, told north " + formatFixed(c_.navNorth, 2) + " m, east " + formatFixed(c_.navEast, 2) +
+                    " m; navigation " + (c_.useLbl ? "LBL" : "dead reckoning")});
+    rec_.fix(
+        {0, "gps_launch", "ok", c_.navNorth, c_.navEast, c_.start.north, c_.start.east, c_.navNorth, c_.navEast, 0, 0});
+  }
 
-  run.events.push_back({0, "sim", "launch",
-                        "launched at north " + formatFixed(c.start.north, 2) + " m, east " +
-                            formatFixed(c.start.east, 2) + " m, told north " + formatFixed(c.navNorth, 2) +
-                            " m, east " + formatFixed(c.navEast, 2) + " m; navigation " +
-                            (c.useLbl ? "LBL" : "dead reckoning")});
-  run.fixes.push_back(
-      {0, "gps_launch", "ok", c.navNorth, c.navEast, c.start.north, c.start.east, c.navNorth, c.navEast, 0, 0});
-
-  terrain::TerrainHint hintTruth, hintPing;
-  const double dt = c.dtS;
-  const auto steps = static_cast<std::uint64_t>(std::llround(c.durationS / dt));
-  const double pingPeriod = 1.0 / c.sonarRateHz;
-  double nextPing = 0, nextLbl = c.lblIntervalS, nextTrack = 0;
-  const double gmA = std::exp(-dt / c.currentNoiseTauS);
-  const double gmB = c.currentNoiseMps * std::sqrt(1 - gmA * gmA);
-  double curN = 0, curE = 0;  // current perturbations
-  bool wasGrounded = false;
-  double groundedTime = 0;
-  int groundings = 0;
-  double pathLength = 0, navPathLength = 0;
-  double errSum2 = 0, errMax = 0;
-  std::uint64_t errCount = 0;
-  std::array<std::uint64_t, 5> pingCounts{};
-  std::uint64_t lblOk = 0, lblGated = 0, lblFailed = 0, gpsFixes = 0;
-  double lastGps = 0;
-  double depthCommand = c.startDepthCmd;
-  double lblResidualSum = 0;
-  std::vector<std::uint64_t> headingSteps(behaviors.size() + 1, 0);
-  std::optional<double> lastAltitude, lastRawBottom;
-
-  // Measurements of the current step (the navigator integrates them over the step).
-  auto measureCompass = [&](double heading) {
-    return wrapTwoPi(heading + c.compassBiasRad +
-                     (c.compassNoiseRad > 0 ? rCompass.normal(0, c.compassNoiseRad) : 0.0));
-  };
-  auto measureSpeed = [&](double surge) {
-    return surge + c.speedBiasMps + (c.speedNoiseMps > 0 ? rSpeed.normal(0, c.speedNoiseMps) : 0.0);
-  };
-  auto measureDepth = [&](double depth) { return depth + (c.depthNoiseM > 0 ? rDepth.normal(0, c.depthNoiseM) : 0.0); };
-  StepTimings local;
-  Clock clock(timings != nullptr);
-
-  std::uint64_t k = 0;
-  double t = 0;
-  for (;; ++k) {
-    t = static_cast<double>(k) * dt;
+  //! Senses, decides, records and, unless the mission is over, advances the world by one
+  //! step. Returns false when the mission is over.
+  bool step(StepTimings& tm, Clock& clock) {
+    t_ = static_cast<double>(k_) * c_.dtS;
     clock.reset();
-    const VehicleState& s = vehicle.state();
+    const VehicleState& s = vehicle_.state();
     // The terrain may drift (thesis §5.1.1): query it in its own moving frame.
-    const double offN = c.driftNorthMps * t, offE = c.driftEastMps * t;
-    const auto bottomHere = terrain.depthAt(s.north - offN, s.east - offE, hintTruth);
+    const double offN = c_.driftNorthMps * t_, offE = c_.driftEastMps * t_;
+    const auto bottomHere = terrain_.depthAt(s.north - offN, s.east - offE, hintTruth_);
     const double depthMeas = measureDepth(s.depth);
-    clock.lap(local.dynamics);
+    clock.lap(tm.dynamics);
 
     behavior::Perception p;
-    p.timeS = t;
+    p.timeS = t_;
     p.newPing = false;
-    if (t + 1e-9 >= nextPing) {
-      nextPing += pingPeriod;
-      const terrain::Ned origin{s.north - offN, s.east - offE, s.depth};
-      const Ping ping = simulatePing(terrain, origin, s.headingRad, s.pitchRad, c.altimeter, rSonar, hintPing);
-      ++pingCounts[static_cast<std::size_t>(ping.status)];
-      double rebuilt = kNaN;
-      if (ping.hasRange()) {
-        rebuilt = bottomDepthFromRange(depthMeas, ping.slantRangeM, s.pitchRad);
-        filter.add(rebuilt);
-        lastAltitude = ping.slantRangeM * std::cos(s.pitchRad);
-        lastRawBottom = rebuilt;
-      } else {
-        lastAltitude.reset();
-        lastRawBottom.reset();
-      }
-      run.pings.push_back({t, s.north, s.east, nav.north(), nav.east(), depthMeas, s.pitchRad, ping.status,
-                           ping.hasRange() ? ping.slantRangeM : kNaN, rebuilt, filter.empty() ? kNaN : filter.mean()});
+    if (t_ + 1e-9 >= nextPing_) {
+      nextPing_ += pingPeriod_;
+      ping(s, offN, offE, depthMeas);
       p.newPing = true;
     }
-    clock.lap(local.altimeter);
-
-    if (c.useLbl && t + 1e-9 >= nextLbl) {
-      nextLbl += c.lblIntervalS;
-      std::vector<double> tt;
-      tt.reserve(c.beacons.size());
-      for (const auto& b : c.beacons) {
-        tt.push_back(twoWayTravelTime(s.north, s.east, s.depth, b, c.lbl) + rLbl.normal(0, c.lbl.timingNoiseS));
-      }
-      const double priorN = nav.north(), priorE = nav.east();
-      const LblFix fix = nav.lblUpdate(tt, depthMeas);
-      if (fix.ok()) {
-        ++lblOk;
-        lblResidualSum += fix.residualRmsM;
-      } else if (fix.status == FixStatus::Gated) {
-        ++lblGated;
-      } else {
-        ++lblFailed;
-      }
-      run.fixes.push_back({t, "lbl", fixStatusName(fix.status), fix.north, fix.east, s.north, s.east, priorN, priorE,
-                           fix.residualRmsM, fix.beaconsUsed});
+    clock.lap(tm.altimeter);
+    if (c_.useLbl && t_ + 1e-9 >= nextLbl_) {
+      nextLbl_ += c_.lblIntervalS;
+      lblFix(s, depthMeas);
     }
-    clock.lap(local.navigation);
-
-    // At the surface the vehicle hears GPS: a fix replaces the estimate.
-    // Only a surfacing the mission asked for counts: a hull pushed onto a bank is not at the surface.
-    if (depthCommand <= c.gpsSurfaceDepthM && s.depth <= c.gpsSurfaceDepthM && !vehicle.grounded() && t > 0 &&
-        t + 1e-9 >= lastGps + c.gpsFixIntervalS) {
-      lastGps = t;
-      const double gn = s.north + rGps.normal(0, c.gpsNoiseM), ge = s.east + rGps.normal(0, c.gpsNoiseM);
-      run.fixes.push_back({t, "gps_surface", "ok", gn, ge, s.north, s.east, nav.north(), nav.east(), 0, 0});
-      nav.gpsFix(gn, ge, c.gpsNoiseM);
-      ++gpsFixes;
-    }
+    clock.lap(tm.navigation);
+    gpsFix(s);
     const double compass = measureCompass(s.headingRad);
-    const double speedLog = measureSpeed(vehicle.surgeMps());
-    p.north = nav.north();
-    p.east = nav.east();
+    const double speedLog = measureSpeed(vehicle_.surgeMps());
+    p.north = nav_.north();
+    p.east = nav_.east();
     p.depthM = depthMeas;
     p.headingRad = compass;
     p.speedMps = speedLog;
-    p.altitudeM = lastAltitude;
-    p.rawBottomDepthM = lastRawBottom;
-    if (!filter.empty()) p.bottomDepthM = filter.mean();
-    events.clear();
-    const behavior::Decision d = arbiter.step(p, events);
-    depthCommand = d.depthM;
-    for (auto& e : events) run.events.push_back({e.timeS, e.behavior, e.kind, e.detail});
-    headingSteps[static_cast<std::size_t>(d.headingOwner + 1)]++;
-    clock.lap(local.behaviors);
+    p.altitudeM = lastAltitude_;
+    p.rawBottomDepthM = lastRawBottom_;
+    if (!filter_.empty()) p.bottomDepthM = filter_.mean();
+    events_.clear();
+    const behavior::Decision d = arbiter_.step(p, events_);
+    depthCommand_ = d.depthM;
+    for (auto& e : events_) rec_.event({e.timeS, e.behavior, e.kind, e.detail});
+    headingSteps_[static_cast<std::size_t>(d.headingOwner + 1)]++;
+    clock.lap(tm.behaviors);
 
-    // Errors and records at this instant.
-    const double err = std::hypot(s.north - nav.north(), s.east - nav.east());
-    errSum2 += err * err;
-    errMax = std::max(errMax, err);
-    ++errCount;
-    if (t + 1e-9 >= nextTrack) {
-      nextTrack += c.trackIntervalS;
-      std::string st = d.headingOwner >= 0 ? behaviors[static_cast<std::size_t>(d.headingOwner)]->name() + ":" +
-                                                 behaviors[static_cast<std::size_t>(d.headingOwner)]->state()
-                                           : std::string("none");
-      auto it = std::find(run.states.begin(), run.states.end(), st);
-      if (it == run.states.end()) it = run.states.insert(run.states.end(), st);
-      const double bd = bottomHere ? *bottomHere : kNaN;
-      run.track.push_back({t, s.north, s.east, s.depth, s.headingRad, s.pitchRad, s.speedMps, nav.north(), nav.east(),
-                           compass, bottomHere ? bd - s.depth : kNaN, bd,
-                           static_cast<std::uint16_t>(it - run.states.begin()), vehicle.grounded()});
-    }
-    clock.lap(local.recording);
-    if (d.endMission || k >= steps) break;
+    record(s, d, compass, bottomHere);
+    clock.lap(tm.recording);
+    if (d.endMission || k_ >= steps_) return false;
 
-    // Advance the world by one step.
-    if (c.currentNoiseMps > 0) {
-      curN = gmA * curN + gmB * rCurN.normal();
-      curE = gmA * curE + gmB * rCurE.normal();
+    advance(d, bottomHere);
+    clock.lap(tm.dynamics);
+    nav_.deadReckon(c_.dtS, compass, speedLog);
+    navPathLength_ += std::abs(speedLog) * c_.dtS;  // the path the vehicle believes it flew, without fix jumps
+    clock.lap(tm.navigation);
+    ++k_;
+    return true;
+  }
+
+  [[nodiscard]] double time() const { return t_; }
+  [[nodiscard]] std::uint64_t stepIndex() const { return k_; }
+
+  //! Recovery: the last fix and event, the simulator's metrics and the maps, to the recorder.
+  void finish() {
+    const VehicleState& s = vehicle_.state();
+    const double finalErr = std::hypot(s.north - nav_.north(), s.east - nav_.east());
+    // Recovery: the vehicle surfaces and takes a GPS fix, which shows how far off it was.
+    const double gpsN = s.north + rGps_.normal(0, c_.gpsNoiseM), gpsE = s.east + rGps_.normal(0, c_.gpsNoiseM);
+    rec_.fix({t_, "gps_recovery", "ok", gpsN, gpsE, s.north, s.east, nav_.north(), nav_.east(), 0, 0});
+    rec_.event({t_, "sim", "mission_end",
+                "mission over after " + formatFixed(t_, 1) + " s; navigation error at recovery " +
+                    formatFixed(finalErr, 2) + " m"});
+    RunEnd end;
+    end.endTimeS = t_;
+    end.pathLengthM = pathLength_;
+    end.metrics = metrics(finalErr);
+    for (const auto& b : arbiter_.behaviors()) {
+      if (const behavior::MapKeeper* keeper = b->mapKeeper()) {
+        end.maps = &keeper->maps();
+        end.hits = &keeper->hits();
+        end.mapBehavior = b->name();
+        end.detect = keeper->detectParams();
+        break;
+      }
     }
-    const double surge = c.surgeNoise > 0 ? rSurge.normal(0, c.surgeNoise) : 0.0;
+    rec_.end(end);
+  }
+
+ private:
+  static NavigatorParams navigatorParams(const SimConfig& c) {
+    NavigatorParams np;
+    np.useLbl = c.useLbl;
+    np.beacons = c.beacons;
+    np.lbl = c.lbl;
+    np.driftMps = c.navDriftMps;
+    np.gateSigma = c.lblGateSigma;
+    np.initialSigmaM = c.gpsNoiseM;
+    return np;
+  }
+  double measureCompass(double heading) {
+    return wrapTwoPi(heading + c_.compassBiasRad +
+                     (c_.compassNoiseRad > 0 ? rCompass_.normal(0, c_.compassNoiseRad) : 0.0));
+  }
+  double measureSpeed(double surge) {
+    return surge + c_.speedBiasMps + (c_.speedNoiseMps > 0 ? rSpeed_.normal(0, c_.speedNoiseMps) : 0.0);
+  }
+  double measureDepth(double depth) { return depth + (c_.depthNoiseM > 0 ? rDepth_.normal(0, c_.depthNoiseM) : 0.0); }
+
+  void ping(const VehicleState& s, double offN, double offE, double depthMeas) {
+    const terrain::Ned origin{s.north - offN, s.east - offE, s.depth};
+    const Ping ping = simulatePing(terrain_, origin, s.headingRad, s.pitchRad, c_.altimeter, rSonar_, hintPing_);
+    ++pingCounts_[static_cast<std::size_t>(ping.status)];
+    ++pingTotal_;
+    double rebuilt = kNaN;
+    if (ping.hasRange()) {
+      rebuilt = bottomDepthFromRange(depthMeas, ping.slantRangeM, s.pitchRad);
+      filter_.add(rebuilt);
+      lastAltitude_ = ping.slantRangeM * std::cos(s.pitchRad);
+      lastRawBottom_ = rebuilt;
+    } else {
+      lastAltitude_.reset();
+      lastRawBottom_.reset();
+    }
+    rec_.ping({t_, s.north, s.east, nav_.north(), nav_.east(), depthMeas, s.pitchRad, ping.status,
+               ping.hasRange() ? ping.slantRangeM : kNaN, rebuilt, filter_.empty() ? kNaN : filter_.mean()});
+  }
+
+  void lblFix(const VehicleState& s, double depthMeas) {
+    std::vector<double> tt;
+    tt.reserve(c_.beacons.size());
+    for (const auto& b : c_.beacons) {
+      tt.push_back(twoWayTravelTime(s.north, s.east, s.depth, b, c_.lbl) + rLbl_.normal(0, c_.lbl.timingNoiseS));
+    }
+    const double priorN = nav_.north(), priorE = nav_.east();
+    const LblFix fix = nav_.lblUpdate(tt, depthMeas);
+    if (fix.ok()) {
+      ++lblOk_;
+      lblResidualSum_ += fix.residualRmsM;
+    } else if (fix.status == FixStatus::Gated) {
+      ++lblGated_;
+    } else {
+      ++lblFailed_;
+    }
+    rec_.fix({t_, "lbl", fixStatusName(fix.status), fix.north, fix.east, s.north, s.east, priorN, priorE,
+              fix.residualRmsM, fix.beaconsUsed});
+  }
+
+  //! At the surface the vehicle hears GPS: a fix replaces the estimate. Only a surfacing the
+  //! mission asked for counts: a hull pushed onto a bank is not at the surface.
+  void gpsFix(const VehicleState& s) {
+    if (depthCommand_ <= c_.gpsSurfaceDepthM && s.depth <= c_.gpsSurfaceDepthM && !vehicle_.grounded() && t_ > 0 &&
+        t_ + 1e-9 >= lastGps_ + c_.gpsFixIntervalS) {
+      lastGps_ = t_;
+      const double gn = s.north + rGps_.normal(0, c_.gpsNoiseM), ge = s.east + rGps_.normal(0, c_.gpsNoiseM);
+      rec_.fix({t_, "gps_surface", "ok", gn, ge, s.north, s.east, nav_.north(), nav_.east(), 0, 0});
+      nav_.gpsFix(gn, ge, c_.gpsNoiseM);
+      ++gpsFixes_;
+    }
+  }
+
+  //! Errors and records at this instant.
+  void record(const VehicleState& s, const behavior::Decision& d, double compass, std::optional<double> bottomHere) {
+    const double err = std::hypot(s.north - nav_.north(), s.east - nav_.east());
+    errSum2_ += err * err;
+    errMax_ = std::max(errMax_, err);
+    ++errCount_;
+    if (t_ + 1e-9 < nextTrack_) return;
+    nextTrack_ += c_.trackIntervalS;
+    const auto& behaviors = arbiter_.behaviors();
+    std::string st = d.headingOwner >= 0 ? behaviors[static_cast<std::size_t>(d.headingOwner)]->name() + ":" +
+                                               behaviors[static_cast<std::size_t>(d.headingOwner)]->state()
+                                         : std::string("none");
+    auto it = std::find(states_.begin(), states_.end(), st);
+    if (it == states_.end()) it = states_.insert(states_.end(), st);
+    const double bd = bottomHere ? *bottomHere : kNaN;
+    rec_.track(
+        {t_, s.north, s.east, s.depth, s.headingRad, s.pitchRad, s.speedMps, nav_.north(), nav_.east(), compass,
+         bottomHere ? bd - s.depth : kNaN, bd, static_cast<std::uint16_t>(it - states_.begin()), vehicle_.grounded()},
+        *it);
+  }
+
+  //! The world moves on by one step: currents, the vehicle, groundings.
+  void advance(const behavior::Decision& d, std::optional<double> bottomHere) {
+    const double dt = c_.dtS;
+    if (c_.currentNoiseMps > 0) {
+      curN_ = gmA_ * curN_ + gmB_ * rCurN_.normal();
+      curE_ = gmA_ * curE_ + gmB_ * rCurE_.normal();
+    }
+    const double surge = c_.surgeNoise > 0 ? rSurge_.normal(0, c_.surgeNoise) : 0.0;
     const double bottomForHull = bottomHere ? *bottomHere : std::numeric_limits<double>::quiet_NaN();
-    const double n0 = s.north, e0 = s.east;
-    vehicle.step(dt, {d.headingRad, d.depthM, d.speedMps}, c.currentNorthMps + curN, c.currentEastMps + curE, surge,
-                 bottomForHull);
-    pathLength += std::hypot(vehicle.state().north - n0, vehicle.state().east - e0);
-    if (vehicle.grounded()) {
-      groundedTime += dt;
-      if (!wasGrounded) {
-        ++groundings;
-        run.events.push_back({t + dt, "sim", "grounding",
-                              "the hull touched the bottom at depth " + formatFixed(vehicle.state().depth, 2) +
-                                  " m (north " + formatFixed(vehicle.state().north, 1) + ", east " +
-                                  formatFixed(vehicle.state().east, 1) + "); it rests on it and keeps moving"});
+    const double n0 = vehicle_.state().north, e0 = vehicle_.state().east;
+    vehicle_.step(dt, {d.headingRad, d.depthM, d.speedMps}, c_.currentNorthMps + curN_, c_.currentEastMps + curE_,
+                  surge, bottomForHull);
+    pathLength_ += std::hypot(vehicle_.state().north - n0, vehicle_.state().east - e0);
+    if (vehicle_.grounded()) {
+      groundedTime_ += dt;
+      if (!wasGrounded_) {
+        ++groundings_;
+        rec_.event({t_ + dt, "sim", "grounding",
+                    "the hull touched the bottom at depth " + formatFixed(vehicle_.state().depth, 2) + " m (north " +
+                        formatFixed(vehicle_.state().north, 1) + ", east " + formatFixed(vehicle_.state().east, 1) +
+                        "); it rests on it and keeps moving"});
       }
-    } else if (wasGrounded) {
-      run.events.push_back({t + dt, "sim", "afloat", "the hull left the bottom"});
+    } else if (wasGrounded_) {
+      rec_.event({t_ + dt, "sim", "afloat", "the hull left the bottom"});
     }
-    wasGrounded = vehicle.grounded();
-    clock.lap(local.dynamics);
-    nav.deadReckon(dt, compass, speedLog);
-    navPathLength += std::abs(speedLog) * dt;  // the path the vehicle believes it flew, without fix jumps
-    clock.lap(local.navigation);
-    if (progress && (k % 4096) == 0) progress(t);
+    wasGrounded_ = vehicle_.grounded();
   }
-  run.endTimeS = t;
-  const behavior::TrenchFinder* mapper = nullptr;
-  for (const auto& b : behaviors) {
-    if (const auto* tf = dynamic_cast<const behavior::TrenchFinder*>(b.get())) {
-      mapper = tf;
-      run.maps = tf->maps();
-      run.hits = tf->hits();
-      run.mapBehavior = tf->name();
-      break;
-    }
-  }
-  // A lawnmower with a detect_thresh maps the same feature from its pings, passively, so
-  // that the baseline is judged as trench_finder is.
-  std::optional<mapping::DetectParams> passiveDetect;
-  if (mapper == nullptr) {
-    for (const auto& b : m.behaviors) {
-      if (b.type != "lawnmower" || !b.has("detect_thresh")) continue;
-      mapping::DetectParams dp;
-      dp.type = mapping::parseDetectType(b.choice("detect_type"));
-      dp.threshM = b.number("detect_thresh");
-      dp.deadBandM = b.number("dead_band");
-      dp.follow = mapping::parseFollowMode(b.choice("follow_mode"));
-      const mapping::MapZone zone{b.number("south_lim"), b.number("north_lim"), b.number("west_lim"),
-                                  b.number("east_lim")};
-      std::vector<mapping::PingSample> samples;
-      samples.reserve(run.pings.size());
-      for (const auto& pr : run.pings) {
-        samples.push_back({pr.t, pr.navNorth, pr.navEast, pr.bottomDepthM, pr.filteredDepthM});
-      }
-      auto pm = mapping::mapPings(samples, zone, b.number("cell_size"), dp);
-      run.maps = std::move(pm.maps);
-      run.hits = std::move(pm.hits);
-      run.mapBehavior = b.type;
-      passiveDetect = dp;
-      break;
-    }
-  }
-  const VehicleState& s = vehicle.state();
-  const double finalErr = std::hypot(s.north - nav.north(), s.east - nav.east());
-  // Recovery: the vehicle surfaces and takes a GPS fix, which shows how far off it was.
-  const double gpsN = s.north + rGps.normal(0, c.gpsNoiseM), gpsE = s.east + rGps.normal(0, c.gpsNoiseM);
-  run.fixes.push_back({t, "gps_recovery", "ok", gpsN, gpsE, s.north, s.east, nav.north(), nav.east(), 0, 0});
-  run.events.push_back({t, "sim", "mission_end",
-                        "mission over after " + formatFixed(t, 1) + " s; navigation error at recovery " +
-                            formatFixed(finalErr, 2) + " m"});
 
-  nlohmann::json pings = {{"total", run.pings.size()}};
-  for (std::size_t i = 0; i < pingCounts.size(); ++i) pings[toString(static_cast<PingStatus>(i))] = pingCounts[i];
-  nlohmann::json control = nlohmann::json::object();
-  const double total = static_cast<double>(std::max<std::uint64_t>(1, k + 1));
-  control["none"] = roundDecimals(static_cast<double>(headingSteps[0]) / total, 4);
-  for (std::size_t i = 0; i < behaviors.size(); ++i) {
-    control[behaviors[i]->name()] = roundDecimals(static_cast<double>(headingSteps[i + 1]) / total, 4);
+  [[nodiscard]] nlohmann::json metrics(double finalErr) const {
+    const auto& behaviors = arbiter_.behaviors();
+    nlohmann::json pings = {{"total", pingTotal_}};
+    for (std::size_t i = 0; i < pingCounts_.size(); ++i) pings[toString(static_cast<PingStatus>(i))] = pingCounts_[i];
+    nlohmann::json control = nlohmann::json::object();
+    const double total = static_cast<double>(std::max<std::uint64_t>(1, k_ + 1));
+    control["none"] = roundDecimals(static_cast<double>(headingSteps_[0]) / total, 4);
+    for (std::size_t i = 0; i < behaviors.size(); ++i) {
+      control[behaviors[i]->name()] = roundDecimals(static_cast<double>(headingSteps_[i + 1]) / total, 4);
+    }
+    const double t = t_;
+    return {
+        {"duration_s", roundDecimals(t, 3)},
+        {"path_length_m", roundDecimals(pathLength_, 3)},
+        {"navigated_path_length_m", roundDecimals(navPathLength_, 3)},
+        {"mean_speed_over_ground_mps", roundDecimals(t > 0 ? pathLength_ / t : 0.0, 4)},
+        {"navigation_error_m",
+         {{"final", roundDecimals(finalErr, 3)},
+          {"max", roundDecimals(errMax_, 3)},
+          {"rms", roundDecimals(std::sqrt(errSum2_ / static_cast<double>(std::max<std::uint64_t>(1, errCount_))), 3)}}},
+        {"pings", pings},
+        {"lbl",
+         {{"navigation", c_.useLbl ? "lbl" : "dead_reckoning"},
+          {"fixes", lblOk_ + lblGated_ + lblFailed_},
+          {"accepted", lblOk_},
+          {"gated", lblGated_},
+          {"failed", lblFailed_},
+          {"mean_residual_m", roundDecimals(lblOk_ > 0 ? lblResidualSum_ / static_cast<double>(lblOk_) : 0.0, 4)}}},
+        {"gps_surface_fixes", gpsFixes_},
+        {"groundings", {{"count", groundings_}, {"time_on_bottom_s", roundDecimals(groundedTime_, 3)}}},
+        {"heading_control_share", control},
+    };
   }
-  run.metrics = {
-      {"duration_s", roundDecimals(t, 3)},
-      {"path_length_m", roundDecimals(pathLength, 3)},
-      {"navigated_path_length_m", roundDecimals(navPathLength, 3)},
-      {"mean_speed_over_ground_mps", roundDecimals(t > 0 ? pathLength / t : 0.0, 4)},
-      {"navigation_error_m",
-       {{"final", roundDecimals(finalErr, 3)},
-        {"max", roundDecimals(errMax, 3)},
-        {"rms", roundDecimals(std::sqrt(errSum2 / static_cast<double>(std::max<std::uint64_t>(1, errCount))), 3)}}},
-      {"pings", pings},
-      {"lbl",
-       {{"navigation", c.useLbl ? "lbl" : "dead_reckoning"},
-        {"fixes", lblOk + lblGated + lblFailed},
-        {"accepted", lblOk},
-        {"gated", lblGated},
-        {"failed", lblFailed},
-        {"mean_residual_m", roundDecimals(lblOk > 0 ? lblResidualSum / static_cast<double>(lblOk) : 0.0, 4)}}},
-      {"gps_surface_fixes", gpsFixes},
-      {"groundings", {{"count", groundings}, {"time_on_bottom_s", roundDecimals(groundedTime, 3)}}},
-      {"heading_control_share", control},
-  };
-  if (mapper != nullptr || passiveDetect) {
-    // Judge the map against the truth, which only the simulator knows: the cells the true
-    // isobath crosses (contour mode) or the region on its side (region modes).
-    const auto& dp = mapper != nullptr ? mapper->params().detect : *passiveDetect;
-    const auto mode = dp.follow == mapping::FollowMode::Region          ? analysis::TruthMode::Region
-                      : dp.follow == mapping::FollowMode::RegionOutside ? analysis::TruthMode::RegionOutside
-                                                                        : analysis::TruthMode::Contour;
-    analysis::MetricsInput in;
-    in.maps = &*run.maps;
-    in.truth = analysis::trueFeatureCells(terrain, run.maps->spec(), dp.threshM, mode);
-    for (const auto& row : run.track) in.truePath.push_back({row.t, row.north, row.east});
-    in.durationS = t;
-    in.pathLengthM = pathLength;
-    const auto rm = analysis::computeMetrics(in);
-    run.truthHits = rm.hits;
-    auto j = analysis::toJson(rm);
-    j.erase("hits");
-    j["level_m"] = dp.threshM;
-    j["mode"] = mapping::followModeName(dp.follow);
-    run.metrics["feature"] = j;
+
+  // Configuration and the world.
+  const SimConfig c_;
+  const terrain::TinTerrain& terrain_;
+  Recorder& rec_;
+  RandomStream rCurN_, rCurE_, rSurge_, rDepth_, rCompass_, rSpeed_, rSonar_, rLbl_, rGps_;
+  Vehicle vehicle_;
+  Navigator nav_;
+  behavior::Arbiter arbiter_;
+  std::vector<behavior::Event> events_;
+  MovingWindow filter_;
+  terrain::TerrainHint hintTruth_, hintPing_;
+  // The clock and the schedules.
+  const std::uint64_t steps_;
+  const double pingPeriod_;
+  std::uint64_t k_ = 0;
+  double t_ = 0;
+  double nextPing_ = 0, nextLbl_, nextTrack_ = 0, lastGps_ = 0;
+  const double gmA_, gmB_;
+  double curN_ = 0, curE_ = 0;  // current perturbations
+  double depthCommand_;
+  std::optional<double> lastAltitude_, lastRawBottom_;
+  std::vector<std::string> states_;
+  // Running totals for the metrics.
+  bool wasGrounded_ = false;
+  double groundedTime_ = 0;
+  int groundings_ = 0;
+  double pathLength_ = 0, navPathLength_ = 0;
+  double errSum2_ = 0, errMax_ = 0;
+  std::uint64_t errCount_ = 0;
+  std::array<std::uint64_t, 5> pingCounts_{};
+  std::uint64_t pingTotal_ = 0;
+  std::uint64_t lblOk_ = 0, lblGated_ = 0, lblFailed_ = 0, gpsFixes_ = 0;
+  double lblResidualSum_ = 0;
+  std::vector<std::uint64_t> headingSteps_;
+};
+
+}  // namespace
+
+SimConfig simulate(const mission::Mission& m, const terrain::TinTerrain& terrain, std::uint64_t seed,
+                   Recorder& recorder, const std::function<void(double)>& progress, StepTimings* timings) {
+  SimConfig config = configure(m, terrain);
+  Flight flight(m, terrain, seed, config, recorder);
+  StepTimings local;
+  Clock clock(timings != nullptr);
+  flight.launch();
+  while (flight.step(local, clock)) {
+    if (progress && ((flight.stepIndex() - 1) % 4096) == 0) progress(flight.time());
   }
+  flight.finish();
   if (timings != nullptr) *timings = local;
+  return config;
+}
+
+void MemoryRecorder::track(const TrackRow& row, const std::string& state) {
+  TrackRow r = row;
+  if (r.state >= run_.states.size()) run_.states.resize(r.state + 1u);
+  run_.states[r.state] = state;
+  run_.track.push_back(r);
+}
+
+void MemoryRecorder::end(const RunEnd& end) {
+  run_.endTimeS = end.endTimeS;
+  run_.pathLengthM = end.pathLengthM;
+  run_.metrics = end.metrics;
+  if (end.maps != nullptr) run_.maps = *end.maps;
+  if (end.hits != nullptr) run_.hits = *end.hits;
+  run_.mapBehavior = end.mapBehavior;
+  run_.detect = end.detect;
+}
+
+RunResult simulate(const mission::Mission& m, const terrain::TinTerrain& terrain, std::uint64_t seed,
+                   const std::function<void(double)>& progress, StepTimings* timings) {
+  MemoryRecorder rec;
+  SimConfig config = simulate(m, terrain, seed, rec, progress, timings);
+  RunResult run = std::move(rec.result());
+  run.config = std::move(config);
   return run;
 }
 

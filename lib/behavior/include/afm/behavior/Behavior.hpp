@@ -4,10 +4,14 @@
 //! A behavior sees only what the vehicle knows — the navigator's estimate and its own
 //! sensors — never the truth. Local frame, metres, radians (heading clockwise from north).
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "afm/mapping/Detector.hpp"
+#include "afm/mapping/GridMaps.hpp"
 
 namespace afm::behavior {
 
@@ -40,6 +44,8 @@ struct Event {
   std::string detail;  //!< one line: what and why
 };
 
+class MapKeeper;
+
 class Behavior {
  public:
   Behavior(std::string name, int priority) : name_(std::move(name)), priority_(priority) {}
@@ -56,10 +62,22 @@ class Behavior {
   [[nodiscard]] virtual bool endsMission(const Perception&) const { return false; }
   //! A short name of what the behavior is doing ("transit", "lane 3", "done"), for track.csv.
   [[nodiscard]] virtual std::string state() const { return "active"; }
+  //! The maps this behavior keeps, when it keeps any (trench_finder); nullptr otherwise.
+  [[nodiscard]] virtual const MapKeeper* mapKeeper() const { return nullptr; }
 
  private:
   std::string name_;
   int priority_;
+};
+
+//! A behavior that builds feature maps as it flies, and how it detects the feature.
+class MapKeeper {
+ public:
+  virtual ~MapKeeper() = default;
+  [[nodiscard]] virtual const mapping::GridMaps& maps() const = 0;
+  //! (t, feature cells mapped), one point per newly mapped cell.
+  [[nodiscard]] virtual const std::vector<std::array<double, 2>>& hits() const = 0;
+  [[nodiscard]] virtual const mapping::DetectParams& detectParams() const = 0;
 };
 
 //! The arbiter's decision at one step.

@@ -64,15 +64,17 @@ const char* toString(TfState s);
 //! (north-south zone) end.
 Point2 defaultSearchStart(const Zone& zone);
 
-class TrenchFinder final : public Behavior {
+class TrenchFinder final : public Behavior, public MapKeeper {
  public:
   TrenchFinder(int priority, TrenchFinderParams params, RandomStream rng);
   Request step(const Perception& p, std::vector<Event>& events) override;
   [[nodiscard]] std::string state() const override { return toString(state_); }
-  [[nodiscard]] const mapping::GridMaps& maps() const { return maps_; }
+  [[nodiscard]] const mapping::GridMaps& maps() const override { return maps_; }
+  [[nodiscard]] const mapping::DetectParams& detectParams() const override { return p_.detect; }
+  [[nodiscard]] const MapKeeper* mapKeeper() const override { return this; }
   [[nodiscard]] const TrenchFinderParams& params() const { return p_; }
   //! (time, feature cells mapped so far), one point per new feature cell.
-  [[nodiscard]] const std::vector<std::array<double, 2>>& hits() const { return hits_; }
+  [[nodiscard]] const std::vector<std::array<double, 2>>& hits() const override { return hits_; }
 
  private:
   //! A crossing of the contour, at the navigated position interpolated between pings.

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -13,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "afm/geo/Crs.hpp"
+#include "afm/io/RunModel.hpp"
 
 namespace afm::io {
 
@@ -68,6 +70,15 @@ struct RunDirectory {
   [[nodiscard]] CsvTable track() const;
   [[nodiscard]] CsvTable pings() const;
   [[nodiscard]] CsvTable fixes() const;
+  //! cells.csv as records, in file order; a column other than row and col that the file
+  //! leaves out reads as NaN (0 for the counts). Throws IoError when it is missing, ParseError
+  //! naming the file and line for a missing row or col column, a field that is not a number,
+  //! or a row, column or count that is not a whole number.
+  [[nodiscard]] std::vector<CellRecord> cells() const;
+  //! The level of the run's feature (summary.json metrics.feature.level_m), when it has one.
+  [[nodiscard]] std::optional<double> featureLevelM() const { return featureLevel(summary); }
+  //! How the run's feature was judged (summary.json metrics.feature.mode), when it says.
+  [[nodiscard]] std::optional<std::string> featureModeName() const { return featureMode(summary); }
 };
 
 //! Opens `dir`. Throws afm::IoError when it is not a directory or has no summary.json,

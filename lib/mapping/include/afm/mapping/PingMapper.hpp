@@ -32,6 +32,24 @@ struct PingMap {
   std::vector<std::array<double, 2>> hits;
 };
 
+//! Maps pings one at a time, as they come (mapPings' rules, below).
+class PingMapper {
+ public:
+  //! Throws afm::SimulationError for an empty zone or a bad cell size, and what the detector
+  //! throws for bad parameters.
+  PingMapper(const MapZone& zone, double cellM, const DetectParams& detect);
+  void add(const PingSample& ping);
+  [[nodiscard]] const GridMaps& maps() const { return out_.maps; }
+  [[nodiscard]] const std::vector<std::array<double, 2>>& hits() const { return out_.hits; }
+  //! The maps and hits so far, moved out.
+  [[nodiscard]] PingMap take() { return std::move(out_); }
+
+ private:
+  MapZone zone_;
+  PingMap out_;
+  FeatureDetector detector_;
+};
+
 //! Feeds the pings in order through a FeatureDetector with `detect` into maps on the grid
 //! of `zone` with cells of `cellM`, with trench_finder's rules: a ping inside the zone
 //! visits its cell; a ping with a return and a filtered depth adds that depth to its cell

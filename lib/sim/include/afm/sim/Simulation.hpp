@@ -6,7 +6,6 @@
 
 #include <array>
 #include <cstdint>
-#include <filesystem>
 #include <functional>
 #include <optional>
 #include <string>
@@ -14,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "afm/mapping/Detector.hpp"
 #include "afm/mapping/GridMaps.hpp"
 #include "afm/mission/Mission.hpp"
 #include "afm/sim/Altimeter.hpp"
@@ -91,6 +91,34 @@ struct RunEvent {
   std::string detail;
 };
 
+//! What the simulator knows when the run is over.
+struct RunEnd {
+  double endTimeS = 0;
+  double pathLengthM = 0;  //!< true path length (m)
+  nlohmann::json metrics;  //!< path length, duration, navigation error, pings, fixes, …
+  //! The maps of the behavior that kept them (behavior::MapKeeper), valid during Recorder::end only.
+  const mapping::GridMaps* maps = nullptr;
+  const std::vector<std::array<double, 2>>* hits = nullptr;  //!< (t, feature cells mapped)
+  std::string mapBehavior;                                   //!< the behavior that kept the maps
+  std::optional<mapping::DetectParams> detect;               //!< how it detected the feature
+};
+
+//! Where the simulator hands what happens, record by record, in time order; it keeps
+//! nothing itself. One implementation streams a run directory to disk, another keeps only
+//! a few figures, another (MemoryRecorder) keeps everything.
+class Recorder {
+ public:
+  virtual ~Recorder() = default;
+  //! A track sample (every SimConfig::trackIntervalS); `state` names TrackRow::state.
+  virtual void track(const TrackRow& row, const std::string& state) = 0;
+  virtual void ping(const PingRow& row) = 0;
+  virtual void fix(const FixRow& row) = 0;
+  virtual void event(const RunEvent& event) = 0;
+  //! Once, after the last record.
+  virtual void end(const RunEnd& end) = 0;
+};
+
+//! Everything a run produced, in memory.
 struct RunResult {
   SimConfig config;
   std::vector<TrackRow> track;
@@ -100,10 +128,25 @@ struct RunResult {
   std::vector<std::string> states;  //!< "behavior:state" names that TrackRow::state indexes
   nlohmann::json metrics;           //!< path length, duration, navigation error, pings, fixes, …
   double endTimeS = 0;
-  std::optional<mapping::GridMaps> maps;         //!< trench_finder's maps at the end of the run
-  std::vector<std::array<double, 2>> hits;       //!< (t, feature cells mapped), one point per new cell
-  std::string mapBehavior;                       //!< the behavior that kept the maps
-  std::vector<std::array<double, 2>> truthHits;  //!< (t, true feature cells found so far), judged by the simulator
+  double pathLengthM = 0;
+  std::optional<mapping::GridMaps> maps;    //!< the map-keeping behavior's maps at the end of the run
+  std::vector<std::array<double, 2>> hits;  //!< (t, feature cells mapped), one point per new cell
+  std::string mapBehavior;                  //!< the behavior that kept the maps
+  std::optional<mapping::DetectParams> detect;
+};
+
+//! A recorder that keeps every record in a RunResult.
+class MemoryRecorder final : public Recorder {
+ public:
+  void track(const TrackRow& row, const std::string& state) override;
+  void ping(const PingRow& row) override { run_.pings.push_back(row); }
+  void fix(const FixRow& row) override { run_.fixes.push_back(row); }
+  void event(const RunEvent& event) override { run_.events.push_back(event); }
+  void end(const RunEnd& end) override;
+  [[nodiscard]] RunResult& result() { return run_; }
+
+ private:
+  RunResult run_;
 };
 
 //! Cost of each part of the loop, for the benchmark (seconds of CPU, summed over the run).
@@ -111,41 +154,14 @@ struct StepTimings {
   double dynamics = 0, altimeter = 0, navigation = 0, behaviors = 0, recording = 0;
 };
 
-//! Flies the mission. `progress` (optional) is called with the simulated time now and then.
+//! Flies the mission, handing every record to `recorder`. `progress` (optional) is called
+//! with the simulated time now and then. Returns the configuration it flew.
+SimConfig simulate(const mission::Mission& mission, const terrain::TinTerrain& terrain, std::uint64_t seed,
+                   Recorder& recorder, const std::function<void(double)>& progress = {},
+                   StepTimings* timings = nullptr);
+
+//! Flies the mission and keeps everything in memory (MemoryRecorder).
 RunResult simulate(const mission::Mission& mission, const terrain::TinTerrain& terrain, std::uint64_t seed,
                    const std::function<void(double)>& progress = {}, StepTimings* timings = nullptr);
-
-//! What summary.json records about the inputs.
-struct RunInputs {
-  std::string missionPath, missionHash;
-  std::string terrainPath, terrainHash;
-  std::uint64_t seed = 0;
-  std::vector<std::string> overrides;
-};
-
-//! Writes the run directory (docs/formats.md): mission.msn, summary.json, track.csv, pings.csv,
-//! fixes.csv, events.jsonl; atomically (a temporary directory renamed into place). An
-//! existing run directory at `dir` is replaced; any other existing path is an error.
-//! Returns the summary.
-nlohmann::json writeRunDirectory(const std::filesystem::path& dir, const mission::Mission& mission,
-                                 const RunResult& run, const RunInputs& inputs, const terrain::TinTerrain& terrain);
-
-}  // namespace afm::sim
-
-namespace afm::sim {
-
-//! What `afm simulate` is asked to do.
-struct SimulateOptions {
-  std::filesystem::path missionPath;
-  std::filesystem::path terrainPath;
-  std::filesystem::path outputDir;
-  std::uint64_t seed = 1;
-  std::vector<std::string> overrides;  //!< "KEY=VALUE", applied in order
-};
-
-//! Loads the mission and the terrain, applies the overrides, flies the mission and writes
-//! the run directory. Returns summary.json. Nothing is written when anything fails.
-nlohmann::json simulateToDirectory(const SimulateOptions& options,
-                                   const std::function<void(double, double)>& progress = {});
 
 }  // namespace afm::sim

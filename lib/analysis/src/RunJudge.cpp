@@ -1,0 +1,58 @@
+#include "afm/analysis/RunJudge.hpp"
+
+#include "afm/analysis/TruthCells.hpp"
+
+namespace afm::analysis {
+
+std::optional<PassiveMapSpec> passiveMapSpec(const mission::Mission& m) {
+  for (const auto& b : m.behaviors) {
+    if (b.type != "lawnmower" || !b.has("detect_thresh")) continue;
+    PassiveMapSpec s;
+    s.behavior = b.type;
+    s.detect.type = mapping::parseDetectType(b.choice("detect_type"));
+    s.detect.threshM = b.number("detect_thresh");
+    s.detect.deadBandM = b.number("dead_band");
+    s.detect.follow = mapping::parseFollowMode(b.choice("follow_mode"));
+    s.zone = {b.number("south_lim"), b.number("north_lim"), b.number("west_lim"), b.number("east_lim")};
+    s.cellM = b.number("cell_size");
+    return s;
+  }
+  return std::nullopt;
+}
+
+FeatureJudgement judgeFeature(const mapping::GridMaps& maps, const mapping::DetectParams& dp,
+                              const terrain::TinTerrain& truth, std::vector<TrackSample> truePath, double durationS,
+                              double pathLengthM) {
+  const auto mode = dp.follow == mapping::FollowMode::Region          ? TruthMode::Region
+                    : dp.follow == mapping::FollowMode::RegionOutside ? TruthMode::RegionOutside
+                                                                      : TruthMode::Contour;
+  MetricsInput in;
+  in.maps = &maps;
+  in.truth = trueFeatureCells(truth, maps.spec(), dp.threshM, mode);
+  in.truePath = std::move(truePath);
+  in.durationS = durationS;
+  in.pathLengthM = pathLengthM;
+  RunMetrics rm = computeMetrics(in);
+  FeatureJudgement out;
+  out.feature = toJson(rm);
+  out.feature.erase("hits");
+  out.feature["level_m"] = dp.threshM;
+  out.feature["mode"] = mapping::followModeName(dp.follow);
+  out.truthHits = std::move(rm.hits);
+  return out;
+}
+
+std::vector<io::HitRecord> hitRecords(const std::vector<std::array<double, 2>>& hits,
+                                      const std::vector<std::array<double, 2>>& truthHits) {
+  std::vector<io::HitRecord> out;
+  out.reserve(hits.size());
+  std::size_t k = 0;
+  long long found = 0;
+  for (const auto& h : hits) {
+    while (k < truthHits.size() && truthHits[k][0] <= h[0]) found = static_cast<long long>(truthHits[k++][1]);
+    out.push_back({h[0], static_cast<long long>(h[1]), found});
+  }
+  return out;
+}
+
+}  // namespace afm::analysis

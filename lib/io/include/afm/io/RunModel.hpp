@@ -1,0 +1,116 @@
+#pragma once
+//! The run directory as typed records (docs/formats.md, "Run directory"): one struct per row
+//! of track.csv, pings.csv, fixes.csv, events.jsonl, hits.csv and cells.csv, and the
+//! summary. The writer (RunWriter.hpp) and the reader (RunDirectory.hpp) speak these; the
+//! simulator's own records are converted to them by whoever records a run to disk.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "afm/geo/Crs.hpp"
+#include "afm/mapping/GridMaps.hpp"
+
+namespace afm::io {
+
+//! One row of track.csv: the true and navigated pose at one instant, in the file's units.
+struct TrackRecord {
+  double t = 0, north = 0, east = 0, depth = 0;
+  double headingDeg = 0, pitchDeg = 0, speedMps = 0;
+  double navNorth = 0, navEast = 0, navHeadingDeg = 0;
+  double navErrorM = 0;     //!< horizontal distance between the true and the navigated position
+  double altitudeM = 0;     //!< NaN off the terrain
+  double bottomDepthM = 0;  //!< NaN off the terrain
+  bool grounded = false;
+  std::string state;  //!< "behavior:state" in control of the heading, or "none"
+};
+
+//! One row of pings.csv.
+struct PingRecord {
+  double t = 0, north = 0, east = 0, navNorth = 0, navEast = 0, depthM = 0, pitchDeg = 0;
+  std::string status;         //!< "valid", "no_return", …
+  double slantRangeM = 0;     //!< NaN without a return
+  double bottomDepthM = 0;    //!< NaN without a return
+  double filteredDepthM = 0;  //!< NaN before any return
+};
+
+//! One row of fixes.csv.
+struct FixRecord {
+  double t = 0;
+  std::string kind;    //!< "lbl", "gps_launch", "gps_surface", "gps_recovery"
+  std::string status;  //!< "ok" or why the fix was refused
+  double north = 0, east = 0, trueNorth = 0, trueEast = 0, priorNorth = 0, priorEast = 0;
+  double errorM = 0, priorErrorM = 0, residualM = 0;
+  int beacons = 0;
+};
+
+//! One line of events.jsonl.
+struct EventRecord {
+  double t = 0;
+  std::string source;  //!< "sim" or a behavior's name
+  std::string kind;
+  std::string detail;
+};
+
+//! One row of hits.csv: the feature-hits curve, one point per newly mapped feature cell.
+struct HitRecord {
+  double t = 0;
+  long long featureCells = 0;    //!< feature cells mapped so far
+  long long trueCellsFound = 0;  //!< true feature cells among them so far
+};
+
+//! One row of cells.csv: a visited or feature cell of the run's maps (row 0 = south).
+struct CellRecord {
+  int row = 0, col = 0;
+  double north = 0, east = 0;  //!< the cell's centre
+  int visits = 0;
+  double firstVisitS = 0;
+  int featureCount = 0;
+  double featureMeanDepthM = 0;  //!< NaN outside feature cells
+  double firstFeatureS = 0;      //!< NaN outside feature cells
+  double meanDepthM = 0;         //!< NaN without a depth
+};
+
+//! summary.json `mapping`: the grid of the maps and who kept them.
+struct MappingSummary {
+  std::string behavior;
+  mapping::GridSpec grid;
+  std::size_t cellsVisited = 0;
+  std::size_t featureCells = 0;
+};
+
+//! A behavior of the mission, as summary.json lists it.
+struct BehaviorEntry {
+  std::string type;
+  int priority = 0;
+};
+
+//! summary.json: what was run, on what, and what came out.
+struct RunSummary {
+  std::string missionName, missionPath, missionHash;
+  std::string terrainPath, terrainHash;
+  geo::LocalFrame frame;
+  std::uint64_t seed = 0;
+  std::vector<std::string> overrides;
+  std::vector<std::string> unmodelledKeys;
+  std::vector<BehaviorEntry> behaviors;
+  //! The run's metrics: the simulator's (duration_s, path_length_m, navigation_error_m, pings,
+  //! lbl, …) and, for a run with maps, `feature`, the map judged against the truth. An open
+  //! set of figures that grows with the analyses, hence JSON.
+  nlohmann::json metrics = nlohmann::json::object();
+  std::optional<MappingSummary> mapping;
+};
+
+//! The summary as summary.json holds it (afm_version, mission, terrain, frame, seed,
+//! overrides, unmodelled_keys, behaviors, metrics, files, mapping).
+nlohmann::json summaryJson(const RunSummary& summary);
+
+//! The feature level of a summary.json (metrics.feature.level_m), when it has one.
+std::optional<double> featureLevel(const nlohmann::json& summary);
+//! The feature mode of a summary.json (metrics.feature.mode), when it has one.
+std::optional<std::string> featureMode(const nlohmann::json& summary);
+
+}  // namespace afm::io

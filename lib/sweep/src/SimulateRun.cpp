@@ -1,0 +1,42 @@
+#include "afm/sweep/SimulateRun.hpp"
+
+#include "afm/core/Hash.hpp"
+#include "afm/io/RunWriter.hpp"
+#include "afm/terrain/TinFile.hpp"
+
+namespace afm::sweep {
+
+nlohmann::json simulateToDirectory(const std::filesystem::path& dir, const mission::Mission& mission,
+                                   const terrain::TinTerrain& terrain, const RunInputs& inputs,
+                                   const std::function<void(double)>& progress, sim::StepTimings* timings) {
+  DirectoryRecorder rec(dir, mission, inputs, terrain);
+  sim::simulate(mission, terrain, inputs.seed, rec, progress, timings);
+  return rec.summary();
+}
+
+nlohmann::json simulateToDirectory(const SimulateOptions& o, const std::function<void(double, double)>& progress) {
+  auto mission = mission::loadMission(o.missionPath);
+  for (const auto& s : o.overrides) mission::applyOverride(mission, s);
+  // Check the output before the (long) run: an existing non-run path is refused up front.
+  io::checkRunOutput(o.outputDir);
+  const terrain::TinTerrain terrain(terrain::readTin(o.terrainPath));
+  const double duration = mission.behavior("mission_timer")->number("time");
+  RunInputs inputs;
+  inputs.missionPath = o.missionPath.string();
+  inputs.missionHash = hashFile(o.missionPath);
+  inputs.terrainPath = o.terrainPath.string();
+  inputs.terrainHash = hashFile(o.terrainPath);
+  inputs.seed = o.seed;
+  inputs.overrides = o.overrides;
+  return simulateToDirectory(o.outputDir, mission, terrain, inputs,
+                             progress ? [&](double t) { progress(t, duration); } : std::function<void(double)>{});
+}
+
+nlohmann::json simulateMetrics(const mission::Mission& mission, const terrain::TinTerrain& terrain, std::uint64_t seed,
+                               const std::set<std::string>& keys) {
+  MetricsRecorder rec(mission, terrain, keys);
+  sim::simulate(mission, terrain, seed, rec);
+  return rec.metrics();
+}
+
+}  // namespace afm::sweep
