@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "TestSupport.hpp"
+#include "afm/core/Error.hpp"
 #include "afm/terrain/TinBuilder.hpp"
 
 namespace afm::analysis {
@@ -43,6 +44,28 @@ TEST(RunJudge, JudgesTheMapAgainstTheCellsTheTrueIsobathCrosses) {
   ASSERT_EQ(j.truthHits.size(), 2U);
   EXPECT_EQ(j.truthHits[0], (std::array<double, 2>{10, 1}));
   EXPECT_EQ(j.truthHits[1], (std::array<double, 2>{30, 2}));
+}
+
+TEST(RunJudge, TheTrackCountedPerCellGivesTheSameFiguresAsTheWholeTrack) {
+  mapping::GridMaps maps(mapping::GridSpec::forZone(0, 100, 0, 100, 10));
+  maps.addFeature({5, 2}, 5.0, 30);
+  maps.addFeature({7, 7}, 5.0, 40);
+  mapping::DetectParams dp;
+  dp.threshM = 5.0;
+  std::vector<TrackSample> path;
+  PathCells cells(maps.spec());
+  for (int k = 0; k < 300; ++k) {  // a diagonal that leaves the grid at the far corner
+    const double n = 0.4 * k, e = 0.37 * k;
+    path.push_back({static_cast<double>(k), n, e});
+    cells.add(n, e);
+  }
+  const auto whole = judgeFeature(maps, dp, slope(), path, 300, 150);
+  const auto counted = judgeFeature(maps, dp, slope(), cells, 300, 150);
+  EXPECT_GT(whole.feature["time_on_target_share"].get<double>(), 0.0);
+  EXPECT_EQ(counted.feature, whole.feature);
+  EXPECT_EQ(counted.truthHits, whole.truthHits);
+  EXPECT_THROW(judgeFeature(maps, dp, slope(), PathCells(mapping::GridSpec::forZone(0, 50, 0, 50, 10)), 300, 150),
+               Error);
 }
 
 TEST(RunJudge, HitRecordsCarryTheTrueCellsFoundByThen) {

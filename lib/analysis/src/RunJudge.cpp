@@ -1,6 +1,7 @@
 #include "afm/analysis/RunJudge.hpp"
 
 #include "afm/analysis/TruthCells.hpp"
+#include "afm/core/Error.hpp"
 
 namespace afm::analysis {
 
@@ -20,19 +21,15 @@ std::optional<PassiveMapSpec> passiveMapSpec(const mission::Mission& m) {
   return std::nullopt;
 }
 
-FeatureJudgement judgeFeature(const mapping::GridMaps& maps, const mapping::DetectParams& dp,
-                              const terrain::TinTerrain& truth, std::vector<TrackSample> truePath, double durationS,
-                              double pathLengthM) {
-  const auto mode = dp.follow == mapping::FollowMode::Region          ? TruthMode::Region
-                    : dp.follow == mapping::FollowMode::RegionOutside ? TruthMode::RegionOutside
-                                                                      : TruthMode::Contour;
-  MetricsInput in;
-  in.maps = &maps;
-  in.truth = trueFeatureCells(truth, maps.spec(), dp.threshM, mode);
-  in.truePath = std::move(truePath);
-  in.durationS = durationS;
-  in.pathLengthM = pathLengthM;
-  RunMetrics rm = computeMetrics(in);
+namespace {
+
+TruthMode truthMode(const mapping::DetectParams& dp) {
+  return dp.follow == mapping::FollowMode::Region          ? TruthMode::Region
+         : dp.follow == mapping::FollowMode::RegionOutside ? TruthMode::RegionOutside
+                                                           : TruthMode::Contour;
+}
+
+FeatureJudgement judged(RunMetrics rm, const mapping::DetectParams& dp) {
   FeatureJudgement out;
   out.feature = toJson(rm);
   out.feature.erase("hits");
@@ -40,6 +37,43 @@ FeatureJudgement judgeFeature(const mapping::GridMaps& maps, const mapping::Dete
   out.feature["mode"] = mapping::followModeName(dp.follow);
   out.truthHits = std::move(rm.hits);
   return out;
+}
+
+}  // namespace
+
+FeatureJudgement judgeFeature(const mapping::GridMaps& maps, const mapping::DetectParams& dp,
+                              const terrain::TinTerrain& truth, std::vector<TrackSample> truePath, double durationS,
+                              double pathLengthM) {
+  MetricsInput in;
+  in.maps = &maps;
+  in.truth = trueFeatureCells(truth, maps.spec(), dp.threshM, truthMode(dp));
+  in.truePath = std::move(truePath);
+  in.durationS = durationS;
+  in.pathLengthM = pathLengthM;
+  return judged(computeMetrics(in), dp);
+}
+
+FeatureJudgement judgeFeature(const mapping::GridMaps& maps, const mapping::DetectParams& dp,
+                              const terrain::TinTerrain& truth, const PathCells& path, double durationS,
+                              double pathLengthM) {
+  const auto& g = maps.spec();
+  const auto& p = path.grid();
+  if (g.rows != p.rows || g.cols != p.cols || g.cellM != p.cellM || g.southM != p.southM || g.westM != p.westM) {
+    throw Error("judgeFeature: the track was counted on another grid than the maps'");
+  }
+  MetricsInput in;
+  in.maps = &maps;
+  in.truth = trueFeatureCells(truth, g, dp.threshM, truthMode(dp));
+  in.durationS = durationS;
+  in.pathLengthM = pathLengthM;
+  RunMetrics rm = computeMetrics(in);
+  std::uint64_t onTarget = 0;
+  for (std::size_t i = 0; i < in.truth.size(); ++i) {
+    if (in.truth[i] != 0) onTarget += path.counts()[i];
+  }
+  rm.timeOnTargetShare =
+      path.samples() == 0 ? 0.0 : static_cast<double>(onTarget) / static_cast<double>(path.samples());
+  return judged(std::move(rm), dp);
 }
 
 std::vector<io::HitRecord> hitRecords(const std::vector<std::array<double, 2>>& hits,

@@ -289,6 +289,10 @@ class Flight {
 
   //! Launch: the first event and the launch fix.
   void launch() {
+    RunStart start;
+    start.config = &c_;
+    if (const behavior::MapKeeper* keeper = mapKeeper()) start.maps = &keeper->maps();
+    rec_.begin(start);
     rec_.event({0, "sim", "launch",
                 "launched at north " + formatFixed(c_.start.north, 2) + " m, east " + formatFixed(c_.start.east, 2) +
                     " m, told north " + formatFixed(c_.navNorth, 2) + " m, east " + formatFixed(c_.navEast, 2) +
@@ -381,6 +385,14 @@ class Flight {
       }
     }
     rec_.end(end);
+  }
+
+  //! The first behavior that keeps maps, if any.
+  [[nodiscard]] const behavior::MapKeeper* mapKeeper() const {
+    for (const auto& b : arbiter_.behaviors()) {
+      if (const behavior::MapKeeper* keeper = b->mapKeeper()) return keeper;
+    }
+    return nullptr;
   }
 
  private:

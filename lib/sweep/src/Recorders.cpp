@@ -27,8 +27,17 @@ io::TrackRecord toRecord(const sim::TrackRow& r, const std::string& state) {
 }
 
 io::PingRecord toRecord(const sim::PingRow& r) {
-  return {r.t,       r.north,          r.east,        r.navNorth,     r.navEast,       r.depthM, radToDeg(r.pitchRad),
-          toString(r.status), r.slantRangeM, r.bottomDepthM, r.filteredDepthM};
+  return {r.t,
+          r.north,
+          r.east,
+          r.navNorth,
+          r.navEast,
+          r.depthM,
+          radToDeg(r.pitchRad),
+          toString(r.status),
+          r.slantRangeM,
+          r.bottomDepthM,
+          r.filteredDepthM};
 }
 
 io::FixRecord toRecord(const sim::FixRow& r) {
@@ -54,6 +63,14 @@ Judge::Judge(const mission::Mission& mission, const terrain::TinTerrain& truth)
   if (passive_) mapper_.emplace(passive_->zone, passive_->cellM, passive_->detect);
 }
 
+void Judge::begin(const sim::RunStart& start) {
+  if (start.maps != nullptr) {
+    path_.emplace(start.maps->spec());
+  } else if (mapper_) {
+    path_.emplace(mapper_->maps().spec());
+  }
+}
+
 void Judge::ping(const sim::PingRow& p) {
   if (mapper_) mapper_->add({p.t, p.navNorth, p.navEast, p.bottomDepthM, p.filteredDepthM});
 }
@@ -75,8 +92,8 @@ Judge::Outcome Judge::judge(const sim::RunEnd& end) {
   }
   if (out.maps == nullptr) return out;
   std::vector<std::array<double, 2>> truthHits;
-  if (detect) {
-    auto j = analysis::judgeFeature(*out.maps, *detect, truth_, std::move(truePath_), end.endTimeS, end.pathLengthM);
+  if (detect && path_) {
+    auto j = analysis::judgeFeature(*out.maps, *detect, truth_, *path_, end.endTimeS, end.pathLengthM);
     out.feature = std::move(j.feature);
     truthHits = std::move(j.truthHits);
   }

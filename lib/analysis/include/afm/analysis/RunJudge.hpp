@@ -5,6 +5,7 @@
 //! summary.json's metrics.feature and hits.csv; a sweep calls it for its tables.
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -43,6 +44,31 @@ struct FeatureJudgement {
 //! modes); `truePath` is the true track, `durationS` and `pathLengthM` the run's.
 FeatureJudgement judgeFeature(const mapping::GridMaps& maps, const mapping::DetectParams& detect,
                               const terrain::TinTerrain& truth, std::vector<TrackSample> truePath, double durationS,
+                              double pathLengthM);
+
+//! The true track counted per cell of the map grid: what the time on target needs, in
+//! memory bounded by the grid whatever the length of the run.
+class PathCells {
+ public:
+  explicit PathCells(const mapping::GridSpec& grid) : grid_(grid), counts_(grid.cellCount(), 0) {}
+  void add(double north, double east) {
+    ++samples_;
+    if (const auto c = grid_.cellAt(north, east)) ++counts_[static_cast<std::size_t>(grid_.index(*c))];
+  }
+  [[nodiscard]] const mapping::GridSpec& grid() const { return grid_; }
+  [[nodiscard]] const std::vector<std::uint64_t>& counts() const { return counts_; }
+  [[nodiscard]] std::uint64_t samples() const { return samples_; }
+
+ private:
+  mapping::GridSpec grid_;
+  std::vector<std::uint64_t> counts_;
+  std::uint64_t samples_ = 0;
+};
+
+//! judgeFeature with the true track counted per cell (the same figures as the whole track
+//! gives). Throws afm::Error when `path` is on another grid than `maps`.
+FeatureJudgement judgeFeature(const mapping::GridMaps& maps, const mapping::DetectParams& detect,
+                              const terrain::TinTerrain& truth, const PathCells& path, double durationS,
                               double pathLengthM);
 
 //! hits.csv's rows: each point of the mapped curve `hits` (t, feature cells) with the true

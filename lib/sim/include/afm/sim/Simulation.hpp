@@ -91,6 +91,14 @@ struct RunEvent {
   std::string detail;
 };
 
+//! What the simulator knows at launch.
+struct RunStart {
+  const SimConfig* config = nullptr;
+  //! The maps of the behavior that keeps them (behavior::MapKeeper), if any: their grid is
+  //! fixed for the run, so a recorder can size what it keeps per cell.
+  const mapping::GridMaps* maps = nullptr;
+};
+
 //! What the simulator knows when the run is over.
 struct RunEnd {
   double endTimeS = 0;
@@ -109,6 +117,8 @@ struct RunEnd {
 class Recorder {
  public:
   virtual ~Recorder() = default;
+  //! Once, before the first record.
+  virtual void begin(const RunStart& /*start*/) {}
   //! A track sample (every SimConfig::trackIntervalS); `state` names TrackRow::state.
   virtual void track(const TrackRow& row, const std::string& state) = 0;
   virtual void ping(const PingRow& row) = 0;

@@ -28,12 +28,16 @@ struct RunInputs {
   std::vector<std::string> overrides;
 };
 
-//! The judging both recorders share: the true path, the passive map, and at the end the
-//! feature metrics.
+//! The judging both recorders share: the true track counted per map cell, the passive map,
+//! and at the end the feature metrics; its memory is bounded by the map grid.
 class Judge {
  public:
   Judge(const mission::Mission& mission, const terrain::TinTerrain& truth);
-  void track(const sim::TrackRow& row) { truePath_.push_back({row.t, row.north, row.east}); }
+  //! Sizes the per-cell count of the true track on the grid of the maps to be judged.
+  void begin(const sim::RunStart& start);
+  void track(const sim::TrackRow& row) {
+    if (path_) path_->add(row.north, row.east);
+  }
   void ping(const sim::PingRow& row);
   struct Outcome {
     const mapping::GridMaps* maps = nullptr;  //!< the run's maps (the behavior's, or the passive ones)
@@ -48,15 +52,16 @@ class Judge {
   const terrain::TinTerrain& truth_;
   std::optional<analysis::PassiveMapSpec> passive_;
   std::optional<mapping::PingMapper> mapper_;
-  std::vector<analysis::TrackSample> truePath_;
+  std::optional<analysis::PathCells> path_;
 };
 
 //! Streams the run directory `dir` (docs/formats.md) as the run goes: memory is bounded by
-//! the maps and the true path, not by the pings. Nothing appears at `dir` unless the run ends.
+//! the maps, not by the length of the run. Nothing appears at `dir` unless the run ends.
 class DirectoryRecorder final : public sim::Recorder {
  public:
   DirectoryRecorder(const std::filesystem::path& dir, const mission::Mission& mission, RunInputs inputs,
                     const terrain::TinTerrain& terrain);
+  void begin(const sim::RunStart& start) override { judge_.begin(start); }
   void track(const sim::TrackRow& row, const std::string& state) override;
   void ping(const sim::PingRow& row) override;
   void fix(const sim::FixRow& row) override;
@@ -79,6 +84,7 @@ class DirectoryRecorder final : public sim::Recorder {
 class MetricsRecorder final : public sim::Recorder {
  public:
   MetricsRecorder(const mission::Mission& mission, const terrain::TinTerrain& truth, std::set<std::string> keys = {});
+  void begin(const sim::RunStart& start) override { judge_.begin(start); }
   void track(const sim::TrackRow& row, const std::string& state) override;
   void ping(const sim::PingRow& row) override { judge_.ping(row); }
   void fix(const sim::FixRow&) override {}
