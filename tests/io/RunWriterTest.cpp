@@ -128,6 +128,23 @@ TEST(RunWriter, RefusesToReplaceADirectoryThatIsNotARun) {
   EXPECT_EQ(readFile(dir / "precious" / "notes.txt"), "keep me");
 }
 
+TEST(RunBehaviors, ReadsTypesPrioritiesAndNumericArgumentsOfACanonicalScript) {
+  const auto bs = readRunBehaviors(
+      "# a comment\nP_state: one\nsensor: real_z(m) 1.5\nbehavior: mission_timer 1\nb_arg: time(s) 600\n"
+      "behavior: trench_finder 2\nb_arg: north_lim(m) 1600 # north\nb_arg: search_mode spiral\n"
+      "b_arg: detect_thresh(m) 7.5\n");
+  ASSERT_EQ(bs.size(), 2U);
+  EXPECT_EQ(bs[0].type, "mission_timer");
+  EXPECT_EQ(bs[0].priority, 1);
+  EXPECT_EQ(bs[0].number("time"), 600);
+  EXPECT_EQ(bs[1].type, "trench_finder");
+  EXPECT_EQ(bs[1].priority, 2);
+  EXPECT_EQ(bs[1].number("north_lim"), 1600);
+  EXPECT_EQ(bs[1].number("detect_thresh"), 7.5);
+  EXPECT_FALSE(bs[1].has("search_mode"));  // not a number
+  EXPECT_TRUE(std::isnan(bs[1].number("south_lim")));
+}
+
 TEST(RunDirectory, CellsWithAFractionalRowAreAParseErrorNamingTheLine) {
   test::ScratchDir dir;
   test::writeFile(dir / "summary.json", R"({"frame": {"crs_wkt": "", "origin": {"x": 0, "y": 0}}})");

@@ -10,7 +10,6 @@
 #include "afm/core/Numbers.hpp"
 #include "afm/io/RunRaster.hpp"
 #include "afm/mapping/PingMapper.hpp"
-#include "afm/mission/Mission.hpp"
 
 namespace afm::analysis {
 namespace {
@@ -43,9 +42,10 @@ mapping::GridMaps mapsFromCells(const io::RunDirectory& run) {
 
 //! Maps built from pings.csv over the zone of the mission's lawnmower or trench_finder.
 mapping::PingMap mapsFromPings(const io::RunDirectory& run, double levelM, const EvaluationOptions& o) {
-  const mission::Mission m = mission::loadMission(run.file("mission.msn"));
-  const mission::Behavior* zoned = nullptr;
-  for (const auto& b : m.behaviors) {
+  (void)run.file("mission.msn");
+  const auto behaviors = run.missionBehaviors();
+  const io::RunBehavior* zoned = nullptr;
+  for (const auto& b : *behaviors) {
     if (b.type == "lawnmower" || b.type == "trench_finder") {
       zoned = &b;
       break;

@@ -8,7 +8,6 @@
 #include "afm/core/Error.hpp"
 #include "afm/core/Numbers.hpp"
 #include "afm/io/RunRaster.hpp"
-#include "afm/mission/Mission.hpp"
 
 namespace afm::analysis {
 
@@ -16,10 +15,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::optional<mission::Mission> runMission(const io::RunDirectory& run) {
-  std::error_code ec;
-  if (!fs::is_regular_file(run.dir / "mission.msn", ec)) return std::nullopt;
-  return mission::loadMission(run.dir / "mission.msn");
+//! The first behavior of `type` in the run's mission.msn, if any.
+std::optional<io::RunBehavior> runBehavior(const io::RunDirectory& run, std::string_view type) {
+  if (const auto bs = run.missionBehaviors()) {
+    for (const auto& b : *bs) {
+      if (b.type == type) return b;
+    }
+  }
+  return std::nullopt;
 }
 
 double m3(double v) {
@@ -31,11 +34,9 @@ double m3(double v) {
 std::optional<LevelChoice> runLevel(const io::RunDirectory& run, std::optional<double> given) {
   if (given) return LevelChoice{*given, "--level"};
   if (const auto level = run.featureLevelM()) return LevelChoice{*level, "summary.json metrics.feature.level_m"};
-  if (const auto m = runMission(run)) {
-    if (const auto* b = m->behavior("trench_finder")) {
-      const double v = b->number("detect_thresh");
-      if (std::isfinite(v)) return LevelChoice{v, "mission.msn trench_finder detect_thresh"};
-    }
+  if (const auto b = runBehavior(run, "trench_finder")) {
+    const double v = b->number("detect_thresh");
+    if (std::isfinite(v)) return LevelChoice{v, "mission.msn trench_finder detect_thresh"};
   }
   return std::nullopt;
 }
@@ -200,8 +201,8 @@ nlohmann::json describeRunContour(const RunContour& c) {
 }
 
 std::optional<RunZone> runZone(const io::RunDirectory& run) {
-  if (const auto m = runMission(run)) {
-    for (const auto& b : m->behaviors) {
+  if (const auto bs = run.missionBehaviors()) {
+    for (const auto& b : *bs) {
       if (b.has("north_lim") && b.has("south_lim") && b.has("east_lim") && b.has("west_lim")) {
         return RunZone{b.number("south_lim"), b.number("north_lim"), b.number("west_lim"), b.number("east_lim"),
                        "mission.msn " + b.type + " limits"};

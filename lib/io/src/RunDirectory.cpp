@@ -6,6 +6,7 @@
 #include <string_view>
 #include <system_error>
 
+#include "afm/core/AtomicFile.hpp"
 #include "afm/core/Error.hpp"
 #include "afm/core/Numbers.hpp"
 
@@ -149,6 +150,12 @@ CsvTable RunDirectory::pings() const {
 CsvTable RunDirectory::fixes() const {
   return readCsvTable(file("fixes.csv"), {"kind", "status"},
                       {"t", "kind", "status", "north", "east", "true_north", "true_east", "error_m"});
+}
+
+std::optional<std::vector<RunBehavior>> RunDirectory::missionBehaviors() const {
+  std::error_code ec;
+  if (!fs::is_regular_file(dir / "mission.msn", ec)) return std::nullopt;
+  return readRunBehaviors(readFile(dir / "mission.msn"));
 }
 
 std::vector<CellRecord> RunDirectory::cells() const {

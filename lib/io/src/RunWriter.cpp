@@ -302,6 +302,40 @@ nlohmann::json summaryJson(const RunSummary& s) {
   return j;
 }
 
+double RunBehavior::number(std::string_view name) const {
+  const auto it = numbers.find(name);
+  return it == numbers.end() ? std::nan("") : it->second;
+}
+
+std::vector<RunBehavior> readRunBehaviors(std::string_view script) {
+  std::vector<RunBehavior> out;
+  std::size_t pos = 0;
+  while (pos < script.size()) {
+    std::size_t end = script.find('\n', pos);
+    if (end == std::string_view::npos) end = script.size();
+    std::string_view line = trim(script.substr(pos, end - pos));
+    pos = end + 1;
+    if (const auto hash = line.find('#'); hash != std::string_view::npos) line = trim(line.substr(0, hash));
+    const auto colon = line.find(':');
+    if (colon == std::string_view::npos) continue;
+    const std::string_view key = trim(line.substr(0, colon));
+    const std::string_view rest = trim(line.substr(colon + 1));
+    const auto space = rest.find_first_of(" \t");
+    const std::string_view name = rest.substr(0, space);
+    const std::string_view value = space == std::string_view::npos ? std::string_view{} : trim(rest.substr(space));
+    if (key == "behavior") {
+      RunBehavior b;
+      b.type = std::string(name);
+      if (const auto p = parseDouble(value)) b.priority = static_cast<int>(*p);
+      out.push_back(std::move(b));
+    } else if (key == "b_arg" && !out.empty()) {
+      const std::string_view bare = name.substr(0, name.find('('));
+      if (const auto v = parseDouble(value)) out.back().numbers[std::string(bare)] = *v;
+    }
+  }
+  return out;
+}
+
 std::optional<double> featureLevel(const nlohmann::json& s) {
   if (s.is_object() && s.contains("metrics") && s["metrics"].is_object() && s["metrics"].contains("feature") &&
       s["metrics"]["feature"].is_object() && s["metrics"]["feature"].contains("level_m") &&

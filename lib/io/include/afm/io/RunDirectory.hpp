@@ -75,6 +75,8 @@ struct RunDirectory {
   //! naming the file and line for a missing row or col column, a field that is not a number,
   //! or a row, column or count that is not a whole number.
   [[nodiscard]] std::vector<CellRecord> cells() const;
+  //! The behaviors of the run's mission.msn (readRunBehaviors); nullopt when the run has none.
+  [[nodiscard]] std::optional<std::vector<RunBehavior>> missionBehaviors() const;
   //! The level of the run's feature (summary.json metrics.feature.level_m), when it has one.
   [[nodiscard]] std::optional<double> featureLevelM() const { return featureLevel(summary); }
   //! How the run's feature was judged (summary.json metrics.feature.mode), when it says.

@@ -5,8 +5,10 @@
 //! simulator's own records are converted to them by whoever records a run to disk.
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -73,6 +75,21 @@ struct CellRecord {
   double firstFeatureS = 0;      //!< NaN outside feature cells
   double meanDepthM = 0;         //!< NaN without a depth
 };
+
+//! A behavior of mission.msn as afm simulate wrote it (every value in its key's canonical
+//! unit): its type, priority and numeric arguments.
+struct RunBehavior {
+  std::string type;
+  int priority = 0;
+  std::map<std::string, double, std::less<>> numbers;
+  [[nodiscard]] bool has(std::string_view name) const { return numbers.find(name) != numbers.end(); }
+  //! The argument, NaN when the script does not give it.
+  [[nodiscard]] double number(std::string_view name) const;
+};
+
+//! The behaviors of a mission script in afm's canonical form ("behavior: TYPE PRIORITY",
+//! "b_arg: NAME(UNIT) VALUE"); arguments whose value is not a number are left out.
+std::vector<RunBehavior> readRunBehaviors(std::string_view script);
 
 //! summary.json `mapping`: the grid of the maps and who kept them.
 struct MappingSummary {
