@@ -3,5 +3,6 @@ afm_module(behavior
     src/Arbiter.cpp
     src/Basic.cpp
     src/Patterns.cpp
+    src/Registry.cpp
     src/TrenchFinder.cpp
-  PUBLIC_DEPS afm::core afm::mapping)
+  PUBLIC_DEPS afm::core afm::mapping afm::mission)

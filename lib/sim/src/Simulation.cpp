@@ -5,9 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "afm/behavior/Basic.hpp"
-#include "afm/behavior/Patterns.hpp"
-#include "afm/behavior/TrenchFinder.hpp"
+#include "afm/behavior/Registry.hpp"
 #include "afm/core/Error.hpp"
 #include "afm/core/Numbers.hpp"
 #include "afm/core/Random.hpp"
@@ -36,14 +34,6 @@ Extent extentOf(const terrain::Tin& tin) {
   return x;
 }
 
-std::optional<double> opt(double v) {
-  return std::isnan(v) ? std::nullopt : std::optional<double>(v);
-}
-
-behavior::Zone zoneOf(const mission::Behavior& b) {
-  return {b.number("south_lim"), b.number("north_lim"), b.number("west_lim"), b.number("east_lim")};
-}
-
 //! The look-ahead of the pattern follower: about a turning diameter, so lane ends are flown smoothly.
 double lookaheadFor(const SimConfig& c) {
   return std::max(5.0, 1.0 * c.vehicle.turnRadiusM);
@@ -51,93 +41,7 @@ double lookaheadFor(const SimConfig& c) {
 
 std::vector<std::unique_ptr<behavior::Behavior>> makeBehaviors(const mission::Mission& m, const SimConfig& c,
                                                                std::uint64_t seed) {
-  std::vector<std::unique_ptr<behavior::Behavior>> out;
-  const behavior::Point2 start{c.navNorth, c.navEast};
-  for (const auto& b : m.behaviors) {
-    const std::string at = m.source + ":" + std::to_string(b.line) + ": ";
-    auto centre = [&](const char* n, const char* e) {
-      return behavior::Point2{std::isnan(b.number(n)) ? start.north : b.number(n),
-                              std::isnan(b.number(e)) ? start.east : b.number(e)};
-    };
-    if (b.type == "mission_timer") {
-      out.push_back(std::make_unique<behavior::MissionTimer>(b.priority, b.number("time")));
-    } else if (b.type == "setpoint") {
-      const double h = b.number("heading");
-      out.push_back(std::make_unique<behavior::Setpoint>(
-          b.priority, std::isnan(h) ? std::nullopt : std::optional<double>(wrapTwoPi(degToRad(h))),
-          opt(b.number("depth")), opt(b.number("speed")), opt(b.number("time"))));
-    } else if (b.type == "waypoint") {
-      std::vector<behavior::Point2> pts;
-      for (const auto& p : b.points("point")) pts.push_back({p[0], p[1]});
-      out.push_back(std::make_unique<behavior::WaypointBehavior>(b.priority, std::move(pts), b.number("capture_radius"),
-                                                                 opt(b.number("speed")), opt(b.number("depth")),
-                                                                 b.number("repeat") != 0));
-    } else if (b.type == "boundary") {
-      out.push_back(std::make_unique<behavior::BoundaryBehavior>(b.priority, zoneOf(b), b.number("margin")));
-    } else if (b.type == "spiral") {
-      const auto z = zoneOf(b);
-      const auto ctr = centre("center_north", "center_east");
-      out.push_back(std::make_unique<behavior::PatternBehavior>(
-          "spiral", b.priority, behavior::spiralPath(ctr, b.number("interval"), z.farthestCornerFrom(ctr)),
-          lookaheadFor(c), false));
-    } else if (b.type == "lawnmower") {
-      const auto axis = b.choice("lane_axis");
-      const int a = axis == "north_south" ? 1 : axis == "east_west" ? 2 : 0;
-      out.push_back(std::make_unique<behavior::PatternBehavior>(
-          "lawnmower", b.priority, behavior::lawnmowerPath(zoneOf(b), b.number("lane_spacing"), a, start),
-          lookaheadFor(c), b.number("repeat") != 0));
-    } else if (b.type == "expanding_box") {
-      const auto z = zoneOf(b);
-      const auto ctr = centre("center_north", "center_east");
-      out.push_back(std::make_unique<behavior::PatternBehavior>(
-          "expanding_box", b.priority, behavior::expandingBoxPath(ctr, b.number("interval"), z.farthestCornerFrom(ctr)),
-          lookaheadFor(c), false));
-    } else if (b.type == "wagon_wheel") {
-      const auto ctr = centre("center_north", "center_east");
-      out.push_back(std::make_unique<behavior::PatternBehavior>(
-          "wagon_wheel", b.priority,
-          behavior::wagonWheelPath(ctr, b.number("radius"), static_cast<int>(b.number("spokes"))), lookaheadFor(c),
-          false));
-    } else if (b.type == "reactive") {
-      out.push_back(std::make_unique<behavior::ReactiveBehavior>("reactive", b.priority, zoneOf(b),
-                                                                 RandomStream::derive(seed, "reactive")));
-    } else if (b.type == "trench_finder") {
-      behavior::TrenchFinderParams tp;
-      tp.zone = zoneOf(b);
-      tp.cellM = b.number("cell_size");
-      tp.adjacencyRadius = static_cast<int>(b.number("adjacency_radius"));
-      tp.detect.type = mapping::parseDetectType(b.choice("detect_type"));
-      tp.detect.threshM = b.number("detect_thresh");
-      tp.detect.thresh2M = b.number("detect_thresh2");
-      tp.detect.deadBandM = b.number("dead_band");
-      tp.detect.slopeThreshRad = degToRad(b.number("slope_thresh"));
-      tp.detect.follow = mapping::parseFollowMode(b.choice("follow_mode"));
-      tp.ranking = mapping::parseRankMethod(b.choice("waypoint_method"));
-      tp.costAlpha = b.number("cost_alpha");
-      tp.costBeta = b.number("cost_beta");
-      tp.searchMode = b.choice("search_mode");
-      if (b.has("search_center_north") || b.has("search_center_east"))
-        tp.searchStart = centre("search_center_north", "search_center_east");
-      tp.searchIntervalM = b.number("search_interval");
-      if (b.has("survey_interval")) tp.surveyIntervalM = b.number("survey_interval");
-      tp.trapTimeS = b.number("trap_time");
-      tp.delayS = b.number("delay");
-      tp.lookaheadM = lookaheadFor(c);
-      tp.contourTracking = b.number("contour_tracking") != 0;
-      tp.trackAngleRad = degToRad(b.number("track_angle"));
-      tp.maxChordM = b.number("track_chord");
-      tp.chordBufferM = b.number("track_buffer");
-      tp.seekSpacingM = b.number("seek_spacing");
-      tp.seekRadiusFraction = b.number("seek_radius");
-      out.push_back(std::make_unique<behavior::TrenchFinder>(b.priority, std::move(tp),
-                                                             RandomStream::derive(seed, "trench_finder")));
-    } else {
-      throw SimulationError(at + "behavior " + b.type +
-                            " is not yet supported by this afm; the other behaviors of the script run without it "
-                            "if you remove it");
-    }
-  }
-  return out;
+  return behavior::makeBehaviors(m, {{c.navNorth, c.navEast}, lookaheadFor(c), seed});
 }
 
 const char* fixStatusName(FixStatus s) {

@@ -1,0 +1,34 @@
+#pragma once
+//! The behaviors afm can fly, made by name from a mission's behavior blocks: one registry
+//! keyed by the script's type name, instead of a chain of comparisons in the simulator.
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "afm/behavior/Behavior.hpp"
+#include "afm/behavior/Patterns.hpp"
+#include "afm/mission/Mission.hpp"
+
+namespace afm::behavior {
+
+//! What a behavior is built with besides its own arguments.
+struct BuildContext {
+  Point2 start;            //!< where the vehicle is told it starts (the default centre of a pattern)
+  double lookaheadM = 5;   //!< the pattern follower's look-ahead
+  std::uint64_t seed = 0;  //!< the run's seed; a behavior derives its own stream from it
+};
+
+using BehaviorFactory = std::function<std::unique_ptr<Behavior>(const mission::Behavior&, const BuildContext&)>;
+
+//! Every behavior type afm flies, by its name in the mission script.
+const std::map<std::string, BehaviorFactory, std::less<>>& behaviorRegistry();
+
+//! The mission's behaviors, in script order. Throws SimulationError naming the script line
+//! for a type the registry does not hold, and what a behavior throws for bad arguments.
+std::vector<std::unique_ptr<Behavior>> makeBehaviors(const mission::Mission& mission, const BuildContext& context);
+
+}  // namespace afm::behavior
