@@ -7,6 +7,7 @@ afm_module(analysis
     src/Metrics.cpp
     src/NavCorrection.cpp
     src/RunEvaluation.cpp
+    src/RunJudge.cpp
     src/RunProducts.cpp
     src/TruthCells.cpp
     src/TruthCheck.cpp

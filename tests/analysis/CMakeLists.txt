@@ -9,4 +9,5 @@ afm_test(afm_analysis_tests
     MetricsTest.cpp
     NavCorrectionTest.cpp
     ZoneContourTest.cpp
+    RunJudgeTest.cpp
   LIBS afm::analysis)

@@ -1,8 +1,7 @@
 #include "SimulateCommand.hpp"
 
 #include "afm/core/Progress.hpp"
-#include "afm/mission/Mission.hpp"
-#include "afm/sim/Simulation.hpp"
+#include "afm/sweep/SimulateRun.hpp"
 
 namespace afm::cli {
 
@@ -18,13 +17,7 @@ void SimulateCommand::setup(CLI::App& app) {
 }
 
 int SimulateCommand::run() {
-  // The overrides are checked together, before the run: two that move a zone's limits at
-  // once leave it valid only after both (simulateToDirectory applies them one by one).
-  if (!overrides_.empty()) {
-    auto checked = mission::loadMission(mission_);
-    mission::applyOverrides(checked, overrides_);
-  }
-  sim::SimulateOptions o;
+  sweep::SimulateOptions o;
   o.missionPath = mission_;
   o.terrainPath = terrain_;
   o.outputDir = output_;
@@ -32,7 +25,7 @@ int SimulateCommand::run() {
   o.overrides = overrides_;
   o.warning = [this](const std::string& w) { warn(w); };
   Progress bar("simulate", 1000);
-  auto summary = sim::simulateToDirectory(
+  auto summary = sweep::simulateToDirectory(
       o, [&](double t, double total) { bar.update(static_cast<std::uint64_t>(1000.0 * t / std::max(total, 1e-9))); });
   bar.finish();
   summary["output"] = output_;

@@ -963,12 +963,7 @@ std::vector<Tick> axisTicks(double lo, double hi, int count, bool integers) {
 
 std::optional<double> isobathLevel(const io::RunDirectory& run, const PlotOptions& options) {
   if (options.levelM) return options.levelM;
-  const auto& s = run.summary;
-  if (s.contains("metrics") && s["metrics"].contains("feature") && s["metrics"]["feature"].contains("level_m") &&
-      s["metrics"]["feature"]["level_m"].is_number()) {
-    return s["metrics"]["feature"]["level_m"].get<double>();
-  }
-  return std::nullopt;
+  return run.featureLevelM();
 }
 
 PlotKind parsePlotKind(std::string_view name) {
