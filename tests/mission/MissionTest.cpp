@@ -262,7 +262,7 @@ TEST(Mission, OverridesThatLeaveTheMissionInvalidAreRefusedTogether) {
             }),
             "--set 'real_u=9': real_u(m/s) is 9, but should be between 0 and 3 m/s");
   EXPECT_EQ(messageOf([&] { applyOverrides(m, {"nav_mode=lbl"}); }),
-            "with --set 'nav_mode=lbl': m.msn: nav_mode lbl needs at least 3 beacons, but u_lbl_beacon_number is 0");
+            "--set 'nav_mode=lbl': nav_mode lbl needs at least 3 beacons, but u_lbl_beacon_number is 0");
   // One override at a time checks its value only; checkMission then finds the inverted zone.
   applyOverride(m, "trench_finder.north_lim=-3800");
   EXPECT_THROW(checkMission(m), ParseError);
@@ -316,7 +316,7 @@ TEST(Mission, AnOverrideTheMissionChecksRejectLeavesTheMissionAsItWas) {
     FAIL() << "no error";
   } catch (const UsageError& e) {
     EXPECT_STREQ(e.what(),
-                 "with --set 'nav_mode=lbl': m.msn: nav_mode lbl needs at least 3 beacons, but u_lbl_beacon_number is 0");
+                 "--set 'nav_mode=lbl': nav_mode lbl needs at least 3 beacons, but u_lbl_beacon_number is 0");
   }
   EXPECT_EQ(m.toScript(), before);
   EXPECT_NO_THROW(parseMission(m.toScript(), "again.msn"));

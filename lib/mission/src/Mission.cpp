@@ -597,8 +597,7 @@ void applyOverride(Mission& mission, std::string_view assignment) {
   const auto vals = words(assignment.substr(eq + 1));
   const auto dot = lhs.find('.');
   const std::string prefix = what + ": ";
-  // Changed on a copy: an override that is rejected leaves the mission as it was.
-  Mission next = mission;
+  // Every check comes before the one change, so a rejected override leaves the mission as it was.
   if (dot == std::string_view::npos || lhs.find('(') < dot) {
     const auto [key, unit] = splitKey(lhs);
     const KeySpec* k = findSensorKey(key);
@@ -609,14 +608,14 @@ void applyOverride(Mission& mission, std::string_view assignment) {
     }
     Value v = parseValue(*k, unit, vals, prefix, std::string(lhs), fail);
     v.asWritten = what;
-    next.sensors.insert_or_assign(k->name, std::move(v));
+    mission.sensors.insert_or_assign(k->name, std::move(v));
   } else {
     const std::string_view type = lhs.substr(0, dot);
-    auto it =
-        std::find_if(next.behaviors.begin(), next.behaviors.end(), [&](const Behavior& b) { return b.type == type; });
-    if (it == next.behaviors.end()) {
+    auto it = std::find_if(mission.behaviors.begin(), mission.behaviors.end(),
+                           [&](const Behavior& b) { return b.type == type; });
+    if (it == mission.behaviors.end()) {
       std::string names;
-      for (const auto& b : next.behaviors) names += (names.empty() ? "" : ", ") + b.type;
+      for (const auto& b : mission.behaviors) names += (names.empty() ? "" : ", ") + b.type;
       fail(prefix + "the mission has no behavior '" + std::string(type) + "'; it has " + names);
     }
     const auto [key, unit] = splitKey(lhs.substr(dot + 1));
@@ -638,6 +637,8 @@ void applyOverrides(Mission& mission, const std::vector<std::string>& assignment
   try {
     checkMission(changed);
   } catch (const ParseError& e) {
+    // A message that names its cause by a value an override gave (Mission::where) says enough.
+    if (std::string_view(e.what()).starts_with("--set '")) throw UsageError(e.what());
     std::string given;
     for (const auto& a : assignments) given += (given.empty() ? "" : " ") + std::string("--set '") + a + "'";
     throw UsageError("with " + given + ": " + e.what());
