@@ -228,9 +228,9 @@ TEST_F(CliConventions, AnErrorCausedByASetNamesTheSet) {
   auto r =
       run("set-lim", "simulate " + mission() + " --terrain basin.afmtin -o runs/bad --set trench_finder.north_lim=100");
   EXPECT_EQ(r.code, 2) << r.err;
-  EXPECT_EQ(r.err,
-            "afm simulate: error: --set 'trench_finder.north_lim=100': behavior trench_finder has north_lim 100 m not "
-            "north of south_lim 200 m\n");
+  EXPECT_EQ(r.err, "afm simulate: error: with --set 'trench_finder.north_lim=100': " +
+                       (dataDir().parent_path() / "examples" / "thesis_appendix_a.msn").string() +
+                       ":56: behavior trench_finder has north_lim 100 m not north of south_lim 200 m\n");
   r = run("set-start", "simulate " + mission() + " --terrain basin.afmtin -o runs/bad --set real_x=90000");
   EXPECT_EQ(r.code, 7) << r.err;
   EXPECT_EQ(r.err.rfind("afm simulate: error: --set 'real_x=90000': the start position (north 90000.0 m", 0), 0U)
