@@ -31,4 +31,7 @@ set_property(TEST afm_cli_plot_tests APPEND PROPERTY ENVIRONMENT
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME afm_cli_walkthrough
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/walkthrough.py $<TARGET_FILE:afm> ${PROJECT_SOURCE_DIR})
-set_tests_properties(afm_cli_walkthrough PROPERTIES ENVIRONMENT "AFM_NO_PROGRESS=1" TIMEOUT 600)
+# afm plot is among the commands: the same LeakSanitizer suppressions as afm_cli_plot_tests
+# (fontconfig's cached patterns, which Cairo keeps until exit).
+set_tests_properties(afm_cli_walkthrough PROPERTIES TIMEOUT 600 ENVIRONMENT
+  "AFM_NO_PROGRESS=1;LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan-suppressions.txt:print_suppressions=0")
