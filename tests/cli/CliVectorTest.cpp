@@ -306,10 +306,12 @@ TEST_F(CliVector, CompareInsideARunsZoneClipsTruthAndRecon) {
   const auto far = nlohmann::json::parse(r.out);
   EXPECT_DOUBLE_EQ(far["completeness"].get<double>(), 0.0);
   EXPECT_EQ(far["recon_to_truth"]["samples"], 0);
-  expectError("zonenone", "contour-compare reconz.gpkg --truth basin.afmtin --zone 10,60,60,10 --json q.json", 2, "q.json",
+  expectError("zonenone", "contour-compare reconz.gpkg --truth basin.afmtin --zone 10,60,60,10 --json q.json", 2,
+              "q.json",
               "afm contour-compare: error: --zone '10,60,60,10' is not a zone: give N,S,E,W with north > south and "
               "east > west (m)");
-  expectError("zonedry", "contour-compare reconz.gpkg --truth basin.afmtin --zone 60,10,60,20 --json q.json", 6, "q.json",
+  expectError("zonedry", "contour-compare reconz.gpkg --truth basin.afmtin --zone 60,10,60,20 --json q.json", 6,
+              "q.json",
               "afm contour-compare: error: the true isobath at 7 m of 'basin.afmtin' does not enter the zone N 60, S "
               "10, E 60, W 20 m; give a zone or level where it does");
   expectError("zonevec", "contour-compare reconz.gpkg --truth reconz.gpkg --zone 1600,200,2000,200", 2, "",
@@ -453,6 +455,9 @@ TEST_F(CliVector, ExportVectorAsGeoJsonAndKml) {
   ASSERT_EQ(g->transformTo(&utm), OGRERR_NONE);
   EXPECT_NEAR(g->toPoint()->getX(), first[0], 0.01);  // KML keeps about 1e-10 degrees
   EXPECT_NEAR(g->toPoint()->getY(), first[1], 0.01);
+  // The same run gives the same KML, byte for byte.
+  ASSERT_EQ(runAfm(dir_, "evk2", "export-vector run_tf -o run2.kml", dir_).code, 0);
+  EXPECT_EQ(slurp(dir_ / "run.kml"), slurp(dir_ / "run2.kml"));
   expectError(
       "evx", "export-vector run_tf -o run.txt", 2, "run.txt",
       "afm export-vector: error: cannot write vector file 'run.txt': the extension '.txt' is not supported; use "

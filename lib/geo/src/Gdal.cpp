@@ -10,6 +10,7 @@
 #include <mutex>
 #include <set>
 
+#include "Kml.hpp"
 #include "afm/core/AtomicFile.hpp"
 #include "afm/core/Error.hpp"
 
@@ -167,11 +168,7 @@ std::string multiLayerDriverFor(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (ext == ".kml") {
-    ensureGdal();
-    // LIBKML writes typed ExtendedData and shared styles; the older KML driver is the fallback.
-    return GetGDALDriverManager()->GetDriverByName("LIBKML") != nullptr ? "LIBKML" : "KML";
-  }
+  if (ext == ".kml") return "KML";  // written by afm itself (Kml.cpp)
   if (ext == ".gpkg" || ext == ".geojson" || ext == ".json") return vectorDriverFor(path);
   throw UsageError("cannot write vector file '" + path.string() + "': the extension '" + ext +
                    "' is not supported; use .gpkg, .geojson or .kml");
@@ -260,6 +257,12 @@ void writeVectorLayers(const std::filesystem::path& path, const Crs& crs, const 
                        const std::string& mergedName) {
   ensureGdal();
   const std::string driverName = multiLayerDriverFor(path);
+  if (driverName == "KML") {
+    // KML is always WGS 84 longitude/latitude, reprojected from the horizontal part of the CRS.
+    const OGRSpatialReference srs = toOsr(crs.horizontal());
+    detail::writeKml(path, crs.empty() ? nullptr : &srs, layers);
+    return;
+  }
   const bool supportsM = driverName == "GPKG";
   std::vector<OutLayer> plan;
   if (driverName == "GeoJSON") {
@@ -312,20 +315,10 @@ void writeVectorLayers(const std::filesystem::path& path, const Crs& crs, const 
     std::unique_ptr<GDALDataset, GdalDatasetCloser> ds(
         driver->Create(out.tempPath().c_str(), 0, 0, 0, GDT_Unknown, nullptr));
     if (!ds) throw IoError("cannot create '" + path.string() + "': " + takeGdalError());
-    const bool kml = driverName == "LIBKML" || driverName == "KML";
-    // KML is always WGS 84 longitude/latitude: GDAL reprojects from the horizontal part. A
-    // GeoJSON file names its CRS by code only, so a compound CRS without one (a horizontal CRS
+    // A GeoJSON file names its CRS by code only, so a compound CRS without one (a horizontal CRS
     // and a vertical datum) is written as its horizontal part rather than lost.
-    const bool horizontalOnly = kml || (driverName == "GeoJSON" && crs.authorityCode().empty());
+    const bool horizontalOnly = driverName == "GeoJSON" && crs.authorityCode().empty();
     OGRSpatialReference srs = toOsr(horizontalOnly ? crs.horizontal() : crs);
-    if (driverName == "LIBKML") {
-      // One shared style per layer (placemarks refer to it by name) rather than one per placemark.
-      OGRStyleTable table;
-      for (const auto& vl : layers) {
-        if (!vl.style.empty()) table.AddStyle(vl.name.c_str(), vl.style.c_str());
-      }
-      ds->SetStyleTable(&table);
-    }
     for (const auto& pl : plan) {
       CPLStringList layerOptions;
       if (!pl.description.empty() && (driverName == "GPKG" || driverName == "GeoJSON")) {
@@ -337,7 +330,7 @@ void writeVectorLayers(const std::filesystem::path& path, const Crs& crs, const 
         OGRFieldDefn defn(f.name.c_str(), ogrType(f.type));
         if (layer->CreateField(&defn) != OGRERR_NONE) throw IoError("cannot create field '" + f.name + "'");
       }
-      // A driver may put fields of its own before afm's (LIBKML: Name, description, …), so
+      // A driver may put fields of its own before afm's (a GeoPackage's fid, …), so
       // every value is set at the index the layer reports for its field's name.
       OGRFeatureDefn* defn = layer->GetLayerDefn();
       auto indexOf = [&](const std::string& name) {
@@ -358,9 +351,6 @@ void writeVectorLayers(const std::filesystem::path& path, const Crs& crs, const 
         for (const auto& name : fieldNames) fieldIdx.push_back(indexOf(name));
         const bool measured =
             supportsM && (pl.type == wkbPointM || pl.type == wkbLineStringM || pl.type == wkbPolygonM);
-        const std::string style = !kml || vl.style.empty() ? std::string()
-                                  : driverName == "LIBKML" ? "@" + vl.name
-                                                           : vl.style;
         for (const auto& vf : vl.features) {
           OGRFeature feat(defn);
           if (layerFieldIdx >= 0) feat.SetField(layerFieldIdx, vl.name.c_str());
@@ -382,7 +372,6 @@ void writeVectorLayers(const std::filesystem::path& path, const Crs& crs, const 
                 break;
             }
           }
-          if (!style.empty()) feat.SetStyleString(style.c_str());
           if (vf.points.empty()) throw Error("a feature of layer '" + vl.name + "' has no point");
           feat.SetGeometryDirectly(makeGeometry(vl.geometry, vf, measured).release());
           if (layer->CreateFeature(&feat) != OGRERR_NONE) {

@@ -75,9 +75,9 @@ struct VectorLayer {
 };
 
 //! Writes `layers` with `crs` to one file, atomically. GeoPackage (.gpkg) and KML (.kml) hold
-//! one layer each (KML in WGS 84 longitude/latitude, as KML requires; GDAL reprojects; each
+//! one layer each (KML in WGS 84 longitude/latitude, as KML requires, written by afm itself; each
 //! layer's `style` becomes a shared KML style); values are set by field name, so a driver's
-//! own fields (KML's Name, description, …) never shift them; a
+//! own fields never shift them; a
 //! GeoJSON file (.geojson, .json) holds one feature collection, so the layers are merged into
 //! one layer named `mergedName` whose first field `layer` names each feature's layer,
 //! followed by the union of the layers' fields (a field missing from a feature's layer is
@@ -86,8 +86,8 @@ struct VectorLayer {
 void writeVectorLayers(const std::filesystem::path& path, const Crs& crs, const std::vector<VectorLayer>& layers,
                        const std::string& mergedName = "layers");
 
-//! The OGR driver of a multi-layer output (.gpkg: GPKG, .geojson/.json: GeoJSON, .kml: LIBKML,
-//! or KML when GDAL was built without libkml), or throws UsageError
+//! The OGR driver of a multi-layer output (.gpkg: GPKG, .geojson/.json: GeoJSON, .kml: KML),
+//! or throws UsageError
 //! naming the accepted extensions.
 std::string multiLayerDriverFor(const std::filesystem::path& path);
 
