@@ -35,6 +35,9 @@ fi
 if [ "${AFM_TEST_SANITIZERS:-1}" != 0 ]; then
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-  run_suite build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAFM_SANITIZERS=ON
+  # -O1 -g1: half the compile time of -O2 -g under the sanitizers (NavCorrection.cpp: 44 s of
+  # CPU against 103 s), with the line tables their reports need.
+  run_suite build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
+    -DAFM_SANITIZERS=ON
 fi
 echo "test.sh: all tests passed" >&2

@@ -7,6 +7,7 @@
 # of the fast subset `ctest -LE slow`). Default: unit. TIMEOUT (default 300 s, far above what
 # any library test needs, so that a hang fails rather than blocks) is the limit in a Release
 # build; an AFM_SANITIZERS build, several times slower, gets four times as long.
+set(AFM_LSAN_OPTIONS "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan-suppressions.txt:print_suppressions=0")
 function(afm_test name)
   cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   if(NOT ARG_LABELS)
@@ -23,7 +24,9 @@ function(afm_test name)
   # One CTest test per program: each process start loads GDAL's ~100 shared
   # libraries, so a process per GoogleTest case would cost minutes under ASan.
   add_test(NAME ${name} COMMAND ${name} --gtest_brief=1 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "AFM_NO_PROGRESS=1" LABELS "${ARG_LABELS}"
+  # LeakSanitizer's suppressions (fontconfig's cache, kept until exit by Cairo) for every
+  # program: any test that runs `afm plot` needs them.
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "AFM_NO_PROGRESS=1;${AFM_LSAN_OPTIONS}" LABELS "${ARG_LABELS}"
                                           TIMEOUT ${ARG_TIMEOUT})
 endfunction()
 

@@ -23,8 +23,6 @@ afm_test(afm_cli_plot_tests
   LABELS cli
   TIMEOUT 600)
 add_dependencies(afm_cli_plot_tests afm)
-set_property(TEST afm_cli_plot_tests APPEND PROPERTY ENVIRONMENT
-  "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan-suppressions.txt:print_suppressions=0")
 
 # The walkthrough: every afm command of README.md and docs/guide.md, in order, in a fresh
 # temporary folder (the commands are read from the documents, so the docs cannot drift).
@@ -33,5 +31,4 @@ add_test(NAME afm_cli_walkthrough
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/walkthrough.py $<TARGET_FILE:afm> ${PROJECT_SOURCE_DIR})
 # afm plot is among the commands: the same LeakSanitizer suppressions as afm_cli_plot_tests
 # (fontconfig's cached patterns, which Cairo keeps until exit).
-set_tests_properties(afm_cli_walkthrough PROPERTIES TIMEOUT 600 ENVIRONMENT
-  "AFM_NO_PROGRESS=1;LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan-suppressions.txt:print_suppressions=0")
+set_tests_properties(afm_cli_walkthrough PROPERTIES TIMEOUT 600 ENVIRONMENT "AFM_NO_PROGRESS=1;${AFM_LSAN_OPTIONS}")

@@ -9,5 +9,3 @@ afm_test(afm_golden_tests
 target_include_directories(afm_golden_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)
 target_compile_definitions(afm_golden_tests PRIVATE AFM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(afm_golden_tests afm)
-set_property(TEST afm_golden_tests APPEND PROPERTY ENVIRONMENT
-  "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan-suppressions.txt:print_suppressions=0")

@@ -2,5 +2,3 @@
 afm_test(afm_plot_tests
   SOURCES PlotTest.cpp
   LIBS afm::plot afm::terrain PkgConfig::Cairo)
-set_property(TEST afm_plot_tests APPEND PROPERTY ENVIRONMENT
-  "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan-suppressions.txt:print_suppressions=0")
