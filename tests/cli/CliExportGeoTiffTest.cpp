@@ -390,7 +390,7 @@ TEST_F(CliExportGeoTiff, ABagKeepsItsVerticalDatumThroughTinContoursGeoTiffAndRu
   r = runAfm(dir_, "bagsim", "simulate bag.msn --terrain bag.afmtin -o bagrun", dir_);
   ASSERT_EQ(r.code, 0) << r.err;
   const auto summary = nlohmann::json::parse(slurp(dir_ / "bagrun" / "summary.json"));
-  EXPECT_NE(summary["frame"]["crs_wkt"].get<std::string>().find("MLLW"), std::string::npos);
+  EXPECT_NE(summary["frame"]["crs"]["wkt"].get<std::string>().find("MLLW"), std::string::npos);
   r = runAfm(dir_, "bagmet", "metrics bagrun --truth bag.afmtin --level 12", dir_);
   EXPECT_NE(r.code, 2) << r.err;  // the run's own TIN is not refused
 }

@@ -52,7 +52,7 @@ TEST_F(CliSimulate, WritesTheRunDirectoryAndItsSummary) {
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["afm_version"], "0.1.0");
   EXPECT_EQ(j["seed"], 3);
-  EXPECT_EQ(j["frame"]["crs_code"], "EPSG:32619");
+  EXPECT_EQ(j["frame"]["crs"]["code"], "EPSG:32619");
   EXPECT_DOUBLE_EQ(j["metrics"]["duration_s"].get<double>(), 300.0);
   EXPECT_GT(j["metrics"]["path_length_m"].get<double>(), 250.0);
   EXPECT_EQ(j["metrics"]["pings"]["total"], 1501);

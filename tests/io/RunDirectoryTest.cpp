@@ -7,12 +7,15 @@
 
 #include "TestSupport.hpp"
 #include "afm/core/Error.hpp"
+#include "afm/geo/Crs.hpp"
+
+#include <nlohmann/json.hpp>
 
 namespace afm::io {
 namespace {
 
 const char* kSummary = R"({"mission": {"name": "tiny"},
-  "frame": {"crs": "WGS 84 / UTM zone 19N", "crs_wkt": "", "origin": {"x": 328500.0, "y": 4690100.0}}})";
+  "frame": {"crs": null, "origin": {"x": 328500.0, "y": 4690100.0}}})";
 
 TEST(CsvTable, ReadsNumbersTextAndEmptyFields) {
   test::ScratchDir dir;
@@ -54,15 +57,31 @@ TEST(RunDirectory, OpensTheSummaryAndFrame) {
                 " has no pings.csv; give a complete run directory written by afm simulate");
 }
 
+TEST(RunDirectory, ReadsTheFrameCrsInTheReportShapeAndTheOlderOne) {
+  test::ScratchDir dir;
+  const geo::Crs utm = geo::Crs::fromUserText("EPSG:32619", "test");
+  nlohmann::json now = {{"frame",
+                         {{"crs", {{"name", utm.name()}, {"code", "EPSG:32619"}, {"wkt", utm.wkt()}}},
+                          {"origin", {{"x", 1.0}, {"y", 2.0}}}}}};
+  test::writeFile(dir / "summary.json", now.dump());
+  EXPECT_EQ(openRunDirectory(dir.path()).frame.crs.authorityCode(), "EPSG:32619");
+  nlohmann::json older = {
+      {"frame", {{"crs", utm.name()}, {"crs_wkt", utm.wkt()}, {"origin", {{"x", 1.0}, {"y", 2.0}}}}}};
+  test::writeFile(dir / "summary.json", older.dump());
+  EXPECT_EQ(openRunDirectory(dir.path()).frame.crs.authorityCode(), "EPSG:32619");
+}
+
 TEST(RunDirectory, RejectsWhatIsNotARun) {
   test::ScratchDir dir;
   EXPECT_THROW((void)openRunDirectory(dir / "nowhere"), IoError);
   EXPECT_THROW((void)openRunDirectory(dir.path()), IoError);  // no summary.json
   test::writeFile(dir / "summary.json", "{not json");
   EXPECT_THROW((void)openRunDirectory(dir.path()), ParseError);
-  test::writeFile(dir / "summary.json", R"({"frame": {"crs_wkt": ""}})");
+  test::writeFile(dir / "summary.json", R"({"frame": {"crs": null}})");
   EXPECT_EQ(test::messageOf([&] { (void)openRunDirectory(dir.path()); }),
-            (dir / "summary.json").string() + " has no frame with crs_wkt and origin x, y");
+            (dir / "summary.json").string() + " has no frame with a crs and origin x, y");
+  test::writeFile(dir / "summary.json", R"({"frame": {"crs": "UTM", "origin": {"x": 1, "y": 2}}})");
+  EXPECT_THROW((void)openRunDirectory(dir.path()), ParseError);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include "afm/core/ReportRounding.hpp"
 #include "afm/core/Version.hpp"
 #include "afm/geo/Crs.hpp"
+#include "afm/geo/CrsJson.hpp"
 
 namespace afm::cli {
 namespace {
@@ -74,10 +75,7 @@ void Command::warn(const std::string& message) const {
 }
 
 nlohmann::json crsReport(const geo::Crs& crs) {
-  if (crs.empty()) return nullptr;
-  nlohmann::json j = {{"name", crs.name()}, {"wkt", crs.wkt()}};
-  if (!crs.authorityCode().empty()) j["code"] = crs.authorityCode();
-  return j;
+  return geo::crsJson(crs);
 }
 
 CLI::Validator numberCheck(bool integer) {

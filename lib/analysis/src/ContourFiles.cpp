@@ -11,6 +11,7 @@
 #include "afm/core/Error.hpp"
 #include "afm/core/Numbers.hpp"
 #include "afm/core/Version.hpp"
+#include "afm/geo/CrsJson.hpp"
 #include "afm/io/RunDirectory.hpp"
 #include "afm/terrain/Isolines.hpp"
 #include "afm/terrain/Terrain.hpp"
@@ -47,13 +48,6 @@ double totalLineLength(const std::vector<Polyline>& lines) {
     for (std::size_t i = 1; i < l.size(); ++i) len += std::hypot(l[i].x - l[i - 1].x, l[i].y - l[i - 1].y);
   }
   return len;
-}
-
-nlohmann::json crsJson(const geo::Crs& crs) {
-  if (crs.empty()) return nullptr;
-  nlohmann::json j = {{"name", crs.name()}, {"wkt", crs.wkt()}};
-  if (!crs.authorityCode().empty()) j["code"] = crs.authorityCode();
-  return j;
 }
 
 }  // namespace
@@ -308,7 +302,7 @@ ContourCompareOutcome compareContourFiles(const ContourCompareOptions& o) {
   auto& j = out.report;
   j["afm_version"] = version();
   auto side = [&](const ContourSource& s) {
-    nlohmann::json k = {{"path", s.path}, {"kind", s.kind}, {"crs", crsJson(s.crs)}, {"lines", s.lines.size()}};
+    nlohmann::json k = {{"path", s.path}, {"kind", s.kind}, {"crs", geo::crsJson(s.crs)}, {"lines", s.lines.size()}};
     if (!s.method.empty()) k["method"] = s.method;
     return k;
   };

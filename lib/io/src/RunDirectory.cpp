@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string_view>
 #include <system_error>
@@ -215,13 +216,25 @@ RunDirectory openRunDirectory(const fs::path& dir) {
     throw ParseError(summaryPath.string() + " is not valid JSON (" + e.what() + ")");
   }
   const auto& s = run.summary;
-  if (!s.is_object() || !s.contains("frame") || !s["frame"].contains("origin") || !s["frame"].contains("crs_wkt") ||
-      !s["frame"]["origin"].contains("x") || !s["frame"]["origin"].contains("y") ||
-      !s["frame"]["origin"]["x"].is_number() || !s["frame"]["origin"]["y"].is_number() ||
-      !s["frame"]["crs_wkt"].is_string()) {
-    throw ParseError(summaryPath.string() + " has no frame with crs_wkt and origin x, y");
+  // The frame's CRS: {"crs": {"wkt": …, …}} or null, as afm writes it; the older
+  // {"crs": NAME, "crs_wkt": WKT} of earlier run directories is read too.
+  const auto frameCrsWkt = [&]() -> std::optional<std::string> {
+    if (!s.is_object() || !s.contains("frame") || !s["frame"].is_object()) return std::nullopt;
+    const auto& f = s["frame"];
+    if (f.contains("crs") && f["crs"].is_null()) return std::string();
+    if (f.contains("crs") && f["crs"].is_object() && f["crs"].contains("wkt") && f["crs"]["wkt"].is_string()) {
+      return f["crs"]["wkt"].get<std::string>();
+    }
+    if (f.contains("crs_wkt") && f["crs_wkt"].is_string()) return f["crs_wkt"].get<std::string>();
+    return std::nullopt;
+  };
+  const auto crsWkt = frameCrsWkt();
+  if (!crsWkt || !s["frame"].contains("origin") || !s["frame"]["origin"].contains("x") ||
+      !s["frame"]["origin"].contains("y") || !s["frame"]["origin"]["x"].is_number() ||
+      !s["frame"]["origin"]["y"].is_number()) {
+    throw ParseError(summaryPath.string() + " has no frame with a crs and origin x, y");
   }
-  const std::string wkt = s["frame"]["crs_wkt"].get<std::string>();
+  const std::string& wkt = *crsWkt;
   if (!wkt.empty()) run.frame.crs = geo::Crs::fromWkt(wkt, summaryPath.string());
   run.frame.originX = s["frame"]["origin"]["x"].get<double>();
   run.frame.originY = s["frame"]["origin"]["y"].get<double>();

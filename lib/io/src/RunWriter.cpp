@@ -10,6 +10,7 @@
 #include "afm/core/Numbers.hpp"
 #include "afm/core/ReportRounding.hpp"
 #include "afm/core/Version.hpp"
+#include "afm/geo/CrsJson.hpp"
 #include "afm/io/GeoTiff.hpp"
 
 namespace afm::io {
@@ -247,8 +248,7 @@ nlohmann::json RunWriter::finish(RunSummary& summary, const mapping::GridMaps* m
         "pings per cell (a count)", "");
     tif("feature", asDouble(maps->featureCounts()), RasterType::UInt16, 65535, "feature samples per cell",
         "feature samples per cell (a count)", "");
-    tif("feature_depth", maps->featureMeanDepths(), RasterType::Float32, -9999,
-        "mean depth of the feature samples (m)",
+    tif("feature_depth", maps->featureMeanDepths(), RasterType::Float32, -9999, "mean depth of the feature samples (m)",
         depthBandDescription("mean depth of the feature samples per cell", crs), "metre");
     tif("depth", maps->meanDepths(), RasterType::Float32, -9999, "mean filtered bottom depth (m)",
         depthBandDescription("mean filtered bottom depth per cell", crs), "metre");
@@ -281,11 +281,9 @@ nlohmann::json summaryJson(const RunSummary& s) {
   j["afm_version"] = version();
   j["mission"] = {{"name", s.missionName}, {"path", s.missionPath}, {"hash", s.missionHash}};
   j["terrain"] = {{"path", s.terrainPath}, {"hash", s.terrainHash}};
-  j["frame"] = {{"crs", frame.crs.name()},
-                {"crs_wkt", frame.crs.wkt()},
+  j["frame"] = {{"crs", geo::crsJson(frame.crs)},
                 {"origin", {{"x", frame.originX}, {"y", frame.originY}}},
                 {"axes", "north = Y - origin.y, east = X - origin.x, depth positive down (m)"}};
-  if (!frame.crs.authorityCode().empty()) j["frame"]["crs_code"] = frame.crs.authorityCode();
   j["seed"] = s.seed;
   j["overrides"] = s.overrides;
   j["unmodelled_keys"] = s.unmodelledKeys;

@@ -9,6 +9,7 @@
 #include "PolygonMask.hpp"
 #include "afm/core/Error.hpp"
 #include "afm/core/Version.hpp"
+#include "afm/geo/CrsJson.hpp"
 #include "afm/geo/Gdal.hpp"
 #include "afm/terrain/Import.hpp"
 
@@ -20,13 +21,6 @@ double mm(double v) {
 }  // namespace
 
 namespace {
-
-nlohmann::json crsJson(const geo::Crs& c) {
-  nlohmann::json j = {{"name", c.name()}, {"wkt", c.wkt()}};
-  if (!c.authorityCode().empty()) j["code"] = c.authorityCode();
-  if (!c.verticalName().empty()) j["vertical"] = c.verticalName();
-  return j;
-}
 
 //! The working CRS: --t-srs, else the first input's projected CRS, else the UTM zone of the
 //! data when the input is geographic.
@@ -230,7 +224,7 @@ ImportResult importTin(const ImportOptions& options) {
   nlohmann::json ins = nlohmann::json::array();
   for (auto& in : inputs) ins.push_back(std::move(in.info));
   report["inputs"] = ins;
-  report["crs"] = crsJson(tin.frame.crs);
+  report["crs"] = geo::crsJson(tin.frame.crs);
   report["origin"] = {{"x", tin.frame.originX},
                       {"y", tin.frame.originY},
                       {"from", options.origin ? "--origin"
