@@ -10,6 +10,9 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <regex>
+#include <sstream>
+#include <string>
 #include <typeinfo>
 #include <vector>
 
@@ -112,12 +115,44 @@ std::string demangle(const char* mangled) {
   std::_Exit(code);
 }
 
-//! CLI11's message for a bad option value, in afm's words: "--interval: is '0', but …"
-//! (from afm's checks) becomes "--interval is '0', but …".
+//! CLI11's messages in afm's words: "--interval: is '0', but …" (from afm's checks) becomes
+//! "--interval is '0', but …"; "--levels: 1 required FLOAT missing" becomes "--levels needs a
+//! value (a number)"; "The following argument was not expected: --bogus" becomes "unknown
+//! option '--bogus'" (or "unexpected argument 'x'" for a word that is not an option).
 std::string optionMessage(const CLI::ParseError& e) {
   std::string what = e.what();
   const auto colon = what.find(": is '");
   if (colon != std::string::npos) what.erase(colon, 1);
+  static const std::regex missing(R"(^(\S+): \d+ required (\w+) missing$)");
+  std::smatch m;
+  if (std::regex_match(what, m, missing)) {
+    const std::string type = m[2];
+    const std::string kind = type == "FLOAT"                     ? " (a number)"
+                             : (type == "INT" || type == "UINT") ? " (a whole number)"
+                                                                 : "";
+    return m[1].str() + " needs a value" + kind;
+  }
+  static const std::regex extras(R"(^The following arguments? (?:was|were) not expected: (.*)$)");
+  if (std::regex_match(what, m, extras)) {
+    std::istringstream words(m[1].str());
+    std::vector<std::string> options, others;
+    for (std::string w; words >> w;) (w.front() == '-' ? options : others).push_back("'" + w + "'");
+    // CLI11 lists them last first.
+    std::reverse(options.begin(), options.end());
+    std::reverse(others.begin(), others.end());
+    auto join = [](const std::vector<std::string>& v) {
+      std::string out;
+      for (const auto& w : v) out += (out.empty() ? "" : ", ") + w;
+      return out;
+    };
+    std::string out;
+    if (!options.empty()) out = (options.size() == 1 ? "unknown option " : "unknown options ") + join(options);
+    if (!others.empty()) {
+      out += (out.empty() ? "" : "; ") +
+             std::string(others.size() == 1 ? "unexpected argument " : "unexpected arguments ") + join(others);
+    }
+    return out;
+  }
   return what;
 }
 

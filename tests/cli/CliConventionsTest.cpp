@@ -160,6 +160,12 @@ TEST_F(CliConventions, OptionErrorsNameTheOptionTheValueAndWhatIsAccepted) {
        "contour-compare --help' for the options"},
       {"simulate m.msn --terrain basin.afmtin -o out/r --seed x",
        "afm simulate: error: --seed is 'x', but should be a whole number; run 'afm simulate --help' for the options"},
+      {"contour basin.afmtin -o out/x.gpkg --levels",
+       "afm contour: error: --levels needs a value (a number); run 'afm contour --help' for the options"},
+      {"import a.xyz -o out/a.afmtin --bogus",
+       "afm import: error: unknown option '--bogus'; run 'afm import --help' for the options"},
+      {"contour basin.afmtin other.afmtin -o out/x.gpkg",
+       "afm contour: error: unexpected argument 'other.afmtin'; run 'afm contour --help' for the options"},
       {"import a.xyz -o out/a.afmtin --duplicates most",
        "afm import: error: --duplicates is 'most', but should be one of shoalest, mean or first; run 'afm import "
        "--help' for the options"},
