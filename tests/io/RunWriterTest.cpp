@@ -128,7 +128,7 @@ TEST(RunWriter, RefusesToReplaceADirectoryThatIsNotARun) {
   EXPECT_EQ(readFile(dir / "precious" / "notes.txt"), "keep me");
 }
 
-TEST(RunBehaviors, ReadsTypesPrioritiesAndNumericArgumentsOfACanonicalScript) {
+TEST(RunBehaviors, ReadsTypesPrioritiesNumbersAndChoicesOfACanonicalScript) {
   const auto bs = readRunBehaviors(
       "# a comment\nP_state: one\nsensor: real_z(m) 1.5\nbehavior: mission_timer 1\nb_arg: time(s) 600\n"
       "behavior: trench_finder 2\nb_arg: north_lim(m) 1600 # north\nb_arg: search_mode spiral\n"
@@ -141,7 +141,9 @@ TEST(RunBehaviors, ReadsTypesPrioritiesAndNumericArgumentsOfACanonicalScript) {
   EXPECT_EQ(bs[1].priority, 2);
   EXPECT_EQ(bs[1].number("north_lim"), 1600);
   EXPECT_EQ(bs[1].number("detect_thresh"), 7.5);
-  EXPECT_FALSE(bs[1].has("search_mode"));  // not a number
+  EXPECT_FALSE(bs[1].has("search_mode"));  // not a number: a choice
+  EXPECT_EQ(bs[1].choice("search_mode"), "spiral");
+  EXPECT_EQ(bs[1].choice("detect_type"), std::nullopt);
   EXPECT_TRUE(std::isnan(bs[1].number("south_lim")));
 }
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "afm/analysis/Metrics.hpp"
+#include "afm/analysis/RunProducts.hpp"
 #include "afm/analysis/TruthCells.hpp"
 #include "afm/core/Error.hpp"
 #include "afm/core/Numbers.hpp"
@@ -57,19 +58,11 @@ mapping::PingMap mapsFromPings(const io::RunDirectory& run, double levelM, const
   }
   const mapping::MapZone zone{zoned->number("south_lim"), zoned->number("north_lim"), zoned->number("west_lim"),
                               zoned->number("east_lim")};
-  const io::CsvTable pings = run.pings();
-  const auto& t = pings.numbers("t");
-  const auto& n = pings.numbers("nav_north");
-  const auto& e = pings.numbers("nav_east");
-  const auto& raw = pings.numbers("bottom_depth_m");
-  const auto& filtered = pings.numbers("filtered_depth_m");
-  std::vector<mapping::PingSample> samples(pings.rows());
-  for (std::size_t i = 0; i < pings.rows(); ++i) samples[i] = {t[i], n[i], e[i], raw[i], filtered[i]};
   mapping::DetectParams dp;
   dp.type = o.detectType;
   dp.follow = o.follow;
   dp.threshM = levelM;
-  return mapping::mapPings(samples, zone, o.cellM, dp);
+  return mapping::mapPings(mapperPings(run), zone, o.cellM, dp);
 }
 
 }  // namespace

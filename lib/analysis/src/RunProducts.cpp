@@ -58,6 +58,32 @@ std::vector<PingSample> validPings(const io::RunDirectory& run) {
   return out;
 }
 
+std::vector<mapping::PingSample> mapperPings(const io::RunDirectory& run) {
+  const io::CsvTable pings = run.pings();
+  const auto& t = pings.numbers("t");
+  const auto& n = pings.numbers("nav_north");
+  const auto& e = pings.numbers("nav_east");
+  const auto& raw = pings.numbers("bottom_depth_m");
+  const auto& filtered = pings.numbers("filtered_depth_m");
+  std::vector<mapping::PingSample> samples(pings.rows());
+  for (std::size_t i = 0; i < pings.rows(); ++i) samples[i] = {t[i], n[i], e[i], raw[i], filtered[i]};
+  return samples;
+}
+
+mapping::DetectParams runDetector(const io::RunBehavior* behavior, double levelM) {
+  mapping::DetectParams dp;
+  dp.type = mapping::DetectType::Contour;
+  dp.threshM = levelM;
+  if (behavior == nullptr) return dp;
+  const auto& b = *behavior;
+  if (const auto v = b.choice("detect_type")) dp.type = mapping::parseDetectType(*v);
+  if (b.has("dead_band")) dp.deadBandM = b.number("dead_band");
+  if (const auto v = b.choice("follow_mode")) dp.follow = mapping::parseFollowMode(*v);
+  if (b.has("detect_thresh2")) dp.thresh2M = b.number("detect_thresh2");
+  if (b.has("slope_thresh")) dp.slopeThreshRad = degToRad(b.number("slope_thresh"));
+  return dp;
+}
+
 mapping::GridSpec gridForContours(const io::RunDirectory& run) {
   const auto& s = run.summary;
   if (!s.contains("mapping") || !s["mapping"].is_object()) {

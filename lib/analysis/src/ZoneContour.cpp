@@ -9,7 +9,6 @@
 #include "afm/core/Numbers.hpp"
 #include "afm/io/RunRaster.hpp"
 #include "afm/mapping/PingMapper.hpp"
-#include "afm/mission/Mission.hpp"
 #include "afm/terrain/Isolines.hpp"
 #include "afm/terrain/TinBuilder.hpp"
 
@@ -192,33 +191,20 @@ nlohmann::json cellsBySource(const io::RunDirectory& run, const mapping::GridMap
                              const std::vector<unsigned char>& truth, double levelM) {
   const auto& spec = maps.spec();
   mapping::MapZone zone{spec.southM, spec.northM(), spec.westM, spec.eastM()};
-  mapping::DetectParams dp;
-  dp.type = mapping::DetectType::Contour;
-  dp.threshM = levelM;
   if (const auto z = runZone(run)) zone = {z->south, z->north, z->west, z->east};
-  try {
-    const mission::Mission m = mission::loadMission(run.file("mission.msn"));
-    for (const auto& b : m.behaviors) {
-      if (b.type != "trench_finder" && b.type != "lawnmower") continue;
-      if (b.has("detect_type")) dp.type = mapping::parseDetectType(b.choice("detect_type"));
-      if (b.has("dead_band")) dp.deadBandM = b.number("dead_band");
-      if (b.has("follow_mode")) dp.follow = mapping::parseFollowMode(b.choice("follow_mode"));
-      if (b.has("detect_thresh2")) dp.thresh2M = b.number("detect_thresh2");
-      if (b.has("slope_thresh")) dp.slopeThreshRad = degToRad(b.number("slope_thresh"));
-      break;
+  // The detector of the mission's mapper (mission.msn as afm simulate wrote it); without a
+  // mission, the default contour detector at the level.
+  std::optional<io::RunBehavior> mapper;
+  if (const auto bs = run.missionBehaviors()) {
+    for (const auto& b : *bs) {
+      if (b.type == "trench_finder" || b.type == "lawnmower") {
+        mapper = b;
+        break;
+      }
     }
-  } catch (const IoError&) {
-    // no mission: the default contour detector at the level
   }
-  const io::CsvTable pings = run.pings();
-  const auto& t = pings.numbers("t");
-  const auto& pn = pings.numbers("nav_north");
-  const auto& pe = pings.numbers("nav_east");
-  const auto& raw = pings.numbers("bottom_depth_m");
-  const auto& filtered = pings.numbers("filtered_depth_m");
-  std::vector<mapping::PingSample> samples(pings.rows());
-  for (std::size_t i = 0; i < pings.rows(); ++i) samples[i] = {t[i], pn[i], pe[i], raw[i], filtered[i]};
-  const auto sensed = mapping::mapPings(samples, zone, spec.cellM, dp);
+  const mapping::DetectParams dp = runDetector(mapper ? &*mapper : nullptr, levelM);
+  const auto sensed = mapping::mapPings(mapperPings(run), zone, spec.cellM, dp);
   const auto& sspec = sensed.maps.spec();
 
   std::size_t trueCells = 0, sensedCells = 0, interpCells = 0, foundSensed = 0, foundInterp = 0;

@@ -316,6 +316,12 @@ double RunBehavior::number(std::string_view name) const {
   return it == numbers.end() ? std::nan("") : it->second;
 }
 
+std::optional<std::string> RunBehavior::choice(std::string_view name) const {
+  const auto it = choices.find(name);
+  if (it == choices.end()) return std::nullopt;
+  return it->second;
+}
+
 std::vector<RunBehavior> readRunBehaviors(std::string_view script) {
   std::vector<RunBehavior> out;
   std::size_t pos = 0;
@@ -339,7 +345,11 @@ std::vector<RunBehavior> readRunBehaviors(std::string_view script) {
       out.push_back(std::move(b));
     } else if (key == "b_arg" && !out.empty()) {
       const std::string_view bare = name.substr(0, name.find('('));
-      if (const auto v = parseDouble(value)) out.back().numbers[std::string(bare)] = *v;
+      if (const auto v = parseDouble(value)) {
+        out.back().numbers[std::string(bare)] = *v;
+      } else if (!value.empty()) {
+        out.back().choices[std::string(bare)] = std::string(value);
+      }
     }
   }
   return out;

@@ -13,6 +13,7 @@
 #include "afm/analysis/ContourRecon.hpp"
 #include "afm/geo/Gdal.hpp"
 #include "afm/io/RunDirectory.hpp"
+#include "afm/mapping/PingMapper.hpp"
 
 namespace afm::analysis {
 
@@ -30,6 +31,15 @@ std::optional<LevelChoice> runLevel(const io::RunDirectory& run, std::optional<d
 //! The pings of pings.csv with status `valid` and a finite filtered depth, at their navigated
 //! positions, in file (time) order.
 std::vector<PingSample> validPings(const io::RunDirectory& run);
+
+//! Every ping of pings.csv as the mapper takes it (time, navigated position, the ping's own
+//! depth and the filtered depth, NaN where missing), in file order.
+std::vector<mapping::PingSample> mapperPings(const io::RunDirectory& run);
+
+//! The detector of `behavior` (its detect_type, dead_band, follow_mode, detect_thresh2 and
+//! slope_thresh, each at the mapper's default when not given), at `levelM`; the default
+//! contour detector when `behavior` is null.
+mapping::DetectParams runDetector(const io::RunBehavior* behavior, double levelM);
 
 //! The map grid of summary.json `mapping` (io::runGrid); throws UsageError (saying the run
 //! has no maps and that the edgel method works without them) when there is none, ParseError

@@ -77,18 +77,23 @@ struct CellRecord {
 };
 
 //! A behavior of mission.msn as afm simulate wrote it (every value in its key's canonical
-//! unit): its type, priority and numeric arguments.
+//! unit): its type, priority, numeric arguments and the others (choices such as
+//! detect_type, as written).
 struct RunBehavior {
   std::string type;
   int priority = 0;
   std::map<std::string, double, std::less<>> numbers;
+  std::map<std::string, std::string, std::less<>> choices;
   [[nodiscard]] bool has(std::string_view name) const { return numbers.find(name) != numbers.end(); }
   //! The argument, NaN when the script does not give it.
   [[nodiscard]] double number(std::string_view name) const;
+  //! The non-numeric argument, nullopt when the script does not give it.
+  [[nodiscard]] std::optional<std::string> choice(std::string_view name) const;
 };
 
 //! The behaviors of a mission script in afm's canonical form ("behavior: TYPE PRIORITY",
-//! "b_arg: NAME(UNIT) VALUE"); arguments whose value is not a number are left out.
+//! "b_arg: NAME(UNIT) VALUE"): a value that is a number goes to `numbers`, any other to
+//! `choices`.
 std::vector<RunBehavior> readRunBehaviors(std::string_view script);
 
 //! summary.json `mapping`: the grid of the maps and who kept them.
