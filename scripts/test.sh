@@ -12,6 +12,11 @@ jobs=${AFM_JOBS:-$(nproc)}
 
 scripts/install-deps.sh
 
+# The committed .clang-format holds for every source (seconds; clang-tidy, minutes of CPU
+# on 2 cores, is scripts/lint.sh's other half and runs outside CI).
+echo "== format check" >&2
+AFM_TIDY=0 scripts/lint.sh
+
 run_suite() {
   local dir=$1
   shift

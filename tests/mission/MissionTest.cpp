@@ -315,8 +315,7 @@ TEST(Mission, AnOverrideTheMissionChecksRejectLeavesTheMissionAsItWas) {
     applyOverrides(m, {"nav_mode=lbl"});
     FAIL() << "no error";
   } catch (const UsageError& e) {
-    EXPECT_STREQ(e.what(),
-                 "--set 'nav_mode=lbl': nav_mode lbl needs at least 3 beacons, but u_lbl_beacon_number is 0");
+    EXPECT_STREQ(e.what(), "--set 'nav_mode=lbl': nav_mode lbl needs at least 3 beacons, but u_lbl_beacon_number is 0");
   }
   EXPECT_EQ(m.toScript(), before);
   EXPECT_NO_THROW(parseMission(m.toScript(), "again.msn"));

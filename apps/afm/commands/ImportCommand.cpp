@@ -47,8 +47,7 @@ int ImportCommand::run() {
   }
   auto result = terrain::importTin(options_);
   if (result.report.contains("warnings")) {
-    for (const auto& w : result.report["warnings"])
-      warn(w.get<std::string>());
+    for (const auto& w : result.report["warnings"]) warn(w.get<std::string>());
   }
   terrain::writeTin(output_, result.tin);
   result.report["output"] = output_;
