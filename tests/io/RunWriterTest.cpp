@@ -41,10 +41,13 @@ TEST(RunWriter, StreamsRowsInTheDocumentedFormat) {
     t.altitudeM = kNaN;  // an empty field
     t.bottomDepthM = kNaN;
     t.state = "lawnmower:lane 1";
+    t.compassDeg = 88.90004;  // what the sensors read, to 0.0001°, 0.0001 m/s and 1 mm
+    t.speedLogMps = 1.05;
+    t.depthSensorM = kNaN;
     w.track(t);
     PingRecord p{0.2, 1, 2, 3, 4, 5, -1.234, "no_return", kNaN, kNaN, 6.5};
     w.ping(p);
-    w.fix({0, "gps_launch", "ok", 1, 2, 1, 2, 1, 2, 0, 0, 0, 0});
+    w.fix({0, "gps_launch", "ok", 1, 2, 1, 2, 1, 2, 0, 0, 0, 0, 2.5});
     w.event({0.0004, "sim", "launch", "launched"});
     RunSummary s = summaryOf("tiny");
     const auto j = w.finish(s, nullptr, "", {});
@@ -54,8 +57,12 @@ TEST(RunWriter, StreamsRowsInTheDocumentedFormat) {
   EXPECT_EQ(readFile(dir / "run" / "mission.msn"), "P_state: one\n");
   EXPECT_EQ(readFile(dir / "run" / "track.csv"),
             "t,north,east,depth,heading_deg,pitch_deg,speed_mps,nav_north,nav_east,nav_heading_deg,nav_error_m,"
-            "altitude_m,bottom_depth_m,grounded,state\n"
-            "1.0,2.000,0.000,0.000,90.00,0.00,0.000,0.000,0.000,0.00,0.000,,,0,lawnmower:lane 1\n");
+            "altitude_m,bottom_depth_m,grounded,state,compass_deg,speed_log_mps,depth_sensor_m\n"
+            "1.0,2.000,0.000,0.000,90.00,0.00,0.000,0.000,0.000,0.00,0.000,,,0,lawnmower:lane 1,88.9000,1.0500,\n");
+  EXPECT_EQ(readFile(dir / "run" / "fixes.csv"),
+            "t,kind,status,north,east,true_north,true_east,prior_north,prior_east,error_m,prior_error_m,residual_m,"
+            "beacons,sigma_m\n"
+            "0.0,gps_launch,ok,1.000,2.000,1.000,2.000,1.000,2.000,0.000,0.000,0.000,0,2.500\n");
   EXPECT_EQ(readFile(dir / "run" / "pings.csv"),
             "t,north,east,nav_north,nav_east,depth,pitch_deg,status,slant_range_m,bottom_depth_m,filtered_depth_m\n"
             "0.2,1.000,2.000,3.000,4.000,5.000,-1.23,no_return,,,6.500\n");

@@ -92,5 +92,32 @@ TEST(NavErrorCases, TheCombinedCaseGrowsWithoutBound) {
   EXPECT_NEAR(errorAt(c, 10800), 0.11 * 10800, 0.15 * 0.11 * 10800);
 }
 
+TEST(NavErrorCases, TheTrackRecordsTheReadingsTheNavigatorDeadReckonedWith) {
+  // The combined case flies dead reckoning with a biased compass and speed log. The readings
+  // the track records carry those biases, and integrating them (each second the mean of a row
+  // and the next) gives back the navigated track the vehicle believed, to centimetres an hour.
+  const RunResult r = runExample("nav_combined");
+  ASSERT_GT(r.track.size(), 3600U);
+  double n = r.track.front().navNorth, e = r.track.front().navEast;
+  double speedBias = 0, headingBias = 0;
+  for (std::size_t i = 0; i + 1 < r.track.size() && i < 3600; ++i) {
+    const auto& a = r.track[i];
+    const auto& b = r.track[i + 1];
+    const double h = std::atan2(std::sin(a.navHeadingRad) + std::sin(b.navHeadingRad),
+                                std::cos(a.navHeadingRad) + std::cos(b.navHeadingRad));
+    const double u = 0.5 * (a.speedLogMps + b.speedLogMps);
+    n += u * std::cos(h) * (b.t - a.t);
+    e += u * std::sin(h) * (b.t - a.t);
+    speedBias += a.speedLogMps - a.speedMps;
+    headingBias += std::remainder(a.navHeadingRad - a.headingRad, 2 * 3.14159265358979323846);
+    EXPECT_DOUBLE_EQ(a.depthSensorM, a.depth);  // real_depth_noise 0: the sensor reads the depth
+  }
+  const auto& end = r.track.at(3600);
+  EXPECT_LT(std::hypot(n - end.navNorth, e - end.navEast), 0.5);
+  EXPECT_GT(std::hypot(end.north - end.navNorth, end.east - end.navEast), 100.0);  // and the truth is far off
+  EXPECT_NEAR(headingBias / 3600 * 180 / 3.14159265358979323846, -1.1, 0.05);
+  EXPECT_NEAR(speedBias / 3600, 0.05, 0.01);  // the surge is close to the speed through the water
+}
+
 }  // namespace
 }  // namespace afm::sim

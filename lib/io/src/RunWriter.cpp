@@ -125,13 +125,14 @@ RunWriter::RunWriter(const fs::path& dir, const std::string& missionScript) : di
   track_ = std::make_unique<Table>(
       tmp / "track.csv",
       "t,north,east,depth,heading_deg,pitch_deg,speed_mps,nav_north,nav_east,nav_heading_deg,nav_error_m,altitude_m,"
-      "bottom_depth_m,grounded,state");
+      "bottom_depth_m,grounded,state,compass_deg,speed_log_mps,depth_sensor_m");
   pings_ = std::make_unique<Table>(
       tmp / "pings.csv",
       "t,north,east,nav_north,nav_east,depth,pitch_deg,status,slant_range_m,bottom_depth_m,filtered_depth_m");
   fixes_ = std::make_unique<Table>(
       tmp / "fixes.csv",
-      "t,kind,status,north,east,true_north,true_east,prior_north,prior_east,error_m,prior_error_m,residual_m,beacons");
+      "t,kind,status,north,east,true_north,true_east,prior_north,prior_east,error_m,prior_error_m,residual_m,beacons,"
+      "sigma_m");
   events_ = std::make_unique<Table>(tmp / "events.jsonl", "");
 }
 
@@ -153,6 +154,9 @@ void RunWriter::track(const TrackRecord& r) {
       .num(r.bottomDepthM, 3)
       .integer(r.grounded ? 1 : 0)
       .text(r.state)
+      .num(r.compassDeg, 4)
+      .num(r.speedLogMps, 4)
+      .num(r.depthSensorM, 3)
       .end();
   track_->maybeFlush();
 }
@@ -187,6 +191,7 @@ void RunWriter::fix(const FixRecord& r) {
       .num(r.priorErrorM, 3)
       .num(r.residualM, 3)
       .integer(r.beacons)
+      .num(r.sigmaM, 3)
       .end();
   fixes_->maybeFlush();
 }
@@ -247,8 +252,7 @@ nlohmann::json RunWriter::finish(RunSummary& summary, const mapping::GridMaps* m
         "pings per cell (a count)", "");
     tif("feature", asDouble(maps->featureCounts()), RasterType::UInt16, 65535, "feature samples per cell",
         "feature samples per cell (a count)", "");
-    tif("feature_depth", maps->featureMeanDepths(), RasterType::Float32, -9999,
-        "mean depth of the feature samples (m)",
+    tif("feature_depth", maps->featureMeanDepths(), RasterType::Float32, -9999, "mean depth of the feature samples (m)",
         depthBandDescription("mean depth of the feature samples per cell", crs), "metre");
     tif("depth", maps->meanDepths(), RasterType::Float32, -9999, "mean filtered bottom depth (m)",
         depthBandDescription("mean filtered bottom depth per cell", crs), "metre");

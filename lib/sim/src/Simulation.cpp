@@ -201,8 +201,8 @@ class Flight {
                 "launched at north " + formatFixed(c_.start.north, 2) + " m, east " + formatFixed(c_.start.east, 2) +
                     " m, told north " + formatFixed(c_.navNorth, 2) + " m, east " + formatFixed(c_.navEast, 2) +
                     " m; navigation " + (c_.useLbl ? "LBL" : "dead reckoning")});
-    rec_.fix(
-        {0, "gps_launch", "ok", c_.navNorth, c_.navEast, c_.start.north, c_.start.east, c_.navNorth, c_.navEast, 0, 0});
+    rec_.fix({0, "gps_launch", "ok", c_.navNorth, c_.navEast, c_.start.north, c_.start.east, c_.navNorth, c_.navEast, 0,
+              0, c_.gpsNoiseM});
   }
 
   //! Senses, decides, records and, unless the mission is over, advances the world by one
@@ -249,7 +249,7 @@ class Flight {
     headingSteps_[static_cast<std::size_t>(d.headingOwner + 1)]++;
     clock.lap(tm.behaviors);
 
-    record(s, d, compass, bottomHere);
+    record(s, d, compass, speedLog, depthMeas, bottomHere);
     clock.lap(tm.recording);
     if (d.endMission || k_ >= steps_) return false;
 
@@ -271,7 +271,7 @@ class Flight {
     const double finalErr = std::hypot(s.north - nav_.north(), s.east - nav_.east());
     // Recovery: the vehicle surfaces and takes a GPS fix, which shows how far off it was.
     const double gpsN = s.north + rGps_.normal(0, c_.gpsNoiseM), gpsE = s.east + rGps_.normal(0, c_.gpsNoiseM);
-    rec_.fix({t_, "gps_recovery", "ok", gpsN, gpsE, s.north, s.east, nav_.north(), nav_.east(), 0, 0});
+    rec_.fix({t_, "gps_recovery", "ok", gpsN, gpsE, s.north, s.east, nav_.north(), nav_.east(), 0, 0, c_.gpsNoiseM});
     rec_.event({t_, "sim", "mission_end",
                 "mission over after " + formatFixed(t_, 1) + " s; navigation error at recovery " +
                     formatFixed(finalErr, 2) + " m"});
@@ -355,7 +355,7 @@ class Flight {
       ++lblFailed_;
     }
     rec_.fix({t_, "lbl", fixStatusName(fix.status), fix.north, fix.east, s.north, s.east, priorN, priorE,
-              fix.residualRmsM, fix.beaconsUsed});
+              fix.residualRmsM, fix.beaconsUsed, c_.lbl.soundSpeedMps * c_.lbl.timingNoiseS / 2});
   }
 
   //! At the surface the vehicle hears GPS: a fix replaces the estimate. Only a surfacing the
@@ -365,14 +365,15 @@ class Flight {
         t_ + 1e-9 >= lastGps_ + c_.gpsFixIntervalS) {
       lastGps_ = t_;
       const double gn = s.north + rGps_.normal(0, c_.gpsNoiseM), ge = s.east + rGps_.normal(0, c_.gpsNoiseM);
-      rec_.fix({t_, "gps_surface", "ok", gn, ge, s.north, s.east, nav_.north(), nav_.east(), 0, 0});
+      rec_.fix({t_, "gps_surface", "ok", gn, ge, s.north, s.east, nav_.north(), nav_.east(), 0, 0, c_.gpsNoiseM});
       nav_.gpsFix(gn, ge, c_.gpsNoiseM);
       ++gpsFixes_;
     }
   }
 
   //! Errors and records at this instant.
-  void record(const VehicleState& s, const behavior::Decision& d, double compass, std::optional<double> bottomHere) {
+  void record(const VehicleState& s, const behavior::Decision& d, double compass, double speedLog, double depthMeas,
+              std::optional<double> bottomHere) {
     const double err = std::hypot(s.north - nav_.north(), s.east - nav_.east());
     errSum2_ += err * err;
     errMax_ = std::max(errMax_, err);
@@ -386,10 +387,10 @@ class Flight {
     auto it = std::find(states_.begin(), states_.end(), st);
     if (it == states_.end()) it = states_.insert(states_.end(), st);
     const double bd = bottomHere ? *bottomHere : kNaN;
-    rec_.track(
-        {t_, s.north, s.east, s.depth, s.headingRad, s.pitchRad, s.speedMps, nav_.north(), nav_.east(), compass,
-         bottomHere ? bd - s.depth : kNaN, bd, static_cast<std::uint16_t>(it - states_.begin()), vehicle_.grounded()},
-        *it);
+    rec_.track({t_, s.north, s.east, s.depth, s.headingRad, s.pitchRad, s.speedMps, nav_.north(), nav_.east(), compass,
+                bottomHere ? bd - s.depth : kNaN, bd, static_cast<std::uint16_t>(it - states_.begin()),
+                vehicle_.grounded(), speedLog, depthMeas},
+               *it);
   }
 
   //! The world moves on by one step: currents, the vehicle, groundings.

@@ -23,6 +23,9 @@ io::TrackRecord toRecord(const sim::TrackRow& r, const std::string& state) {
   o.bottomDepthM = r.bottomDepthM;
   o.grounded = r.grounded;
   o.state = state;
+  o.compassDeg = radToDeg(r.navHeadingRad);
+  o.speedLogMps = r.speedLogMps;
+  o.depthSensorM = r.depthSensorM;
   return o;
 }
 
@@ -55,6 +58,7 @@ io::FixRecord toRecord(const sim::FixRow& r) {
   o.priorErrorM = std::hypot(r.priorNorth - r.trueNorth, r.priorEast - r.trueEast);
   o.residualM = r.residualM;
   o.beacons = r.beacons;
+  o.sigmaM = r.sigmaM;
   return o;
 }
 

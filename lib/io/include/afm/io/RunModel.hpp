@@ -28,6 +28,9 @@ struct TrackRecord {
   double bottomDepthM = 0;  //!< NaN off the terrain
   bool grounded = false;
   std::string state;  //!< "behavior:state" in control of the heading, or "none"
+  //! What the sensors read at this instant: the compass heading and the speed-log speed the
+  //! navigator dead-reckoned with, and the depth sensor (each with its bias and noise).
+  double compassDeg = 0, speedLogMps = 0, depthSensorM = 0;
 };
 
 //! One row of pings.csv.
@@ -47,6 +50,7 @@ struct FixRecord {
   double north = 0, east = 0, trueNorth = 0, trueEast = 0, priorNorth = 0, priorEast = 0;
   double errorM = 0, priorErrorM = 0, residualM = 0;
   int beacons = 0;
+  double sigmaM = 0;  //!< 1σ per axis of the fix's position (NaN when unknown)
 };
 
 //! One line of events.jsonl.

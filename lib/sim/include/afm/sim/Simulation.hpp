@@ -64,6 +64,8 @@ struct TrackRow {
   double bottomDepthM;  //!< true bottom depth below the vehicle
   std::uint16_t state;  //!< index into RunResult::states
   bool grounded;
+  double speedLogMps;   //!< the speed log's reading the navigator used (with its bias and noise)
+  double depthSensorM;  //!< the depth sensor's reading (with its noise)
 };
 
 struct PingRow {
@@ -83,6 +85,7 @@ struct FixRow {
   double priorNorth, priorEast;  //!< the estimate before the fix
   double residualM;
   int beacons;
+  double sigmaM;  //!< 1σ per axis of the fix: gps_noise for GPS, the range σ c·σt/2 for LBL
 };
 
 struct RunEvent {
