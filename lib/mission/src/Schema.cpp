@@ -104,6 +104,9 @@ constexpr std::array kSensorKeys = {
     K{"gps_surface_depth", "m", R, 0.3, 0, 5, true,
       "the vehicle gets GPS fixes while shallower than this (at the surface)"},
     K{"gps_fix_interval", "s", R, 30, 0, 1e5, true, "time between GPS fixes while at the surface", {}, true},
+    K{"gps_surface_every", "s", R, 0, 0, 1e6, true,
+      "every this long the vehicle surfaces for a GPS fix and dives again, whatever behavior holds the heading: the "
+      "depth command is the surface until the fix is taken (0: never)"},
     K{"compass_noise", "deg", R, 0, 0, 45, true, "compass noise, standard deviation"},
     K{"speed_noise", "m/s", R, 0, 0, 1, true, "speed log noise, standard deviation"},
     K{"sonar_cone", "deg", R, 20, 0, 90, true, "altimeter beam, full cone angle", {}, true},

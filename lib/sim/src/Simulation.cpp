@@ -156,6 +156,7 @@ SimConfig configure(const mission::Mission& m, const terrain::TinTerrain& terrai
   c.gpsNoiseM = m.sensor("gps_noise");
   c.gpsSurfaceDepthM = m.sensor("gps_surface_depth");
   c.gpsFixIntervalS = m.sensor("gps_fix_interval");
+  c.gpsSurfaceEveryS = m.sensor("gps_surface_every");
   return c;
 }
 
@@ -243,7 +244,8 @@ class Flight {
     p.rawBottomDepthM = lastRawBottom_;
     if (!filter_.empty()) p.bottomDepthM = filter_.mean();
     events_.clear();
-    const behavior::Decision d = arbiter_.step(p, events_);
+    behavior::Decision d = arbiter_.step(p, events_);
+    surfaceForFix(d);
     depthCommand_ = d.depthM;
     for (auto& e : events_) rec_.event({e.timeS, e.behavior, e.kind, e.detail});
     headingSteps_[static_cast<std::size_t>(d.headingOwner + 1)]++;
@@ -358,6 +360,17 @@ class Flight {
               fix.residualRmsM, fix.beaconsUsed, c_.lbl.soundSpeedMps * c_.lbl.timingNoiseS / 2});
   }
 
+  //! gps_surface_every: when a periodic fix is due the depth command is the surface, whoever
+  //! asked for another depth, until the fix is taken; then the behaviors' depth holds again.
+  void surfaceForFix(behavior::Decision& d) {
+    if (!(c_.gpsSurfaceEveryS > 0) || t_ + 1e-9 < nextSurface_) return;
+    if (!surfacing_) {
+      surfacing_ = true;
+      rec_.event({t_, "sim", "surfacing", "surfacing for the periodic GPS fix (gps_surface_every)"});
+    }
+    d.depthM = 0;
+  }
+
   //! At the surface the vehicle hears GPS: a fix replaces the estimate. Only a surfacing the
   //! mission asked for counts: a hull pushed onto a bank is not at the surface.
   void gpsFix(const VehicleState& s) {
@@ -368,6 +381,11 @@ class Flight {
       rec_.fix({t_, "gps_surface", "ok", gn, ge, s.north, s.east, nav_.north(), nav_.east(), 0, 0, c_.gpsNoiseM});
       nav_.gpsFix(gn, ge, c_.gpsNoiseM);
       ++gpsFixes_;
+      if (surfacing_) {
+        surfacing_ = false;
+        nextSurface_ = t_ + c_.gpsSurfaceEveryS;
+        rec_.event({t_, "sim", "diving", "periodic GPS fix taken; diving again"});
+      }
     }
   }
 
@@ -472,6 +490,8 @@ class Flight {
   std::uint64_t k_ = 0;
   double t_ = 0;
   double nextPing_ = 0, nextLbl_, nextTrack_ = 0, lastGps_ = 0;
+  double nextSurface_ = c_.gpsSurfaceEveryS;  // the next periodic surfacing (gps_surface_every)
+  bool surfacing_ = false;
   const double gmA_, gmB_;
   double curN_ = 0, curE_ = 0;  // current perturbations
   double depthCommand_;

@@ -50,6 +50,7 @@ struct SimConfig {
   double gpsNoiseM = 3;
   double gpsSurfaceDepthM = 0.3;
   double gpsFixIntervalS = 30;
+  double gpsSurfaceEveryS = 0;  //!< periodic surfacing for a GPS fix (0: never)
   double trackIntervalS = 1;
 };
 
