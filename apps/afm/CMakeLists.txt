@@ -3,6 +3,7 @@ add_executable(afm
   commands/Command.cpp
   commands/ContourCommand.cpp
   commands/ContourCompareCommand.cpp
+  commands/CorrectNavCommand.cpp
   commands/ExportGeoTiffCommand.cpp
   commands/ExportVectorCommand.cpp
   commands/ImportCommand.cpp

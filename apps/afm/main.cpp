@@ -17,6 +17,7 @@
 #include "afm/core/Version.hpp"
 #include "commands/ContourCommand.hpp"
 #include "commands/ContourCompareCommand.hpp"
+#include "commands/CorrectNavCommand.hpp"
 #include "commands/ExportGeoTiffCommand.hpp"
 #include "commands/ExportVectorCommand.hpp"
 #include "commands/ImportCommand.hpp"
@@ -37,6 +38,7 @@ std::vector<std::unique_ptr<afm::cli::Command>> makeCommands() {
   commands.push_back(std::make_unique<afm::cli::MetricsCommand>());
   commands.push_back(std::make_unique<afm::cli::ContourCommand>());
   commands.push_back(std::make_unique<afm::cli::ContourCompareCommand>());
+  commands.push_back(std::make_unique<afm::cli::CorrectNavCommand>());
   commands.push_back(std::make_unique<afm::cli::ExportGeoTiffCommand>());
   commands.push_back(std::make_unique<afm::cli::ExportVectorCommand>());
   commands.push_back(std::make_unique<afm::cli::PlotCommand>());
@@ -53,6 +55,7 @@ const std::map<std::string, std::string>& examples() {
       {"metrics", "afm metrics runs/appendix_a --truth basin.afmtin --baseline runs/lawnmower"},
       {"contour", "afm contour basin.afmtin --levels 6,7 -o isobaths.gpkg"},
       {"contour-compare", "afm contour-compare mapped.gpkg --truth basin.afmtin --level 7 --json compare.json"},
+      {"correct-nav", "afm correct-nav runs/tf_combined -o runs/tf_combined_corrected --json correction.json"},
       {"export-geotiff", "afm export-geotiff runs/appendix_a --layer feature -o feature.tif"},
       {"export-vector", "afm export-vector runs/appendix_a -o appendix_a.gpkg"},
       {"plot", "afm plot runs/appendix_a --truth basin.afmtin -o appendix_a.png"},

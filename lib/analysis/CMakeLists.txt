@@ -8,6 +8,7 @@ afm_module(analysis
     src/NavCorrection.cpp
     src/RunEvaluation.cpp
     src/RunJudge.cpp
+    src/RunNavCorrection.cpp
     src/RunProducts.cpp
     src/TruthCells.cpp
     src/TruthCheck.cpp

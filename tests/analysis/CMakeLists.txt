@@ -8,6 +8,7 @@ afm_test(afm_analysis_tests
     TruthCheckTest.cpp
     MetricsTest.cpp
     NavCorrectionTest.cpp
+    RunNavCorrectionTest.cpp
     ZoneContourTest.cpp
     RunJudgeTest.cpp
   LIBS afm::analysis)

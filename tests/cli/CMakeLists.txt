@@ -35,3 +35,14 @@ add_test(NAME afm_cli_walkthrough
 # (fontconfig's cached patterns, which Cairo keeps until exit).
 set_tests_properties(afm_cli_walkthrough PROPERTIES TIMEOUT 600 ENVIRONMENT
   "AFM_NO_PROGRESS=1;LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan-suppressions.txt:print_suppressions=0")
+
+# afm correct-nav: the thesis' combined error case corrected, the corrected run read by the
+# product commands, and the refused inputs.
+afm_test(afm_cli_correct_nav_tests
+  SOURCES CliCorrectNavTest.cpp
+  LIBS nlohmann_json::nlohmann_json
+  LABELS cli
+  TIMEOUT 600)
+add_dependencies(afm_cli_correct_nav_tests afm)
+set_property(TEST afm_cli_correct_nav_tests APPEND PROPERTY ENVIRONMENT
+  "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan-suppressions.txt:print_suppressions=0")
