@@ -154,6 +154,14 @@ TEST_F(CliCorrectNav, TheCorrectedRunIsACompleteRunDirectory) {
     const auto c = runAfm(dir_, "product", cmd, dir_);
     EXPECT_EQ(c.code, 0) << cmd << "\n" << c.err;
   }
+  // The track before and after, drawn from the corrected run; an uncorrected run has no "before".
+  auto c = runAfm(dir_, "plot_corr", "plot short_corrected --kind correction --truth basin.afmtin -o corr.png", dir_);
+  EXPECT_EQ(c.code, 0) << c.err;
+  EXPECT_GT(fs::file_size(dir_ / "corr.png"), 1000U);
+  c = runAfm(dir_, "plot_uncorr", "plot short --kind correction -o uncorr.png", dir_);
+  EXPECT_EQ(c.code, 2) << c.err;
+  EXPECT_NE(c.err.find("was not written by afm correct-nav"), std::string::npos) << c.err;
+  EXPECT_FALSE(fs::exists(dir_ / "uncorr.png"));
   // Same inputs, same outputs.
   correct("short2", "short -o short_corrected2 --no-ties --params current");
   for (const char* f : {"track.csv", "pings.csv", "cells.csv", "summary.json"}) {

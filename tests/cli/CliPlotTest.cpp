@@ -173,7 +173,7 @@ TEST_F(CliPlot, BadInputsGiveOneLineAndNoFile) {
             "afm plot: error: --output 'fig.jpg' does not end in .png, .svg or .pdf; the format follows the extension");
   r = plotExpectingFailure("kind", "run --kind map -o fig.png", 2);
   EXPECT_EQ(r.errLines().at(0),
-            "afm plot: error: --kind 'map' is not a kind of plot; use track, maps, hits, nav-error or all");
+            "afm plot: error: --kind 'map' is not a kind of plot; use track, maps, hits, nav-error, correction or all");
   r = plotExpectingFailure("size", "run --width-px 10 -o fig.png", 2);
   EXPECT_EQ(r.errLines().at(0), "afm plot: error: --width-px is 10, but should be from 200 to 8000");
   r = plotExpectingFailure("notrack", "run_notrack -o fig.png", 3);

@@ -151,8 +151,12 @@ TEST(Plot, BadRequestsAreRefusedAndLeaveNoFile) {
   EXPECT_THROW((void)plotRun(run, dir / "x.png", o), IoError);  // no mapping in the summary
   o.kind = PlotKind::Hits;
   EXPECT_THROW((void)plotRun(run, dir / "x.png", o), IoError);  // no hits.csv
+  o.kind = PlotKind::Correction;
+  EXPECT_THROW((void)plotRun(run, dir / "x.png", o), UsageError);  // not written by afm correct-nav
+  EXPECT_EQ(parsePlotKind("correction"), PlotKind::Correction);
+  EXPECT_STREQ(plotKindName(PlotKind::Correction), "correction");
   EXPECT_EQ(test::messageOf([] { (void)parsePlotKind("map"); }),
-            "--kind 'map' is not a kind of plot; use track, maps, hits, nav-error or all");
+            "--kind 'map' is not a kind of plot; use track, maps, hits, nav-error, correction or all");
   EXPECT_EQ(dir.files(), before);
 }
 

@@ -44,7 +44,9 @@ void PlotCommand::setup(CLI::App& app) {
   app.add_option("--truth", truth_, "The TIN the run flew over (.afmtin), for the isobaths");
   app.add_flag("--allow-other-truth", allowOtherTruth_,
                "Only warn when --truth is not the TIN the run was simulated over (hash, CRS or origin differ)");
-  app.add_option("--kind", kind_, "track, maps, hits, nav-error or all (default all, four panels)");
+  app.add_option("--kind", kind_,
+                 "track, maps, hits, nav-error, correction (a run of afm correct-nav: the track before and after) or "
+                 "all (default all, four panels)");
   levelOption_ =
       app.add_option("--level", level_, "The isobath drawn in colour (m); default the run's detect threshold");
   app.add_option("--width-px", widthPx_, "Page width: pixels for PNG, points for SVG and PDF (default 1200)");

@@ -39,6 +39,7 @@ constexpr Rgb kFalse{0.84, 0.30, 0.0};
 constexpr Rgb kFeatureCurve{0.85, 0.15, 0.10};
 constexpr Rgb kFoundCurve{0.10, 0.55, 0.20};
 constexpr Rgb kNavError{0.45, 0.20, 0.60};
+constexpr Rgb kBeforeTrack{0.95, 0.62, 0.10};  // the navigated track before correction
 
 // Line widths (device units). The true track is a thin line over a wider, translucent band
 // of the navigated one, so both show where they agree and each where they part; the
@@ -421,6 +422,7 @@ struct Figure {
   std::size_t found = 0, missed = 0, falseCells = 0;
   std::optional<io::CsvTable> hits;
   double tEnd = 0;
+  std::optional<io::CsvTable> before;  //!< correction: the track of the run it was corrected from
 };
 
 void addIsobath(cairo_t* cr, const MapTransform& t, const Isobaths& iso, const std::vector<terrain::Isoline>& lines,
@@ -459,6 +461,11 @@ Extent trackExtent(const Figure& fig) {
     e.add(ea[i], n[i]);
     e.add(ne[i], nn[i]);
   }
+  if (fig.before) {
+    const auto& bn = fig.before->numbers("nav_north");
+    const auto& be = fig.before->numbers("nav_east");
+    for (std::size_t i = 0; i < fig.before->rows(); ++i) e.add(be[i], bn[i]);
+  }
   if (fig.grid) {
     e.add(fig.grid->westM, fig.grid->southM);
     e.add(fig.grid->eastM(), fig.grid->northM());
@@ -495,6 +502,19 @@ PanelSpec trackSpec(const Figure& fig) {
   s.extent = trackExtent(fig);
   s.legend = {{"true track", kTrueTrack, Mark::Line, kTrueTrackWidth},
               {"navigated track", kNavTrack, Mark::Band, kNavTrackWidth}};
+  for (auto& i : isobathLegend(fig.iso, true)) s.legend.push_back(i);
+  return s;
+}
+
+PanelSpec correctionSpec(const Figure& fig) {
+  PanelSpec s;
+  s.kind = PlotKind::Correction;
+  s.title = "navigated track before and after correction";
+  s.isMap = true;
+  s.extent = trackExtent(fig);
+  s.legend = {{"true track", kTrueTrack, Mark::Line, kTrueTrackWidth},
+              {"navigated, before correction", kBeforeTrack, Mark::Band, kNavTrackWidth},
+              {"navigated, corrected", kNavTrack, Mark::Band, kNavTrackWidth}};
   for (auto& i : isobathLegend(fig.iso, true)) s.legend.push_back(i);
   return s;
 }
@@ -585,6 +605,8 @@ std::vector<PanelSpec> panelSpecs(PlotKind kind, const Figure& fig) {
       return {hitsSpec(fig)};
     case PlotKind::NavError:
       return {navErrorSpec(fig)};
+    case PlotKind::Correction:
+      return {correctionSpec(fig)};
     case PlotKind::All:
       break;
   }
@@ -735,15 +757,18 @@ void drawTrack(cairo_t* cr, const Laid& laid, const Figure& fig) {
   const io::CsvTable& track = *fig.track;
   clipTo(cr, laid.layout.frame);
   addIsobath(cr, t, fig.iso, fig.iso.others, kOtherIsobaths, kOtherIsobathWidth);
-  const auto line = [&](const char* n, const char* ea, const Rgb& c, double width, double alpha) {
+  const auto line = [&](const char* n, const char* ea, const Rgb& c, double width, double alpha,
+                        const io::CsvTable* from = nullptr) {
+    const io::CsvTable& tab = from != nullptr ? *from : track;
     std::vector<double> xs, ys;
-    for (double v : track.numbers(ea)) xs.push_back(t.px(v));
-    for (double v : track.numbers(n)) ys.push_back(t.py(v));
+    for (double v : tab.numbers(ea)) xs.push_back(t.px(v));
+    for (double v : tab.numbers(n)) ys.push_back(t.py(v));
     setColour(cr, c, alpha);
     cairo_set_line_width(cr, width);
     polyline(cr, xs, ys);  // one stroke: where the path crosses itself the band is no darker
   };
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);  // the launch point is on the line, not at its edge
+  if (fig.before) line("nav_north", "nav_east", kBeforeTrack, kNavTrackWidth, kNavTrackAlpha, &*fig.before);
   line("nav_north", "nav_east", kNavTrack, kNavTrackWidth, kNavTrackAlpha);
   line("north", "east", kTrueTrack, kTrueTrackWidth, 1.0);
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
@@ -847,6 +872,7 @@ void drawPanel(cairo_t* cr, const Laid& laid, const PanelSpec& s, const Figure& 
   }
   switch (s.kind) {
     case PlotKind::Track:
+    case PlotKind::Correction:
       drawTrack(cr, laid, fig);
       break;
     case PlotKind::Maps:
@@ -890,6 +916,21 @@ Figure loadFigure(const io::RunDirectory& run, const PlotOptions& options) {
   if (kind != PlotKind::Maps && kind != PlotKind::Hits) {
     fig.track = run.track();
     fig.tEnd = endTime(*fig.track);
+  }
+  if (kind == PlotKind::Correction) {
+    const auto& m = run.summary.contains("metrics") ? run.summary["metrics"] : nlohmann::json();
+    if (!m.is_object() || !m.contains("navigation_correction") || !m["navigation_correction"].is_object() ||
+        !m["navigation_correction"].contains("from") || !m["navigation_correction"]["from"].is_string()) {
+      throw UsageError("the run directory " + run.dir.string() +
+                       " was not written by afm correct-nav (summary.json has no metrics.navigation_correction), so "
+                       "--kind correction cannot be drawn; use --kind track");
+    }
+    const std::string from = m["navigation_correction"]["from"].get<std::string>();
+    if (!std::filesystem::is_directory(from)) {
+      throw IoError("the run directory " + run.dir.string() + " was corrected from '" + from +
+                    "', which is not a directory here; run afm plot where that path leads to the run");
+    }
+    fig.before = io::openRunDirectory(from).track();
   }
   if (run.hasMaps() && kind != PlotKind::Hits && kind != PlotKind::NavError) fig.grid = io::runGrid(run);
   if (kind == PlotKind::Maps || (kind == PlotKind::All && fig.grid)) {
@@ -967,10 +1008,12 @@ std::optional<double> isobathLevel(const io::RunDirectory& run, const PlotOption
 }
 
 PlotKind parsePlotKind(std::string_view name) {
-  for (PlotKind k : {PlotKind::Track, PlotKind::Maps, PlotKind::Hits, PlotKind::NavError, PlotKind::All}) {
+  for (PlotKind k :
+       {PlotKind::Track, PlotKind::Maps, PlotKind::Hits, PlotKind::NavError, PlotKind::Correction, PlotKind::All}) {
     if (name == plotKindName(k)) return k;
   }
-  throw UsageError("--kind '" + std::string(name) + "' is not a kind of plot; use track, maps, hits, nav-error or all");
+  throw UsageError("--kind '" + std::string(name) +
+                   "' is not a kind of plot; use track, maps, hits, nav-error, correction or all");
 }
 
 const char* plotKindName(PlotKind kind) {
@@ -983,6 +1026,8 @@ const char* plotKindName(PlotKind kind) {
       return "hits";
     case PlotKind::NavError:
       return "nav-error";
+    case PlotKind::Correction:
+      return "correction";
     case PlotKind::All:
       return "all";
   }
@@ -1019,11 +1064,11 @@ PageLayout pageLayout(const io::RunDirectory& run, const PlotOptions& options) {
 }
 
 MapTransform trackTransform(const io::RunDirectory& run, const PlotOptions& options) {
-  if (options.kind != PlotKind::Track && options.kind != PlotKind::All) {
+  if (options.kind != PlotKind::Track && options.kind != PlotKind::Correction && options.kind != PlotKind::All) {
     throw UsageError(std::string("a '") + plotKindName(options.kind) + "' plot has no track panel");
   }
   for (const PanelLayout& p : pageLayout(run, options).panels) {
-    if (p.kind == PlotKind::Track && p.map) return *p.map;
+    if ((p.kind == PlotKind::Track || p.kind == PlotKind::Correction) && p.map) return *p.map;
   }
   throw Error("the track panel of " + run.dir.string() + " has no map");
 }

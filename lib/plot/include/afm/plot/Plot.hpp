@@ -21,9 +21,11 @@
 namespace afm::plot {
 
 //! What to draw. All = the four panels on one page, 2 × 2.
-enum class PlotKind { Track, Maps, Hits, NavError, All };
+//! Correction: a run written by `afm correct-nav`, its true track with the navigated track
+//! before correction (from the run it was corrected from) and after.
+enum class PlotKind { Track, Maps, Hits, NavError, Correction, All };
 
-//! "track", "maps", "hits", "nav-error", "all"; throws UsageError naming the value otherwise.
+//! "track", "maps", "hits", "nav-error", "correction", "all"; throws UsageError naming the value otherwise.
 PlotKind parsePlotKind(std::string_view name);
 const char* plotKindName(PlotKind kind);
 
