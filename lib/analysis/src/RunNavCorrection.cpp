@@ -3,8 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <set>
 #include <sstream>
 
 #include "afm/analysis/ContourRecon.hpp"
@@ -135,7 +133,7 @@ nlohmann::json residualsJson(const ResidualStats& r) {
           {"whitened_rms", roundDecimals(r.whitenedRms, 4)}};
 }
 
-double finiteOrNull(double v) {
+double finiteOrMinusOne(double v) {
   return std::isfinite(v) ? v : -1;
 }
 
@@ -307,8 +305,8 @@ nlohmann::json correctRunNavigation(const io::RunDirectory& run, const fs::path&
     report["undetermined"] = r.undetermined;
     report["rank"] = r.rank;
     report["parameters_asked"] = r.parametersAsked;
-    report["condition_number"] = finiteOrNull(r.conditionNumber);
-    report["condition_number_asked"] = finiteOrNull(r.conditionNumberAsked);
+    report["condition_number"] = finiteOrMinusOne(r.conditionNumber);
+    report["condition_number_asked"] = finiteOrMinusOne(r.conditionNumberAsked);
     report["residuals"] = {{"before", residualsJson(r.before)}, {"after", residualsJson(r.after)}};
     report["down_weighted"] = r.downWeighted;
     report["iterations"] = r.iterations;
@@ -350,8 +348,8 @@ nlohmann::json correctRunNavigation(const io::RunDirectory& run, const fs::path&
     const auto& st = track.text("state");
     const auto& cd = track.numbers("compass_deg");
     const auto& sl = track.numbers("speed_log_mps");
-    static const std::vector<double> none;
-    const auto& ds = track.has("depth_sensor_m") ? track.numbers("depth_sensor_m") : none;
+    static const std::vector<double> kNone;
+    const auto& ds = track.has("depth_sensor_m") ? track.numbers("depth_sensor_m") : kNone;
     NavErrorStats before, after;
     const auto& on = track.numbers("nav_north");
     const auto& oe = track.numbers("nav_east");
@@ -417,8 +415,8 @@ nlohmann::json correctRunNavigation(const io::RunDirectory& run, const fs::path&
   }
   {
     const io::CsvTable f = run.fixes();
-    static const std::vector<double> none;
-    const auto& sg = f.has("sigma_m") ? f.numbers("sigma_m") : none;
+    static const std::vector<double> kNone;
+    const auto& sg = f.has("sigma_m") ? f.numbers("sigma_m") : kNone;
     const auto num = [&](const char* c) -> const std::vector<double>& { return f.numbers(c); };
     for (std::size_t i = 0; i < f.rows(); ++i) {
       io::FixRecord r;
