@@ -32,3 +32,12 @@ add_test(NAME afm_cli_walkthrough
 # afm plot is among the commands: the same LeakSanitizer suppressions as afm_cli_plot_tests
 # (fontconfig's cached patterns, which Cairo keeps until exit).
 set_tests_properties(afm_cli_walkthrough PROPERTIES TIMEOUT 600 ENVIRONMENT "AFM_NO_PROGRESS=1;${AFM_LSAN_OPTIONS}")
+
+# afm correct-nav: the thesis' combined error case corrected, the corrected run read by the
+# product commands, and the refused inputs.
+afm_test(afm_cli_correct_nav_tests
+  SOURCES CliCorrectNavTest.cpp
+  LIBS nlohmann_json::nlohmann_json
+  LABELS cli
+  TIMEOUT 600)
+add_dependencies(afm_cli_correct_nav_tests afm)

@@ -50,6 +50,7 @@ struct SimConfig {
   double gpsNoiseM = 3;
   double gpsSurfaceDepthM = 0.3;
   double gpsFixIntervalS = 30;
+  double gpsSurfaceEveryS = 0;  //!< periodic surfacing for a GPS fix (0: never)
   double trackIntervalS = 1;
 };
 
@@ -64,6 +65,8 @@ struct TrackRow {
   double bottomDepthM;  //!< true bottom depth below the vehicle
   std::uint16_t state;  //!< index into RunResult::states
   bool grounded;
+  double speedLogMps;   //!< the speed log's reading the navigator used (with its bias and noise)
+  double depthSensorM;  //!< the depth sensor's reading (with its noise)
 };
 
 struct PingRow {
@@ -83,6 +86,7 @@ struct FixRow {
   double priorNorth, priorEast;  //!< the estimate before the fix
   double residualM;
   int beacons;
+  double sigmaM;  //!< 1σ per axis of the fix: gps_noise for GPS, the range σ c·σt/2 for LBL
 };
 
 struct RunEvent {
