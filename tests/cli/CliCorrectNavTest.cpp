@@ -114,6 +114,12 @@ TEST_F(CliCorrectNav, TheThesisCombinedErrorCaseIsEstimatedAndTheMapCorrected) {
   const double after = contourP95("corrected");
   EXPECT_LE(after, 10.0);
   EXPECT_GT(before, 3 * after);
+  // With the relocation ties between the passes over the contour as well.
+  const auto ties = correct("ties", "combined -o corrected_ties --params heading,scale,current");
+  EXPECT_GT(ties.at("ties").get<int>(), 100);
+  EXPECT_TRUE(ties.at("undetermined").empty()) << ties.dump(1);
+  EXPECT_NEAR(param(ties, "current east"), 0.011, 0.005);
+  EXPECT_LE(contourP95("corrected_ties"), 10.0);
   // The linear method, beside: it meets every fix, and also improves the map.
   const auto lin = correct("linear", "combined -o corrected_linear --method linear");
   EXPECT_EQ(lin.at("method"), "linear");

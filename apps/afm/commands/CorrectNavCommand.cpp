@@ -10,6 +10,9 @@ void CorrectNavCommand::setup(CLI::App& app) {
   addOutputOption(app, "-o,--output", output_, "The corrected run directory to write (a new directory)")->required();
   app.add_option("--fixes", fixes_, "A fixes CSV (t, north, east, sigma_m) instead of the run's fixes.csv");
   app.add_flag("--no-ties", noTies_, "Use the absolute fixes only, no relocation ties between contour passes");
+  app.add_option("--tie-sigma-m", tieSigmaM_, "1σ of a relocation tie along the contour's normal (m)")
+      ->check(positiveCheck())
+      ->capture_default_str();
   app.add_option("--params", params_, "What to estimate besides the initial offset: heading, scale, offset, current")
       ->delimiter(',')
       ->check(oneOfCheck({"heading", "scale", "offset", "current"}))
@@ -24,6 +27,7 @@ int CorrectNavCommand::run() {
   analysis::RunCorrectionOptions o;
   if (fixes_) o.fixesPath = *fixes_;
   o.ties = !noTies_;
+  o.tieSigmaM = tieSigmaM_;
   o.params = params_;
   o.method = analysis::parseCorrectionMethod(method_);
   const auto run = io::openRunDirectory(runDir_);

@@ -21,6 +21,7 @@ class CorrectNavCommand final : public Command {
   std::optional<std::string> fixes_;
   std::vector<std::string> params_ = {"heading", "scale", "offset", "current"};
   bool noTies_ = false;
+  double tieSigmaM_ = 5;
 };
 
 }  // namespace afm::cli

@@ -230,6 +230,9 @@ nlohmann::json correctRunNavigation(const io::RunDirectory& run, const fs::path&
     throw UsageError("the output '" + out.string() + "' is the run directory itself; give a new directory with -o");
   }
   io::checkRunOutput(out);
+  if (!(options.tieSigmaM > 0) || !std::isfinite(options.tieSigmaM)) {
+    throw UsageError("--tie-sigma-m is " + formatDouble(options.tieSigmaM) + ", but should be a number greater than 0");
+  }
   const NavCorrectionOptions est = estimatorOptions(options.params);
   const std::vector<AbsoluteFix> fixes = options.fixesPath ? readFixesCsv(*options.fixesPath) : runFixes(run);
   const std::string fixesFrom = options.fixesPath ? options.fixesPath->string() : (run.dir / "fixes.csv").string();
@@ -275,7 +278,9 @@ nlohmann::json correctRunNavigation(const io::RunDirectory& run, const fs::path&
       const auto cp = contourPasses(run, options.passGapS);
       passes = cp.size();
       if (cp.size() >= 2) {
-        ContourTieResult tr = estimateWithContourTies(log, fixes, cp, est);
+        TieMatchOptions match;
+        match.sigmaM = options.tieSigmaM;
+        ContourTieResult tr = estimateWithContourTies(log, fixes, cp, est, match);
         r = std::move(tr.estimate);
         ties = std::move(tr.ties);
         report["tie_iterations"] = tr.iterations;

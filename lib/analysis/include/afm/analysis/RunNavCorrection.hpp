@@ -35,6 +35,10 @@ struct RunCorrectionOptions {
   CorrectionMethod method = CorrectionMethod::Lsq;
   //! Edgels closer in time than this belong to one pass over the contour (ties).
   double passGapS = 60;
+  //! 1σ of a relocation tie along the contour's normal (m): an edgel's position carries the
+  //! altimeter's footprint (a 20° cone is 2–4 m across at 6–12 m range) and the depth
+  //! filter's lag along the track.
+  double tieSigmaM = 5;
 };
 
 //! The navigation log of a run: one dead-reckoning sample per row of track.csv, the compass and
