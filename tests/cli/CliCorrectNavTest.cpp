@@ -142,6 +142,13 @@ TEST_F(CliCorrectNav, LaunchAndRecoveryFixesAloneNameTheUndeterminedAndStillImpr
     }
   }
   EXPECT_LT(contourP95("two_fixes_corrected"), 0.5 * contourP95("two_fixes"));
+
+  // With the relocation ties (the default) the passes over the contour pin down what two fixes
+  // cannot, and the speed scale stays far from the −1 that would shrink the track to a point.
+  const auto t = correct("lr_ties", "two_fixes -o two_fixes_ties");
+  EXPECT_GT(t.at("theta").at("speed_scale").get<double>(), -0.2) << t.dump(1);
+  EXPECT_LT(contourP95("two_fixes_ties"), 10.0);
+  EXPECT_LT(t.at("navigation_error_m").at("after").at("rms").get<double>(), 10.0) << t.dump(1);
 }
 
 TEST_F(CliCorrectNav, TheCorrectedRunIsACompleteRunDirectory) {

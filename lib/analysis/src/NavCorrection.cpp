@@ -254,6 +254,10 @@ struct Estimator {
       if (!problem.HasParameterBlock(&theta[i])) continue;
       if (free[i]) {
         any = true;
+        if (i == kScale) {
+          problem.SetParameterLowerBound(&theta[i], 0, -opt.maxSpeedScale);
+          problem.SetParameterUpperBound(&theta[i], 0, opt.maxSpeedScale);
+        }
       } else {
         problem.SetParameterBlockConstant(&theta[i]);
       }
@@ -462,6 +466,7 @@ void validateOptions(const NavCorrectionOptions& o) {
   positive(o.typicalOffsetM, "the typical offset", " m");
   positive(o.typicalHeadingRad, "the typical heading bias", " rad");
   positive(o.typicalScale, "the typical speed scale", "");
+  positive(o.maxSpeedScale, "the largest speed scale", "");
   positive(o.typicalSpeedOffsetMps, "the typical speed offset", " m/s");
   positive(o.typicalCurrentMps, "the typical current", " m/s");
   if (!(o.minCurrentSegmentS >= 0) || !std::isfinite(o.minCurrentSegmentS)) {
@@ -713,6 +718,15 @@ NavCorrectionResult estimateNavBias(const NavigationLog& log, std::span<const Ab
     if (!est.free[i]) est.theta[i] = 0;
   }
   if (!res.undetermined.empty()) est.solveStages();
+  // A speed scale on its bound is what the data cannot tell (e.g. the launch and recovery
+  // fixes with relocation ties): name it, hold it at zero, solve again.
+  if (est.free[kScale] &&
+      std::abs(std::abs(est.theta[kScale]) - options.maxSpeedScale) < 1e-6 * options.maxSpeedScale) {
+    est.free[kScale] = false;
+    est.theta[kScale] = 0;
+    res.undetermined.push_back(names[kScale] + " (on its bound of ±" + formatDouble(options.maxSpeedScale) + ")");
+    est.solveStages();
+  }
 
   // 4. Covariance from the solver, over the estimated parameters.
   std::vector<std::size_t> freeIdx;

@@ -90,6 +90,10 @@ struct NavCorrectionOptions {
   double typicalOffsetM = 100.0;
   double typicalHeadingRad = 0.0174532925199432958;  // 1°
   double typicalScale = 0.01;                        // 1 %
+  //! The speed scale is sought within ±maxSpeedScale: a speed log off by more is broken, not
+  //! biased, and a free scale near −1 shrinks the track to a point where every relocation tie
+  //! holds. A scale that ends on this bound is named undetermined and held at zero.
+  double maxSpeedScale = 0.25;
   double typicalSpeedOffsetMps = 0.01;
   double typicalCurrentMps = 0.01;
 };
