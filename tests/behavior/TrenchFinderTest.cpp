@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <string>
+#include <vector>
 
 #include "afm/core/Units.hpp"
 
@@ -111,7 +113,9 @@ TEST(TrenchFinder, TracksAStraightContourThroughEveryCellItCrosses) {
   // A vehicle that turns at 7°/s (a 11 m turning circle at 1.4 m/s) crossing back and
   // forth: the crossings and the chords between them mark every row of column 20 and
   // nothing else (the chords stay within the buffer of the line, well inside the column).
-  Sortie run(contourParams(), 200, 350);
+  TrenchFinderParams params = contourParams();
+  params.zoneSweep = false;  // the spiral about the search start meets the line across
+  Sortie run(params, 200, 350);
   run.maxTurnRadPerStep = degToRad(1.4);
   run.fly(10000);  // 2000 s
   const auto& maps = run.tf.maps();
@@ -135,6 +139,7 @@ TEST(TrenchFinder, StopsTrackingAClosedContourOnceAroundAndSeeksElsewhere) {
   // A pit: depth 7 m on the circle of radius 80 m about (200, 500), deeper inside.
   TrenchFinderParams params = contourParams();
   params.searchStart = Point2{200, 560};
+  params.zoneSweep = false;  // the searches of the largest unmapped regions
   Sortie run(params, 200, 640);
   run.maxTurnRadPerStep = degToRad(1.4);
   run.depthAt = [](double n, double e) { return 7.0 - 0.05 * (std::hypot(n - 200, e - 500) - 80); };
@@ -192,12 +197,122 @@ TEST(TrenchFinder, RegionModeVisitsTheCellsOfTheDeepSideOneByOne) {
   EXPECT_TRUE(run.saw("-> waypoint"));
 }
 
-TEST(TrenchFinder, StartsByTransitToTheSearchStart) {
-  Sortie run(contourParams(), 50, 320);
+TEST(TrenchFinder, StartsByTransitToTheSearchStartWithoutTheZoneSweep) {
+  TrenchFinderParams params = contourParams();
+  params.zoneSweep = false;
+  Sortie run(params, 50, 320);
   run.fly(2);
   ASSERT_GE(run.events.size(), 2U);
   EXPECT_EQ(run.events[1].detail, "delay -> transit: to the search start (200.0, 450.0)");
   EXPECT_EQ(run.tf.state(), "transit");
+}
+
+TEST(TrenchFinder, StartsTheZoneSweepOnTheLaneNearestTheVehicle) {
+  // A 400 m square zone, 2000 s at 1.4 m/s, a quarter of it for the first lanes: 400²/700
+  // = 229 m, so two lanes 200 m apart, at east 400 and 600; from (50, 620) the nearer end
+  // of the nearer lane.
+  TrenchFinderParams params = contourParams();
+  params.missionTimeS = 2000;
+  params.cruiseSpeedMps = 1.4;
+  params.zoneSweep = true;
+  Sortie run(params, 50, 620);
+  run.fly(2);
+  ASSERT_GE(run.events.size(), 2U);
+  EXPECT_EQ(run.events[1].detail,
+            "delay -> transit: mission parameters read; zone sweep, lanes 200 m apart: to the unvisited lane from "
+            "(10.0, 600.0) to (390.0, 600.0)");
+}
+
+TEST(TrenchFinder, SweepLanesGoFromCoarseToFineHalfwayBetweenTheLanesFlown) {
+  EXPECT_DOUBLE_EQ(sweepFirstSpacing(Zone{0, 1000, 0, 2000}, 0.25, 4000, 1), 1000);  // capped at the zone's width
+  EXPECT_DOUBLE_EQ(sweepFirstSpacing(Zone{0, 1000, 0, 2000}, 0.5, 20000, 1), 200);   // 2 km² over 10 km
+  const auto l0 = sweepLaneOffsets(1000, 300, 0, 20), l1 = sweepLaneOffsets(1000, 300, 1, 20);
+  ASSERT_EQ(l0.size(), 3U);
+  EXPECT_NEAR(l0[0], 1000.0 / 6, 1e-9);
+  EXPECT_NEAR(l0[1], 500, 1e-9);
+  EXPECT_NEAR(l0[2], 5000.0 / 6, 1e-9);
+  ASSERT_EQ(l1.size(), 2U);
+  EXPECT_NEAR(l1[0], 1000.0 / 3, 1e-9);
+  EXPECT_NEAR(l1[1], 2000.0 / 3, 1e-9);
+  const auto l2 = sweepLaneOffsets(1000, 300, 2, 20);
+  ASSERT_EQ(l2.size(), 6U);
+  EXPECT_NEAR(l2.front(), 1000.0 / 12, 1e-9);
+  EXPECT_NEAR(l2.back(), 11000.0 / 12, 1e-9);
+  // Every set's lanes are new, and together the first three are evenly spaced.
+  std::vector<double> all;
+  for (int k = 0; k < 3; ++k) {
+    for (double x : sweepLaneOffsets(1000, 300, k, 20)) all.push_back(x);
+  }
+  std::sort(all.begin(), all.end());
+  ASSERT_EQ(all.size(), 11U);
+  for (std::size_t i = 1; i < all.size(); ++i) EXPECT_NEAR(all[i] - all[i - 1], 1000.0 / 12, 1e-9);
+  // 333 m / 2^4 = 21 m is the last set above 20 m.
+  EXPECT_FALSE(sweepLaneOffsets(1000, 300, 4, 20).empty());
+  EXPECT_TRUE(sweepLaneOffsets(1000, 300, 5, 20).empty());
+}
+
+//! A zone 1 km square and pits whose 7 m contour is a circle of radius 60 m (deeper inside).
+TrenchFinderParams wideZoneParams() {
+  TrenchFinderParams p = contourParams();
+  p.zone = Zone{0, 1000, 0, 1000};
+  p.searchStart = Point2{60, 60};
+  p.missionTimeS = 8000;
+  p.cruiseSpeedMps = 1.4;
+  p.zoneSweep = true;
+  return p;
+}
+
+double pitsDepth(const std::vector<Point2>& centres, double n, double e) {
+  double r = std::numeric_limits<double>::infinity();
+  for (const auto& c : centres) r = std::min(r, std::hypot(n - c.north, e - c.east));
+  return 7.0 - 0.05 * (r - 60);
+}
+
+int featureCellsNear(const mapping::GridMaps& maps, Point2 c, double radiusM) {
+  int n = 0;
+  for (int r = 0; r < maps.spec().rows; ++r) {
+    for (int k = 0; k < maps.spec().cols; ++k) {
+      const auto m = maps.spec().centre({r, k});
+      if (maps.isFeature({r, k}) && std::hypot(m.north - c.north, m.east - c.east) < radiusM) ++n;
+    }
+  }
+  return n;
+}
+
+TEST(TrenchFinder, TheZoneSweepFindsAFeatureFarFromTheStart) {
+  // The only pit lies 1 km from the start: the sweep's lanes (333 m apart, the last at east
+  // 833) cross it; the thesis' spiral about the start, laps 31 m apart, does not reach it.
+  const std::vector<Point2> pits{{800, 830}};
+  for (const bool sweep : {true, false}) {
+    TrenchFinderParams params = wideZoneParams();
+    params.zoneSweep = sweep;
+    Sortie run(params, 60, 60);
+    run.maxTurnRadPerStep = degToRad(1.4);
+    run.depthAt = [&](double n, double e) { return pitsDepth(pits, n, e); };
+    run.fly(30000);  // 6000 s
+    const int found = featureCellsNear(run.tf.maps(), pits[0], 70);
+    if (sweep) {
+      EXPECT_GE(found, 40) << "of the about 50 cells of its circle";
+      EXPECT_TRUE(run.saw("the contour ahead is mapped already"));
+    } else {
+      EXPECT_EQ(found, 0);
+    }
+  }
+}
+
+TEST(TrenchFinder, AfterTheSweepsFirstFeatureIsClosedASecondOneIsFound) {
+  // Two pits far apart; the sweep's first lane crosses the first. Once its contour is
+  // closed, the seeks of the largest unmapped regions find and close the second one.
+  const std::vector<Point2> pits{{170, 170}, {800, 830}};
+  Sortie run(wideZoneParams(), 170, 60);
+  run.maxTurnRadPerStep = degToRad(1.4);
+  run.depthAt = [&](double n, double e) { return pitsDepth(pits, n, e); };
+  run.fly(40000);  // 8000 s
+  EXPECT_GE(featureCellsNear(run.tf.maps(), pits[0], 70), 40);
+  EXPECT_GE(featureCellsNear(run.tf.maps(), pits[1], 70), 40);
+  int closed = 0;
+  for (const auto& e : run.events) closed += e.detail.find("the contour ahead is mapped already") == 0 ? 1 : 0;
+  EXPECT_GE(closed, 2);
 }
 
 }  // namespace

@@ -120,6 +120,10 @@ const std::map<std::string, BehaviorFactory, std::less<>>& behaviorRegistry() {
          tp.chordBufferM = b.number("track_buffer");
          tp.seekSpacingM = b.number("seek_spacing");
          tp.seekRadiusFraction = b.number("seek_radius");
+         tp.zoneSweep = b.number("search_sweep") != 0;
+         tp.sweepShare = b.number("sweep_share");
+         tp.missionTimeS = ctx.missionTimeS;
+         tp.cruiseSpeedMps = ctx.cruiseSpeedMps;
          return std::make_unique<behavior::TrenchFinder>(b.priority, std::move(tp),
                                                          RandomStream::derive(ctx.seed, "trench_finder"));
        }},

@@ -57,6 +57,36 @@ const char* toString(TfState s) {
   return "unknown";
 }
 
+std::vector<double> sweepLaneOffsets(double acrossM, double spacing0M, int level, double minSpacingM) {
+  std::vector<double> out;
+  if (!(acrossM > 0) || !(spacing0M > 0) || level < 0) return out;
+  const double n0 = std::max(1.0, std::round(acrossM / spacing0M));
+  const double s0 = acrossM / n0;
+  if (level == 0) {
+    for (int i = 0; i < static_cast<int>(n0); ++i) out.push_back((i + 0.5) * s0);
+    return out;
+  }
+  const double sk = s0 / std::pow(2.0, level);
+  if (sk < minSpacingM) return out;
+  // s0/2 + m·sk for odd m: the positions halfway between those of the earlier sets.
+  const auto mMin = static_cast<long long>(std::floor(-0.5 * s0 / sk)) - 1;
+  const auto mMax = static_cast<long long>(std::ceil((acrossM - 0.5 * s0) / sk)) + 1;
+  for (long long m = mMin; m <= mMax; ++m) {
+    if (m % 2 == 0) continue;
+    const double x = 0.5 * s0 + static_cast<double>(m) * sk;
+    if (x > sk / 4 && x < acrossM - sk / 4) out.push_back(x);
+  }
+  return out;
+}
+
+double sweepFirstSpacing(const Zone& zone, double share, double missionTimeS, double speedMps) {
+  const double height = zone.north - zone.south, width = zone.east - zone.west;
+  const double across = std::min(height, width);
+  const double path = share * missionTimeS * speedMps;
+  if (!(path > 0) || !(across > 0)) return std::max(across, 1.0);
+  return std::min(height * width / path, across);
+}
+
 Point2 defaultSearchStart(const Zone& z) {
   const double height = z.north - z.south, width = z.east - z.west;
   if (width >= height) return {z.south + height / 2, z.west + height / 2};  // east-west zone
@@ -69,7 +99,102 @@ TrenchFinder::TrenchFinder(int priority, TrenchFinderParams params, RandomStream
       rng_(rng),
       maps_(mapping::GridSpec::forZone(p_.zone.south, p_.zone.north, p_.zone.west, p_.zone.east, p_.cellM)),
       detector_(p_.detect),
-      candidates_(maps_, p_.adjacencyRadius) {}
+      candidates_(maps_, p_.adjacencyRadius),
+      sweepSpacing0_(sweepFirstSpacing(p_.zone, p_.sweepShare, p_.missionTimeS, p_.cruiseSpeedMps)) {}
+
+bool TrenchFinder::nextSweepLevel() {
+  const Zone& z = p_.zone;
+  const double height = z.north - z.south, width = z.east - z.west;
+  const bool northSouth = height >= width;  // lanes along the zone's long axis
+  const double across = northSouth ? width : height;
+  const std::vector<double> offsets = sweepLaneOffsets(across, sweepSpacing0_, sweepLevel_ + 1, 2 * p_.cellM);
+  if (offsets.empty()) return false;
+  ++sweepLevel_;
+  const double inset = std::min(std::max(p_.cellM, p_.lookaheadM), (northSouth ? height : width) / 4);
+  lanes_.clear();
+  for (const double x : offsets) {
+    Lane l;
+    if (northSouth) {
+      l.a = {z.south + inset, z.west + x};
+      l.b = {z.north - inset, z.west + x};
+    } else {
+      l.a = {z.south + x, z.west + inset};
+      l.b = {z.south + x, z.east - inset};
+    }
+    lanes_.push_back(l);
+  }
+  return true;
+}
+
+std::optional<std::array<Point2, 2>> TrenchFinder::unvisitedSpan(std::size_t lane, double n, double e) const {
+  const Lane& l = lanes_[lane];
+  const double len = std::hypot(l.b.north - l.a.north, l.b.east - l.a.east);
+  const double step = p_.cellM / 2;
+  const int count = std::max(1, static_cast<int>(std::ceil(len / step)));
+  int first = -1, last = -1, unvisited = 0;
+  for (int k = 0; k <= count; ++k) {
+    const double f = static_cast<double>(k) / count;
+    const auto c = maps_.spec().cellAt(l.a.north + f * (l.b.north - l.a.north), l.a.east + f * (l.b.east - l.a.east));
+    if (!c || maps_.visited(*c)) continue;
+    if (first < 0) first = k;
+    last = k;
+    ++unvisited;
+  }
+  // Less than a few cells' worth left unvisited: the lane is flown.
+  if (first < 0 || unvisited * step < 3 * p_.cellM) return std::nullopt;
+  const auto at = [&](int k) {
+    const double f = static_cast<double>(k) / count;
+    return Point2{l.a.north + f * (l.b.north - l.a.north), l.a.east + f * (l.b.east - l.a.east)};
+  };
+  Point2 s = at(first), t = at(last);
+  if (std::hypot(t.north - n, t.east - e) < std::hypot(s.north - n, s.east - e)) std::swap(s, t);
+  return std::array<Point2, 2>{s, t};
+}
+
+bool TrenchFinder::resumeSweep(const Perception& p, std::vector<Event>& events, const std::string& why) {
+  while (!sweepOver_) {
+    std::optional<std::size_t> best;
+    std::array<Point2, 2> bestSpan{};
+    double bestD = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < lanes_.size(); ++i) {
+      Lane& l = lanes_[i];
+      if (l.done) continue;
+      const auto span = l.tries >= 3 ? std::nullopt : unvisitedSpan(i, p.north, p.east);
+      if (!span) {
+        l.done = true;
+        continue;
+      }
+      const double d = std::hypot((*span)[0].north - p.north, (*span)[0].east - p.east);
+      if (d < bestD) {
+        bestD = d;
+        best = i;
+        bestSpan = *span;
+      }
+    }
+    if (best) {
+      ++lanes_[*best].tries;
+      lane_ = best;
+      laneSpan_ = bestSpan;
+      seeking_ = false;
+      pattern_.reset();
+      reactive_.reset();
+      target_.reset();
+      transitTarget_ = bestSpan[0];
+      const double height = p_.zone.north - p_.zone.south, width = p_.zone.east - p_.zone.west;
+      const double across = std::min(height, width);
+      const double spacing = across / std::max(1.0, std::round(across / sweepSpacing0_)) / std::pow(2.0, sweepLevel_);
+      enter(TfState::Transit, p.timeS,
+            why + "; zone sweep, lanes " + formatFixed(spacing, 0) + " m apart: to the unvisited lane from " +
+                at(bestSpan[0].north, bestSpan[0].east) + " to " + at(bestSpan[1].north, bestSpan[1].east),
+            events);
+      return true;
+    }
+    if (!nextSweepLevel()) sweepOver_ = true;
+  }
+  lane_.reset();
+  laneSpan_.reset();
+  return false;
+}
 
 void TrenchFinder::enter(TfState s, double t, const std::string& why, std::vector<Event>& events) {
   if (s != state_)
@@ -118,6 +243,8 @@ void TrenchFinder::startSearch(Point2 centre, double radiusM, double t, std::vec
                                const std::string& why) {
   pattern_.reset();
   reactive_.reset();
+  lane_.reset();
+  laneSpan_.reset();
   const std::string& m = p_.searchMode;
   // The first search uses the mission's interval; the searches of unmapped regions for new
   // features use the (coarser) seek spacing, as lane or lap spacing.
@@ -150,6 +277,9 @@ void TrenchFinder::startSearch(Point2 centre, double radiusM, double t, std::vec
 }
 
 void TrenchFinder::seekNewFeatures(const Perception& p, std::vector<Event>& events) {
+  // The zone sweep goes on until the first feature is found; then the largest unmapped
+  // regions are sought.
+  if (p_.zoneSweep && maps_.featureCellCount() == 0 && resumeSweep(p, events, "no candidate left")) return;
   const auto circle = mapping::largestUnmappedRegion(maps_, searched_);
   if (!circle || circle->radiusM < p_.cellM) {
     // Nothing large is left unvisited: wander the zone until a feature turns up.
@@ -359,9 +489,9 @@ Request TrenchFinder::trackStep(const Perception& p, std::vector<Event>& events,
   const double toward = orient_ * (deep ? -1.0 : 1.0);  // +1: turn right (clockwise)
   if (haveTangent_ && sinceEdgelM_ <= kTrackOverdueM) {
     r.headingRad = wrapTwoPi(std::atan2(tangent_.east, tangent_.north) + toward * p_.trackAngleRad);
-  } else {
-    r.headingRad = wrapTwoPi(p.headingRad + toward * degToRad(40.0));
+    return r;
   }
+  r.headingRad = wrapTwoPi(p.headingRad + toward * degToRad(40.0));
   return r;
 }
 
@@ -403,6 +533,7 @@ Request TrenchFinder::step(const Perception& p, std::vector<Event>& events) {
         enter(TfState::Survey, t, "coarse survey at " + formatFixed(*p_.surveyIntervalM, 0) + " m lanes", events);
         break;
       }
+      if (p_.zoneSweep && resumeSweep(p, events, "mission parameters read")) break;
       transitTarget_ = p_.searchStart.value_or(defaultSearchStart(p_.zone));
       searchRadius_ = p_.zone.farthestCornerFrom(transitTarget_);
       enter(TfState::Transit, t, "to the search start " + at(transitTarget_.north, transitTarget_.east), events);
@@ -428,6 +559,12 @@ Request TrenchFinder::step(const Perception& p, std::vector<Event>& events) {
           enter(TfState::Follow, t, "back at the start of the last run", events);
           startTrack(p, events, "back at the start of the last run", true);
           r = trackStep(p, events, newFeatureCell);
+          break;
+        }
+        if (lane_ && laneSpan_) {
+          pattern_ = std::make_unique<PathFollower>(Path({(*laneSpan_)[0], (*laneSpan_)[1]}), p_.lookaheadM);
+          enter(TfState::Search, t, "on the sweep lane", events);
+          r.headingRad = pattern_->heading(p.north, p.east);
           break;
         }
         startSearch(transitTarget_, seeking_ ? searchRadius_ * p_.seekRadiusFraction : searchRadius_, t, events,
@@ -472,6 +609,11 @@ Request TrenchFinder::step(const Perception& p, std::vector<Event>& events) {
         break;
       }
       if (!pattern_ || pattern_->done()) {
+        if (lane_) {
+          lanes_[*lane_].done = true;
+          lane_.reset();
+          laneSpan_.reset();
+        }
         events.push_back({t, name(), "pattern_done", "the search covered its area without a feature"});
         seekNewFeatures(p, events);
         break;

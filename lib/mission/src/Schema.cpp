@@ -223,7 +223,8 @@ constexpr std::array kWaypointMethods = {
 };
 constexpr std::array kTrenchFinderArgs = {
     AFM_ZONE(kReq),
-    K{"search_mode", "int", C, 333, 0, 0, true, "search pattern when no candidate cell is left", kSearchModes},
+    K{"search_mode", "int", C, 333, 0, 0, true,
+      "search pattern when no candidate cell is left (and the first search, with search_sweep 0)", kSearchModes},
     K{"search_center_north", "m", R, kReq, -kBig, kBig, true,
       "where the first search starts (default: the start point of figure 3-21)"},
     K{"search_center_east", "m", R, kReq, -kBig, kBig, true, "where the first search starts, east"},
@@ -257,6 +258,11 @@ constexpr std::array kTrenchFinderArgs = {
     K{"seek_spacing", "m", R, 50, 0.1, 1e5, true, "searches of unmapped regions for new features: lane or lap spacing"},
     K{"seek_radius", "0-1", R, 0.25, 0.01, 1, true,
       "searches of unmapped regions: the share of the region's radius searched before the next region"},
+    K{"search_sweep", "bool", B, 0, 0, 1, true,
+      "the first search sweeps the whole zone in lanes, coarse to fine, the nearest unvisited lane first, until a "
+      "feature is found; 0: the search_mode pattern about the search start"},
+    K{"sweep_share", "0-1", R, 0.25, 0.01, 1, true,
+      "zone sweep: the share of the mission's path (time x speed) its first, coarsest lanes take"},
     K{"contour_tracking", "bool", B, 1, 0, 1, true,
       "contour modes: follow a found contour by crossing it back and forth; 0 visits candidate cells one by one, as "
       "the thesis does"},

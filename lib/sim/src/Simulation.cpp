@@ -41,7 +41,10 @@ double lookaheadFor(const SimConfig& c) {
 
 std::vector<std::unique_ptr<behavior::Behavior>> makeBehaviors(const mission::Mission& m, const SimConfig& c,
                                                                std::uint64_t seed) {
-  return behavior::makeBehaviors(m, {{c.navNorth, c.navEast}, lookaheadFor(c), seed});
+  double speed = c.startSpeedCmd;
+  if (const auto* sp = m.behavior("setpoint"); sp && sp->has("speed") && !std::isnan(sp->number("speed")))
+    speed = sp->number("speed");
+  return behavior::makeBehaviors(m, {{c.navNorth, c.navEast}, lookaheadFor(c), seed, c.durationS, speed});
 }
 
 const char* fixStatusName(FixStatus s) {

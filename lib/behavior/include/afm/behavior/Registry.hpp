@@ -17,9 +17,11 @@ namespace afm::behavior {
 
 //! What a behavior is built with besides its own arguments.
 struct BuildContext {
-  Point2 start;            //!< where the vehicle is told it starts (the default centre of a pattern)
-  double lookaheadM = 5;   //!< the pattern follower's look-ahead
-  std::uint64_t seed = 0;  //!< the run's seed; a behavior derives its own stream from it
+  Point2 start;                 //!< where the vehicle is told it starts (the default centre of a pattern)
+  double lookaheadM = 5;        //!< the pattern follower's look-ahead
+  std::uint64_t seed = 0;       //!< the run's seed; a behavior derives its own stream from it
+  double missionTimeS = 14400;  //!< the mission's time (mission_timer)
+  double cruiseSpeedMps = 1;    //!< the speed the mission commands (setpoint), else the launch speed
 };
 
 using BehaviorFactory = std::function<std::unique_ptr<Behavior>(const mission::Behavior&, const BuildContext&)>;

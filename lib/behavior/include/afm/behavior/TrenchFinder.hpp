@@ -1,8 +1,9 @@
 #pragma once
 //! trench_finder, the adaptive feature mapper of thesis §3.7–3.8: a feature map and a
 //! visitation map over the search zone, candidate cells next to known feature cells,
-//! ranked and visited in turn; search patterns when no candidate is left, first at the
-//! search start and then at the centre of the largest unmapped region. It asks for
+//! ranked and visited in turn; a coarse-to-fine sweep of the whole zone until a feature
+//! is found, then search patterns at the centre of the largest unmapped region whenever
+//! no candidate is left. It asks for
 //! heading only (depth and speed are left to other behaviors, as in appendix A). It sees
 //! only the navigated position and the filtered bottom depth.
 
@@ -53,7 +54,28 @@ struct TrenchFinderParams {
   //! tried (coarse to fine: a large region is crossed and sampled before it is combed).
   double seekSpacingM = 50;
   double seekRadiusFraction = 0.25;
+  //! The zone sweep (coarse to fine), the first search: lanes across the whole zone, the
+  //! unvisited part of the lane nearest the vehicle first, until a feature is found. The
+  //! first (coarsest) set of lanes is spaced so that it takes `sweepShare` of the
+  //! mission's path (mission time × cruise speed); each further set lies halfway between
+  //! the lanes flown, until lanes would be closer than two cells. False gives the
+  //! search_mode pattern at the search start.
+  bool zoneSweep = false;
+  double sweepShare = 0.25;
+  double missionTimeS = 14400;  //!< the mission's time (mission_timer), for the sweep's spacing
+  double cruiseSpeedMps = 1;    //!< the commanded speed (setpoint), for the sweep's spacing
 };
+
+//! The lane positions of the zone sweep's set `level` (0 the coarsest), as offsets across
+//! the lanes from the zone's west (north-south lanes) or south (east-west lanes) edge:
+//! set 0 spaced s0 = across / round(across / spacing0M) from s0/2, set k > 0 the positions
+//! s0/2 + m·s0/2^k not in an earlier set and more than a quarter of their spacing from the
+//! zone's edges. Empty once the spacing would drop below `minSpacingM`.
+std::vector<double> sweepLaneOffsets(double acrossM, double spacing0M, int level, double minSpacingM);
+
+//! The first spacing of the zone sweep: the zone's area over the share of the mission's
+//! path (time × speed) its first lanes may take, at most the zone's width across the lanes.
+double sweepFirstSpacing(const Zone& zone, double share, double missionTimeS, double speedMps);
 
 //! The internal states of figure 3-20.
 enum class TfState { Initialize, Delay, Transit, Survey, Search, Follow, Waypoint, Boundary };
@@ -87,6 +109,13 @@ class TrenchFinder final : public Behavior, public MapKeeper {
   void enter(TfState s, double t, const std::string& why, std::vector<Event>& events);
   void startSearch(Point2 centre, double radiusM, double t, std::vector<Event>& events, const std::string& why);
   void seekNewFeatures(const Perception& p, std::vector<Event>& events);
+  //! The zone sweep: to the nearest unvisited part of a lane of the current set (a finer
+  //! set when it is flown); false when no lane is left.
+  bool resumeSweep(const Perception& p, std::vector<Event>& events, const std::string& why);
+  bool nextSweepLevel();
+  //! The stretch of the lane not yet visited, from the end nearer (n, e); nullopt when
+  //! little of it is left.
+  [[nodiscard]] std::optional<std::array<Point2, 2>> unvisitedSpan(std::size_t lane, double n, double e) const;
   bool chooseWaypoint(const Perception& p, std::vector<Event>& events);
   [[nodiscard]] bool tracks() const;
   void startTrack(const Perception& p, std::vector<Event>& events, const std::string& why, bool reversed = false);
@@ -135,6 +164,18 @@ class TrenchFinder final : public Behavior, public MapKeeper {
   bool runReversed_ = false;                  // the current run went back to follow a contour the other way
   std::optional<mapping::Cell> reverseCell_;  // the first cell of the run reverseTo_ returns to
   std::optional<Point2> reverseTo_;           // after the zone edge: the run's start, to follow the other way
+  // The zone sweep.
+  struct Lane {
+    Point2 a, b;  // its ends, inside the zone
+    int tries = 0;
+    bool done = false;
+  };
+  std::vector<Lane> lanes_;                        // the lanes of the current set
+  int sweepLevel_ = -1;                            // the current set, -1 before the first
+  bool sweepOver_ = false;                         // every set flown
+  double sweepSpacing0_ = 0;                       // the first set's spacing
+  std::optional<std::size_t> lane_;                // the lane being flown or transited to
+  std::optional<std::array<Point2, 2>> laneSpan_;  // its stretch to fly
 };
 
 }  // namespace afm::behavior
