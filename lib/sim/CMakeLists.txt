@@ -3,6 +3,7 @@ afm_module(sim
   SOURCES
     src/Altimeter.cpp
     src/Lbl.cpp
+    src/MissionChecks.cpp
     src/Navigator.cpp
     src/Simulation.cpp
     src/Vehicle.cpp

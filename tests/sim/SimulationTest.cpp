@@ -216,6 +216,25 @@ TEST(ZoneCoverage, MeasuresTheShareOfAZoneOverTheTerrain) {
   EXPECT_LT(zones[0].shareOverTerrain, kZoneMinShareOverTerrain);
 }
 
+TEST(MissionChecks, WarnsOfCellsSmallerThanTwiceTheTurningRadius) {
+  const std::string tf =
+      "behavior: trench_finder 3\nb_arg: north_lim(m) 1000\nb_arg: south_lim(m) -1000\nb_arg: east_lim(m) 1000\n"
+      "b_arg: west_lim(m) -1000\nb_arg: detect_thresh(m) 7\n";
+  // The default vehicle turns on 8 m: cells of 10 m (the default) are too small, 16 m are not.
+  auto w = cellSizeWarnings(mission::parseMission(kLeg + tf, "test.msn"));
+  ASSERT_EQ(w.size(), 1U);
+  EXPECT_EQ(w[0],
+            "test.msn:12: the cell_size of trench_finder (10 m) is less than twice the vehicle's turning radius "
+            "(vehicle_turn_radius 8 m), so the vehicle cannot turn onto a cell next to the one it is in; give "
+            "cell_size 16 m or more");
+  EXPECT_TRUE(cellSizeWarnings(mission::parseMission(kLeg + tf + "b_arg: cell_size(m) 16\n", "test.msn")).empty());
+  // A vehicle turning on 4 m: 10 m cells are large enough.
+  EXPECT_TRUE(
+      cellSizeWarnings(mission::parseMission("sensor: vehicle_turn_radius(m) 4\n" + kLeg + tf, "test.msn")).empty());
+  // No trench_finder, no cells: nothing to warn of.
+  EXPECT_TRUE(cellSizeWarnings(mission::parseMission(kLeg, "test.msn")).empty());
+}
+
 }  // namespace
 }  // namespace afm::sim
 

@@ -190,6 +190,13 @@ double zoneShareOverTerrain(const behavior::Zone& zone, const terrain::Terrain& 
 //! Every zone the mission's behaviors name, in script order, with its share over the terrain.
 std::vector<ZoneCoverage> missionZoneCoverage(const mission::Mission& mission, const terrain::Terrain& terrain);
 
+//! One warning for every trench_finder of the mission whose cell_size is less than twice
+//! the vehicle's turning radius (vehicle_turn_radius), the thesis' rule for the cell size:
+//! a smaller cell cannot be turned onto from the one beside it. Each names the script
+//! line and the size that would do. Not yet called by `afm simulate`: the defaults (10 m
+//! cells, an 8 m turning radius) break the rule, so every example mission would warn.
+std::vector<std::string> cellSizeWarnings(const mission::Mission& mission);
+
 //! Below this share over the terrain, `afm simulate` warns before flying a zone.
 inline constexpr double kZoneMinShareOverTerrain = 0.5;
 
