@@ -12,6 +12,12 @@ endif()
 if(AFM_SANITIZERS)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # GCC's flow analysis gives false -Wmaybe-uninitialized under the sanitizers' instrumentation
+  # (in libstdc++'s own std::function and std::regex at -O1); the Release build keeps the
+  # warning as an error.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(afm_warnings INTERFACE -Wno-maybe-uninitialized)
+  endif()
 endif()
 if(AFM_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

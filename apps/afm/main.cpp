@@ -4,13 +4,13 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cctype>
 #include <clocale>
 #include <cstdlib>
 #include <exception>
 #include <iostream>
 #include <map>
 #include <memory>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <typeinfo>
@@ -126,18 +126,26 @@ std::string optionMessage(const CLI::ParseError& e) {
   std::string what = e.what();
   const auto colon = what.find(": is '");
   if (colon != std::string::npos) what.erase(colon, 1);
-  static const std::regex missing(R"(^(\S+): \d+ required (\w+) missing$)");
-  std::smatch m;
-  if (std::regex_match(what, m, missing)) {
-    const std::string type = m[2];
-    const std::string kind = type == "FLOAT"                     ? " (a number)"
-                             : (type == "INT" || type == "UINT") ? " (a whole number)"
-                                                                 : "";
-    return m[1].str() + " needs a value" + kind;
+  // Parsed by hand, not with std::regex: GCC 12 warns of std::regex's own internals
+  // (-Wmaybe-uninitialized) in the sanitizer build.
+  if (const auto sep = what.find(": "); sep != std::string::npos && what.ends_with(" missing")) {
+    std::istringstream rest(what.substr(sep + 2));
+    std::string count, required, type, missing;
+    if (rest >> count >> required >> type >> missing && required == "required" && missing == "missing" &&
+        std::all_of(count.begin(), count.end(), [](unsigned char c) { return std::isdigit(c) != 0; })) {
+      const std::string kind = type == "FLOAT"                     ? " (a number)"
+                               : (type == "INT" || type == "UINT") ? " (a whole number)"
+                                                                   : "";
+      return what.substr(0, sep) + " needs a value" + kind;
+    }
   }
-  static const std::regex extras(R"(^The following arguments? (?:was|were) not expected: (.*)$)");
-  if (std::regex_match(what, m, extras)) {
-    std::istringstream words(m[1].str());
+  std::string listed;
+  for (const char* prefix :
+       {"The following argument was not expected: ", "The following arguments were not expected: "}) {
+    if (what.starts_with(prefix)) listed = what.substr(std::string(prefix).size());
+  }
+  if (!listed.empty()) {
+    std::istringstream words(listed);
     std::vector<std::string> options, others;
     for (std::string w; words >> w;) (w.front() == '-' ? options : others).push_back("'" + w + "'");
     // CLI11 lists them last first.
