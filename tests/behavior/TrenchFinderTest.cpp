@@ -6,6 +6,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,9 @@ struct Sortie {
   std::vector<Event> events;
   double maxTurnRadPerStep = 10;
   std::function<double(double, double)> depthAt = [](double, double e) { return 7.0 + (e - 505.0) * 0.05; };
+  //! Whether the sonar has a return here; without one the filtered depth holds its last value.
+  std::function<bool(double, double)> returns = [](double, double) { return true; };
+  std::optional<double> filtered;
   double t = 0;
   Sortie(TrenchFinderParams p, double n, double e) : tf(2, std::move(p), RandomStream(3)), north(n), east(e) {}
   void fly(int steps) {
@@ -46,9 +50,12 @@ struct Sortie {
       pr.east = east;
       pr.headingRad = heading;
       pr.newPing = true;
-      const double depth = depthAt(north, east);
-      pr.bottomDepthM = depth;
-      pr.rawBottomDepthM = depth;
+      if (returns(north, east)) {
+        const double depth = depthAt(north, east);
+        pr.rawBottomDepthM = depth;
+        filtered = depth;
+      }
+      pr.bottomDepthM = filtered;
       const Request r = tf.step(pr, events);
       if (r.headingRad) {
         const double turn = std::remainder(*r.headingRad - heading, 2 * kPi);
@@ -133,6 +140,32 @@ TEST(TrenchFinder, TracksAStraightContourThroughEveryCellItCrosses) {
   // The line leaves the zone at both ends: the run reaches one edge, goes back to where it
   // began and follows the line the other way.
   EXPECT_TRUE(run.saw("to follow the contour the other way"));
+}
+
+TEST(TrenchFinder, TracksAContourInsideTheBlindBandOfASteepWall) {
+  // A wall from 4 m to 10 m across east 495-515 (the 7 m contour at east 505, column 20)
+  // too steep to echo: no return anywhere on it. Each crossing of the band is placed
+  // between the returns on either side of it, so the contour is tracked through the band,
+  // and its cells, not those where the sonar reads again, are mapped.
+  TrenchFinderParams params = contourParams();
+  params.zoneSweep = false;
+  Sortie run(params, 200, 350);
+  run.maxTurnRadPerStep = degToRad(1.4);
+  run.depthAt = [](double, double e) { return std::clamp(7.0 + (e - 505.0) * 0.3, 4.0, 10.0); };
+  run.returns = [](double, double e) { return std::abs(e - 505.0) > 10.0; };
+  run.fly(10000);  // 2000 s
+  const auto& maps = run.tf.maps();
+  int rowsFound = 0;
+  for (int r = 0; r < maps.spec().rows; ++r) {
+    for (int c = 0; c < maps.spec().cols; ++c) {
+      if (maps.isFeature({r, c})) {
+        EXPECT_EQ(c, 20) << "feature cell at row " << r << ", column " << c;
+      }
+    }
+    rowsFound += maps.isFeature({r, 20}) ? 1 : 0;
+  }
+  EXPECT_GE(rowsFound, 36);
+  EXPECT_TRUE(run.saw("tracking the contour from"));
 }
 
 TEST(TrenchFinder, StopsTrackingAClosedContourOnceAroundAndSeeksElsewhere) {
@@ -313,6 +346,16 @@ TEST(TrenchFinder, AfterTheSweepsFirstFeatureIsClosedASecondOneIsFound) {
   int closed = 0;
   for (const auto& e : run.events) closed += e.detail.find("the contour ahead is mapped already") == 0 ? 1 : 0;
   EXPECT_GE(closed, 2);
+  // Once the sweep has ended, a region reached is searched with its own pattern: the lane
+  // the sweep was on when it found the first pit is not flown again.
+  bool seeking = false;
+  for (const auto& e : run.events) {
+    seeking = seeking || e.detail.find("to the largest unmapped region") != std::string::npos;
+    if (seeking) {
+      EXPECT_EQ(e.detail.find("on the sweep lane"), std::string::npos) << e.timeS << ": " << e.detail;
+    }
+  }
+  EXPECT_TRUE(seeking);
 }
 
 }  // namespace

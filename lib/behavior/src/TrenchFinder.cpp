@@ -18,6 +18,7 @@ namespace {
 constexpr double kTangentBaseM = 5;
 constexpr double kTrackOverdueM = 30;
 constexpr double kTrackLostM = 60;
+constexpr double kMaxGapM = kTrackLostM;
 
 std::string at(double n, double e) {
   return "(" + formatFixed(n, 1) + ", " + formatFixed(e, 1) + ")";
@@ -209,22 +210,53 @@ void TrenchFinder::updateMaps(const Perception& p, bool& newFeatureCell, bool& f
     candidates_.onVisit(*cell);
   }
   if (!p.rawBottomDepthM || !p.bottomDepthM) {  // no return this ping: nothing to detect
-    prevFiltered_.reset();
+    // A short gap (a steep wall's specular band, a few dropouts) is bridged: the crossing
+    // lies between the last return before it and the first after it. A longer one ends
+    // the chain.
+    if (prevFiltered_ && std::hypot(p.north - prevN_, p.east - prevE_) > kMaxGapM) prevFiltered_.reset();
+    // The detector would put a crossing in the gap at the first return after it; the
+    // bridge below places it between the returns on either side instead.
+    if (!inGap_) detector_.reset();
+    inGap_ = true;
     return;
   }
   if (cell) maps_.addDepth(*cell, *p.bottomDepthM);
-  {
-    const double thr = p_.detect.threshM, d = *p.bottomDepthM;
-    if (prevFiltered_ && (*prevFiltered_ - thr) * (d - thr) < 0) {
-      const double f = (thr - *prevFiltered_) / (d - *prevFiltered_);
-      newEdgel_ =
-          Edgel{prevN_ + f * (p.north - prevN_), prevE_ + f * (p.east - prevE_), p.timeS, d > thr, p.headingRad};
+  const double thr = p_.detect.threshM, d = *p.bottomDepthM;
+  if (inGap_ && prevFiltered_ && (*prevFiltered_ - thr) * (*p.rawBottomDepthM - thr) < 0) {
+    // The first return after a gap lies on the other side of the contour: it was crossed in
+    // the gap. The filtered depth lags behind this return, so the crossing is placed between
+    // the last depth before the gap and this return, and the filter is left to settle on
+    // this side before crossings are sought again.
+    const double raw = *p.rawBottomDepthM, f = (thr - *prevFiltered_) / (raw - *prevFiltered_);
+    const Edgel e{prevN_ + f * (p.north - prevN_), prevE_ + f * (p.east - prevE_), p.timeS, raw > thr, p.headingRad};
+    newEdgel_ = e;
+    trend_ = raw - *prevFiltered_;
+    settleDeep_ = raw > thr;
+    prevFiltered_.reset();
+    featureSample = true;
+    const auto ec = maps_.spec().cellAt(e.north, e.east);
+    if (ec && p_.zone.contains(e.north, e.east) && !maps_.isFeature(*ec)) {
+      maps_.addFeature(*ec, thr, p.timeS);
+      if (!(state_ == TfState::Follow && tracks())) candidates_.onFeature(*ec);
+      hits_.push_back({p.timeS, static_cast<double>(maps_.featureCellCount())});
+      newFeatureCell = true;
     }
-    if (prevFiltered_) trend_ = d - *prevFiltered_;
-    prevFiltered_ = d;
-    prevN_ = p.north;
-    prevE_ = p.east;
+    inGap_ = false;
+    return;
   }
+  inGap_ = false;
+  if (settleDeep_) {
+    if ((d > thr) != *settleDeep_) return;  // the filter still holds depths from before the gap
+    settleDeep_.reset();
+  }
+  if (prevFiltered_ && (*prevFiltered_ - thr) * (d - thr) < 0) {
+    const double f = (thr - *prevFiltered_) / (d - *prevFiltered_);
+    newEdgel_ = Edgel{prevN_ + f * (p.north - prevN_), prevE_ + f * (p.east - prevE_), p.timeS, d > thr, p.headingRad};
+  }
+  if (prevFiltered_) trend_ = d - *prevFiltered_;
+  prevFiltered_ = d;
+  prevN_ = p.north;
+  prevE_ = p.east;
   featureSample = detector_.update(p.north, p.east, *p.bottomDepthM);
   if (featureSample && cell && p_.zone.contains(p.north, p.east)) {
     const bool known = maps_.isFeature(*cell);
@@ -289,6 +321,8 @@ void TrenchFinder::seekNewFeatures(const Perception& p, std::vector<Event>& even
     return;
   }
   searched_.push_back(circle->cell);
+  lane_.reset();  // no sweep lane is flown on arrival: the region's own search is
+  laneSpan_.reset();
   seeking_ = true;
   transitTarget_ = {circle->north, circle->east};
   searchRadius_ = circle->radiusM;
@@ -389,6 +423,7 @@ void TrenchFinder::startTrack(const Perception& p, std::vector<Event>& events, c
       tangent_ = t;
     }
   }
+  haveTangent_ = true;  // assumed across the track until the next crossing measures it
   events.push_back(trackEvent(p.timeS, why, {e0.north, e0.east}));
 }
 
@@ -491,7 +526,9 @@ Request TrenchFinder::trackStep(const Perception& p, std::vector<Event>& events,
     r.headingRad = wrapTwoPi(std::atan2(tangent_.east, tangent_.north) + toward * p_.trackAngleRad);
     return r;
   }
-  r.headingRad = wrapTwoPi(p.headingRad + toward * degToRad(40.0));
+  // Inside a gap in the returns (a wall too steep to echo) the side is not known: hold the
+  // heading, which carries the vehicle across the gap, instead of circling back out of it.
+  r.headingRad = inGap_ ? p.headingRad : wrapTwoPi(p.headingRad + toward * degToRad(40.0));
   return r;
 }
 

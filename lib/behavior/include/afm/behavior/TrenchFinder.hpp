@@ -149,6 +149,8 @@ class TrenchFinder final : public Behavior, public MapKeeper {
   std::optional<double> prevFiltered_;  // the previous ping's filtered depth and position
   double prevN_ = 0, prevE_ = 0;
   double trend_ = 0;               // change of the filtered depth over the last ping
+  bool inGap_ = false;             // the latest pings had no return, since the last one that had
+  std::optional<bool> settleDeep_;  // after a crossing in a gap: the side the filter is to settle on
   std::optional<Edgel> newEdgel_;  // an edgel found at this step
   std::vector<Edgel> run_;         // edgels of the current tracking run
   int orient_ = 1;                 // +1: the deep side is to the right of the tangent
