@@ -78,6 +78,30 @@ double lineLength(const std::vector<Polyline>& lines) {
 
 }  // namespace
 
+std::vector<Polyline> truthIsobathInZone(const terrain::Tin& truth, double levelM, const Rect& zone) {
+  std::vector<Polyline> lines;
+  for (const auto& iso : terrain::isolines(truth, {levelM})) {
+    Polyline p;
+    for (const auto& q : iso.points) p.push_back({q.east, q.north});
+    lines.push_back(std::move(p));
+  }
+  return clipToRect(lines, zone);
+}
+
+ZoneComparison compareInZone(const std::vector<PingSample>& pings, const std::vector<Polyline>& truthLines,
+                             const Rect& zone, double levelM, double maxGapM, const ZoneContourOptions& o) {
+  CompareOptions co;
+  co.levelM = levelM;
+  co.toleranceM = s44HorizontalUncertaintyM(o.order, levelM);
+  co.densifyM = o.densifyM;
+  co.allowEmptyRecon = true;
+  auto recon = clipToRect(pingContour(pings, levelM, o.from, maxGapM), zone);
+  ZoneComparison z;
+  z.result = compareContours(recon, truthLines, co);
+  z.reconLengthM = lineLength(recon);
+  return z;
+}
+
 nlohmann::json zoneContourMetrics(const io::RunDirectory& run, const terrain::Tin& truth, double levelM,
                                   const ZoneContourOptions& o) {
   const auto zone = runZone(run);
@@ -86,13 +110,7 @@ nlohmann::json zoneContourMetrics(const io::RunDirectory& run, const terrain::Ti
                      " has no zone (no behavior with north_lim, south_lim, east_lim and west_lim, no map grid)");
   }
   const Rect rect{zone->west, zone->south, zone->east, zone->north};
-  std::vector<Polyline> truthLines;
-  for (const auto& iso : terrain::isolines(truth, {levelM})) {
-    Polyline p;
-    for (const auto& q : iso.points) p.push_back({q.east, q.north});
-    truthLines.push_back(std::move(p));
-  }
-  truthLines = clipToRect(truthLines, rect);
+  const std::vector<Polyline> truthLines = truthIsobathInZone(truth, levelM, rect);
   if (truthLines.empty()) {
     throw GeometryError("the true isobath at " + formatDouble(levelM) + " m does not enter the zone of " +
                         run.dir.string() + " (N " + formatDouble(zone->north) + ", S " + formatDouble(zone->south) +
@@ -101,19 +119,14 @@ nlohmann::json zoneContourMetrics(const io::RunDirectory& run, const terrain::Ti
   }
   const double maxGapM = run.hasMaps() ? 3 * io::runGrid(run).cellM : 30.0;
   const auto pings = validPings(run);
-  CompareOptions co;
-  co.levelM = levelM;
-  co.toleranceM = s44HorizontalUncertaintyM(o.order, levelM);
-  co.densifyM = o.densifyM;
-  co.allowEmptyRecon = true;
+  const double toleranceM = s44HorizontalUncertaintyM(o.order, levelM);
 
   auto judge = [&](double tEnd) {
     const auto end =
         std::upper_bound(pings.begin(), pings.end(), tEnd, [](double t, const PingSample& p) { return t < p.t; });
     const std::vector<PingSample> prefix(pings.begin(), end);
-    auto recon = clipToRect(pingContour(prefix, levelM, o.from, maxGapM), rect);
-    auto r = compareContours(recon, truthLines, co);
-    return std::pair{r, lineLength(recon)};
+    auto z = compareInZone(prefix, truthLines, rect, levelM, maxGapM, o);
+    return std::pair{z.result, z.reconLengthM};
   };
 
   // The true path length at time t, from track.csv.
@@ -135,7 +148,7 @@ nlohmann::json zoneContourMetrics(const io::RunDirectory& run, const terrain::Ti
   nlohmann::json j;
   j["method"] = contourFromName(o.from);
   j["level_m"] = levelM;
-  j["tolerance_m"] = m3(co.toleranceM);
+  j["tolerance_m"] = m3(toleranceM);
   j["tolerance_source"] =
       "IHO S-44 (6th edition) order " + s44OrderName(o.order) + " THU at " + formatDouble(levelM) + " m";
   j["zone"] = {{"north_m", zone->north},

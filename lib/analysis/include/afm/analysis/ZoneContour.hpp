@@ -41,6 +41,21 @@ struct ZoneContourOptions {
   double target = 0.9;           //!< the completeness whose path is reported
 };
 
+//! The truth TIN's isobath at `levelM` in the local frame (x = east, y = north), clipped to `zone`.
+std::vector<Polyline> truthIsobathInZone(const terrain::Tin& truth, double levelM, const Rect& zone);
+
+//! The isobath of `pings` (valid pings, time order, as pingContour takes them) clipped to
+//! `zone` and compared with `truthLines` (truthIsobathInZone) at the S-44 tolerance of
+//! `options.order`: the comparison (truthToRecon.withinShare is the completeness) and the
+//! clipped reconstruction's length. What zoneContourMetrics reports at the end of a run, and
+//! what a sweep records of each run without writing its pings.
+struct ZoneComparison {
+  CompareResult result;
+  double reconLengthM = 0;
+};
+ZoneComparison compareInZone(const std::vector<PingSample>& pings, const std::vector<Polyline>& truthLines,
+                             const Rect& zone, double levelM, double maxGapM, const ZoneContourOptions& options);
+
 //! The run's isobath at `levelM` (from its valid pings, as `options.from` says; edgels chained
 //! with a gap of 3 map cells, or 30 m without maps) and the truth TIN's isobath, both in the
 //! local frame and clipped to the run's zone (runZone), compared with compareContours.
