@@ -11,6 +11,7 @@ add_executable(afm
   commands/MetricsCommand.cpp
   commands/PlotCommand.cpp
   commands/SimulateCommand.cpp
+  commands/SweepCommand.cpp
   commands/SynthCommand.cpp)
 target_include_directories(afm PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(afm PRIVATE afm::sweep afm::sim afm::analysis afm::io afm::terrain afm::geo afm::core CLI11::CLI11 nlohmann_json::nlohmann_json afm_warnings)

@@ -28,6 +28,7 @@
 #include "commands/MetricsCommand.hpp"
 #include "commands/PlotCommand.hpp"
 #include "commands/SimulateCommand.hpp"
+#include "commands/SweepCommand.hpp"
 #include "commands/SynthCommand.hpp"
 
 namespace {
@@ -46,6 +47,7 @@ std::vector<std::unique_ptr<afm::cli::Command>> makeCommands() {
   commands.push_back(std::make_unique<afm::cli::ExportVectorCommand>());
   commands.push_back(std::make_unique<afm::cli::PlotCommand>());
   commands.push_back(std::make_unique<afm::cli::SynthCommand>());
+  commands.push_back(std::make_unique<afm::cli::SweepCommand>());
   return commands;
 }
 
@@ -63,6 +65,7 @@ const std::map<std::string, std::string>& examples() {
       {"export-vector", "afm export-vector runs/appendix_a -o appendix_a.gpkg"},
       {"plot", "afm plot runs/appendix_a --truth basin.afmtin -o appendix_a.png"},
       {"synth", "afm synth -o soundings.xyz --seed 7"},
+      {"sweep", "afm sweep examples/chapter4.sweep -o sweeps/chapter4 -j 2"},
   };
   return e;
 }

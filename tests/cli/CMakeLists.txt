@@ -41,3 +41,11 @@ afm_test(afm_cli_correct_nav_tests
   LABELS cli
   TIMEOUT 600)
 add_dependencies(afm_cli_correct_nav_tests afm)
+
+# afm sweep: interrupted (SIGINT, SIGKILL) and resumed, failed runs, bad sweep files.
+afm_test(afm_cli_sweep_tests
+  SOURCES CliSweepTest.cpp
+  LIBS nlohmann_json::nlohmann_json
+  LABELS cli
+  TIMEOUT 600)
+add_dependencies(afm_cli_sweep_tests afm)

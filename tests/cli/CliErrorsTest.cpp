@@ -82,7 +82,8 @@ TEST(CliBasics, UnknownCommandsAndOptionsAreUsageErrorsOnOneLine) {
   expectFailure(
       r, 2,
       "afm: error: no command given; the commands are: import, info, simulate, metrics, contour, "
-      "contour-compare, correct-nav, export-geotiff, export-vector, plot, synth; run 'afm --help' for the options");
+      "contour-compare, correct-nav, export-geotiff, export-vector, plot, synth, sweep; run 'afm --help' for the "
+      "options");
   r = d.run("unknown-option", "import a.xyz -o out/a.afmtin --frobnicate");
   ASSERT_EQ(r.errLines().size(), 1U) << r.err;
   EXPECT_EQ(r.code, 2);

@@ -10,8 +10,9 @@ namespace afm {
 
 class Progress {
  public:
-  //! `label` is printed before the bar; `total` is the number of units of work.
-  Progress(std::string label, std::uint64_t total);
+  //! `label` is printed before the bar; `total` is the number of units of work. With
+  //! `countsAndEta`, the bar also shows "done/total" and the time left at the pace so far.
+  Progress(std::string label, std::uint64_t total, bool countsAndEta = false);
   ~Progress();
   Progress(const Progress&) = delete;
   Progress& operator=(const Progress&) = delete;
@@ -28,7 +29,11 @@ class Progress {
   std::string label_;
   std::uint64_t total_;
   bool enabled_;
+  bool countsAndEta_;
   bool finished_ = false;
+  bool started_ = false;
+  std::uint64_t first_ = 0;
+  std::chrono::steady_clock::time_point start_;
   std::chrono::steady_clock::time_point last_{};
 };
 

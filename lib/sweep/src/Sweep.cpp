@@ -1,0 +1,440 @@
+#include "afm/sweep/Sweep.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <exception>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include "afm/analysis/RunJudge.hpp"
+#include "afm/analysis/ZoneContour.hpp"
+#include "afm/core/AtomicFile.hpp"
+#include "afm/core/Error.hpp"
+#include "afm/core/Numbers.hpp"
+#include "afm/sweep/Recorders.hpp"
+#include "afm/sweep/SimulateRun.hpp"
+#include "afm/sweep/Stats.hpp"
+#include "afm/terrain/TinFile.hpp"
+
+namespace afm::sweep {
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kJournal = "journal.jsonl";
+constexpr const char* kTable = "runs.csv";
+constexpr const char* kSummary = "summary.csv";
+
+//! The metrics of a run, its valid pings for the contour in its zone, and (for a run the
+//! sweep keeps) its run directory.
+class SweepRecorder final : public sim::Recorder {
+ public:
+  SweepRecorder(const mission::Mission& mission, const terrain::TinTerrain& terrain, const fs::path& keepDir,
+                const RunInputs& inputs)
+      : metrics_(mission, terrain), passive_(analysis::passiveMapSpec(mission)) {
+    if (!keepDir.empty()) dir_.emplace(keepDir, mission, inputs, terrain);
+  }
+  void begin(const sim::RunStart& s) override {
+    metrics_.begin(s);
+    if (dir_) dir_->begin(s);
+  }
+  void track(const sim::TrackRow& r, const std::string& state) override {
+    metrics_.track(r, state);
+    if (dir_) dir_->track(r, state);
+  }
+  void ping(const sim::PingRow& r) override {
+    metrics_.ping(r);
+    if (dir_) dir_->ping(r);
+    // As analysis::validPings reads them from pings.csv.
+    if (r.status == sim::PingStatus::Valid && std::isfinite(r.filteredDepthM) && std::isfinite(r.navNorth) &&
+        std::isfinite(r.navEast)) {
+      pings_.push_back({r.t, r.navNorth, r.navEast, r.filteredDepthM});
+    }
+  }
+  void fix(const sim::FixRow& r) override {
+    if (dir_) dir_->fix(r);
+  }
+  void event(const sim::RunEvent& e) override {
+    if (dir_) dir_->event(e);
+  }
+  void end(const sim::RunEnd& e) override {
+    metrics_.end(e);
+    if (dir_) dir_->end(e);
+    if (e.maps != nullptr) {
+      cellM_ = e.maps->spec().cellM;
+    } else if (passive_) {
+      cellM_ = passive_->cellM;
+    }
+  }
+  [[nodiscard]] const nlohmann::json& metrics() const { return metrics_.metrics(); }
+  [[nodiscard]] const std::vector<analysis::PingSample>& pings() const { return pings_; }
+  //! The map cell size when the run has maps (as its run directory's summary.json says).
+  [[nodiscard]] std::optional<double> cellM() const { return cellM_; }
+
+ private:
+  MetricsRecorder metrics_;
+  std::optional<analysis::PassiveMapSpec> passive_;
+  std::optional<DirectoryRecorder> dir_;
+  std::vector<analysis::PingSample> pings_;
+  std::optional<double> cellM_;
+};
+
+//! analysis::zoneContourMetrics' completeness, from the pings in memory: the run's isobath
+//! at its feature level against the truth's, both clipped to the zone of the first behavior
+//! with limits; nullopt when the run has no level or zone, or the isobath misses the zone.
+std::optional<double> zoneCompleteness(const mission::Mission& m, const terrain::TinTerrain& terrain,
+                                       const SweepRecorder& rec) {
+  const auto& metrics = rec.metrics();
+  if (!metrics.contains("feature") || !metrics["feature"].contains("level_m")) return std::nullopt;
+  const double level = metrics["feature"]["level_m"].get<double>();
+  for (const auto& b : m.behaviors) {
+    if (!(b.has("north_lim") && b.has("south_lim") && b.has("east_lim") && b.has("west_lim"))) continue;
+    const analysis::Rect zone{b.number("west_lim"), b.number("south_lim"), b.number("east_lim"), b.number("north_lim")};
+    const auto truth = analysis::truthIsobathInZone(terrain.tin(), level, zone);
+    if (truth.empty()) return std::nullopt;
+    const double maxGapM = rec.cellM() ? 3 * *rec.cellM() : 30.0;
+    const auto z = analysis::compareInZone(rec.pings(), truth, zone, level, maxGapM, {});
+    return roundDecimals(z.result.truthToRecon.withinShare, 6);
+  }
+  return std::nullopt;
+}
+
+void flattenInto(const nlohmann::json& j, const std::string& prefix, nlohmann::json& out) {
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string name = prefix.empty() ? it.key() : prefix + "." + it.key();
+    const auto& v = it.value();
+    if (v.is_object()) {
+      flattenInto(v, name, out);
+    } else if (v.is_boolean()) {
+      out[name] = v.get<bool>() ? 1 : 0;
+    } else if (v.is_number() || v.is_string()) {
+      out[name] = v;
+    }
+  }
+}
+
+std::string csvField(std::string s) {
+  for (auto& c : s) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  if (s.find_first_of(",\"") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+std::string cell(const nlohmann::json& v) {
+  if (v.is_number_unsigned()) return std::to_string(v.get<std::uint64_t>());
+  if (v.is_number_integer()) return std::to_string(v.get<std::int64_t>());
+  if (v.is_number()) return formatDouble(v.get<double>());
+  if (v.is_string()) return csvField(v.get<std::string>());
+  return "";
+}
+
+std::string stat(double v) {
+  return formatDouble(roundDecimals(v, 9));
+}
+
+//! The journal: a header line naming the sweep, then one line per finished run, each
+//! written by one write(2) so that it is on disk whole or not at all.
+class Journal {
+ public:
+  Journal(const fs::path& path, const std::string& fingerprint, std::size_t runs) : path_(path) {
+    std::string text;
+    std::error_code ec;
+    if (fs::exists(path, ec)) text = readFile(path);
+    // A last line without its newline was cut short by a kill: it is dropped.
+    std::size_t good = text.rfind('\n');
+    good = good == std::string::npos ? 0 : good + 1;
+    std::size_t pos = 0, lineNo = 0;
+    bool header = false;
+    while (pos < good) {
+      const std::size_t eol = text.find('\n', pos);
+      const std::string line = text.substr(pos, eol - pos);
+      pos = eol + 1;
+      ++lineNo;
+      const std::string at = path.string() + ":" + std::to_string(lineNo) + ": ";
+      nlohmann::json j;
+      try {
+        j = nlohmann::json::parse(line);
+      } catch (const nlohmann::json::exception&) {
+        throw ParseError(at +
+                         "the line is not JSON; the journal is damaged, so remove the sweep directory and run the "
+                         "sweep again");
+      }
+      if (!header) {
+        if (!j.is_object() || j.value("fingerprint", "") != fingerprint || j.value("runs", std::size_t{0}) != runs) {
+          throw UsageError("the sweep directory " + path.parent_path().string() +
+                           " holds the journal of another sweep (other cases, axes or seeds); give another -o, or "
+                           "remove it to start again");
+        }
+        header = true;
+        continue;
+      }
+      if (!j.is_object() || !j.contains("run") || !j["run"].is_number_unsigned() ||
+          j["run"].get<std::size_t>() >= runs || !j.contains("columns") || !j["columns"].is_object()) {
+        throw ParseError(at +
+                         "the line is not a run of this sweep; the journal is damaged, so remove the sweep "
+                         "directory and run the sweep again");
+      }
+      RunRow r;
+      r.index = j["run"].get<std::size_t>();
+      r.columns = j["columns"];
+      r.error = j.value("error", "");
+      rows_.emplace(r.index, std::move(r));
+    }
+    if (good < text.size()) {
+      if (::truncate(path.c_str(), static_cast<off_t>(good)) != 0) {
+        throw IoError("cannot cut the unfinished last line of " + path.string() + ": " + std::strerror(errno));
+      }
+    }
+    fd_ = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw IoError("cannot open " + path.string() + " for writing: " + std::strerror(errno));
+    if (!header) {
+      nlohmann::json h = {{"afm_sweep_journal", 1}, {"fingerprint", fingerprint}, {"runs", runs}};
+      append(h.dump() + "\n");
+    }
+  }
+  ~Journal() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  Journal(const Journal&) = delete;
+  Journal& operator=(const Journal&) = delete;
+
+  [[nodiscard]] const std::map<std::size_t, RunRow>& rows() const { return rows_; }
+
+  void add(RunRow row) {
+    nlohmann::json j = {{"run", row.index}, {"columns", row.columns}};
+    if (!row.error.empty()) j["error"] = row.error;
+    const std::string line = j.dump();
+    append(line + "\n");
+    // Kept as read back, so that a row is the same whether this process or a resumed one
+    // put it in the table.
+    const auto back = nlohmann::json::parse(line);
+    row.columns = back["columns"];
+    rows_.emplace(row.index, std::move(row));
+  }
+
+ private:
+  void append(const std::string& line) {
+    const ssize_t n = ::write(fd_, line.data(), line.size());
+    if (n != static_cast<ssize_t>(line.size())) {
+      throw IoError("cannot append to " + path_.string() + ": " +
+                    (n < 0 ? std::strerror(errno) : std::string("the disk is full")));
+    }
+  }
+  fs::path path_;
+  int fd_ = -1;
+  std::map<std::size_t, RunRow> rows_;
+};
+
+//! The columns of the rows in name order: every column some row has.
+std::vector<std::string> metricColumns(const std::vector<RunRow>& rows, bool numericOnly) {
+  std::set<std::string> names;
+  for (const auto& r : rows) {
+    for (auto it = r.columns.begin(); it != r.columns.end(); ++it) {
+      if (!numericOnly || it.value().is_number()) names.insert(it.key());
+    }
+  }
+  if (numericOnly) {
+    // A column that is text in any row is not summarised.
+    for (const auto& r : rows) {
+      for (auto it = r.columns.begin(); it != r.columns.end(); ++it) {
+        if (!it.value().is_number()) names.erase(it.key());
+      }
+    }
+  }
+  return {names.begin(), names.end()};
+}
+
+std::string header(const SweepFile& f) {
+  std::string h = "case";
+  for (const auto& a : f.axes) h += "," + csvField(a.key);
+  return h;
+}
+
+std::string combinationCells(const SweepFile& f, const SweepRun& r) {
+  std::string s = csvField(f.cases[r.caseIndex].name);
+  for (const auto& v : r.values) s += "," + csvField(v);
+  return s;
+}
+
+}  // namespace
+
+nlohmann::json flattenMetrics(const nlohmann::json& metrics) {
+  nlohmann::json out = nlohmann::json::object();
+  if (metrics.is_object()) flattenInto(metrics, "", out);
+  return out;
+}
+
+RunRow runOne(const SweepFile& file, const SweepRun& run, const terrain::TinTerrain& terrain, const fs::path& keepDir) {
+  RunRow row;
+  row.index = run.index;
+  const SweepCase& c = file.cases.at(run.caseIndex);
+  try {
+    mission::Mission m = c.mission;
+    mission::applyOverrides(m, run.overrides);
+    RunInputs in;
+    in.missionPath = c.missionPath.string();
+    in.missionHash = c.missionHash;
+    in.terrainPath = c.terrainPath.string();
+    in.terrainHash = c.terrainHash;
+    in.seed = run.seed;
+    in.overrides = run.overrides;
+    if (!keepDir.empty()) fs::remove_all(keepDir);
+    SweepRecorder rec(m, terrain, keepDir, in);
+    sim::simulate(m, terrain, run.seed, rec);
+    row.columns = flattenMetrics(rec.metrics());
+    if (const auto z = zoneCompleteness(m, terrain, rec)) row.columns["contour.completeness"] = *z;
+  } catch (const std::exception& e) {
+    row.columns = nlohmann::json::object();
+    row.error = e.what();
+    if (row.error.empty()) row.error = "the run failed";
+  }
+  return row;
+}
+
+std::string runsCsv(const SweepFile& f, const std::vector<SweepRun>& runs, const std::vector<RunRow>& rows) {
+  const auto cols = metricColumns(rows, false);
+  std::string out = "run," + header(f) + ",seed";
+  for (const auto& c : cols) out += "," + csvField(c);
+  out += ",error\n";
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& r = rows[i];
+    out += std::to_string(r.index) + "," + combinationCells(f, runs.at(r.index)) + "," +
+           std::to_string(runs.at(r.index).seed);
+    for (const auto& c : cols) out += "," + (r.columns.contains(c) ? cell(r.columns[c]) : std::string());
+    out += "," + csvField(r.error) + "\n";
+  }
+  return out;
+}
+
+std::string summaryCsv(const SweepFile& f, const std::vector<SweepRun>& runs, const std::vector<RunRow>& rows) {
+  const auto cols = metricColumns(rows, true);
+  std::string out = header(f) + ",metric,n,failed,mean,median,sd,min,max,ci95_low,ci95_high\n";
+  std::size_t i = 0;
+  while (i < rows.size()) {
+    const std::size_t comb = runs.at(rows[i].index).combination;
+    std::size_t j = i;
+    while (j < rows.size() && runs.at(rows[j].index).combination == comb) ++j;
+    std::size_t failed = 0;
+    for (std::size_t k = i; k < j; ++k) failed += rows[k].error.empty() ? 0 : 1;
+    const std::string prefix = combinationCells(f, runs.at(rows[i].index));
+    for (const auto& c : cols) {
+      std::vector<double> v;
+      for (std::size_t k = i; k < j; ++k) {
+        if (rows[k].error.empty() && rows[k].columns.contains(c)) v.push_back(rows[k].columns[c].get<double>());
+      }
+      const Summary s = summarize(v);
+      out += prefix + "," + csvField(c) + "," + std::to_string(s.n) + "," + std::to_string(failed);
+      if (s.n == 0) {
+        out += ",,,,,,,\n";
+        continue;
+      }
+      auto opt = [](const std::optional<double>& x) { return x ? stat(*x) : std::string(); };
+      out += "," + stat(s.mean) + "," + stat(s.median) + "," + opt(s.sd) + "," + stat(s.min) + "," + stat(s.max) + "," +
+             opt(s.ciLow) + "," + opt(s.ciHigh) + "\n";
+    }
+    i = j;
+  }
+  return out;
+}
+
+SweepOutcome runSweep(const SweepFile& file, const SweepOptions& o) {
+  const auto runs = expandSweep(file);
+  SweepOutcome out;
+  out.runs = runs.size();
+
+  // The output directory: new, empty, or one this sweep began.
+  std::error_code ec;
+  const fs::path journalPath = o.outDir / kJournal;
+  if (fs::exists(o.outDir, ec)) {
+    if (!fs::is_directory(o.outDir, ec)) {
+      throw UsageError("-o " + o.outDir.string() + " is a file; give a directory for the sweep's results");
+    }
+    if (!fs::exists(journalPath, ec) && !fs::is_empty(o.outDir, ec)) {
+      throw UsageError("-o " + o.outDir.string() +
+                       " holds files but no sweep journal; give a new or empty directory, or the directory of the "
+                       "sweep to resume");
+    }
+  }
+
+  // Every terrain once, before anything is written.
+  std::map<fs::path, std::unique_ptr<terrain::TinTerrain>> terrains;
+  std::vector<const terrain::TinTerrain*> caseTerrain;
+  for (const auto& c : file.cases) {
+    auto& t = terrains[c.terrainPath];
+    if (!t) t = std::make_unique<terrain::TinTerrain>(terrain::readTin(c.terrainPath));
+    caseTerrain.push_back(t.get());
+  }
+
+  fs::create_directories(o.outDir, ec);
+  if (ec) throw IoError("cannot create the sweep directory " + o.outDir.string() + ": " + ec.message());
+  Journal journal(journalPath, sweepFingerprint(file), runs.size());
+  out.resumed = journal.rows().size();
+
+  std::vector<std::size_t> pending;
+  for (const auto& r : runs) {
+    if (!journal.rows().contains(r.index)) pending.push_back(r.index);
+  }
+  unsigned jobs = o.jobs != 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
+  jobs = static_cast<unsigned>(std::min<std::size_t>(jobs, std::max<std::size_t>(1, pending.size())));
+
+  std::mutex mutex;
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> failedHard{false};
+  std::exception_ptr error;
+  std::size_t done = journal.rows().size();
+  if (o.progress) o.progress(done, runs.size());
+  auto stopped = [&] { return failedHard.load() || (o.stop != nullptr && o.stop->load()); };
+  auto worker = [&] {
+    while (!stopped()) {
+      const std::size_t k = next.fetch_add(1);
+      if (k >= pending.size()) return;
+      const SweepRun& run = runs[pending[k]];
+      const fs::path keep = file.keep.contains(run.index) ? o.outDir / "runs" / std::to_string(run.index) : fs::path();
+      if (!keep.empty()) fs::create_directories(keep.parent_path(), ec);
+      RunRow row = runOne(file, run, *caseTerrain[run.caseIndex], keep);
+      std::lock_guard lock(mutex);
+      try {
+        journal.add(std::move(row));
+        ++done;
+        ++out.computed;
+        if (o.progress) o.progress(done, runs.size());
+      } catch (...) {
+        if (!error) error = std::current_exception();
+        failedHard = true;
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned w = 1; w < jobs; ++w) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+
+  if (journal.rows().size() < runs.size()) {
+    out.interrupted = true;
+    return out;
+  }
+  std::vector<RunRow> rows;
+  rows.reserve(runs.size());
+  for (const auto& [index, row] : journal.rows()) {
+    rows.push_back(row);
+    out.failed += row.error.empty() ? 0 : 1;
+  }
+  out.table = o.outDir / kTable;
+  out.summary = o.outDir / kSummary;
+  writeFileAtomically(out.table, runsCsv(file, runs, rows));
+  writeFileAtomically(out.summary, summaryCsv(file, runs, rows));
+  return out;
+}
+
+}  // namespace afm::sweep

@@ -1,0 +1,156 @@
+// The sweep file: what it names, its runs in their documented order, and its errors, each
+// one sentence naming the file, the line and the key.
+#include "afm/sweep/SweepFile.hpp"
+
+#include <gtest/gtest.h>
+
+#include "TestSupport.hpp"
+#include "afm/core/Error.hpp"
+
+namespace afm::sweep {
+namespace {
+
+namespace fs = std::filesystem;
+
+//! A scratch folder with a mission and a stand-in terrain file (the parser only checks
+//! that the terrain exists; the runner reads it).
+struct Folder {
+  afm::test::ScratchDir dir;
+  Folder() {
+    fs::copy_file(afm::test::dataDir().parent_path() / "examples" / "thesis_appendix_a.msn", dir.path() / "a.msn");
+    afm::test::writeFile(dir.path() / "basin.afmtin", "stand-in");
+  }
+  SweepFile parse(const std::string& text) { return parseSweepFile(text, "s.sweep", dir.path()); }
+  std::string error(const std::string& text) {
+    return afm::test::messageOf([&] { parse(text); });
+  }
+};
+
+TEST(SweepFile, ReadsCasesAxesRangesSeedsAndKeep) {
+  Folder f;
+  const auto s = f.parse(
+      "# a study\n"
+      "case: basin a.msn basin.afmtin   # the appendix A mission\n"
+      "axis: trench_finder.waypoint_method  1 2\n"
+      "range: real_current_east(m/s) 0 0.3 0.1\n"
+      "\n"
+      "seeds: 3\n"
+      "keep: 0 5\n");
+  ASSERT_EQ(s.cases.size(), 1U);
+  EXPECT_EQ(s.cases[0].name, "basin");
+  EXPECT_EQ(s.cases[0].missionPath, f.dir.path() / "a.msn");
+  EXPECT_EQ(s.cases[0].terrainPath, f.dir.path() / "basin.afmtin");
+  EXPECT_EQ(s.cases[0].mission.name, "a");
+  ASSERT_EQ(s.axes.size(), 2U);
+  EXPECT_EQ(s.axes[0].key, "trench_finder.waypoint_method");
+  EXPECT_EQ(s.axes[0].values, (std::vector<std::string>{"1", "2"}));
+  // 0.1 · 3 is 0.30000000000000004 in binary: the range's values read as written.
+  EXPECT_EQ(s.axes[1].values, (std::vector<std::string>{"0", "0.1", "0.2", "0.3"}));
+  EXPECT_EQ(s.seeds, 3U);
+  EXPECT_EQ(s.keep, (std::set<std::size_t>{0, 5}));
+  EXPECT_EQ(s.combinations(), 8U);
+  EXPECT_EQ(s.runs(), 24U);
+}
+
+TEST(SweepFile, RangesCountDownAndStopAtTheLastValueWithin) {
+  Folder f;
+  const auto s = f.parse("case: b a.msn basin.afmtin\nrange: mission_timer.time(s) 900 100 -300\n");
+  EXPECT_EQ(s.axes[0].values, (std::vector<std::string>{"900", "600", "300"}));
+}
+
+TEST(SweepFile, ExpandsCasesThenAxesLastFastestThenSeeds) {
+  Folder f;
+  fs::copy_file(f.dir.path() / "a.msn", f.dir.path() / "b.msn");
+  const auto s = f.parse(
+      "case: one a.msn basin.afmtin\ncase: two b.msn basin.afmtin\n"
+      "axis: x.y 1 2\naxis: real_u 3 4 5\nseeds: 2\n");
+  const auto runs = expandSweep(s);
+  ASSERT_EQ(runs.size(), 2U * 2 * 3 * 2);
+  for (std::size_t i = 0; i < runs.size(); ++i) EXPECT_EQ(runs[i].index, i);
+  EXPECT_EQ(runs[0].overrides, (std::vector<std::string>{"x.y=1", "real_u=3"}));
+  EXPECT_EQ(runs[0].seed, 1U);
+  EXPECT_EQ(runs[1].seed, 2U);
+  EXPECT_EQ(runs[1].combination, 0U);
+  EXPECT_EQ(runs[2].values, (std::vector<std::string>{"1", "4"}));
+  EXPECT_EQ(runs[2].combination, 1U);
+  EXPECT_EQ(runs[6].values, (std::vector<std::string>{"2", "3"}));
+  EXPECT_EQ(runs[11].values, (std::vector<std::string>{"2", "5"}));
+  EXPECT_EQ(runs[11].caseIndex, 0U);
+  EXPECT_EQ(runs[12].caseIndex, 1U);
+  EXPECT_EQ(runs[12].combination, 6U);
+  EXPECT_EQ(runs[12].values, (std::vector<std::string>{"1", "3"}));
+}
+
+TEST(SweepFile, NoAxisIsOneCombinationPerCase) {
+  Folder f;
+  const auto s = f.parse("case: b a.msn basin.afmtin\nseeds: 4\n");
+  const auto runs = expandSweep(s);
+  ASSERT_EQ(runs.size(), 4U);
+  EXPECT_TRUE(runs[3].overrides.empty());
+  EXPECT_EQ(runs[3].seed, 4U);
+}
+
+TEST(SweepFile, TheFingerprintFollowsTheRunsNotTheLayout) {
+  Folder f;
+  const auto a = f.parse("case: b a.msn basin.afmtin\naxis: real_u 1 2\nseeds: 2\n");
+  const auto b = f.parse("# same\ncase:  b  a.msn  basin.afmtin\n\naxis: real_u 1 2\nseeds: 2\nkeep: 1\n");
+  const auto c = f.parse("case: b a.msn basin.afmtin\naxis: real_u 1 2\nseeds: 3\n");
+  EXPECT_EQ(sweepFingerprint(a), sweepFingerprint(b));
+  EXPECT_NE(sweepFingerprint(a), sweepFingerprint(c));
+}
+
+TEST(SweepFile, AnUnknownKeyNamesTheLineAndTheKeys) {
+  Folder f;
+  const std::string m = f.error("case: b a.msn basin.afmtin\naxes: real_u 1 2\n");
+  EXPECT_EQ(m, "s.sweep:2: 'axes' is not a sweep key; the keys are case, axis, range, seeds and keep");
+  EXPECT_THROW(f.parse("axes: real_u 1\n"), ParseError);
+}
+
+TEST(SweepFile, AnEmptyAxisNamesItsKey) {
+  Folder f;
+  EXPECT_EQ(f.error("case: b a.msn basin.afmtin\naxis: real_u\n"),
+            "s.sweep:2: axis 'real_u' has no values; give one or more after the key, e.g. axis: real_u 5 10 20");
+  EXPECT_THROW(f.parse("case: b a.msn basin.afmtin\naxis: real_u   # none\n"), ParseError);
+}
+
+TEST(SweepFile, ARangeWithAZeroStep) {
+  Folder f;
+  EXPECT_EQ(f.error("case: b a.msn basin.afmtin\n\nrange: real_u 1 2 0\n"),
+            "s.sweep:3: range 'real_u' has a step of 0; give a step other than 0 (negative to count down)");
+  EXPECT_THROW(f.parse("case: b a.msn basin.afmtin\nrange: real_u 1 2 0.0\n"), ParseError);
+}
+
+TEST(SweepFile, ATerrainThatDoesNotExist) {
+  Folder f;
+  const std::string m = f.error("case: b a.msn nowhere.afmtin\n");
+  EXPECT_EQ(m, "s.sweep:1: case 'b': the terrain '" + (f.dir.path() / "nowhere.afmtin").string() +
+                   "' does not exist; give a TIN (.afmtin) written by afm import, relative to the sweep file's folder");
+  EXPECT_THROW(f.parse("case: b a.msn nowhere.afmtin\n"), IoError);
+}
+
+TEST(SweepFile, OtherFaultsAreRefusedInOneSentence) {
+  Folder f;
+  const std::string c = "case: b a.msn basin.afmtin\n";
+  for (const auto& [text, expected] : std::vector<std::pair<std::string, std::string>>{
+           {"", "s.sweep names no case; add a line 'case: NAME MISSION.msn TERRAIN.afmtin'"},
+           {"case: b a.msn\n", "s.sweep:1: case needs a name, a mission and a terrain"},
+           {"case: b none.msn basin.afmtin\n", "s.sweep:1: case 'b': the mission '"},
+           {c + c, "s.sweep:2: case 'b' is named on line 1 already"},
+           {c + "seeds: 0\n", "s.sweep:2: seeds needs one whole number from 1"},
+           {c + "seeds: 2.5\n", "s.sweep:2: seeds needs one whole number from 1"},
+           {c + "range: real_u 0 1\n", "s.sweep:2: range 'real_u' needs FROM TO STEP after the key"},
+           {c + "range: real_u 0 x 1\n", "s.sweep:2: range 'real_u': TO 'x' is not a finite number"},
+           {c + "range: real_u 0 1 -1\n", "s.sweep:2: range 'real_u' never reaches 1 from 0 in steps of -1"},
+           {c + "axis: real_u 1\naxis: real_u 2\n", "s.sweep:3: axis 'real_u' is an axis on line 2 already"},
+           {c + "keep: 1\n", "s.sweep:2: keep: run 1 does not exist; the sweep's runs are 0 to 0"},
+           {c + "keep: x\n", "s.sweep:2: keep: 'x' is not a run number"},
+           {c + "just words\n", "s.sweep:2: 'just words' is not a statement"},
+       }) {
+    const std::string m = f.error(text);
+    EXPECT_EQ(m.rfind(expected, 0), 0U) << text << "\n→ " << m;
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+  }
+}
+
+}  // namespace
+}  // namespace afm::sweep
