@@ -4,7 +4,7 @@
 # docs/performance.md explains the budgets and the figures.
 # Idempotent: the build is incremental, and every result is rewritten in build-bench/bench-results/.
 #
-#   scripts/bench.sh                   everything (about 5 minutes on 2 cores, after the build)
+#   scripts/bench.sh                   everything (about 6 minutes on 2 cores, after the build)
 #   AFM_BENCH_QUICK=1 scripts/bench.sh one repetition and few runs: checks the script, not figures to quote
 #
 # Environment: AFM_JOBS (build jobs, default 2), AFM_BENCH_BUILD (build folder, default build-bench).
@@ -33,9 +33,10 @@ fi
 
 echo "== configure and build $build (Release)" >&2
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DAFM_BUILD_TESTS=OFF -DAFM_BUILD_BENCHMARKS=ON >/dev/null
-cmake --build "$build" -j "$jobs" --target afm afm_terrain_bench
+cmake --build "$build" -j "$jobs" --target afm afm_terrain_bench afm_sweep_bench
 afm=$build/apps/afm/afm
 bench=$build/tests/bench/afm_terrain_bench
+sweep_bench=$build/tests/bench/afm_sweep_bench
 mkdir -p "$out"
 export AFM_NO_PROGRESS=1
 
@@ -69,6 +70,13 @@ AFM_BENCH_MEMORY=fresh "$bench" --benchmark_out="$out/terrain-fresh.json" --benc
 echo "== $bench (memory: reuse)" >&2
 AFM_BENCH_MEMORY=reuse "$bench" --benchmark_filter='Import/|BareCgal/|TinFile/Read1M|Isolines/' \
   --benchmark_out="$out/terrain-reuse.json" --benchmark_out_format=json | tee "$out/terrain-reuse.txt"
+
+# 1b. afm sweep: 40 eight-hour trench_finder missions (4 in quick mode) with 1 and 2 workers.
+sweep_runs=40
+[ "$quick" = 1 ] && sweep_runs=4
+echo "== $sweep_bench ($sweep_runs runs)" >&2
+"$sweep_bench" --benchmark_filter="BM_Sweep/runs:$sweep_runs/" --benchmark_out="$out/sweep.json" \
+  --benchmark_out_format=json | tee "$out/sweep.txt"
 
 # 2. Whole commands. The survey: afm synth's basin with 2 m line and ping spacing, about 1 M soundings.
 xyz=$out/survey-1m.xyz
@@ -109,6 +117,9 @@ medians() {  # the median of each benchmark in a console output: name, wall, CPU
   sed -n '/^Budgets/,$p' "$out/terrain-fresh.txt"
   echo
   sed -n '/^Budgets/,$p' "$out/terrain-reuse.txt"
+  echo
+  echo "afm sweep, $sweep_runs eight-hour trench_finder missions (budget: 1000 on 2 cores in 180 s):"
+  grep '^BM_Sweep' "$out/sweep.txt" | sed 's/^/  /'
   echo
   echo "Whole commands (hyperfine; survey of $soundings soundings, TIN of $vertices vertices and $triangles triangles, $levels isobath levels):"
   awk '
