@@ -40,6 +40,11 @@ class SweepRecorder final : public sim::Recorder {
                 const RunInputs& inputs)
       : metrics_(mission, terrain), passive_(analysis::passiveMapSpec(mission)) {
     if (!keepDir.empty()) dir_.emplace(keepDir, mission, inputs, terrain);
+    // Room for every ping of the mission at once, rather than grown by copies.
+    if (const auto* timer = mission.behavior("mission_timer")) {
+      const double n = timer->number("time") * mission.sensor("sonar_rate");
+      if (n > 0 && n < 5e7) pings_.reserve(static_cast<std::size_t>(n) + 16);
+    }
   }
   void begin(const sim::RunStart& s) override {
     metrics_.begin(s);
