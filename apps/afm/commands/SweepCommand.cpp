@@ -4,6 +4,7 @@
 #include <csignal>
 #include <iostream>
 
+#include "afm/core/Error.hpp"
 #include "afm/core/Progress.hpp"
 #include "afm/sweep/Sweep.hpp"
 
@@ -28,6 +29,19 @@ void SweepCommand::setup(CLI::App& app) {
 }
 
 int SweepCommand::run() {
+  // Under mpirun or srun (a build with AFM_WITH_MPI), rank 0 speaks for the sweep; the other
+  // ranks fly runs and say nothing, not even the errors rank 0 reports.
+  const sweep::MpiWorld world;
+  if (world.rank() != 0) {
+    try {
+      sweep::SweepOptions o;
+      o.outDir = output_;
+      sweep::runSweepMpi(sweep::loadSweepFile(sweepFile_), o, world);
+    } catch (const Error& e) {
+      return static_cast<int>(e.code());
+    }
+    return 0;
+  }
   const sweep::SweepFile file = sweep::loadSweepFile(sweepFile_);
   Progress bar("sweep", file.runs(), true);
   sweep::SweepOptions o;
@@ -39,7 +53,7 @@ int SweepCommand::run() {
   auto* previous = std::signal(SIGINT, onInterrupt);
   sweep::SweepOutcome r;
   try {
-    r = sweep::runSweep(file, o);
+    r = sweep::runSweepMpi(file, o, world);
   } catch (...) {
     std::signal(SIGINT, previous);
     throw;
@@ -64,6 +78,7 @@ int SweepCommand::run() {
   report["failed"] = r.failed;
   report["table"] = r.table.string();
   report["summary"] = r.summary.string();
+  report["processes"] = world.size();
   emit(report);
   return 0;
 }

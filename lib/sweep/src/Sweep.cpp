@@ -13,6 +13,7 @@
 #include <set>
 #include <thread>
 
+#include "SweepSession.hpp"
 #include "afm/analysis/RunJudge.hpp"
 #include "afm/analysis/ZoneContour.hpp"
 #include "afm/core/AtomicFile.hpp"
@@ -27,10 +28,6 @@ namespace afm::sweep {
 namespace fs = std::filesystem;
 
 namespace {
-
-constexpr const char* kJournal = "journal.jsonl";
-constexpr const char* kTable = "runs.csv";
-constexpr const char* kSummary = "summary.csv";
 
 //! The metrics of a run, its valid pings for the contour in its zone, and (for a run the
 //! sweep keeps) its run directory.
@@ -147,99 +144,6 @@ std::string stat(double v) {
   return formatDouble(roundDecimals(v, 9));
 }
 
-//! The journal: a header line naming the sweep, then one line per finished run, each
-//! written by one write(2) so that it is on disk whole or not at all.
-class Journal {
- public:
-  Journal(const fs::path& path, const std::string& fingerprint, std::size_t runs) : path_(path) {
-    std::string text;
-    std::error_code ec;
-    if (fs::exists(path, ec)) text = readFile(path);
-    // A last line without its newline was cut short by a kill: it is dropped.
-    std::size_t good = text.rfind('\n');
-    good = good == std::string::npos ? 0 : good + 1;
-    std::size_t pos = 0, lineNo = 0;
-    bool header = false;
-    while (pos < good) {
-      const std::size_t eol = text.find('\n', pos);
-      const std::string line = text.substr(pos, eol - pos);
-      pos = eol + 1;
-      ++lineNo;
-      const std::string at = path.string() + ":" + std::to_string(lineNo) + ": ";
-      nlohmann::json j;
-      try {
-        j = nlohmann::json::parse(line);
-      } catch (const nlohmann::json::exception&) {
-        throw ParseError(at +
-                         "the line is not JSON; the journal is damaged, so remove the sweep directory and run the "
-                         "sweep again");
-      }
-      if (!header) {
-        if (!j.is_object() || j.value("fingerprint", "") != fingerprint || j.value("runs", std::size_t{0}) != runs) {
-          throw UsageError("the sweep directory " + path.parent_path().string() +
-                           " holds the journal of another sweep (other cases, axes or seeds); give another -o, or "
-                           "remove it to start again");
-        }
-        header = true;
-        continue;
-      }
-      if (!j.is_object() || !j.contains("run") || !j["run"].is_number_unsigned() ||
-          j["run"].get<std::size_t>() >= runs || !j.contains("columns") || !j["columns"].is_object()) {
-        throw ParseError(at +
-                         "the line is not a run of this sweep; the journal is damaged, so remove the sweep "
-                         "directory and run the sweep again");
-      }
-      RunRow r;
-      r.index = j["run"].get<std::size_t>();
-      r.columns = j["columns"];
-      r.error = j.value("error", "");
-      rows_.emplace(r.index, std::move(r));
-    }
-    if (good < text.size()) {
-      if (::truncate(path.c_str(), static_cast<off_t>(good)) != 0) {
-        throw IoError("cannot cut the unfinished last line of " + path.string() + ": " + std::strerror(errno));
-      }
-    }
-    fd_ = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
-    if (fd_ < 0) throw IoError("cannot open " + path.string() + " for writing: " + std::strerror(errno));
-    if (!header) {
-      nlohmann::json h = {{"afm_sweep_journal", 1}, {"fingerprint", fingerprint}, {"runs", runs}};
-      append(h.dump() + "\n");
-    }
-  }
-  ~Journal() {
-    if (fd_ >= 0) ::close(fd_);
-  }
-  Journal(const Journal&) = delete;
-  Journal& operator=(const Journal&) = delete;
-
-  [[nodiscard]] const std::map<std::size_t, RunRow>& rows() const { return rows_; }
-
-  void add(RunRow row) {
-    nlohmann::json j = {{"run", row.index}, {"columns", row.columns}};
-    if (!row.error.empty()) j["error"] = row.error;
-    const std::string line = j.dump();
-    append(line + "\n");
-    // Kept as read back, so that a row is the same whether this process or a resumed one
-    // put it in the table.
-    const auto back = nlohmann::json::parse(line);
-    row.columns = back["columns"];
-    rows_.emplace(row.index, std::move(row));
-  }
-
- private:
-  void append(const std::string& line) {
-    const ssize_t n = ::write(fd_, line.data(), line.size());
-    if (n != static_cast<ssize_t>(line.size())) {
-      throw IoError("cannot append to " + path_.string() + ": " +
-                    (n < 0 ? std::strerror(errno) : std::string("the disk is full")));
-    }
-  }
-  fs::path path_;
-  int fd_ = -1;
-  std::map<std::size_t, RunRow> rows_;
-};
-
 //! The columns of the rows in name order: every column some row has.
 std::vector<std::string> metricColumns(const std::vector<RunRow>& rows, bool numericOnly) {
   std::set<std::string> names;
@@ -272,6 +176,21 @@ std::string combinationCells(const SweepFile& f, const SweepRun& r) {
 }
 
 }  // namespace
+
+std::string rowLine(const RunRow& row) {
+  nlohmann::json j = {{"run", row.index}, {"columns", row.columns}};
+  if (!row.error.empty()) j["error"] = row.error;
+  return j.dump();
+}
+
+RunRow rowFromLine(const std::string& line) {
+  const auto j = nlohmann::json::parse(line);
+  RunRow r;
+  r.index = j.at("run").get<std::size_t>();
+  r.columns = j.at("columns");
+  r.error = j.value("error", "");
+  return r;
+}
 
 nlohmann::json flattenMetrics(const nlohmann::json& metrics) {
   nlohmann::json out = nlohmann::json::object();
@@ -352,11 +271,8 @@ std::string summaryCsv(const SweepFile& f, const std::vector<SweepRun>& runs, co
   return out;
 }
 
-SweepOutcome runSweep(const SweepFile& file, const SweepOptions& o) {
-  const auto runs = expandSweep(file);
-  SweepOutcome out;
-  out.runs = runs.size();
-
+Session::Session(const SweepFile& file, const SweepOptions& o) : file_(file), options_(o), runs_(expandSweep(file)) {
+  out_.runs = runs_.size();
   // The output directory: new, empty, or one this sweep began.
   std::error_code ec;
   const fs::path journalPath = o.outDir / kJournal;
@@ -370,25 +286,72 @@ SweepOutcome runSweep(const SweepFile& file, const SweepOptions& o) {
                        "sweep to resume");
     }
   }
-
   // Every terrain once, before anything is written.
-  std::map<fs::path, std::unique_ptr<terrain::TinTerrain>> terrains;
-  std::vector<const terrain::TinTerrain*> caseTerrain;
-  for (const auto& c : file.cases) {
-    auto& t = terrains[c.terrainPath];
-    if (!t) t = std::make_unique<terrain::TinTerrain>(terrain::readTin(c.terrainPath));
-    caseTerrain.push_back(t.get());
-  }
-
+  terrains_ = loadTerrains(file);
   fs::create_directories(o.outDir, ec);
   if (ec) throw IoError("cannot create the sweep directory " + o.outDir.string() + ": " + ec.message());
-  Journal journal(journalPath, sweepFingerprint(file), runs.size());
-  out.resumed = journal.rows().size();
-
-  std::vector<std::size_t> pending;
-  for (const auto& r : runs) {
-    if (!journal.rows().contains(r.index)) pending.push_back(r.index);
+  journal_ = std::make_unique<Journal>(journalPath, sweepFingerprint(file), runs_.size());
+  out_.resumed = journal_->rows().size();
+  for (const auto& r : runs_) {
+    if (!journal_->rows().contains(r.index)) pending_.push_back(r.index);
   }
+  done_ = journal_->rows().size();
+  if (o.progress) o.progress(done_, runs_.size());
+}
+
+Session::~Session() = default;
+
+fs::path Session::keepDir(const SweepRun& run) const {
+  if (!file_.keep.contains(run.index)) return {};
+  const fs::path dir = options_.outDir / "runs" / std::to_string(run.index);
+  std::error_code ec;
+  fs::create_directories(dir.parent_path(), ec);
+  return dir;
+}
+
+bool Session::stopRequested() const {
+  return options_.stop != nullptr && options_.stop->load();
+}
+
+void Session::record(RunRow row) {
+  journal_->add(std::move(row));
+  ++done_;
+  ++out_.computed;
+  if (options_.progress) options_.progress(done_, runs_.size());
+}
+
+SweepOutcome Session::finish() {
+  if (journal_->rows().size() < runs_.size()) {
+    out_.interrupted = true;
+    return out_;
+  }
+  std::vector<RunRow> rows;
+  rows.reserve(runs_.size());
+  for (const auto& [index, row] : journal_->rows()) {
+    rows.push_back(row);
+    out_.failed += row.error.empty() ? 0 : 1;
+  }
+  out_.table = options_.outDir / kTable;
+  out_.summary = options_.outDir / kSummary;
+  writeFileAtomically(out_.table, runsCsv(file_, runs_, rows));
+  writeFileAtomically(out_.summary, summaryCsv(file_, runs_, rows));
+  return out_;
+}
+
+Terrains loadTerrains(const SweepFile& file) {
+  Terrains t;
+  for (const auto& c : file.cases) {
+    auto& p = t.owned[c.terrainPath];
+    if (!p) p = std::make_unique<terrain::TinTerrain>(terrain::readTin(c.terrainPath));
+    t.perCase.push_back(p.get());
+  }
+  return t;
+}
+
+SweepOutcome runSweep(const SweepFile& file, const SweepOptions& o) {
+  Session session(file, o);
+  const auto& pending = session.pending();
+  const auto& runs = session.runs();
   unsigned jobs = o.jobs != 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
   jobs = static_cast<unsigned>(std::min<std::size_t>(jobs, std::max<std::size_t>(1, pending.size())));
 
@@ -396,23 +359,15 @@ SweepOutcome runSweep(const SweepFile& file, const SweepOptions& o) {
   std::atomic<std::size_t> next{0};
   std::atomic<bool> failedHard{false};
   std::exception_ptr error;
-  std::size_t done = journal.rows().size();
-  if (o.progress) o.progress(done, runs.size());
-  auto stopped = [&] { return failedHard.load() || (o.stop != nullptr && o.stop->load()); };
   auto worker = [&] {
-    while (!stopped()) {
+    while (!failedHard.load() && !session.stopRequested()) {
       const std::size_t k = next.fetch_add(1);
       if (k >= pending.size()) return;
       const SweepRun& run = runs[pending[k]];
-      const fs::path keep = file.keep.contains(run.index) ? o.outDir / "runs" / std::to_string(run.index) : fs::path();
-      if (!keep.empty()) fs::create_directories(keep.parent_path(), ec);
-      RunRow row = runOne(file, run, *caseTerrain[run.caseIndex], keep);
+      RunRow row = runOne(file, run, session.terrain(run), session.keepDir(run));
       std::lock_guard lock(mutex);
       try {
-        journal.add(std::move(row));
-        ++done;
-        ++out.computed;
-        if (o.progress) o.progress(done, runs.size());
+        session.record(std::move(row));
       } catch (...) {
         if (!error) error = std::current_exception();
         failedHard = true;
@@ -424,22 +379,7 @@ SweepOutcome runSweep(const SweepFile& file, const SweepOptions& o) {
   worker();
   for (auto& t : pool) t.join();
   if (error) std::rethrow_exception(error);
-
-  if (journal.rows().size() < runs.size()) {
-    out.interrupted = true;
-    return out;
-  }
-  std::vector<RunRow> rows;
-  rows.reserve(runs.size());
-  for (const auto& [index, row] : journal.rows()) {
-    rows.push_back(row);
-    out.failed += row.error.empty() ? 0 : 1;
-  }
-  out.table = o.outDir / kTable;
-  out.summary = o.outDir / kSummary;
-  writeFileAtomically(out.table, runsCsv(file, runs, rows));
-  writeFileAtomically(out.summary, summaryCsv(file, runs, rows));
-  return out;
+  return session.finish();
 }
 
 }  // namespace afm::sweep

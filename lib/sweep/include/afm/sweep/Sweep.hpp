@@ -61,6 +61,34 @@ struct SweepOutcome {
 //! (afm::UsageError).
 SweepOutcome runSweep(const SweepFile& file, const SweepOptions& options);
 
+//! The processes of an MPI job when afm is built with AFM_WITH_MPI and started by an MPI
+//! launcher (mpirun, srun: OMPI_COMM_WORLD_SIZE, PMIX_RANK or PMI_SIZE in the environment);
+//! otherwise one process, rank 0 of 1. MPI is initialised by the constructor and finalised
+//! by the destructor.
+class MpiWorld {
+ public:
+  MpiWorld();
+  ~MpiWorld();
+  MpiWorld(const MpiWorld&) = delete;
+  MpiWorld& operator=(const MpiWorld&) = delete;
+  [[nodiscard]] int rank() const noexcept { return rank_; }
+  [[nodiscard]] int size() const noexcept { return size_; }
+  //! Whether afm was built with MPI.
+  [[nodiscard]] static bool built() noexcept;
+
+ private:
+  int rank_ = 0, size_ = 1;
+  bool initialised_ = false;
+};
+
+//! runSweep over the ranks of `world` (runSweep itself for one rank): rank 0 checks the
+//! output, reads the terrains and the journal, hands out the runs one at a time and writes
+//! each row it gets back to the journal, then the tables; every other rank reads the
+//! terrains once and flies the runs it is given, one at a time (`options.jobs` is not used).
+//! The outcome is rank 0's; the other ranks return an empty one, and throw an afm::Error
+//! with rank 0's exit code when rank 0 could not start the sweep.
+SweepOutcome runSweepMpi(const SweepFile& file, const SweepOptions& options, const MpiWorld& world);
+
 //! The table (runs.csv) of `rows` (one per run, in run order): run, case, the axes, seed, the
 //! metric columns in name order (the union over the rows), error.
 std::string runsCsv(const SweepFile& file, const std::vector<SweepRun>& runs, const std::vector<RunRow>& rows);
