@@ -12,6 +12,7 @@ packages=(
   libeigen3-dev libceres-dev
   libcli11-dev nlohmann-json3-dev zlib1g-dev
   libcairo2-dev
+  libopenmpi-dev openmpi-bin
   libgtest-dev libgmock-dev libbenchmark-dev
   locales hyperfine clang-format clang-tidy python3
 )

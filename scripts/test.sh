@@ -28,7 +28,9 @@ run_suite() {
   (cd "$dir" && ctest --output-on-failure -j "$jobs")
 }
 
-run_suite build-ci -DCMAKE_BUILD_TYPE=Release
+# The Release build with MPI (afm sweep under mpirun: afm_cli_sweep_mpi_tests); the sanitizer
+# build without it (Open MPI's own allocations would be reported as leaks).
+run_suite build-ci -DCMAKE_BUILD_TYPE=Release -DAFM_WITH_MPI=ON
 
 # afm reads and writes numbers the same whatever the user's locale: run the
 # command-line tests again under a decimal-comma locale.

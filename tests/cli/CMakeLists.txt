@@ -49,3 +49,14 @@ afm_test(afm_cli_sweep_tests
   LABELS cli
   TIMEOUT 600)
 add_dependencies(afm_cli_sweep_tests afm)
+
+# afm sweep under MPI (AFM_WITH_MPI): mpirun -n 2 and -n 3 against the threaded sweep.
+if(AFM_WITH_MPI)
+  afm_test(afm_cli_sweep_mpi_tests
+    SOURCES CliSweepMpiTest.cpp
+    LIBS nlohmann_json::nlohmann_json
+    LABELS cli
+    TIMEOUT 600)
+  target_compile_definitions(afm_cli_sweep_mpi_tests PRIVATE AFM_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  add_dependencies(afm_cli_sweep_mpi_tests afm)
+endif()
