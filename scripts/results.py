@@ -12,6 +12,7 @@ printed under its table, so any row can be rerun by hand. Runs are deterministic
 import csv
 import json
 import os
+import shutil
 import subprocess
 import sys
 
@@ -291,6 +292,42 @@ def main():
     w("### Map cell size, 2 h 40 min (§4.3.1)\n")
     sens([("5 m cells", "cell_5", ["trench_finder.cell_size=5"]), ("10 m cells", "cell_10", []),
           ("20 m cells", "cell_20", ["trench_finder.cell_size=20"])], duration=9600)
+    # The same study over 20 seeds: examples/chapter4.sweep, its case pointed at this page's TIN.
+    w("Over 20 seeds (`examples/chapter4.sweep`, `afm sweep`; the mean and its 95 % interval,")
+    w("Student's t, and the spread of the 20 runs):\n")
+    with open(os.path.join(ROOT, "examples", "chapter4.sweep")) as f:
+        sweep_text = f.read()
+    sweep_text = sweep_text.replace("case: basin thesis_appendix_a.msn ../basin.afmtin",
+                                    "case: basin %s %s" % (os.path.join(ROOT, APPENDIX), os.path.abspath(os.path.join(ROOT, BASIN))))
+    sweep_file = os.path.join(OUT, "chapter4.sweep")
+    with open(sweep_file, "w") as f:
+        f.write(sweep_text)
+    sweep_dir = os.path.join(OUT, "sweeps", "chapter4")
+    shutil.rmtree(sweep_dir, ignore_errors=True)  # a fresh sweep, never one resumed from an older tree
+    afm("--quiet", "sweep", sweep_file, "-o", sweep_dir)
+    stats = {}
+    with open(os.path.join(sweep_dir, "summary.csv")) as f:
+        for r in csv.DictReader(f):
+            stats[(r["trench_finder.cell_size(m)"], r["metric"])] = r
+    def interval(cell, metric, scale=1.0, digits=2):
+        r = stats[(cell, metric)]
+        fmt = "%." + str(digits) + "f"
+        return (fmt + " [" + fmt + ", " + fmt + "]") % (scale * float(r["mean"]), scale * float(r["ci95_low"]),
+                                                         scale * float(r["ci95_high"]))
+    def spread(cell, metric, scale=1.0, digits=2):
+        r = stats[(cell, metric)]
+        fmt = "%." + str(digits) + "f"
+        return (fmt + "–" + fmt) % (scale * float(r["min"]), scale * float(r["max"]))
+    rows = []
+    for cell in ("5", "10", "20"):
+        n = stats[(cell, "feature.recall")]["n"]
+        rows.append(["%s m cells" % cell, n, interval(cell, "feature.recall", 100, 1) + " %",
+                     spread(cell, "feature.recall", 100, 1) + " %", interval(cell, "feature.precision"),
+                     interval(cell, "contour.completeness")])
+    w(table(["setting", "runs", "recall", "recall, min–max", "precision", "zone completeness"], rows))
+    w("")
+    w("    afm sweep examples/chapter4.sweep -o sweeps/chapter4")
+    w("")
     w("Contour tracking follows the contour at the same pace whatever the cells, so the share")
     w("of the true cells found in the same time hardly depends on their size; small cells map")
     w("the outline finer but less precisely (the chord's 1 m buffer and the navigation error are")

@@ -132,7 +132,10 @@ TEST(Sweep, ResumesFromAJournalCutInTheMiddleOfALine) {
   for (int i = 0; i < 5; ++i) text += journal[static_cast<std::size_t>(i)] + "\n";
   text += journal[5].substr(0, journal[5].size() / 2);
   afm::test::writeFile(s.dir.path() / "cut" / "journal.jsonl", text);
+  // And a table the kill caught half-written under its temporary name.
+  afm::test::writeFile(s.dir.path() / "cut" / ".runs.csv.afmtmp-1-0.csv", "run,ca");
   const auto r = s.run("cut", 2);
+  EXPECT_FALSE(fs::exists(s.dir.path() / "cut" / ".runs.csv.afmtmp-1-0.csv"));
   EXPECT_EQ(r.resumed, 4U);
   EXPECT_EQ(r.computed, 4U);
   EXPECT_EQ(s.read("cut/runs.csv"), s.read("whole/runs.csv"));

@@ -291,6 +291,16 @@ Session::Session(const SweepFile& file, const SweepOptions& o) : file_(file), op
   fs::create_directories(o.outDir, ec);
   if (ec) throw IoError("cannot create the sweep directory " + o.outDir.string() + ": " + ec.message());
   journal_ = std::make_unique<Journal>(journalPath, sweepFingerprint(file), runs_.size());
+  // What a killed sweep left half-written (a table, a kept run directory) under its
+  // temporary name: written again from the journal or flown again.
+  for (const fs::path& d : {o.outDir, o.outDir / "runs"}) {
+    if (!fs::is_directory(d, ec)) continue;
+    std::vector<fs::path> stale;
+    for (const auto& e : fs::directory_iterator(d, ec)) {
+      if (e.path().filename().string().find(".afmtmp-") != std::string::npos) stale.push_back(e.path());
+    }
+    for (const auto& p : stale) fs::remove_all(p, ec);
+  }
   out_.resumed = journal_->rows().size();
   for (const auto& r : runs_) {
     if (!journal_->rows().contains(r.index)) pending_.push_back(r.index);
