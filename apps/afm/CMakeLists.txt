@@ -7,6 +7,7 @@ add_executable(afm
   commands/ExportGeoTiffCommand.cpp
   commands/ExportVectorCommand.cpp
   commands/ImportCommand.cpp
+  commands/ImportLogCommand.cpp
   commands/InfoCommand.cpp
   commands/MetricsCommand.cpp
   commands/PlotCommand.cpp

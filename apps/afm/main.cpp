@@ -24,6 +24,7 @@
 #include "commands/ExportGeoTiffCommand.hpp"
 #include "commands/ExportVectorCommand.hpp"
 #include "commands/ImportCommand.hpp"
+#include "commands/ImportLogCommand.hpp"
 #include "commands/InfoCommand.hpp"
 #include "commands/MetricsCommand.hpp"
 #include "commands/PlotCommand.hpp"
@@ -42,6 +43,8 @@ std::vector<std::unique_ptr<afm::cli::Command>> makeCommands() {
   commands.push_back(std::make_unique<afm::cli::ContourCommand>());
   commands.push_back(std::make_unique<afm::cli::ContourCompareCommand>());
   commands.push_back(std::make_unique<afm::cli::CorrectNavCommand>());
+  commands.push_back(std::make_unique<afm::cli::ImportLogCommand>());
+  commands.push_back(std::make_unique<afm::cli::ExportLogCommand>());
   commands.push_back(std::make_unique<afm::cli::ExportGeoTiffCommand>());
   commands.push_back(std::make_unique<afm::cli::ExportVectorCommand>());
   commands.push_back(std::make_unique<afm::cli::PlotCommand>());
@@ -59,6 +62,8 @@ const std::map<std::string, std::string>& examples() {
       {"contour", "afm contour basin.afmtin --levels 6,7 -o isobaths.gpkg"},
       {"contour-compare", "afm contour-compare mapped.gpkg --truth basin.afmtin --level 7 --json compare.json"},
       {"correct-nav", "afm correct-nav runs/tf_combined -o runs/tf_combined_corrected --json correction.json"},
+      {"import-log", "afm import-log vehicle_log.csv --crs EPSG:4326 --level 5 -o runs/from_log"},
+      {"export-log", "afm export-log runs/appendix_a -o appendix_a_log.csv"},
       {"export-geotiff", "afm export-geotiff runs/appendix_a --layer feature -o feature.tif"},
       {"export-vector", "afm export-vector runs/appendix_a -o appendix_a.gpkg"},
       {"plot", "afm plot runs/appendix_a --truth basin.afmtin -o appendix_a.png"},

@@ -4,6 +4,7 @@ afm_module(analysis
     src/ContourCompare.cpp
     src/ContourFiles.cpp
     src/ContourRecon.cpp
+    src/LogImport.cpp
     src/Metrics.cpp
     src/NavCorrection.cpp
     src/RunEvaluation.cpp

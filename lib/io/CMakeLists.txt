@@ -5,5 +5,6 @@ afm_module(io
     src/RunDirectory.cpp
     src/RunRaster.cpp
     src/RunWriter.cpp
+    src/VehicleLog.cpp
   PUBLIC_DEPS afm::core afm::geo afm::mapping nlohmann_json::nlohmann_json
   PRIVATE_DEPS GDAL::GDAL)

@@ -6,6 +6,7 @@ afm_test(afm_analysis_tests
     RunProductsTest.cpp
     TruthCellsTest.cpp
     TruthCheckTest.cpp
+    LogImportTest.cpp
     MetricsTest.cpp
     NavCorrectionTest.cpp
     RunNavCorrectionTest.cpp

@@ -79,10 +79,10 @@ TEST(CliBasics, UnknownCommandsAndOptionsAreUsageErrorsOnOneLine) {
   EXPECT_NE(r.err.find("--frobnicate"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("unknown command"), std::string::npos) << "import is a command: " << r.err;
   r = d.run("none", "");
-  expectFailure(
-      r, 2,
-      "afm: error: no command given; the commands are: import, info, simulate, metrics, contour, "
-      "contour-compare, correct-nav, export-geotiff, export-vector, plot, synth; run 'afm --help' for the options");
+  expectFailure(r, 2,
+                "afm: error: no command given; the commands are: import, info, simulate, metrics, contour, "
+                "contour-compare, correct-nav, import-log, export-log, export-geotiff, export-vector, plot, synth; run "
+                "'afm --help' for the options");
   r = d.run("unknown-option", "import a.xyz -o out/a.afmtin --frobnicate");
   ASSERT_EQ(r.errLines().size(), 1U) << r.err;
   EXPECT_EQ(r.code, 2);

@@ -5,4 +5,5 @@ afm_test(afm_io_tests
     RunDirectoryTest.cpp
     RunRasterTest.cpp
     RunWriterTest.cpp
+    VehicleLogTest.cpp
   LIBS afm::io GDAL::GDAL)

@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "afm/analysis/LogImport.hpp"
 #include "afm/analysis/RunEvaluation.hpp"
 #include "afm/analysis/TruthCheck.hpp"
 #include "afm/core/Error.hpp"
@@ -40,8 +41,11 @@ int MetricsCommand::run() {
   o.detectType = mapping::parseDetectType(detectType_);
   o.follow = mapping::parseFollowMode(follow_);
   o.contourFrom = analysis::parseContourFrom(contourFrom_);
-  const terrain::TinTerrain truth(terrain::readTin(truth_));
   const auto run = io::openRunDirectory(runDir_);
+  analysis::requireSimulatedRun(run, "afm metrics",
+                                "judge its contour against a reference survey instead: afm contour " + runDir_ +
+                                    " -o mapped.gpkg, then afm contour-compare mapped.gpkg --truth SURVEY");
+  const terrain::TinTerrain truth(terrain::readTin(truth_));
   nlohmann::json report;
   report["run"] = runDir_;
   report["truth"] = truth_;
@@ -56,6 +60,7 @@ int MetricsCommand::run() {
   std::optional<io::RunDirectory> baseRun;
   if (!baseline_.empty()) {
     baseRun = io::openRunDirectory(baseline_);
+    analysis::requireSimulatedRun(*baseRun, "afm metrics --baseline", "give a run of afm simulate as the baseline");
     checkTruth(*baseRun, baseline_);
   }
   nlohmann::json metrics = analysis::evaluateRun(run, truth, o);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "afm/analysis/LogImport.hpp"
 #include "afm/analysis/Metrics.hpp"
 #include "afm/analysis/RunProducts.hpp"
 #include "afm/analysis/TruthCells.hpp"
@@ -69,6 +70,9 @@ mapping::PingMap mapsFromPings(const io::RunDirectory& run, double levelM, const
 
 nlohmann::json evaluateRun(const io::RunDirectory& run, const terrain::TinTerrain& truth,
                            const EvaluationOptions& options) {
+  requireSimulatedRun(run, "afm metrics",
+                      "judge its contour against a reference survey instead: afm contour " + run.dir.string() +
+                          " -o mapped.gpkg, then afm contour-compare mapped.gpkg --truth SURVEY");
   const auto& s = run.summary;
   const bool hasMaps = run.hasMaps();
   std::optional<double> level = options.levelM;

@@ -209,6 +209,7 @@ io::RunSummary summaryFrom(const io::RunDirectory& run) {
     }
   }
   if (j.contains("metrics") && j["metrics"].is_object()) s.metrics = j["metrics"];
+  s.imported = io::importedLog(j);  // a corrected log is still a log: no truth
   return s;
 }
 

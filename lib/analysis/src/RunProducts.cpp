@@ -202,7 +202,7 @@ void writeRunContour(const fs::path& path, const io::RunDirectory& run, const Ru
   std::string description;
   const auto& s = run.summary;
   if (s.contains("terrain") && s["terrain"].is_object() && s["terrain"].contains("hash") &&
-      s["terrain"]["hash"].is_string()) {
+      s["terrain"]["hash"].is_string() && !s["terrain"]["hash"].get<std::string>().empty()) {
     description = describeRunTerrain(run.dir.string(), s["terrain"]["hash"].get<std::string>());
   }
   geo::writeLineLayer(path, frame.crs, "isobaths", fields, features, description);
@@ -278,6 +278,10 @@ std::vector<geo::VectorLayer> runVectorLayers(const io::RunDirectory& run, const
     const auto& t = track.numbers("t");
     for (const auto& [name, nn, ee] :
          {std::tuple{"track_true", "north", "east"}, std::tuple{"track_nav", "nav_north", "nav_east"}}) {
+      if (run.isImportedLog() && std::string(name) == "track_true") {
+        omitted["track_true"] = "the run was imported from a vehicle log (afm import-log): it has no true track";
+        continue;
+      }
       geo::VectorLayer l;
       l.name = name;
       l.geometry = Geometry::LineString;

@@ -38,7 +38,7 @@ std::optional<std::string> truthMismatch(const io::RunDirectory& run, const std:
   if (s.contains("terrain") && s["terrain"].is_object() && s["terrain"].contains("hash") &&
       s["terrain"]["hash"].is_string()) {
     const std::string want = s["terrain"]["hash"].get<std::string>();
-    const std::string have = hashFile(tinPath);
+    const std::string have = want.empty() ? want : hashFile(tinPath);
     if (have != want) {
       std::string was;
       if (s["terrain"].contains("path") && s["terrain"]["path"].is_string()) {

@@ -313,7 +313,30 @@ nlohmann::json summaryJson(const RunSummary& s) {
     }
     j["files"].push_back("cells.csv");
   }
+  if (s.imported) {
+    const auto& i = *s.imported;
+    j["imported"] = {
+        {"log", i.logPath},         {"log_hash", i.logHash},
+        {"positions", i.positions}, {"fixes", i.fixesPath.empty() ? nlohmann::json() : nlohmann::json(i.fixesPath)},
+        {"rows", i.rows},           {"time_offset_s", i.timeOffsetS},
+        {"filter", i.filter}};
+  }
   return j;
+}
+
+std::optional<ImportedLog> importedLog(const nlohmann::json& s) {
+  if (!s.is_object() || !s.contains("imported") || !s["imported"].is_object()) return std::nullopt;
+  const auto& j = s["imported"];
+  auto str = [&](const char* k) { return j.contains(k) && j[k].is_string() ? j[k].get<std::string>() : std::string(); };
+  ImportedLog i;
+  i.logPath = str("log");
+  i.logHash = str("log_hash");
+  i.positions = str("positions");
+  i.fixesPath = str("fixes");
+  i.filter = str("filter");
+  if (j.contains("rows") && j["rows"].is_number_unsigned()) i.rows = j["rows"].get<std::size_t>();
+  if (j.contains("time_offset_s") && j["time_offset_s"].is_number()) i.timeOffsetS = j["time_offset_s"].get<double>();
+  return i;
 }
 
 double RunBehavior::number(std::string_view name) const {

@@ -423,6 +423,7 @@ struct Figure {
   std::optional<io::CsvTable> hits;
   double tEnd = 0;
   std::optional<io::CsvTable> before;  //!< correction: the track of the run it was corrected from
+  bool noTruth = false;                //!< a run imported from a vehicle log: no true track
 };
 
 void addIsobath(cairo_t* cr, const MapTransform& t, const Isobaths& iso, const std::vector<terrain::Isoline>& lines,
@@ -497,11 +498,11 @@ struct PanelSpec {
 PanelSpec trackSpec(const Figure& fig) {
   PanelSpec s;
   s.kind = PlotKind::Track;
-  s.title = "true and navigated tracks";
+  s.title = fig.noTruth ? "navigated track (imported log: no truth)" : "true and navigated tracks";
   s.isMap = true;
   s.extent = trackExtent(fig);
-  s.legend = {{"true track", kTrueTrack, Mark::Line, kTrueTrackWidth},
-              {"navigated track", kNavTrack, Mark::Band, kNavTrackWidth}};
+  if (!fig.noTruth) s.legend.push_back({"true track", kTrueTrack, Mark::Line, kTrueTrackWidth});
+  s.legend.push_back({"navigated track", kNavTrack, Mark::Band, kNavTrackWidth});
   for (auto& i : isobathLegend(fig.iso, true)) s.legend.push_back(i);
   return s;
 }
@@ -512,9 +513,9 @@ PanelSpec correctionSpec(const Figure& fig) {
   s.title = "navigated track before and after correction";
   s.isMap = true;
   s.extent = trackExtent(fig);
-  s.legend = {{"true track", kTrueTrack, Mark::Line, kTrueTrackWidth},
-              {"navigated, before correction", kBeforeTrack, Mark::Band, kNavTrackWidth},
-              {"navigated, corrected", kNavTrack, Mark::Band, kNavTrackWidth}};
+  if (!fig.noTruth) s.legend.push_back({"true track", kTrueTrack, Mark::Line, kTrueTrackWidth});
+  s.legend.push_back({"navigated, before correction", kBeforeTrack, Mark::Band, kNavTrackWidth});
+  s.legend.push_back({"navigated, corrected", kNavTrack, Mark::Band, kNavTrackWidth});
   for (auto& i : isobathLegend(fig.iso, true)) s.legend.push_back(i);
   return s;
 }
@@ -571,10 +572,12 @@ PanelSpec hitsSpec(const Figure& fig) {
                       hits.numbers("feature_cells"),
                       {"feature cells mapped", kFeatureCurve, Mark::Line, kCountCurveWidth},
                       true});
-  s.curves.push_back({hits.numbers("t"),
-                      hits.numbers("true_cells_found"),
-                      {"true feature cells found", kFoundCurve, Mark::Dashed, kCountCurveWidth},
-                      true});
+  if (!fig.noTruth) {
+    s.curves.push_back({hits.numbers("t"),
+                        hits.numbers("true_cells_found"),
+                        {"true feature cells found", kFoundCurve, Mark::Dashed, kCountCurveWidth},
+                        true});
+  }
   double tEnd = fig.tEnd;
   for (double t : hits.numbers("t")) tEnd = std::max(tEnd, t);
   finishCurveSpec(s, tEnd);
@@ -587,6 +590,10 @@ PanelSpec navErrorSpec(const Figure& fig) {
   PanelSpec s;
   s.kind = PlotKind::NavError;
   s.title = "navigation error";
+  if (fig.noTruth) {
+    s.note = "an imported log has no truth, so no navigation error";
+    return s;
+  }
   const io::CsvTable& track = *fig.track;
   s.curves.push_back(
       {track.numbers("t"), track.numbers("nav_error_m"), {"|true - navigated| (m)", kNavError, Mark::Line, 1.8}});
@@ -770,7 +777,7 @@ void drawTrack(cairo_t* cr, const Laid& laid, const Figure& fig) {
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);  // the launch point is on the line, not at its edge
   if (fig.before) line("nav_north", "nav_east", kBeforeTrack, kNavTrackWidth, kNavTrackAlpha, &*fig.before);
   line("nav_north", "nav_east", kNavTrack, kNavTrackWidth, kNavTrackAlpha);
-  line("north", "east", kTrueTrack, kTrueTrackWidth, 1.0);
+  if (!fig.noTruth) line("north", "east", kTrueTrack, kTrueTrackWidth, 1.0);
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
   addIsobath(cr, t, fig.iso, fig.iso.main, kBackground, kIsobathCasingWidth);
   addIsobath(cr, t, fig.iso, fig.iso.main, kIsobath, kIsobathWidth);
@@ -913,6 +920,12 @@ void checkSize(const PlotOptions& options) {
 Figure loadFigure(const io::RunDirectory& run, const PlotOptions& options) {
   Figure fig;
   const PlotKind kind = options.kind;
+  fig.noTruth = run.isImportedLog();
+  if (fig.noTruth && kind == PlotKind::NavError) {
+    throw UsageError("the run " + run.dir.string() +
+                     " was imported from a vehicle log (afm import-log) and has no truth, so it has no navigation "
+                     "error to draw; use --kind track, maps or hits");
+  }
   if (kind != PlotKind::Maps && kind != PlotKind::Hits) {
     fig.track = run.track();
     fig.tEnd = endTime(*fig.track);

@@ -39,7 +39,8 @@ struct EvaluationOptions {
 //! `contour`, the mapped isobath judged inside the run's zone at S-44 order 1a
 //! (analysis::zoneContourMetrics with `contourFrom`), or null with `contour_unavailable`
 //! saying why (no zone, the true isobath does not enter it).
-//! Throws afm::UsageError when the run has no maps and no level is given, afm::IoError /
+//! Throws afm::UsageError when the run was imported from a vehicle log (it has no truth) or
+//! has no maps and no level is given, afm::IoError /
 //! afm::ParseError for missing or malformed run files, afm::SimulationError when the
 //! mission has no zone to map.
 nlohmann::json evaluateRun(const io::RunDirectory& run, const terrain::TinTerrain& truth,

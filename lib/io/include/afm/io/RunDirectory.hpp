@@ -77,6 +77,8 @@ struct RunDirectory {
   [[nodiscard]] std::vector<CellRecord> cells() const;
   //! The behaviors of the run's mission.msn (readRunBehaviors); nullopt when the run has none.
   [[nodiscard]] std::optional<std::vector<RunBehavior>> missionBehaviors() const;
+  //! Whether the run was made from a vehicle's log (afm import-log): it has no truth.
+  [[nodiscard]] bool isImportedLog() const { return importedLog(summary).has_value(); }
   //! The level of the run's feature (summary.json metrics.feature.level_m), when it has one.
   [[nodiscard]] std::optional<double> featureLevelM() const { return featureLevel(summary); }
   //! How the run's feature was judged (summary.json metrics.feature.mode), when it says.

@@ -114,6 +114,17 @@ struct BehaviorEntry {
   int priority = 0;
 };
 
+//! summary.json `imported`: a run made from a vehicle's log by `afm import-log` rather than
+//! flown by `afm simulate`. Such a run has no truth (no true track, no terrain).
+struct ImportedLog {
+  std::string logPath, logHash;  //!< the log as given, and its FNV-1a 64 hash
+  std::string positions;         //!< how the log gave its positions: "north,east", "lon,lat" or "x,y"
+  std::string fixesPath;         //!< the fixes file, "" when none
+  std::size_t rows = 0;          //!< rows of the log
+  double timeOffsetS = 0;        //!< the log's time at the run's t = 0
+  std::string filter;            //!< "log" (the log's filtered_depth_m) or "moving window of N pings"
+};
+
 //! summary.json: what was run, on what, and what came out.
 struct RunSummary {
   std::string missionName, missionPath, missionHash;
@@ -128,11 +139,15 @@ struct RunSummary {
   //! set of figures that grows with the analyses, hence JSON.
   nlohmann::json metrics = nlohmann::json::object();
   std::optional<MappingSummary> mapping;
+  std::optional<ImportedLog> imported;  //!< set for a run made by afm import-log
 };
 
 //! The summary as summary.json holds it (afm_version, mission, terrain, frame, seed,
-//! overrides, unmodelled_keys, behaviors, metrics, files, mapping).
+//! overrides, unmodelled_keys, behaviors, metrics, files, mapping, and imported when set).
 nlohmann::json summaryJson(const RunSummary& summary);
+
+//! summary.json `imported` read back; nullopt for a simulated run.
+std::optional<ImportedLog> importedLog(const nlohmann::json& summary);
 
 //! The feature level of a summary.json (metrics.feature.level_m), when it has one.
 std::optional<double> featureLevel(const nlohmann::json& summary);

@@ -1,0 +1,513 @@
+// afm import-log and afm export-log: a vehicle's log as a run directory, and back.
+#include "afm/analysis/LogImport.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "afm/analysis/RunJudge.hpp"
+#include "afm/core/AtomicFile.hpp"
+#include "afm/core/Error.hpp"
+#include "afm/core/Hash.hpp"
+#include "afm/core/Numbers.hpp"
+#include "afm/core/Units.hpp"
+#include "afm/geo/Crs.hpp"
+#include "afm/geo/CrsJson.hpp"
+#include "afm/io/RunWriter.hpp"
+#include "afm/mapping/Detector.hpp"
+
+namespace afm::analysis {
+namespace fs = std::filesystem;
+
+namespace {
+
+double median(std::vector<double> v) {
+  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  return *mid;
+}
+
+//! The working frame of a log and how its positions get there.
+struct LogFrame {
+  geo::LocalFrame frame;
+  std::optional<geo::Transformer> toWorking;  //!< lon,lat / x,y → working CRS; none for north,east
+  std::string originSource;
+};
+
+LogFrame logFrame(const io::VehicleLog& log, const LogImportOptions& o) {
+  LogFrame f;
+  if (log.position == io::LogPosition::Local) {
+    if (o.targetCrs) {
+      throw UsageError(
+          "--t-srs applies to a log of lon,lat or x,y positions; a north,east log is in its own local "
+          "frame: give that frame's projected CRS with --crs");
+    }
+    if (o.crs) {
+      f.frame.crs = geo::Crs::fromUserText(*o.crs, "--crs");
+      if (!f.frame.crs.isProjected()) {
+        throw UsageError("--crs '" + *o.crs +
+                         "' is not a projected CRS; the north,east of a log are metres in a "
+                         "projected CRS, e.g. a UTM zone such as EPSG:32615");
+      }
+    }
+    f.frame.originX = o.origin ? o.origin->first : 0.0;
+    f.frame.originY = o.origin ? o.origin->second : 0.0;
+    f.originSource = o.origin ? "--origin" : "the log's own frame (0, 0)";
+    return f;
+  }
+  geo::Crs source;
+  if (log.position == io::LogPosition::Geographic) {
+    source = geo::Crs::fromUserText(o.crs.value_or("EPSG:4326"), "--crs");
+    if (!source.isGeographic()) {
+      throw UsageError("--crs '" + o.crs.value_or("") +
+                       "' is not a geographic CRS, but the log gives lon,lat; give e.g. --crs EPSG:4326, or name "
+                       "the columns x,y for projected coordinates");
+    }
+  } else {
+    if (!o.crs) {
+      throw UsageError(
+          "the log gives x,y positions, whose CRS afm cannot guess; give it with --crs (for example "
+          "--crs EPSG:32615)");
+    }
+    source = geo::Crs::fromUserText(*o.crs, "--crs");
+    if (!source.isProjected()) {
+      throw UsageError("--crs '" + *o.crs +
+                       "' is not a projected CRS, but the log gives x,y in metres; name the "
+                       "columns lon,lat for longitudes and latitudes");
+    }
+  }
+  if (o.targetCrs) {
+    f.frame.crs = geo::Crs::fromUserText(*o.targetCrs, "--t-srs");
+  } else if (log.position == io::LogPosition::Projected) {
+    f.frame.crs = source;
+  } else {
+    std::vector<double> lon, lat;
+    for (const auto& r : log.rows) {
+      lon.push_back(r.x);
+      lat.push_back(r.y);
+    }
+    f.frame.crs = geo::Crs::utmFor(median(lon), median(lat));
+  }
+  if (!f.frame.crs.isProjected()) {
+    throw UsageError("--t-srs '" + o.targetCrs.value_or("") +
+                     "' is not a projected CRS; afm works in metres, so give e.g. a UTM zone such as EPSG:32615");
+  }
+  f.toWorking.emplace(source, f.frame.crs);
+  return f;
+}
+
+//! Transforms `x`, `y` (as the log gives them) into the local frame: east into x, north into y.
+void toLocal(LogFrame& f, std::vector<double>& x, std::vector<double>& y, const std::string& what) {
+  if (f.toWorking) f.toWorking->transform(x, y, what);
+}
+
+std::string lowerAscii(std::string s) {
+  for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+struct ImportFix {
+  double t = 0, x = 0, y = 0, sigmaM = 0;
+  std::string kind;
+  std::size_t line = 0;  //!< of the fixes file, for messages
+};
+
+//! The fixes CSV of an import: t, the position as the log gives it, sigma_m, optional kind.
+std::vector<ImportFix> readImportFixes(const fs::path& path, io::LogPosition position) {
+  const std::string cols = io::logPositionColumns(position);
+  const std::string a = cols.substr(0, cols.find(',')), b = cols.substr(cols.find(',') + 1);
+  // A run's own fixes.csv is such a file: its text columns kind and status are read as text, and
+  // a row whose status is not ok is left out.
+  const io::CsvTable t = io::readCsvTable(path, {"kind", "status"}, {"t", a, b, "sigma_m"});
+  const auto& tt = t.numbers("t");
+  const auto& va = t.numbers(a);
+  const auto& vb = t.numbers(b);
+  const auto& s = t.numbers("sigma_m");
+  std::vector<ImportFix> out;
+  for (std::size_t i = 0; i < t.rows(); ++i) {
+    if (t.has("status") && trim(t.text("status")[i]) != "ok") continue;
+    const std::string where = path.string() + ":" + std::to_string(i + 2) + ": ";
+    for (const auto& [name, v] : {std::pair{"t", tt[i]}, {a.c_str(), va[i]}, {b.c_str(), vb[i]}, {"sigma_m", s[i]}}) {
+      if (!std::isfinite(v)) throw ParseError(where + name + " is empty or not a finite number");
+    }
+    if (!(s[i] > 0)) {
+      throw ParseError(where + "sigma_m is " + formatDouble(s[i]) + ", but should be greater than 0 (the fix's 1σ, m)");
+    }
+    ImportFix f;
+    f.t = tt[i];
+    // north,east logs give (north, east): x is east.
+    f.x = position == io::LogPosition::Local ? vb[i] : va[i];
+    f.y = position == io::LogPosition::Local ? va[i] : vb[i];
+    f.sigmaM = s[i];
+    f.line = i + 2;
+    f.kind = t.has("kind") && !t.text("kind")[i].empty() ? std::string(trim(t.text("kind")[i])) : std::string("fix");
+    out.push_back(f);
+  }
+  return out;
+}
+
+//! The log's navigated position at `t` (linear between rows; rows at one time: the last).
+std::pair<double, double> positionAt(const std::vector<double>& time, const std::vector<double>& north,
+                                     const std::vector<double>& east, double t) {
+  const auto it = std::upper_bound(time.begin(), time.end(), t);
+  if (it == time.begin()) return {north.front(), east.front()};
+  if (it == time.end()) return {north.back(), east.back()};
+  const auto j = static_cast<std::size_t>(it - time.begin());
+  const auto i = j - 1;
+  const double w = (t - time[i]) / (time[j] - time[i]);
+  return {north[i] + w * (north[j] - north[i]), east[i] + w * (east[j] - east[i])};
+}
+
+std::string missionScript(const fs::path& logPath, double durationS, const mapping::MapZone& z, double cellM,
+                          const mapping::DetectParams& d) {
+  auto num = [](double v) { return formatDouble(v); };
+  std::string s;
+  s += "# Written by afm import-log from " + logPath.string() + ".\n";
+  s += "# Not a mission that was flown: the mapping the log's pings were given (zone, cells and\n";
+  s += "# detector of a trench_finder), which afm contour, correct-nav and the exports read.\n";
+  s += "P_state: one\n";
+  s += "behavior: mission_timer 1\n";
+  s += "b_arg: time(s) " + num(std::max(1.0, std::ceil(durationS))) + "\n";
+  s += "behavior: trench_finder 2\n";
+  s += "b_arg: north_lim(m) " + num(z.north) + "\n";
+  s += "b_arg: south_lim(m) " + num(z.south) + "\n";
+  s += "b_arg: east_lim(m) " + num(z.east) + "\n";
+  s += "b_arg: west_lim(m) " + num(z.west) + "\n";
+  s += "b_arg: cell_size(m) " + num(cellM) + "\n";
+  s += "b_arg: detect_thresh(m) " + num(d.threshM) + "\n";
+  s += std::string("b_arg: detect_type(int) ") + mapping::detectTypeName(d.type) + "\n";
+  s += "b_arg: dead_band(m) " + num(d.deadBandM) + "\n";
+  s += std::string("b_arg: follow_mode(int) ") + mapping::followModeName(d.follow) + "\n";
+  return s;
+}
+
+}  // namespace
+
+std::vector<double> filteredBottomDepths(const io::VehicleLog& log, int window) {
+  if (window < 1) {
+    throw UsageError("--filter-window is " + std::to_string(window) + ", but should be a whole number of at least 1");
+  }
+  const auto w = static_cast<std::size_t>(window);
+  std::vector<double> ring(w, 0.0);
+  std::size_t next = 0, count = 0;
+  std::vector<double> out(log.rows.size(), std::nan(""));
+  for (std::size_t i = 0; i < log.rows.size(); ++i) {
+    const auto& r = log.rows[i];
+    if (std::isfinite(r.altitudeM)) {
+      ring[next] = r.depthM + r.altitudeM;
+      next = (next + 1) % w;
+      count = std::min(count + 1, w);
+    }
+    if (count > 0) {
+      // Summed afresh each time (a window of a few pings): no running sum to drift.
+      double sum = 0;
+      for (std::size_t k = 0; k < count; ++k) sum += ring[(next + w - 1 - k) % w];
+      out[i] = sum / static_cast<double>(count);
+    }
+  }
+  return out;
+}
+
+nlohmann::json importVehicleLog(const fs::path& logPath, const fs::path& out, const LogImportOptions& o) {
+  // Everything is read and checked before anything is written.
+  io::checkRunOutput(out);
+  if (!std::isfinite(o.levelM)) throw UsageError("--level is required: the depth of the feature to map (m)");
+  if (!(o.cellM > 0) || !std::isfinite(o.cellM)) {
+    throw UsageError("--cell-size-m is " + formatDouble(o.cellM) + ", but should be a number greater than 0");
+  }
+  mapping::DetectParams detect;
+  detect.type = mapping::parseDetectType(lowerAscii(o.detectType));
+  detect.follow = mapping::parseFollowMode(lowerAscii(o.followMode));
+  detect.threshM = o.levelM;
+  detect.deadBandM = o.deadBandM;
+  if (detect.type == mapping::DetectType::DepthRange) {
+    throw UsageError(
+        "--detect-type depth_range needs a second threshold, which afm import-log does not take; give "
+        "contour, depth, slope, contour_or_slope or depth_and_slope");
+  }
+  const io::VehicleLog log = io::readVehicleLog(logPath);
+  LogFrame lf = logFrame(log, o);
+  const std::size_t n = log.rows.size();
+  std::vector<double> x(n), y(n), time(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    x[i] = log.rows[i].x;
+    y[i] = log.rows[i].y;
+  }
+  toLocal(lf, x, y, logPath.string());
+  if (lf.toWorking && !o.origin) {
+    const auto [xlo, xhi] = std::minmax_element(x.begin(), x.end());
+    const auto [ylo, yhi] = std::minmax_element(y.begin(), y.end());
+    lf.frame.originX = std::round((*xlo + *xhi) / 2 / 100) * 100;
+    lf.frame.originY = std::round((*ylo + *yhi) / 2 / 100) * 100;
+    lf.originSource = "the centre of the track's bounding box, rounded to 100 m";
+  } else if (lf.toWorking) {
+    lf.frame.originX = o.origin->first;
+    lf.frame.originY = o.origin->second;
+    lf.originSource = "--origin";
+  }
+  const double t0 = log.rows.front().t;
+  std::vector<double> north(n), east(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    time[i] = log.rows[i].t - t0;
+    // A north,east log is in the local frame already; the others are in the working CRS now.
+    east[i] = lf.toWorking ? lf.frame.toEast(x[i]) : x[i];
+    north[i] = lf.toWorking ? lf.frame.toNorth(y[i]) : y[i];
+  }
+  const double duration = time.back();
+
+  // The fixes, on the run's clock and in its frame.
+  std::vector<ImportFix> fixes;
+  if (o.fixesPath) {
+    fixes = readImportFixes(*o.fixesPath, log.position);
+    std::vector<double> fx, fy;
+    for (const auto& f : fixes) {
+      fx.push_back(f.x);
+      fy.push_back(f.y);
+    }
+    toLocal(lf, fx, fy, o.fixesPath->string());
+    for (std::size_t i = 0; i < fixes.size(); ++i) {
+      auto& f = fixes[i];
+      if (f.t < t0 || f.t > log.rows.back().t) {
+        throw GeometryError(o.fixesPath->string() + ":" + std::to_string(f.line) + ": the fix at " + formatDouble(f.t) +
+                            " s lies outside the log's time span " + formatDouble(t0) + "–" +
+                            formatDouble(log.rows.back().t) + " s; give fixes within it, on the log's clock");
+      }
+      f.t -= t0;
+      f.x = lf.toWorking ? lf.frame.toEast(fx[i]) : fx[i];
+      f.y = lf.toWorking ? lf.frame.toNorth(fy[i]) : fy[i];
+    }
+  }
+
+  // The zone: given, or the track's bounding box in whole cells.
+  mapping::MapZone zone;
+  std::string zoneSource;
+  if (o.zone) {
+    zone = *o.zone;
+    zoneSource = "--zone";
+    if (!(zone.north > zone.south) || !(zone.east > zone.west)) {
+      throw UsageError("--zone is north " + formatDouble(zone.north) + ", south " + formatDouble(zone.south) +
+                       ", east " + formatDouble(zone.east) + ", west " + formatDouble(zone.west) +
+                       ": north should be greater than south and east greater than west");
+    }
+  } else {
+    const auto [nlo, nhi] = std::minmax_element(north.begin(), north.end());
+    const auto [elo, ehi] = std::minmax_element(east.begin(), east.end());
+    const double c = o.cellM;
+    zone.south = std::floor(*nlo / c) * c;
+    zone.west = std::floor(*elo / c) * c;
+    zone.north = std::max(std::ceil(*nhi / c) * c, zone.south + c);
+    zone.east = std::max(std::ceil(*ehi / c) * c, zone.west + c);
+    zoneSource = "the track's bounding box, in whole cells";
+  }
+  mapping::PingMapper mapper(zone, o.cellM, detect);
+
+  const std::vector<double> filtered =
+      log.hasFilteredDepth ? std::vector<double>{} : filteredBottomDepths(log, o.filterWindow);
+
+  io::RunWriter w(out, missionScript(logPath, duration, zone, o.cellM, detect));
+  double pathM = 0;
+  std::size_t returns = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& r = log.rows[i];
+    if (i > 0) pathM += std::hypot(north[i] - north[i - 1], east[i] - east[i - 1]);
+    const bool ret = std::isfinite(r.altitudeM);
+    returns += ret ? 1 : 0;
+    const double bottom = ret ? r.depthM + r.altitudeM : std::nan("");
+    const double fd = log.hasFilteredDepth ? r.filteredDepthM : filtered[i];
+    double heading = std::fmod(r.headingDeg, 360.0);
+    if (heading < 0) heading += 360.0;
+    io::TrackRecord tr;
+    tr.t = time[i];
+    tr.north = tr.east = tr.depth = tr.headingDeg = tr.pitchDeg = tr.speedMps = std::nan("");
+    tr.navNorth = north[i];
+    tr.navEast = east[i];
+    tr.navHeadingDeg = heading;
+    tr.navErrorM = std::nan("");
+    tr.altitudeM = r.altitudeM;
+    tr.bottomDepthM = bottom;
+    tr.state = "log";
+    tr.compassDeg = heading;
+    tr.speedLogMps = r.speedMps;
+    tr.depthSensorM = r.depthM;
+    w.track(tr);
+    const double slant = ret ? r.altitudeM / std::cos(degToRad(r.pitchDeg)) : std::nan("");
+    w.ping({time[i], std::nan(""), std::nan(""), north[i], east[i], r.depthM, r.pitchDeg, ret ? "valid" : "no_return",
+            slant, bottom, fd});
+    mapper.add({time[i], north[i], east[i], bottom, fd});
+  }
+  for (const auto& f : fixes) {
+    io::FixRecord fr;
+    fr.t = f.t;
+    fr.kind = f.kind;
+    fr.status = "ok";
+    fr.north = f.y;
+    fr.east = f.x;
+    fr.trueNorth = fr.trueEast = std::nan("");
+    const auto [pn, pe] = positionAt(time, north, east, f.t);
+    fr.priorNorth = pn;
+    fr.priorEast = pe;
+    fr.errorM = std::nan("");
+    fr.priorErrorM = std::nan("");
+    fr.residualM = std::nan("");
+    fr.beacons = 0;
+    fr.sigmaM = f.sigmaM;
+    w.fix(fr);
+  }
+
+  io::RunSummary s;
+  s.missionName = logPath.stem().string();
+  s.missionPath = logPath.string();
+  s.missionHash = hashFile(logPath);
+  s.frame = lf.frame;
+  io::ImportedLog imp;
+  imp.logPath = logPath.string();
+  imp.logHash = s.missionHash;
+  imp.positions = io::logPositionColumns(log.position);
+  imp.fixesPath = o.fixesPath ? o.fixesPath->string() : std::string();
+  imp.rows = n;
+  imp.timeOffsetS = t0;
+  imp.filter = log.hasFilteredDepth
+                   ? "log"
+                   : "moving window of " + std::to_string(o.filterWindow) + (o.filterWindow == 1 ? " ping" : " pings");
+  s.imported = imp;
+  s.metrics = {{"duration_s", duration},
+               {"path_length_m", pathM},
+               {"pings", n},
+               {"returns", returns},
+               {"fixes", fixes.size()},
+               {"feature", {{"level_m", o.levelM}, {"mode", mapping::followModeName(detect.follow)}}}};
+  const auto hits = hitRecords(mapper.hits(), {});
+  const nlohmann::json written = w.finish(s, &mapper.maps(), "trench_finder", hits);
+
+  nlohmann::json report;
+  report["log"] = logPath.string();
+  report["output"] = out.string();
+  report["positions"] = imp.positions;
+  report["rows"] = n;
+  report["returns"] = returns;
+  report["fixes"] = fixes.size();
+  report["duration_s"] = duration;
+  report["time_offset_s"] = t0;
+  report["path_length_m"] = pathM;
+  report["filter"] = imp.filter;
+  report["crs"] = geo::crsJson(lf.frame.crs);
+  report["origin"] = {{"x", lf.frame.originX}, {"y", lf.frame.originY}, {"source", lf.originSource}};
+  report["zone"] = {{"north_m", zone.north},
+                    {"south_m", zone.south},
+                    {"east_m", zone.east},
+                    {"west_m", zone.west},
+                    {"source", zoneSource}};
+  report["detector"] = {{"level_m", o.levelM},
+                        {"detect_type", mapping::detectTypeName(detect.type)},
+                        {"follow_mode", mapping::followModeName(detect.follow)},
+                        {"dead_band_m", detect.deadBandM}};
+  report["mapping"] = written["mapping"];
+  return report;
+}
+
+io::VehicleLog runVehicleLog(const io::RunDirectory& run, const LogExportOptions& o) {
+  io::VehicleLog log;
+  log.position = o.position;
+  log.hasFilteredDepth = o.filteredDepth;
+  log.hasPitch = true;
+  std::optional<geo::Transformer> toLonLat;
+  if (o.position == io::LogPosition::Geographic) {
+    if (run.frame.crs.empty()) {
+      throw UsageError("the run " + run.dir.string() +
+                       " has no CRS, so its positions cannot be given as longitude and latitude; export them as "
+                       "north,east");
+    }
+    toLonLat.emplace(run.frame.crs, geo::Crs::fromUserText("EPSG:4326", "EPSG:4326"));
+  } else if (o.position != io::LogPosition::Local) {
+    throw UsageError("afm export-log writes north,east or lon,lat positions");
+  }
+  const io::CsvTable track = run.track();
+  const auto& tt = track.numbers("t");
+  auto trackColumn = [&](const char* name) -> const std::vector<double>& {
+    if (!track.has(name)) {
+      throw ParseError(track.path().string() + " has no column '" + name +
+                       "' (the sensors' readings, which afm simulate records since correct-nav exists); re-run afm "
+                       "simulate");
+    }
+    return track.numbers(name);
+  };
+  const auto& compass = trackColumn("compass_deg");
+  const auto& speed = trackColumn("speed_log_mps");
+  const io::CsvTable pings = run.pings();
+  const auto& t = pings.numbers("t");
+  const auto& n = pings.numbers("nav_north");
+  const auto& e = pings.numbers("nav_east");
+  const auto& d = pings.numbers("depth");
+  const auto& bd = pings.numbers("bottom_depth_m");
+  const auto& fd = pings.numbers("filtered_depth_m");
+  static const std::vector<double> kNone;
+  const auto& pitch = pings.has("pitch_deg") ? pings.numbers("pitch_deg") : kNone;
+  log.rows.reserve(pings.rows());
+  for (std::size_t i = 0; i < pings.rows(); ++i) {
+    if (!std::isfinite(n[i]) || !std::isfinite(e[i]) || !std::isfinite(d[i])) continue;
+    io::VehicleLogRow r;
+    r.t = t[i];
+    r.x = run.frame.toX(e[i]);
+    r.y = run.frame.toY(n[i]);
+    if (o.position == io::LogPosition::Local) {
+      r.x = e[i];
+      r.y = n[i];
+    }
+    // The track's readings at the ping: linear in time between rows, the heading along the
+    // shorter arc.
+    const auto it = std::upper_bound(tt.begin(), tt.end(), t[i]);
+    std::size_t a = it == tt.begin() ? 0 : static_cast<std::size_t>(it - tt.begin()) - 1;
+    std::size_t b = std::min(a + 1, tt.size() - 1);
+    const double wgt = b == a || !(tt[b] > tt[a]) ? 0.0 : std::clamp((t[i] - tt[a]) / (tt[b] - tt[a]), 0.0, 1.0);
+    double dh = std::fmod(compass[b] - compass[a] + 540.0, 360.0) - 180.0;
+    double h = std::fmod(compass[a] + wgt * dh + 360.0, 360.0);
+    r.headingDeg = h;
+    r.speedMps = speed[a] + wgt * (speed[b] - speed[a]);
+    r.depthM = d[i];
+    r.altitudeM = std::isfinite(bd[i]) ? std::max(0.0, bd[i] - d[i]) : std::nan("");
+    r.filteredDepthM = fd[i];
+    r.pitchDeg = pitch.empty() || !std::isfinite(pitch[i]) ? 0.0 : pitch[i];
+    log.rows.push_back(r);
+  }
+  if (toLonLat) {
+    std::vector<double> x, y;
+    for (const auto& r : log.rows) {
+      x.push_back(r.x);
+      y.push_back(r.y);
+    }
+    toLonLat->transform(x, y, (run.dir / "pings.csv").string());
+    for (std::size_t i = 0; i < log.rows.size(); ++i) {
+      log.rows[i].x = x[i];
+      log.rows[i].y = y[i];
+    }
+  }
+  if (log.rows.empty()) {
+    throw GeometryError("the run " + run.dir.string() + " has no ping with a navigated position; nothing to export");
+  }
+  return log;
+}
+
+nlohmann::json exportVehicleLog(const io::RunDirectory& run, const fs::path& out, const LogExportOptions& o) {
+  const io::VehicleLog log = runVehicleLog(run, o);
+  io::writeVehicleLog(out, log);
+  std::size_t returns = 0;
+  for (const auto& r : log.rows) returns += std::isfinite(r.altitudeM) ? 1 : 0;
+  return {
+      {"run", run.dir.string()},
+      {"output", out.string()},
+      {"positions", io::logPositionColumns(log.position)},
+      {"rows", log.rows.size()},
+      {"returns", returns},
+      {"filtered_depth", log.hasFilteredDepth},
+      {"crs", o.position == io::LogPosition::Geographic ? geo::crsJson(geo::Crs::fromUserText("EPSG:4326", "EPSG:4326"))
+                                                        : geo::crsJson(run.frame.crs)}};
+}
+
+void requireSimulatedRun(const io::RunDirectory& run, const std::string& what, const std::string& advice) {
+  if (!run.isImportedLog()) return;
+  throw UsageError("the run " + run.dir.string() +
+                   " was imported from a vehicle log (afm import-log) and has no truth (true track, terrain), which " +
+                   what + " needs; " + advice);
+}
+
+}  // namespace afm::analysis

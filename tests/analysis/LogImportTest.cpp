@@ -1,0 +1,308 @@
+// importVehicleLog and runVehicleLog: a log over a plane whose isobaths are known lines gives a
+// run directory whose mapped contour lies on them; the bundled Lake 227 transects, imported as a
+// log of positions and depths, give a 5 m isobath inside the lake; a run exported and imported
+// again keeps its pings and maps; and bad options and fixes are refused with nothing written.
+#include "afm/analysis/LogImport.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+#include "TestSupport.hpp"
+#include "afm/analysis/RunProducts.hpp"
+#include "afm/core/AtomicFile.hpp"
+#include "afm/core/Error.hpp"
+#include "afm/mission/Mission.hpp"
+
+namespace afm::analysis {
+namespace {
+namespace fs = std::filesystem;
+using test::messageOf;
+using test::ScratchDir;
+using test::writeFile;
+
+//! A vehicle running east at 1 m/s along north = 15 at 1.5 m depth, 5 pings a second, over a
+//! plane whose depth is 4 + 0.01·east: the 7 m isobath is the line east = 300. Time starts at
+//! 1000 s (a vehicle's clock), every tenth ping has no return.
+std::string planeLog(int seconds = 400) {
+  std::ostringstream s;
+  s << "t,north,east,heading_deg,speed_mps,depth_m,altitude_m,extra\n";
+  for (int i = 0; i <= seconds * 5; ++i) {
+    const double t = 1000 + i * 0.2, east = i * 0.2;
+    const double bottom = 4 + 0.01 * east;
+    s << t << ",15," << east << ",90,1,1.5,";
+    if (i % 10 != 9) s << bottom - 1.5;
+    s << ",x\n";
+  }
+  return s.str();
+}
+
+TEST(LogImport, FilterIsTheMovingWindowOfTheReturns) {
+  io::VehicleLog log;
+  for (double alt : {1.0, std::nan(""), 3.0, 5.0, 7.0}) log.rows.push_back({0, 0, 0, 0, 1, 1.0, alt, std::nan(""), 0});
+  log.rows.insert(log.rows.begin(), io::VehicleLogRow{0, 0, 0, 0, 1, 1.0, std::nan(""), std::nan(""), 0});
+  const auto f = filteredBottomDepths(log, 2);
+  ASSERT_EQ(f.size(), 6u);
+  EXPECT_TRUE(std::isnan(f[0]));  // before any return
+  EXPECT_DOUBLE_EQ(f[1], 2.0);    // depth 1 + altitude 1
+  EXPECT_DOUBLE_EQ(f[2], 2.0);    // no return: the filter holds
+  EXPECT_DOUBLE_EQ(f[3], 3.0);    // (2 + 4) / 2
+  EXPECT_DOUBLE_EQ(f[4], 5.0);    // (4 + 6) / 2
+  EXPECT_DOUBLE_EQ(f[5], 7.0);    // (6 + 8) / 2
+  EXPECT_EQ(messageOf([&] { (void)filteredBottomDepths(log, 0); }),
+            "--filter-window is 0, but should be a whole number of at least 1");
+}
+
+TEST(LogImport, PlaneLogMapsItsKnownIsobath) {
+  ScratchDir dir;
+  writeFile(dir / "plane.csv", planeLog());
+  LogImportOptions o;
+  o.levelM = 7;
+  o.filterWindow = 1;  // the bottom depth as pinged: the crossing lies exactly on the isobath
+  const auto report = importVehicleLog(dir / "plane.csv", dir / "run", o);
+  EXPECT_EQ(report.at("rows"), 2001);
+  EXPECT_EQ(report.at("returns"), 2001 - 200);
+  EXPECT_DOUBLE_EQ(report.at("duration_s").get<double>(), 400);
+  EXPECT_DOUBLE_EQ(report.at("time_offset_s").get<double>(), 1000);
+  // The zone is the track's bounding box in whole 10 m cells.
+  EXPECT_DOUBLE_EQ(report.at("zone").at("south_m").get<double>(), 10);
+  EXPECT_DOUBLE_EQ(report.at("zone").at("north_m").get<double>(), 20);
+  EXPECT_DOUBLE_EQ(report.at("zone").at("west_m").get<double>(), 0);
+  EXPECT_DOUBLE_EQ(report.at("zone").at("east_m").get<double>(), 400);
+  EXPECT_EQ(dir.files(), (std::vector<std::string>{"plane.csv", "run"}));
+
+  const io::RunDirectory run = io::openRunDirectory(dir / "run");
+  EXPECT_TRUE(run.isImportedLog());
+  EXPECT_EQ(run.featureLevelM(), 7.0);
+  EXPECT_TRUE(run.frame.crs.empty());
+  // The mission script is one afm reads (correct-nav rebuilds the maps from it).
+  const mission::Mission m = mission::loadMission(run.file("mission.msn"));
+  ASSERT_EQ(m.behaviors.size(), 2u);
+  EXPECT_EQ(m.behaviors[1].type, "trench_finder");
+  EXPECT_DOUBLE_EQ(m.behaviors[1].number("detect_thresh"), 7);
+  EXPECT_DOUBLE_EQ(m.behaviors[1].number("east_lim"), 400);
+  const auto zone = runZone(run);
+  ASSERT_TRUE(zone);
+  EXPECT_DOUBLE_EQ(zone->east, 400);
+
+  // One edgel, on the isobath, at the time the vehicle crossed it.
+  const RunContour c = reconstructRunContour(run, {});
+  EXPECT_EQ(c.edgels, 1u);
+  EXPECT_EQ(c.isolatedEdgels, 1u);
+  const auto edgels = findEdgels(validPings(run), 7, 30);
+  ASSERT_EQ(edgels.size(), 1u);
+  EXPECT_NEAR(edgels[0].east, 300, 1e-6);
+  EXPECT_NEAR(edgels[0].north, 15, 1e-9);
+  EXPECT_NEAR(edgels[0].t, 300, 1e-6);
+  // The feature cells: those the ±2 cm dead band about 7 m reaches (east 298 to 302 m), in row 0.
+  std::vector<int> cols;
+  for (const auto& cell : run.cells()) {
+    if (cell.featureCount == 0) continue;
+    EXPECT_EQ(cell.row, 0);
+    cols.push_back(cell.col);
+  }
+  EXPECT_EQ(cols, (std::vector<int>{29, 30}));
+  EXPECT_EQ(run.summary.at("mapping").at("cells_visited"), 40);
+  // No truth: the true columns are empty, and what needs the truth says so.
+  const auto track = run.track();
+  EXPECT_TRUE(std::isnan(track.numbers("north")[0]));
+  EXPECT_DOUBLE_EQ(track.numbers("compass_deg")[0], 90);
+  EXPECT_DOUBLE_EQ(track.numbers("speed_log_mps")[0], 1);
+  EXPECT_EQ(messageOf([&] { requireSimulatedRun(run, "afm metrics", "do this"); }),
+            "the run " + run.dir.string() +
+                " was imported from a vehicle log (afm import-log) and has no truth (true track, terrain), which afm "
+                "metrics needs; do this");
+}
+
+TEST(LogImport, DefaultFilterLagsAsTheSimulatorsDoes) {
+  ScratchDir dir;
+  writeFile(dir / "plane.csv", planeLog());
+  LogImportOptions o;
+  o.levelM = 7;
+  importVehicleLog(dir / "plane.csv", dir / "run", o);
+  const auto pings = io::openRunDirectory(dir / "run").pings();
+  // Ping 1000 (east 200 m): the mean of the last five returns, pings 995–998 and 1000 (999 has none).
+  const double want = 4 + 0.01 * (199.0 + 199.2 + 199.4 + 199.6 + 200.0) / 5;
+  EXPECT_NEAR(pings.numbers("filtered_depth_m")[1000], want, 5e-4);
+  EXPECT_EQ(pings.text("status")[999], "no_return");
+  EXPECT_EQ(pings.text("status")[1000], "valid");
+}
+
+TEST(LogImport, ExportedRunImportsBackToTheSameMaps) {
+  ScratchDir dir;
+  writeFile(dir / "plane.csv", planeLog());
+  LogImportOptions o;
+  o.levelM = 7;
+  o.cellM = 5;
+  o.zone = mapping::MapZone{0, 30, -10, 420};
+  importVehicleLog(dir / "plane.csv", dir / "a", o);
+  const auto a = io::openRunDirectory(dir / "a");
+  exportVehicleLog(a, dir / "a.csv", {});
+  importVehicleLog(dir / "a.csv", dir / "b", o);
+  // The same cells, visits and feature samples; depths as the files keep them (to the millimetre).
+  const auto ca = a.cells(), cb = io::openRunDirectory(dir / "b").cells();
+  ASSERT_EQ(ca.size(), cb.size());
+  for (std::size_t i = 0; i < ca.size(); ++i) {
+    EXPECT_EQ(ca[i].row, cb[i].row);
+    EXPECT_EQ(ca[i].col, cb[i].col);
+    EXPECT_EQ(ca[i].visits, cb[i].visits);
+    EXPECT_EQ(ca[i].featureCount, cb[i].featureCount);
+    EXPECT_NEAR(ca[i].meanDepthM, cb[i].meanDepthM, 1.5e-3);
+  }
+  EXPECT_EQ(readFile(dir / "a" / "pings.csv"), readFile(dir / "b" / "pings.csv"));
+  EXPECT_EQ(readFile(dir / "a" / "hits.csv"), readFile(dir / "b" / "hits.csv"));
+}
+
+//! The Lake 227 soundings (latitude, longitude, negative depth) as a boat's log: one sounding a
+//! ping, at 1 m/s along the transects, at the surface, the depth as the altitude. The first six
+//! points, 3.6 km from the lake, are left out.
+void writeLake227Log(const fs::path& out) {
+  std::ifstream in(test::dataDir() / "ela_lake227" / "227_LA.csv");
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::array<double, 3>> p;
+  while (std::getline(in, line)) {
+    std::array<double, 3> v{};
+    std::istringstream s(line);
+    char comma = 0;
+    s >> v[0] >> comma >> v[1] >> comma >> v[2];
+    p.push_back(v);
+  }
+  std::ofstream o(out);
+  o.precision(10);
+  o << "lat,lon,t,heading_deg,speed_mps,depth_m,altitude_m\n";
+  double t = 0;
+  constexpr double kM = 111320.0;  // metres per degree of latitude, near enough for a heading
+  for (std::size_t i = 6; i < p.size(); ++i) {
+    if (i > 6) {
+      const double dn = (p[i][0] - p[i - 1][0]) * kM;
+      const double de = (p[i][1] - p[i - 1][1]) * kM * std::cos(p[i][0] * std::numbers::pi / 180);
+      t += std::max(0.1, std::hypot(dn, de));
+    }
+    const std::size_t j = std::min(i + 1, p.size() - 1), k = j == i ? i - 1 : i;
+    const double dn = p[j][0] - p[k][0], de = (p[j][1] - p[k][1]) * std::cos(p[i][0] * std::numbers::pi / 180);
+    double h = std::atan2(de, dn) * 180 / std::numbers::pi;
+    if (h < 0) h += 360;
+    o << p[i][0] << "," << p[i][1] << "," << t << "," << h << ",1,0," << -p[i][2] << "\n";
+  }
+}
+
+TEST(LogImport, Lake227TransectsGiveAFiveMetreIsobathInsideTheLake) {
+  ScratchDir dir;
+  writeLake227Log(dir / "lake227.csv");
+  LogImportOptions o;
+  o.levelM = 5;
+  o.filterWindow = 1;  // an echo sounder's soundings, already reduced
+  const auto report = importVehicleLog(dir / "lake227.csv", dir / "run", o);
+  EXPECT_EQ(report.at("rows"), 1033);
+  EXPECT_EQ(report.at("crs").at("code"), "EPSG:32615");  // UTM 15N, as afm import picks for these soundings
+  const io::RunDirectory run = io::openRunDirectory(dir / "run");
+  const RunContour c = reconstructRunContour(run, {});
+  ASSERT_FALSE(c.edgelLines.empty());
+  double longest = 0, total = 0;
+  for (const auto& l : c.edgelLines) {
+    longest = std::max(longest, l.lengthM);
+    total += l.lengthM;
+  }
+  // The lake is 263 × 251 m; its 5 m isobath, from the TIN of the same soundings, is 734 m long
+  // (afm contour): the transects cross it often enough to draw most of it (605 m here).
+  EXPECT_GT(longest, 150);
+  EXPECT_GT(total, 400);
+  EXPECT_LT(total, 900);
+  const auto zone = runZone(run);
+  ASSERT_TRUE(zone);
+  EXPECT_LT(zone->north - zone->south, 300);
+  EXPECT_LT(zone->east - zone->west, 300);
+  for (const auto& l : c.edgelLines) {
+    for (const auto& pt : l.points) {
+      EXPECT_GE(pt.north, zone->south);
+      EXPECT_LE(pt.north, zone->north);
+      EXPECT_GE(pt.east, zone->west);
+      EXPECT_LE(pt.east, zone->east);
+    }
+  }
+  EXPECT_GT(run.summary.at("mapping").at("feature_cells").get<int>(), 10);
+}
+
+class LogImportErrors : public ::testing::Test {
+ protected:
+  void SetUp() override { writeFile(dir_ / "plane.csv", planeLog(20)); }
+  std::string error(const LogImportOptions& o, const std::string& log = "plane.csv") {
+    const std::string m = messageOf([&] { importVehicleLog(dir_ / log, dir_ / "out", o); });
+    EXPECT_FALSE(fs::exists(dir_ / "out")) << m;
+    std::string s = m;
+    const std::string prefix = dir_.path().string() + "/";
+    for (auto at = s.find(prefix); at != std::string::npos; at = s.find(prefix)) s.erase(at, prefix.size());
+    return s;
+  }
+  LogImportOptions level7() {
+    LogImportOptions o;
+    o.levelM = 7;
+    return o;
+  }
+  ScratchDir dir_;
+};
+
+TEST_F(LogImportErrors, Options) {
+  EXPECT_EQ(error({}), "--level is required: the depth of the feature to map (m)");
+  auto o = level7();
+  o.zone = mapping::MapZone{10, 5, 0, 100};
+  EXPECT_EQ(error(o),
+            "--zone is north 5, south 10, east 100, west 0: north should be greater than south and east "
+            "greater than west");
+  o = level7();
+  o.targetCrs = "EPSG:32619";
+  EXPECT_EQ(error(o),
+            "--t-srs applies to a log of lon,lat or x,y positions; a north,east log is in its own local "
+            "frame: give that frame's projected CRS with --crs");
+  o = level7();
+  o.crs = "EPSG:4326";
+  EXPECT_EQ(error(o),
+            "--crs 'EPSG:4326' is not a projected CRS; the north,east of a log are metres in a projected "
+            "CRS, e.g. a UTM zone such as EPSG:32615");
+  writeFile(dir_ / "xy.csv", "t,x,y,heading_deg,speed_mps,depth_m,altitude_m\n0,327600,4690400,0,1,0,2\n");
+  EXPECT_EQ(error(level7(), "xy.csv"),
+            "the log gives x,y positions, whose CRS afm cannot guess; give it with --crs (for example --crs "
+            "EPSG:32615)");
+  fs::create_directories(dir_ / "out");
+  writeFile(dir_ / "out" / "keep.txt", "mine");
+  EXPECT_EQ(messageOf([&] { importVehicleLog(dir_ / "plane.csv", dir_ / "out", level7()); }),
+            "'" + (dir_ / "out").string() +
+                "' exists and is not an afm run directory; give a new path, or remove it "
+                "first");
+  EXPECT_EQ(readFile(dir_ / "out" / "keep.txt"), "mine");
+  fs::remove_all(dir_ / "out");
+}
+
+TEST_F(LogImportErrors, Fixes) {
+  auto o = level7();
+  o.fixesPath = dir_ / "fixes.csv";
+  writeFile(dir_ / "fixes.csv", "t,north,east,sigma_m\n1000,15,0,2\n1030,15,30,2\n");
+  EXPECT_EQ(error(o),
+            "fixes.csv:3: the fix at 1030 s lies outside the log's time span 1000–1020 s; give fixes "
+            "within it, on the log's clock");
+  writeFile(dir_ / "fixes.csv", "t,north,east,sigma_m\n1000,15,0,2\n1010,15\n");
+  EXPECT_EQ(error(o), "fixes.csv:3: 2 fields, but the header names 4");
+  writeFile(dir_ / "fixes.csv", "t,north,east,sigma_m\n1000,15,0,0\n");
+  EXPECT_EQ(error(o), "fixes.csv:2: sigma_m is 0, but should be greater than 0 (the fix's 1σ, m)");
+  writeFile(dir_ / "fixes.csv", "t,lon,lat,sigma_m\n1000,15,0,2\n");
+  EXPECT_EQ(error(o), "fixes.csv:1: the header has no column 'north'");
+  // A good fixes file: on the run's clock, in its frame, with the navigated position before it.
+  writeFile(dir_ / "fixes.csv", "t,north,east,sigma_m,kind\n1000,15.5,0.5,2,gps_launch\n1010.1,16,10,3,\n");
+  importVehicleLog(dir_ / "plane.csv", dir_ / "run", o);
+  const auto f = io::openRunDirectory(dir_ / "run").fixes();
+  ASSERT_EQ(f.rows(), 2u);
+  EXPECT_EQ(f.text("kind")[0], "gps_launch");
+  EXPECT_EQ(f.text("kind")[1], "fix");
+  EXPECT_EQ(f.text("status")[1], "ok");
+  EXPECT_DOUBLE_EQ(f.numbers("t")[1], 10.1);
+  EXPECT_DOUBLE_EQ(f.numbers("north")[1], 16);
+  EXPECT_DOUBLE_EQ(f.numbers("prior_east")[1], 10.1);
+  EXPECT_DOUBLE_EQ(f.numbers("sigma_m")[1], 3);
+}
+
+}  // namespace
+}  // namespace afm::analysis
