@@ -41,3 +41,12 @@ afm_test(afm_cli_correct_nav_tests
   LABELS cli
   TIMEOUT 600)
 add_dependencies(afm_cli_correct_nav_tests afm)
+
+# afm import-log and export-log: a simulated run through a vehicle log and back, the imported
+# run read by the product commands, the Lake 227 transects as a log, and the refused logs.
+afm_test(afm_cli_import_log_tests
+  SOURCES CliImportLogTest.cpp
+  LIBS nlohmann_json::nlohmann_json
+  LABELS cli
+  TIMEOUT 600)
+add_dependencies(afm_cli_import_log_tests afm)
