@@ -156,6 +156,51 @@ TEST(LogImport, ExportedRunImportsBackToTheSameMaps) {
   EXPECT_EQ(readFile(dir / "a" / "hits.csv"), readFile(dir / "b" / "hits.csv"));
 }
 
+TEST(LogImport, ProjectedLogLandsWhereItsLocalTwinDoes) {
+  ScratchDir dir;
+  // The plane log in UTM 19N coordinates about the basin's origin, and as north,east with that
+  // CRS and origin: the same run.
+  const std::string local = planeLog(60);
+  std::istringstream in(local);
+  std::ostringstream xy;
+  std::string line;
+  std::getline(in, line);
+  xy << "t,y,x,heading_deg,speed_mps,depth_m,altitude_m,extra\n";
+  xy.precision(12);
+  while (std::getline(in, line)) {
+    std::istringstream f(line);
+    std::string t, n, e, rest;
+    std::getline(f, t, ',');
+    std::getline(f, n, ',');
+    std::getline(f, e, ',');
+    std::getline(f, rest);
+    xy << t << "," << 4690400 + std::stod(n) << "," << 327600 + std::stod(e) << "," << rest << "\n";
+  }
+  writeFile(dir / "local.csv", local);
+  writeFile(dir / "xy.csv", xy.str());
+  LogImportOptions o;
+  o.levelM = 7;
+  o.crs = "EPSG:32619";
+  o.origin = std::make_pair(327600.0, 4690400.0);
+  importVehicleLog(dir / "local.csv", dir / "local", o);
+  const auto report = importVehicleLog(dir / "xy.csv", dir / "xy", o);
+  EXPECT_EQ(report.at("positions"), "x,y");
+  EXPECT_EQ(report.at("crs").at("code"), "EPSG:32619");
+  EXPECT_EQ(report.at("origin").at("source"), "--origin");
+  EXPECT_EQ(readFile(dir / "local" / "pings.csv"), readFile(dir / "xy" / "pings.csv"));
+  EXPECT_EQ(readFile(dir / "local" / "cells.csv"), readFile(dir / "xy" / "cells.csv"));
+  // A run without a CRS has no longitudes and latitudes to export.
+  writeFile(dir / "plain.csv", local);
+  LogImportOptions plain;
+  plain.levelM = 7;
+  importVehicleLog(dir / "plain.csv", dir / "plain", plain);
+  LogExportOptions ll;
+  ll.position = io::LogPosition::Geographic;
+  EXPECT_EQ(messageOf([&] { (void)runVehicleLog(io::openRunDirectory(dir / "plain"), ll); }),
+            "the run " + (dir / "plain").string() +
+                " has no CRS, so its positions cannot be given as longitude and latitude; export them as north,east");
+}
+
 //! The Lake 227 soundings (latitude, longitude, negative depth) as a boat's log: one sounding a
 //! ping, at 1 m/s along the transects, at the surface, the depth as the altitude. The first six
 //! points, 3.6 km from the lake, are left out.
