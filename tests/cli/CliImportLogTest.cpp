@@ -192,6 +192,26 @@ TEST_F(CliImportLog, ProductCommandsReadTheImportedRun) {
   EXPECT_FALSE(fs::exists(dir_ / "nav.png"));
 }
 
+TEST_F(CliImportLog, LogWithoutCrsIsMappedInItsOwnFrame) {
+  // A north,east log without --crs: a run without a CRS, whose contour is compared with a
+  // contour without one, and refused against a truth in a CRS.
+  auto r = run("plain", std::string("import-log lm.csv --level 7 --zone ") + kZone + " -o plain");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(json(r).at("crs").is_null());
+  expectSameCells("lm", "plain");
+  r = run("plain_contour", "contour plain -o plain_7m.gpkg");
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = run("plain_self", "contour-compare plain_7m.gpkg --truth plain_7m.gpkg --level 7");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(json(r).at("hausdorff_m"), 0.0);
+  r = run("plain_truth", "contour-compare plain_7m.gpkg --truth basin.afmtin --level 7");
+  EXPECT_EQ(r.code, 5);
+  ASSERT_EQ(r.errLines().size(), 1u) << r.err;
+  EXPECT_EQ(r.errLines()[0],
+            "afm contour-compare: error: 'plain_7m.gpkg' carries no CRS but 'basin.afmtin' is in EPSG:32619; write "
+            "both files with their CRS");
+}
+
 TEST_F(CliImportLog, BadLogsAreRefusedInOneLineLeavingNothing) {
   const std::string header = "t,north,east,heading_deg,speed_mps,depth_m,altitude_m\n";
   struct Case {

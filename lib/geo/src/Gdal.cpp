@@ -9,6 +9,7 @@
 #include <cmath>
 #include <mutex>
 #include <set>
+#include <string_view>
 
 #include "Kml.hpp"
 #include "afm/core/AtomicFile.hpp"
@@ -418,7 +419,11 @@ LineSet readLines(const std::string& spec) {
   for (OGRLayer* layer : olayers) {
     const OGRSpatialReference* srs = layer->GetSpatialRef();
     Crs layerCrs;
-    if (srs != nullptr) {
+    // A GeoPackage layer written without a CRS reads back with GPKG's placeholder, "Undefined
+    // geographic SRS" (srs_id 0) or "Undefined Cartesian SRS" (-1): no CRS.
+    const char* srsName = srs != nullptr ? srs->GetName() : nullptr;
+    const bool undefined = srsName != nullptr && std::string_view(srsName).starts_with("Undefined ");
+    if (srs != nullptr && !undefined) {
       char* wkt = nullptr;
       const char* opts[] = {"FORMAT=WKT2_2019", nullptr};
       srs->exportToWkt(&wkt, opts);
