@@ -84,8 +84,9 @@ VehicleLog readVehicleLog(const fs::path& path) {
     const std::string name = lower(fields[i]);
     if (name.empty()) continue;
     if (!index.emplace(name, i).second) {
-      throw ParseError(file + ":" + std::to_string(lineNo) + ": the header names the column '" + name +
-                       "' twice; give each column once");
+      std::string message = file + ":" + std::to_string(lineNo);
+      message += ": the header names the column '" + name + "' twice; give each column once";
+      throw ParseError(message);
     }
   }
   const std::size_t headerLine = lineNo;
