@@ -309,6 +309,15 @@ TEST_F(CliImportLog, Lake227TransectsGiveTheLakesFiveMetreIsobath) {
   EXPECT_LT(c.at("recon_to_truth").at("p95_m").get<double>(), 10);
   EXPECT_GT(c.at("completeness").get<double>(), 0.75);
   EXPECT_GT(c.at("correctness").get<double>(), 0.85);
+  // The survey drawn under the imported run: a TIN in the run's CRS, whatever its origin (this
+  // one keeps afm import's own, the centre of all the soundings).
+  r = run("lake_tin_own", "import " + shellQuote((dataDir() / "ela_lake227" / "227_LA.csv").string()) +
+                              " --s-srs EPSG:4326 --z-positive up --max-edge-m 60 -o lake_own.afmtin");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(json(r).at("origin").at("x").get<double>(), report.at("origin").at("x").get<double>());
+  r = run("lake_plot", "plot lake --truth lake_own.afmtin --kind track -o lake.png");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_GT(json(r).at("isobaths").at("main").get<int>(), 0);
 }
 
 }  // namespace

@@ -29,6 +29,9 @@ std::optional<std::string> truthMismatch(const io::RunDirectory& run, const std:
     return "it is in " + (tc.empty() ? std::string("no CRS") : tc.name()) + ", the run in " +
            (rc.empty() ? std::string("no CRS") : rc.name());
   }
+  // A run imported from a vehicle log was flown over no TIN: any reference survey in its CRS
+  // will do, whatever its origin (afm plot shifts the survey's isobaths into the run's frame).
+  if (run.isImportedLog()) return std::nullopt;
   if (std::abs(run.frame.originX - tin.frame.originX) > 1e-6 ||
       std::abs(run.frame.originY - tin.frame.originY) > 1e-6) {
     return "its origin is " + originText(tin.frame.originX, tin.frame.originY) + ", the run's " +

@@ -13,8 +13,8 @@ namespace afm::analysis {
 
 //! How `tin` (read from `tinPath`) differs from the terrain recorded in `run`'s summary.json:
 //! its CRS, then its origin, then its file hash (terrain.hash); nullopt when it matches. A
-//! summary without a terrain hash (or an empty one: a run imported from a vehicle log) is
-//! judged by CRS and origin alone. The text completes the
+//! summary without a terrain hash is judged by CRS and origin alone; a run imported from a
+//! vehicle log (afm import-log), flown over no TIN, by its CRS alone (a reference survey). The text completes the
 //! sentence "the truth … is not the TIN the run was simulated over: …".
 std::optional<std::string> truthMismatch(const io::RunDirectory& run, const std::filesystem::path& tinPath,
                                          const terrain::Tin& tin);
