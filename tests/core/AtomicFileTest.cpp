@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "EndlessLine.hpp"
 #include "TestSupport.hpp"
 #include "afm/core/Error.hpp"
 
@@ -163,6 +164,42 @@ TEST(ReadFile, AMissingFileOrADirectoryThrowsIoErrorNamingIt) {
   } catch (const IoError& e) {
     EXPECT_NE(std::string(e.what()).find(dir.path().string()), std::string::npos) << e.what();
   }
+}
+
+TEST(ReadTextFile, ReadsWhatReadFileReadsAcrossItsBlocks) {
+  ScratchDir dir;
+  std::string text = "first\r\nsecond\n\n";
+  for (int i = 0; text.size() < 3 * kMaxLineBytes; ++i) text += "line " + std::to_string(i) + ", 1.5, 2.5\n";
+  text += "last, without a line break";
+  writeText(dir / "t.txt", text);
+  EXPECT_EQ(readTextFile(dir / "t.txt"), text);
+  EXPECT_EQ(readTextFile(dir / "t.txt"), readFile(dir / "t.txt"));
+  writeText(dir / "empty.txt", "");
+  EXPECT_EQ(readTextFile(dir / "empty.txt"), "");
+}
+
+TEST(ReadTextFile, ALineOfTheLimitReadsAndOneByteMoreIsAParseErrorNamingTheLine) {
+  ScratchDir dir;
+  const std::string longest(kMaxLineBytes, 'x');
+  writeText(dir / "ok.txt", "a\nb\n" + longest + "\nc\n");
+  EXPECT_EQ(readTextFile(dir / "ok.txt").size(), longest.size() + 7);
+  writeText(dir / "long.txt", "a\nb\n" + longest + "x\nc\n");
+  EXPECT_EQ(test::messageOf([&] { readTextFile(dir / "long.txt"); }),
+            (dir / "long.txt").string() +
+                ":3: the line is longer than 1048576 bytes, the longest afm reads; is this a text file?");
+  EXPECT_THROW(readTextFile(dir / "long.txt"), ParseError);
+  EXPECT_THROW(readTextFile(dir / "long.txt", 10), ParseError);
+  writeText(dir / "short.txt", "0123456789\n0123456789");
+  EXPECT_NO_THROW(readTextFile(dir / "short.txt", 10));
+}
+
+TEST(ReadTextFile, ATenGigabyteLineIsRefusedAfterAboutAMebibyteRead) {
+  ScratchDir dir;
+  test::EndlessLine line(dir / "endless.txt", "x,y,z\n");
+  EXPECT_THROW(readTextFile(line.path()), ParseError);
+  // The writer got at most the limit, a block and the pipe's buffer in: nothing like 10 GB.
+  EXPECT_LT(line.written(), 8 * kMaxLineBytes);
+  EXPECT_GE(line.written(), kMaxLineBytes);
 }
 
 }  // namespace

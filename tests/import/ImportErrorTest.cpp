@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "EndlessLine.hpp"
 #include "ImportTestUtil.hpp"
 #include "TestSupport.hpp"
 #include "afm/terrain/Import.hpp"
@@ -35,6 +36,30 @@ TEST(ImportErrors, MalformedLineIsAParseErrorNamingFileAndLine) {
   const auto result = importTin(o);
   EXPECT_EQ(result.report.at("inputs")[0].at("rejected").at("malformed_lines"), 1);
   EXPECT_EQ(result.report.at("vertices"), 3);
+}
+
+TEST(ImportErrors, ARasterOfTenToTheSixSquaredCellsIsRefusedBeforeACellIsRead) {
+  ScratchDir dir;
+  // A VRT of 10^6 x 10^6 cells is a few hundred bytes: reading it would take 10^12 cells.
+  const auto path = dir / "huge.vrt";
+  writeText(path,
+            "<VRTDataset rasterXSize=\"1000000\" rasterYSize=\"1000000\">\n"
+            "  <GeoTransform>500000, 1, 0, 4600000, 0, -1</GeoTransform>\n"
+            "  <VRTRasterBand dataType=\"Float32\" band=\"1\"><NoDataValue>-9999</NoDataValue></VRTRasterBand>\n"
+            "</VRTDataset>\n");
+  EXPECT_EQ(importError<UsageError>(path),
+            path.string() +
+                " is 1000000 × 1000000 cells, more than the 100000000 afm imports from a raster; cut it to the area "
+                "needed or coarsen it first (gdal_translate -srcwin or -tr)");
+}
+
+TEST(ImportErrors, ATenGigabyteLineIsAParseErrorAfterAboutAMebibyteRead) {
+  ScratchDir dir;
+  EndlessLine line(dir / "endless.xyz", "0 0 1\n10 0 2\n");
+  EXPECT_EQ(
+      importError<ParseError>(line.path()),
+      line.path().string() + ":3: the line is longer than 1048576 bytes, the longest afm reads; is this a text file?");
+  EXPECT_LT(line.written(), 8U << 20);
 }
 
 TEST(ImportErrors, DecimalCommasAreAParseErrorNamingFileAndLine) {

@@ -5,6 +5,7 @@
 #include <functional>
 #include <string>
 
+#include "EndlessLine.hpp"
 #include "TestSupport.hpp"
 #include "afm/core/Error.hpp"
 #include "afm/geo/Crs.hpp"
@@ -42,6 +43,17 @@ TEST(CsvTable, ErrorsNameFileLineAndColumn) {
             (dir / "a.csv").string() + ":1: the header has no column 'east'");
   EXPECT_THROW((void)readCsvTable(dir / "missing.csv"), IoError);
   EXPECT_THROW((void)readCsvTable(dir / "a.csv").text("t"), ParseError);
+}
+
+TEST(CsvTable, ATenGigabyteLineIsAParseErrorAfterAboutAMebibyteRead) {
+  test::ScratchDir dir;
+  test::EndlessLine line(dir.path() / "fixes.csv", "t,north,east,sigma_m\n0,1,2,3\n");
+  EXPECT_EQ(
+      test::messageOf([&] {
+        (void)readCsvTable(line.path(), {"kind"}, {"t", "north", "east", "sigma_m"});
+      }),
+      line.path().string() + ":3: the line is longer than 1048576 bytes, the longest afm reads; is this a text file?");
+  EXPECT_LT(line.written(), 8U << 20);
 }
 
 TEST(RunDirectory, OpensTheSummaryAndFrame) {

@@ -152,5 +152,17 @@ TEST(SweepFile, OtherFaultsAreRefusedInOneSentence) {
   }
 }
 
+TEST(SweepFile, AMillionRunsAreTheMostASweepTakes) {
+  Folder f;
+  EXPECT_EQ(f.parse("case: b a.msn basin.afmtin\naxis: real_u 1 2 3 4\nseeds: 250000\n").runs(), 1'000'000U);
+  EXPECT_EQ(f.error("case: b a.msn basin.afmtin\naxis: real_u 1 2 3 4 5\nseeds: 250000\n"),
+            "s.sweep asks for 1250000 runs, more than 1000000; give fewer values or seeds");
+  EXPECT_EQ(f.error("case: b a.msn basin.afmtin\nseeds: 1000001\n"),
+            "s.sweep:2: seeds needs one whole number from 1 to 1000000 (the runs of each combination are seeds 1 "
+            "… N), e.g. seeds: 20");
+  EXPECT_EQ(f.error("case: b a.msn basin.afmtin\nrange: real_u 0 2000000 1\n"),
+            "s.sweep:2: range 'real_u' has more than 1000000 values; give a larger step");
+}
+
 }  // namespace
 }  // namespace afm::sweep

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <zlib.h>
 
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <string>
@@ -192,6 +193,26 @@ TEST(TinFile, AnInconsistentTinIsNotWritten) {
 TEST(TinFile, AMissingFileIsAnIoErrorNamingIt) {
   ScratchDir dir;
   expectReadFails<IoError>(dir / "none.afmtin", "no such file");
+}
+
+TEST(TinFile, AHeaderClaimingTwoToThe32PointsOrTrianglesIsRefusedBeforeAnyAllocation) {
+  ScratchDir dir;
+  const fs::path good = dir / "good.afmtin";
+  writeTin(good, fullTin());
+  const std::string bytes = bytesOf(good);
+  for (const std::size_t offset : {std::size_t{32}, std::size_t{40}}) {  // vertexCount, triangleCount
+    SCOPED_TRACE("header field at byte " + std::to_string(offset));
+    std::string claimed = bytes;
+    const std::uint64_t huge = 1ULL << 32;
+    std::memcpy(claimed.data() + offset, &huge, sizeof huge);
+    const fs::path p = dir / ("huge" + std::to_string(offset) + ".afmtin");
+    writeBytes(p, claimed);
+    expectReadFails<ParseError>(p, "its header gives impossible sizes");
+    // As long as the header claims (a sparse file of 200 GB on disk): still refused, not allocated.
+    fs::resize_file(p, 200ULL << 30);
+    expectReadFails<ParseError>(p, "a TIN has at most 2147483647 of each");
+    fs::remove(p);
+  }
 }
 
 TEST(TinFile, ATruncatedFileIsAParseErrorNamingIt) {

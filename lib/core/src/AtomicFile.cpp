@@ -83,4 +83,37 @@ std::string readFile(const fs::path& path) {
   return s;
 }
 
+std::string readTextFile(const fs::path& path, std::size_t maxLineBytes) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw IoError("cannot open '" + path.string() + "': no such file");
+  if (fs::is_directory(path, ec)) throw IoError("cannot read '" + path.string() + "': it is a directory, not a file");
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw IoError("cannot open '" + path.string() + "': permission denied");
+  std::string s;
+  if (fs::is_regular_file(path, ec)) {
+    const auto n = fs::file_size(path, ec);
+    if (!ec) s.reserve(static_cast<std::size_t>(n));
+  }
+  constexpr std::size_t kBlock = std::size_t{1} << 20;
+  std::size_t lineStart = 0;  // where the line under way began
+  std::size_t line = 1;
+  while (f) {
+    const std::size_t old = s.size();
+    s.resize(old + kBlock);
+    f.read(s.data() + old, static_cast<std::streamsize>(kBlock));
+    s.resize(old + static_cast<std::size_t>(f.gcount()));
+    for (std::size_t nl = s.find('\n', old); nl != std::string::npos; nl = s.find('\n', nl + 1)) {
+      if (nl - lineStart > maxLineBytes) break;
+      lineStart = nl + 1;
+      ++line;
+    }
+    if (s.size() - lineStart > maxLineBytes) {
+      throw ParseError(path.string() + ":" + std::to_string(line) + ": the line is longer than " +
+                       std::to_string(maxLineBytes) + " bytes, the longest afm reads; is this a text file?");
+    }
+  }
+  if (f.bad()) throw IoError("cannot read '" + path.string() + "'");
+  return s;
+}
+
 }  // namespace afm

@@ -32,11 +32,11 @@ const std::vector<std::string>& CsvTable::text(const std::string& column) const 
 struct CsvReader {
   static CsvTable read(const fs::path& path, const std::set<std::string>& textColumns,
                        const std::vector<std::string>& required) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw IoError("cannot open " + path.string() + " for reading");
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    const std::string all = ss.str();
+    {
+      std::ifstream in(path, std::ios::binary);
+      if (!in) throw IoError("cannot open " + path.string() + " for reading");
+    }
+    const std::string all = readTextFile(path);  // a line over 1 MiB is refused
 
     CsvTable t;
     t.path_ = path;
@@ -156,7 +156,7 @@ CsvTable RunDirectory::fixes() const {
 std::optional<std::vector<RunBehavior>> RunDirectory::missionBehaviors() const {
   std::error_code ec;
   if (!fs::is_regular_file(dir / "mission.msn", ec)) return std::nullopt;
-  return readRunBehaviors(readFile(dir / "mission.msn"));
+  return readRunBehaviors(readTextFile(dir / "mission.msn"));
 }
 
 std::vector<CellRecord> RunDirectory::cells() const {

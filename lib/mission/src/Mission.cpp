@@ -580,7 +580,7 @@ Mission loadMission(const std::filesystem::path& path) {
   if (!std::filesystem::exists(path, ec)) throw IoError("cannot open '" + path.string() + "': no such file");
   if (std::filesystem::is_directory(path, ec))
     throw IoError("'" + path.string() + "' is a directory, not a mission script");
-  return parseMission(readFile(path), path.string());
+  return parseMission(readTextFile(path), path.string());
 }
 
 void checkMission(const Mission& mission) {

@@ -13,7 +13,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr std::size_t kMaxRuns = 10'000'000;
+// 10^6 runs: the list of runs a sweep holds takes about 340 MB at this cap (docs/errors.md, "Limits").
+constexpr std::size_t kMaxRuns = 1'000'000;
 constexpr const char* kKeys = "case, axis, range, seeds and keep";
 
 std::vector<std::string> words(std::string_view s) {
@@ -187,7 +188,7 @@ SweepFile parseSweepFile(const std::string& text, const std::string& source, con
 }
 
 SweepFile loadSweepFile(const fs::path& path) {
-  return parseSweepFile(readFile(path), path.string(), path.parent_path());
+  return parseSweepFile(readTextFile(path), path.string(), path.parent_path());
 }
 
 std::vector<SweepRun> expandSweep(const SweepFile& f) {

@@ -56,6 +56,15 @@ void readRaster(GDALDataset& ds, const std::string& path, const ImportOptions& o
   if (options.zPositive == ZPositive::Auto) flip = driver == "BAG";
   const int nx = ds.GetRasterXSize();
   const int ny = ds.GetRasterYSize();
+  // Checked before a cell is read: each valid cell becomes a sounding (24 bytes, and several
+  // times that in the TIN), so a raster larger than the limit would exhaust the memory.
+  const auto cells = static_cast<std::uint64_t>(std::max(nx, 0)) * static_cast<std::uint64_t>(std::max(ny, 0));
+  if (cells > kMaxRasterCells) {
+    throw UsageError(path + " is " + std::to_string(nx) + " × " + std::to_string(ny) + " cells, more than the " +
+                     std::to_string(kMaxRasterCells) +
+                     " afm imports from a raster; cut it to the area needed or coarsen it first (gdal_translate "
+                     "-srcwin or -tr)");
+  }
   std::vector<double> row(static_cast<std::size_t>(nx));
   std::uint64_t nodataCells = 0;
   for (int r = 0; r < ny; ++r) {

@@ -140,7 +140,7 @@ bool isTextInput(const std::string& path) {
 }
 
 RawPoints readTextPoints(const std::string& path, const ImportOptions& options) {
-  return parseTextPoints(readFile(path), path, options);
+  return parseTextPoints(readTextFile(path), path, options);
 }
 
 RawPoints parseTextPoints(std::string_view text, const std::string& path, const ImportOptions& options) {

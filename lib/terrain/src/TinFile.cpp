@@ -3,8 +3,10 @@
 #include <zlib.h>
 
 #include <bit>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <limits>
 
 #include "afm/core/AtomicFile.hpp"
 #include "afm/core/Error.hpp"
@@ -108,9 +110,14 @@ Tin readTin(const std::filesystem::path& path) {
     throw ParseError(name + " has TIN format version " + std::to_string(h.version) + "; this afm reads version " +
                      std::to_string(kTinFormatVersion) + " and older, so upgrade afm");
   }
-  const std::uint64_t limit = 1ULL << 34;
+  // Triangles name their vertices by 32-bit signed indices, so a TIN has at most 2^31 - 1
+  // vertices and triangles; a header claiming more (2^32 points, say) is refused before
+  // anything is allocated, even when the file is as long (sparse) as the header claims.
+  const std::uint64_t limit = static_cast<std::uint64_t>(std::numeric_limits<std::int32_t>::max());
   if (h.vertexCount > limit || h.triangleCount > limit || h.wktBytes > (1ULL << 24) || h.metadataBytes > (1ULL << 30)) {
-    throw ParseError(name + " is corrupt: its header gives impossible sizes");
+    throw ParseError(name + " is corrupt: its header gives impossible sizes (" + std::to_string(h.vertexCount) +
+                     " vertices, " + std::to_string(h.triangleCount) + " triangles; a TIN has at most " +
+                     std::to_string(limit) + " of each)");
   }
   const std::uint64_t expected =
       sizeof h + h.wktBytes + h.metadataBytes + h.vertexCount * sizeof(Vertex) + h.triangleCount * (12 + 12 + 1) + 4;

@@ -2,6 +2,7 @@
 //! Atomic output: write to a temporary name beside the target, then rename into place, so
 //! that a failed command leaves no partial file. Throws afm::IoError.
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
 
@@ -34,5 +35,14 @@ void writeFileAtomically(const std::filesystem::path& target, const std::string&
 
 //! Reads a whole file; throws IoError naming the file when it cannot be read.
 std::string readFile(const std::filesystem::path& path);
+
+//! The longest line readTextFile accepts: 1 MiB (docs/errors.md, "Limits").
+inline constexpr std::size_t kMaxLineBytes = std::size_t{1} << 20;
+
+//! Reads a whole text file (or a pipe) in blocks, and stops with afm::ParseError naming the
+//! file and the line as soon as a line grows longer than `maxLineBytes`, so that a file
+//! without line breaks is refused after reading about that many bytes rather than read
+//! whole. Throws IoError as readFile does.
+std::string readTextFile(const std::filesystem::path& path, std::size_t maxLineBytes = kMaxLineBytes);
 
 }  // namespace afm

@@ -2,6 +2,7 @@
 //! afm import: soundings from text, GDAL rasters and OGR vector layers, reprojected into one
 //! projected working CRS, shifted to a local origin and triangulated into a Tin.
 
+#include <cstdint>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -21,6 +22,10 @@ enum class ZPositive {
   Down,  //!< depths, positive down
 };
 ZPositive parseZPositive(const std::string& text);
+
+//! The most cells afm reads from one raster (10^8, e.g. 10 000 × 10 000), checked from the
+//! raster's size before any cell is read; a larger one is a UsageError (docs/errors.md).
+inline constexpr std::uint64_t kMaxRasterCells = 100'000'000;
 
 struct ImportOptions {
   std::vector<std::string> inputs;     //!< files; a vector file may be "FILE:LAYER"
