@@ -60,3 +60,12 @@ if(AFM_WITH_MPI)
   target_compile_definitions(afm_cli_sweep_mpi_tests PRIVATE AFM_MPIEXEC="${MPIEXEC_EXECUTABLE}")
   add_dependencies(afm_cli_sweep_mpi_tests afm)
 endif()
+
+# Faults: a disk filling up (RLIMIT_FSIZE) during simulate, import, export-geotiff and sweep;
+# SIGINT and SIGTERM during import and export-geotiff.
+afm_test(afm_cli_faults_tests
+  SOURCES CliFaultsTest.cpp
+  LIBS nlohmann_json::nlohmann_json
+  LABELS cli
+  TIMEOUT 600)
+add_dependencies(afm_cli_faults_tests afm)

@@ -1,6 +1,10 @@
 #include "afm/core/AtomicFile.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
 
 #include <fstream>
 #include <string>
@@ -164,6 +168,34 @@ TEST(ReadFile, AMissingFileOrADirectoryThrowsIoErrorNamingIt) {
   } catch (const IoError& e) {
     EXPECT_NE(std::string(e.what()).find(dir.path().string()), std::string::npos) << e.what();
   }
+}
+
+// In a child process: temporaries of a file and of a directory with a folder in it are under
+// way when `sig` arrives; the child must die of the signal with both removed.
+void expectSignalRemovesTemporaries(int sig) {
+  ScratchDir dir;
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    AtomicOutput file(dir / "out.tif");
+    { std::ofstream(file.tempPath()) << "partial"; }
+    AtomicOutput run(dir / "run");
+    fs::create_directories(run.tempPath() / "maps");
+    { std::ofstream(run.tempPath() / "track.csv") << "t,north\n"; }
+    { std::ofstream(run.tempPath() / "maps" / "feature.tif") << "x"; }
+    ::raise(sig);
+    ::_exit(99);  // not reached: the signal ends the process
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == sig) << status;
+  for (const auto& e : fs::directory_iterator(dir.path())) ADD_FAILURE() << "left behind: " << e.path();
+}
+
+TEST(AtomicOutput, SigintSigtermAndSighupRemoveTheTemporariesUnderWayAndEndTheProcess) {
+  expectSignalRemovesTemporaries(SIGINT);
+  expectSignalRemovesTemporaries(SIGTERM);
+  expectSignalRemovesTemporaries(SIGHUP);
 }
 
 TEST(ReadTextFile, ReadsWhatReadFileReadsAcrossItsBlocks) {

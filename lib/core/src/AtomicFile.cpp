@@ -1,9 +1,17 @@
 #include "afm/core/AtomicFile.hpp"
 
+#include <dirent.h>
+#include <fcntl.h>
+#include <sys/syscall.h>
 #include <unistd.h>
 
+#include <array>
 #include <atomic>
+#include <csignal>
+#include <cstdint>
+#include <cstring>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 
 #include "afm/core/Error.hpp"
@@ -14,7 +22,88 @@ namespace fs = std::filesystem;
 
 namespace {
 std::atomic<unsigned> tempCounter{0};
+
+// The temporaries under way, for SIGINT and SIGTERM: the handler removes them and then dies
+// of the signal as it would have, so that an interrupted command leaves no partial file.
+// Fixed slots, claimed with an atomic, because a signal handler may not allocate or lock.
+constexpr std::size_t kSlots = 256;
+constexpr std::size_t kPathBytes = 4096;
+struct Slot {
+  std::atomic<int> state{0};  // 0 free, 1 being filled, 2 live
+  char path[kPathBytes];
+};
+std::array<Slot, kSlots> slots;
+
+// Removes `path` and, when it is a directory, what it holds (a run directory has one level
+// of folders), with system calls only (getdents64, unlinkat), which are async-signal-safe.
+void removeTreeAt(int parent, const char* name, int depth) {
+  if (::unlinkat(parent, name, 0) == 0 || depth > 4) return;
+  const int fd = ::openat(parent, name, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+  if (fd < 0) return;
+  alignas(8) char buf[2048];
+  for (;;) {
+    const long n = ::syscall(SYS_getdents64, fd, buf, sizeof buf);
+    if (n <= 0) break;
+    for (long off = 0; off < n;) {
+      struct Entry {
+        std::uint64_t ino;
+        std::int64_t off;
+        unsigned short reclen;
+        unsigned char type;
+        char name[1];
+      };
+      const auto* e = reinterpret_cast<const Entry*>(buf + off);
+      if (std::strcmp(e->name, ".") != 0 && std::strcmp(e->name, "..") != 0) removeTreeAt(fd, e->name, depth + 1);
+      off += e->reclen;
+    }
+  }
+  ::close(fd);
+  ::unlinkat(parent, name, AT_REMOVEDIR);
 }
+
+extern "C" void removeTemporariesAndDie(int sig) {
+  for (auto& s : slots) {
+    if (s.state.load() == 2) removeTreeAt(AT_FDCWD, s.path, 0);
+  }
+  std::signal(sig, SIG_DFL);
+  ::raise(sig);
+}
+
+void installHandlers() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    for (const int sig : {SIGINT, SIGTERM, SIGHUP}) {
+      struct sigaction old {};
+      // A signal the caller ignores (nohup) or handles itself stays as it is.
+      if (::sigaction(sig, nullptr, &old) == 0 && old.sa_handler == SIG_DFL) {
+        struct sigaction sa {};
+        sa.sa_handler = removeTemporariesAndDie;
+        sigemptyset(&sa.sa_mask);
+        ::sigaction(sig, &sa, nullptr);
+      }
+    }
+  });
+}
+
+int claimSlot(const std::string& path) {
+  if (path.size() >= kPathBytes) return -1;
+  installHandlers();
+  for (std::size_t i = 0; i < kSlots; ++i) {
+    int expected = 0;
+    if (slots[i].state.compare_exchange_strong(expected, 1)) {
+      std::memcpy(slots[i].path, path.c_str(), path.size() + 1);
+      slots[i].state.store(2);
+      return static_cast<int>(i);
+    }
+  }
+  return -1;  // more than kSlots at once: not removed on a signal, but still on every error
+}
+
+void releaseSlot(int slot) {
+  if (slot >= 0) slots[static_cast<std::size_t>(slot)].state.store(0);
+}
+
+}  // namespace
 
 AtomicOutput::AtomicOutput(fs::path target) : target_(std::move(target)) {
   fs::path dir = target_.parent_path();
@@ -33,6 +122,7 @@ AtomicOutput::AtomicOutput(fs::path target) : target_(std::move(target)) {
   name.append(target_.extension().string());
   temp_ = dir / name;
   fs::remove_all(temp_, ec);
+  slot_ = claimSlot(temp_.string());
 }
 
 AtomicOutput::~AtomicOutput() {
@@ -40,6 +130,7 @@ AtomicOutput::~AtomicOutput() {
     std::error_code ec;
     fs::remove_all(temp_, ec);
   }
+  releaseSlot(slot_);
 }
 
 void AtomicOutput::commit() {
@@ -50,6 +141,8 @@ void AtomicOutput::commit() {
     throw IoError("cannot move the finished output onto '" + target_.string() + "': " + ec.message());
   }
   committed_ = true;
+  releaseSlot(slot_);
+  slot_ = -1;
 }
 
 void writeFileAtomically(const fs::path& target, const std::string& bytes) {

@@ -190,7 +190,8 @@ void writeGridGeoTiff(const std::filesystem::path& path, const mapping::GridSpec
     dst.reset();  // flushes and closes
   }
   if (std::string e = geo::takeGdalError(); !e.empty()) {
-    throw IoError("cannot finish writing '" + path.string() + "': " + e);
+    throw IoError("cannot finish writing '" + path.string() +
+                  "' (is the disk full, or the folder not writable?): " + e);
   }
   out.commit();
   // GDAL keeps in a PAM sidecar what the TIFF cannot hold; it follows the file to its name,

@@ -9,7 +9,10 @@
 namespace afm {
 
 //! A temporary path beside `target` that keeps the target's extension (so GDAL/OGR pick the
-//! same driver), removed on destruction unless commit() renamed it onto the target.
+//! same driver), removed on destruction unless commit() renamed it onto the target. It is
+//! removed too when the process is stopped by SIGINT, SIGTERM or SIGHUP: the first
+//! AtomicOutput installs a handler for each of these the process leaves at its default,
+//! which removes the temporaries under way and then lets the signal end the process.
 class AtomicOutput {
  public:
   explicit AtomicOutput(std::filesystem::path target);
@@ -28,6 +31,7 @@ class AtomicOutput {
   std::filesystem::path target_;
   std::filesystem::path temp_;
   bool committed_ = false;
+  int slot_ = -1;  //!< its place in the list SIGINT and SIGTERM clean up
 };
 
 //! Writes `bytes` to `target` atomically.
