@@ -3,13 +3,17 @@
 # SECONDS (default 30), one after the other on one core. Fails on the first finding; the
 # input that found it is left in build-fuzz/findings/<target>/. docs/reliability.md.
 #
-#   scripts/fuzz.sh [SECONDS]
+#   scripts/fuzz.sh [SECONDS [TARGET ...]]
+#
+# With TARGETs, only those run (e.g. scripts/fuzz.sh 30 fuzz_sweep fuzz_rundir).
 #
 # Not part of scripts/test.sh: the fuzz build needs clang and libFuzzer, which the normal
 # build does not; this script installs them when they are missing.
 set -euo pipefail
 
 seconds="${1:-30}"
+shift || true
+only=("$@")
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="$root/build-fuzz"
 corpus="$root/tests/fuzz/corpus"
@@ -40,6 +44,9 @@ targets=(
   "fuzz_override 512 mission.dict"
   "fuzz_afmtin 16384 -"
   "fuzz_units 64 units.dict"
+  "fuzz_sweep 4096 sweep.dict"
+  "fuzz_fixes 4096 csv.dict"
+  "fuzz_rundir 16384 csv.dict"
 )
 
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}"
@@ -49,6 +56,7 @@ export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 status=0
 for entry in "${targets[@]}"; do
   read -r name maxlen dict <<<"$entry"
+  if [ "${#only[@]}" -gt 0 ] && [[ " ${only[*]} " != *" $name "* ]]; then continue; fi
   work="$build/corpus/$name"        # the grown corpus, kept between runs, never committed
   findings="$build/findings/$name"
   mkdir -p "$work" "$findings"

@@ -5,6 +5,8 @@
 #
 #   scripts/test.sh            both builds
 #   AFM_TEST_SANITIZERS=0 scripts/test.sh   the Release build only
+#   AFM_TEST_FUZZ=1 scripts/test.sh   also a short fuzz pass, 20 s per target (scripts/fuzz.sh;
+#                                     off by default: docs/reliability.md, "In CI")
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
@@ -46,5 +48,9 @@ if [ "${AFM_TEST_SANITIZERS:-1}" != 0 ]; then
   # CPU against 103 s), with the line tables their reports need.
   run_suite build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
     -DAFM_SANITIZERS=ON
+fi
+if [ "${AFM_TEST_FUZZ:-0}" != 0 ]; then
+  echo "== fuzz, 20 s per target" >&2
+  AFM_JOBS="$jobs" scripts/fuzz.sh 20
 fi
 echo "test.sh: all tests passed" >&2

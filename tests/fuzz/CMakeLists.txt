@@ -10,6 +10,12 @@ add_library(afm_fuzz_terrain_readers STATIC
 target_include_directories(afm_fuzz_terrain_readers PUBLIC ${PROJECT_SOURCE_DIR}/lib/terrain/include)
 target_link_libraries(afm_fuzz_terrain_readers PUBLIC afm::core afm::geo nlohmann_json::nlohmann_json ZLIB::ZLIB)
 
+# The sweep file reader likewise, from its own source: afm_sweep links the simulator, the
+# analysis and the terrain library, none of which the reader needs.
+add_library(afm_fuzz_sweep_reader STATIC ${PROJECT_SOURCE_DIR}/lib/sweep/src/SweepFile.cpp)
+target_include_directories(afm_fuzz_sweep_reader PUBLIC ${PROJECT_SOURCE_DIR}/lib/sweep/include)
+target_link_libraries(afm_fuzz_sweep_reader PUBLIC afm::core afm::mission)
+
 function(afm_fuzz_target name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ${ARGN})
@@ -23,3 +29,6 @@ afm_fuzz_target(fuzz_afmtin afm_fuzz_terrain_readers)
 afm_fuzz_target(fuzz_mission afm::mission)
 afm_fuzz_target(fuzz_override afm::mission)
 afm_fuzz_target(fuzz_units afm::core)
+afm_fuzz_target(fuzz_sweep afm_fuzz_sweep_reader)
+afm_fuzz_target(fuzz_fixes afm::io)
+afm_fuzz_target(fuzz_rundir afm::io)

@@ -83,6 +83,21 @@ TEST(RunDirectory, ReadsTheFrameCrsInTheReportShapeAndTheOlderOne) {
   EXPECT_EQ(openRunDirectory(dir.path()).frame.crs.authorityCode(), "EPSG:32619");
 }
 
+TEST(RunDirectory, AFrameCrsThatIsNotWktIsRefusedNotLookedUpByName) {
+  // fuzz_rundir: "EPSGstate9" made PROJ search its database for a CRS of that name, for
+  // seconds. The frame holds WKT, as afm writes it; a name or code there is refused.
+  test::ScratchDir dir;
+  for (const std::string text : {"EPSGstate9", "EPSG:32619", "WGS 84 / UTM zone 19N", "+proj=utm +zone=19"}) {
+    SCOPED_TRACE(text);
+    const nlohmann::json summary = {
+        {"frame", {{"crs", "UTM"}, {"crs_wkt", text}, {"origin", {{"x", 1.0}, {"y", 2.0}}}}}};
+    test::writeFile(dir / "summary.json", summary.dump());
+    EXPECT_EQ(test::messageOf([&] { (void)openRunDirectory(dir.path()); }),
+              "the CRS of " + (dir / "summary.json").string() + " is not a valid WKT coordinate reference system");
+    EXPECT_THROW((void)openRunDirectory(dir.path()), CrsError);
+  }
+}
+
 TEST(RunDirectory, RejectsWhatIsNotARun) {
   test::ScratchDir dir;
   EXPECT_THROW((void)openRunDirectory(dir / "nowhere"), IoError);

@@ -109,7 +109,9 @@ Crs Crs::fromUserText(const std::string& text, const std::string& what) {
 }
 
 Crs Crs::fromWkt(const std::string& wktText, const std::string& what) {
-  PjPtr obj(proj_create(context(), wktText.c_str()));
+  // WKT only: proj_create would also take a name and search PROJ's database for it, which
+  // costs a second or more for text such as "EPSGstate9" (found by fuzz_rundir).
+  PjPtr obj(proj_create_from_wkt(context(), wktText.c_str(), nullptr, nullptr, nullptr));
   if (!obj || !isCrsType(proj_get_type(obj.get()))) {
     throw CrsError("the CRS of " + what + " is not a valid WKT coordinate reference system");
   }
