@@ -62,9 +62,9 @@ if(AFM_WITH_MPI)
 endif()
 
 # Faults: a disk filling up (RLIMIT_FSIZE) during simulate, import, export-geotiff and sweep;
-# SIGINT and SIGTERM during import and export-geotiff.
+# SIGINT and SIGTERM during import and export-geotiff; numerical edge cases flown end to end.
 afm_test(afm_cli_faults_tests
-  SOURCES CliFaultsTest.cpp
+  SOURCES CliFaultsTest.cpp CliEdgeCasesTest.cpp
   LIBS nlohmann_json::nlohmann_json
   LABELS cli
   TIMEOUT 600)

@@ -167,6 +167,34 @@ TEST(GeoTiff, WritesUInt16WithNodataForNaN) {
   EXPECT_EQ(structure(*ds, "PREDICTOR"), "2");
 }
 
+TEST(GeoTiff, NoInfinityReachesTheFile) {
+  test::ScratchDir dir;
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> v = {1, inf, -inf, 1e300, -1e39, 6, 7, 8, 9, 10, 11, 12};
+  RasterMeta meta;
+  meta.nodata = -9999;
+  writeGridGeoTiff(dir / "f.tif", smallGrid(), v, utm19(), meta);
+  Dataset f = open(dir / "f.tif");
+  ASSERT_TRUE(f);
+  const auto px = readFloat(*f);
+  for (const float p : px) EXPECT_TRUE(std::isfinite(p)) << p;
+  // Bottom pixel row = grid row 0.
+  EXPECT_EQ(px[8], 1.0F);
+  for (int i = 9; i < 12; ++i) EXPECT_EQ(px[static_cast<std::size_t>(i)], -9999.0F) << i;
+  EXPECT_EQ(px[4], -9999.0F);  // -1e39 is beyond float's range
+  meta.type = RasterType::UInt16;
+  meta.nodata = 0;
+  writeGridGeoTiff(dir / "u.tif", smallGrid(), v, utm19(), meta);
+  Dataset u = open(dir / "u.tif");
+  ASSERT_TRUE(u);
+  std::vector<std::uint16_t> q(12);
+  ASSERT_EQ(u->GetRasterBand(1)->RasterIO(GF_Read, 0, 0, 4, 3, q.data(), 4, 3, GDT_UInt16, 0, 0, nullptr), CE_None);
+  EXPECT_EQ(q[8], 1);
+  EXPECT_EQ(q[9], 0);       // +inf: nodata, not 65535
+  EXPECT_EQ(q[10], 0);      // -inf
+  EXPECT_EQ(q[11], 65535);  // 1e300 is finite: clamped as before
+}
+
 TEST(GeoTiff, WritesCloudOptimisedGeoTiff) {
   test::ScratchDir dir;
   const auto path = dir / "cog.tif";

@@ -121,6 +121,27 @@ TEST(TinTerrain, DepthAtEveryVertexOfAConeIsTheVertexDepth) {
   EXPECT_EQ(terrain.depthAt(0.0, 0.0, apex), 0.0);
 }
 
+TEST(TinTerrain, DepthExactlyOnAnEdgeIsTheMeanOfItsEndsWhicheverTriangleIsTried) {
+  const Tin tin = coneTin();
+  const TinTerrain terrain(tin);
+  TerrainHint along;  // carried from query to query, as along a track
+  for (const auto& t : tin.triangles) {
+    for (int i = 0; i < 3; ++i) {
+      const auto& a = tin.vertices[static_cast<std::size_t>(t[i])];
+      const auto& b = tin.vertices[static_cast<std::size_t>(t[(i + 1) % 3])];
+      const double n = 0.5 * (a.north + b.north);
+      const double e = 0.5 * (a.east + b.east);
+      TerrainHint fresh;
+      const auto d = terrain.depthAt(n, e, fresh);
+      ASSERT_TRUE(d.has_value()) << n << ", " << e;
+      EXPECT_NEAR(*d, 0.5 * (a.depth + b.depth), 1e-9) << n << ", " << e;
+      const auto again = terrain.depthAt(n, e, along);
+      ASSERT_TRUE(again.has_value());
+      EXPECT_NEAR(*again, *d, 1e-9);
+    }
+  }
+}
+
 TEST(TinTerrain, DepthOnAConeIsALinearInterpolationOfItsTriangle) {
   const Tin tin = coneTin();
   const TinTerrain terrain(tin);

@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <memory>
 
 #include "afm/core/AtomicFile.hpp"
@@ -45,7 +46,7 @@ std::string gdalMessage() {
 
 //! Converts one value to the UInt16 sample stored for it.
 std::uint16_t toUInt16(double v, double nodata) {
-  if (std::isnan(v)) v = nodata;
+  if (!std::isfinite(v)) v = nodata;  // no infinity saturates to 0 or 65535 as if it were data
   v = std::clamp(std::round(v), 0.0, 65535.0);
   return static_cast<std::uint16_t>(v);
 }
@@ -86,7 +87,9 @@ void fill(GDALDataset& ds, const std::filesystem::path& path, const mapping::Gri
       const std::size_t src = (rows - 1 - i) * cols;  // raster row i = grid row rows-1-i
       for (std::size_t j = 0; j < cols; ++j) {
         const double v = values[src + j];
-        buf[i * cols + j] = std::isnan(v) ? nodata : static_cast<float>(v);
+        // NaN, an infinity, or a value beyond float's range (which would become one): nodata.
+        const bool fits = std::isfinite(v) && std::abs(v) <= static_cast<double>(std::numeric_limits<float>::max());
+        buf[i * cols + j] = fits ? static_cast<float>(v) : nodata;
       }
     }
     err = band->RasterIO(GF_Write, 0, 0, grid.cols, grid.rows, buf.data(), grid.cols, grid.rows, GDT_Float32, 0, 0,

@@ -23,7 +23,8 @@ struct RasterMeta {
   std::string description;  //!< the band description: what a value is, in words
   std::string unit;         //!< the band's unit ("metre", "s"), or "" for counts
   std::map<std::string, std::string> tags;  //!< dataset metadata items (may override LAYER)
-  double nodata = 0;                        //!< written for NaN cells; may be NaN for Float32
+  double nodata =
+      0;  //!< written for NaN and infinite cells (and Float32 cells beyond float's range); may be NaN for Float32
   RasterType type = RasterType::Float32;
   bool cog = false;  //!< Cloud-Optimised GeoTIFF (COG driver, with overviews) instead of a plain tiled GeoTIFF
 };
