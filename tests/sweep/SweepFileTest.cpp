@@ -4,8 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
+#include <cmath>
+#include <limits>
+
 #include "TestSupport.hpp"
 #include "afm/core/Error.hpp"
+#include "afm/sweep/Sweep.hpp"
 
 namespace afm::sweep {
 namespace {
@@ -162,6 +167,25 @@ TEST(SweepFile, AMillionRunsAreTheMostASweepTakes) {
             "… N), e.g. seeds: 20");
   EXPECT_EQ(f.error("case: b a.msn basin.afmtin\nrange: real_u 0 2000000 1\n"),
             "s.sweep:2: range 'real_u' has more than 1000000 values; give a larger step");
+}
+
+TEST(SweepTables, ANonFiniteMetricIsAnEmptyFieldNeverNanOrInf) {
+  Folder f;
+  const auto file = f.parse("case: b a.msn basin.afmtin\nseeds: 2\n");
+  const auto runs = expandSweep(file);
+  const double nan = std::nan(""), inf = std::numeric_limits<double>::infinity();
+  std::vector<RunRow> rows(2);
+  rows[0].index = 0;
+  rows[0].columns = {{"a", nan}, {"b", 1.5}, {"c", inf}};
+  rows[1].index = 1;
+  rows[1].columns = {{"a", 2.0}, {"b", -inf}, {"c", 3.0}};
+  for (const std::string& table : {runsCsv(file, runs, rows), summaryCsv(file, runs, rows)}) {
+    std::string low;
+    for (char c : table) low += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    EXPECT_EQ(low.find("nan"), std::string::npos) << table;
+    EXPECT_EQ(low.find("inf"), std::string::npos) << table;
+  }
+  EXPECT_NE(runsCsv(file, runs, rows).find(",1.5,"), std::string::npos) << runsCsv(file, runs, rows);
 }
 
 }  // namespace

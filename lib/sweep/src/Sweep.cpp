@@ -135,13 +135,16 @@ std::string csvField(std::string s) {
 std::string cell(const nlohmann::json& v) {
   if (v.is_number_unsigned()) return std::to_string(v.get<std::uint64_t>());
   if (v.is_number_integer()) return std::to_string(v.get<std::int64_t>());
-  if (v.is_number()) return formatDouble(v.get<double>());
+  if (v.is_number()) {
+    const double d = v.get<double>();
+    return std::isfinite(d) ? formatDouble(d) : std::string();  // no "nan" or "inf" in a table
+  }
   if (v.is_string()) return csvField(v.get<std::string>());
   return "";
 }
 
 std::string stat(double v) {
-  return formatDouble(roundDecimals(v, 9));
+  return std::isfinite(v) ? formatDouble(roundDecimals(v, 9)) : std::string();
 }
 
 //! The columns of the rows in name order: every column some row has.
