@@ -69,3 +69,12 @@ afm_test(afm_cli_import_log_tests
   LABELS cli
   TIMEOUT 600)
 add_dependencies(afm_cli_import_log_tests afm)
+
+# Faults: a disk filling up (RLIMIT_FSIZE) during simulate, import, export-geotiff and sweep;
+# SIGINT and SIGTERM during import and export-geotiff; numerical edge cases flown end to end.
+afm_test(afm_cli_faults_tests
+  SOURCES CliFaultsTest.cpp CliEdgeCasesTest.cpp
+  LIBS nlohmann_json::nlohmann_json
+  LABELS cli
+  TIMEOUT 600)
+add_dependencies(afm_cli_faults_tests afm)

@@ -59,7 +59,7 @@ void split(std::string_view line, std::vector<std::string_view>& out) {
 }  // namespace
 
 VehicleLog readVehicleLog(const fs::path& path) {
-  const std::string all = readFile(path);
+  const std::string all = readTextFile(path);
   const std::string file = path.string();
   VehicleLog log;
   std::size_t pos = 0, lineNo = 0;
