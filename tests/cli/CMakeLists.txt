@@ -41,3 +41,40 @@ afm_test(afm_cli_correct_nav_tests
   LABELS cli
   TIMEOUT 600)
 add_dependencies(afm_cli_correct_nav_tests afm)
+
+# afm sweep: interrupted (SIGINT, SIGKILL) and resumed, failed runs, bad sweep files.
+afm_test(afm_cli_sweep_tests
+  SOURCES CliSweepTest.cpp
+  LIBS nlohmann_json::nlohmann_json
+  LABELS cli
+  TIMEOUT 600)
+add_dependencies(afm_cli_sweep_tests afm)
+
+# afm sweep under MPI (AFM_WITH_MPI): mpirun -n 2 and -n 3 against the threaded sweep.
+if(AFM_WITH_MPI)
+  afm_test(afm_cli_sweep_mpi_tests
+    SOURCES CliSweepMpiTest.cpp
+    LIBS nlohmann_json::nlohmann_json
+    LABELS cli
+    TIMEOUT 600)
+  target_compile_definitions(afm_cli_sweep_mpi_tests PRIVATE AFM_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  add_dependencies(afm_cli_sweep_mpi_tests afm)
+endif()
+
+# afm import-log and export-log: a simulated run through a vehicle log and back, the imported
+# run read by the product commands, the Lake 227 transects as a log, and the refused logs.
+afm_test(afm_cli_import_log_tests
+  SOURCES CliImportLogTest.cpp
+  LIBS nlohmann_json::nlohmann_json
+  LABELS cli
+  TIMEOUT 600)
+add_dependencies(afm_cli_import_log_tests afm)
+
+# Faults: a disk filling up (RLIMIT_FSIZE) during simulate, import, export-geotiff and sweep;
+# SIGINT and SIGTERM during import and export-geotiff; numerical edge cases flown end to end.
+afm_test(afm_cli_faults_tests
+  SOURCES CliFaultsTest.cpp CliEdgeCasesTest.cpp
+  LIBS nlohmann_json::nlohmann_json
+  LABELS cli
+  TIMEOUT 600)
+add_dependencies(afm_cli_faults_tests afm)

@@ -5,6 +5,7 @@
 #include <functional>
 #include <string>
 
+#include "EndlessLine.hpp"
 #include "TestSupport.hpp"
 #include "afm/core/Error.hpp"
 #include "afm/geo/Crs.hpp"
@@ -44,6 +45,17 @@ TEST(CsvTable, ErrorsNameFileLineAndColumn) {
   EXPECT_THROW((void)readCsvTable(dir / "a.csv").text("t"), ParseError);
 }
 
+TEST(CsvTable, ATenGigabyteLineIsAParseErrorAfterAboutAMebibyteRead) {
+  test::ScratchDir dir;
+  test::EndlessLine line(dir.path() / "fixes.csv", "t,north,east,sigma_m\n0,1,2,3\n");
+  EXPECT_EQ(
+      test::messageOf([&] {
+        (void)readCsvTable(line.path(), {"kind"}, {"t", "north", "east", "sigma_m"});
+      }),
+      line.path().string() + ":3: the line is longer than 1048576 bytes, the longest afm reads; is this a text file?");
+  EXPECT_LT(line.written(), 8U << 20);
+}
+
 TEST(RunDirectory, OpensTheSummaryAndFrame) {
   test::ScratchDir dir;
   test::writeFile(dir / "summary.json", kSummary);
@@ -69,6 +81,21 @@ TEST(RunDirectory, ReadsTheFrameCrsInTheReportShapeAndTheOlderOne) {
       {"frame", {{"crs", utm.name()}, {"crs_wkt", utm.wkt()}, {"origin", {{"x", 1.0}, {"y", 2.0}}}}}};
   test::writeFile(dir / "summary.json", older.dump());
   EXPECT_EQ(openRunDirectory(dir.path()).frame.crs.authorityCode(), "EPSG:32619");
+}
+
+TEST(RunDirectory, AFrameCrsThatIsNotWktIsRefusedNotLookedUpByName) {
+  // fuzz_rundir: "EPSGstate9" made PROJ search its database for a CRS of that name, for
+  // seconds. The frame holds WKT, as afm writes it; a name or code there is refused.
+  test::ScratchDir dir;
+  for (const std::string text : {"EPSGstate9", "EPSG:32619", "WGS 84 / UTM zone 19N", "+proj=utm +zone=19"}) {
+    SCOPED_TRACE(text);
+    const nlohmann::json summary = {
+        {"frame", {{"crs", "UTM"}, {"crs_wkt", text}, {"origin", {{"x", 1.0}, {"y", 2.0}}}}}};
+    test::writeFile(dir / "summary.json", summary.dump());
+    EXPECT_EQ(test::messageOf([&] { (void)openRunDirectory(dir.path()); }),
+              "the CRS of " + (dir / "summary.json").string() + " is not a valid WKT coordinate reference system");
+    EXPECT_THROW((void)openRunDirectory(dir.path()), CrsError);
+  }
 }
 
 TEST(RunDirectory, RejectsWhatIsNotARun) {
