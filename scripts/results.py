@@ -4,13 +4,15 @@
 Usage: scripts/results.py AFM_BINARY OUT_DIR RESULTS_MD
 
 Every figure in the page comes from a run directory this script writes under OUT_DIR
-(summary.json, hits.csv, track.csv) or from `afm metrics`; the command of each run is
+(summary.json, hits.csv, track.csv) or from the JSON of `afm metrics`, `afm correct-nav` and
+`afm contour-compare`; the command of each run is
 printed under its table, so any row can be rerun by hand. Runs are deterministic
 (seed 1), so rerunning the script gives the same page.
 """
 
 import csv
 import json
+import math
 import os
 import shutil
 import subprocess
@@ -100,6 +102,261 @@ def table(header, rows):
     return "\n".join(out)
 
 
+WORDS = ["no", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "eleven", "twelve"]
+
+
+def words(n):
+    return WORDS[n] if 0 <= n < len(WORDS) else str(n)
+
+
+def minus(text):
+    """A printed number with a typographic minus sign."""
+    return text.replace("-", "\u2212")
+
+
+def sig1(x):
+    """x to one significant figure, as fixed-point text (0.004, 0.01, 0.2)."""
+    if not x > 0:
+        return "0"
+    return "%.*f" % (max(0, -int(math.floor(math.log10(x)))), x)
+
+
+def mission_value(name, key):
+    """A `sensor:` or `b_arg:` value of the mission a run flew (its mission.msn, --set applied)."""
+    with open(os.path.join(run_dir(name), "mission.msn")) as f:
+        for line in f:
+            parts = line.split()
+            if len(parts) >= 3 and parts[0] in ("sensor:", "b_arg:") and parts[1].split("(")[0] == key:
+                return float(parts[2])
+    return None
+
+
+def correct_nav(src, dst, *args):
+    """afm correct-nav runs/SRC -o runs/DST ARGS; returns its JSON report."""
+    report = os.path.join(OUT, "correct_nav_" + dst + ".json")
+    afm("correct-nav", run_dir(src), "-o", run_dir(dst), *args, "--json", report)
+    with open(report) as f:
+        return json.load(f)
+
+
+def zone_compare(name):
+    """The run's mapped 7 m isobath (edgels) against the truth inside its zone: recon_to_truth."""
+    gpkg = os.path.join(OUT, name + "_7m.gpkg")
+    report = os.path.join(OUT, name + "_7m_compare.json")
+    afm("contour", run_dir(name), "--level", "7", "-o", gpkg)
+    afm("contour-compare", gpkg, "--truth", BASIN, "--level", "7", "--zone", run_dir(name), "--json", report)
+    with open(report) as f:
+        return json.load(f)["recon_to_truth"]
+
+
+def param(report, name):
+    return next(p for p in report["parameters"] if p["name"] == name)
+
+
+def join_names(names):
+    names = ["`%s`" % n for n in names]
+    return names[0] if len(names) == 1 else ", ".join(names[:-1]) + " and " + names[-1]
+
+
+def the_names(names):
+    names = ["the " + n for n in names]
+    return names[0] if len(names) == 1 else ", ".join(names[:-1]) + " and " + names[-1]
+
+
+def correct_nav_section(w):
+    """The combined case of §4.2 flown with GPS surfacings and corrected after the mission."""
+    surface_every = 7200
+    gps = "gps_surface_every=%d" % surface_every
+    mission = "examples/tf_combined.msn"
+    runs = {}  # name -> (correct-nav report or None, recon_to_truth)
+    simulate("comb", mission, gps)
+    simulate("comb_noslip", mission, gps, "vehicle_sideslip=0")
+    simulate("lr", mission)
+    asked = ["--params", "heading,scale,current"]
+    for src in ("comb", "comb_noslip"):
+        runs[src] = (None, zone_compare(src))
+        runs[src + "_lsq"] = (correct_nav(src, src + "_lsq", "--no-ties", *asked), None)
+        runs[src + "_lin"] = (correct_nav(src, src + "_lin", "--method", "linear"), None)
+        runs[src + "_ties"] = (correct_nav(src, src + "_ties", *asked), None)
+    runs["comb_ties1"] = (correct_nav("comb", "comb_ties1", *asked, "--tie-sigma-m", "1"), None)
+    runs["lr"] = (None, zone_compare("lr"))
+    runs["lr_lsq"] = (correct_nav("lr", "lr_lsq", "--no-ties"), None)
+    runs["lr_ties"] = (correct_nav("lr", "lr_ties"), None)
+    for name, (rep, cc) in list(runs.items()):
+        if cc is None:
+            runs[name] = (rep, zone_compare(name))
+    rep = {name: r for name, (r, _) in runs.items()}
+    cc = {name: c for name, (_, c) in runs.items()}
+
+    # What the mission carries: its sensors' biases, the current, its length, the fixes' σ.
+    compass = mission_value("comb", "compass_bias_noise")
+    speed_bias = mission_value("comb", "speed_bias_noise")
+    cur_n, cur_e = mission_value("comb", "real_current_north"), mission_value("comb", "real_current_east")
+    duration = mission_value("comb", "time")
+    with open(os.path.join(run_dir("comb"), "track.csv")) as f:
+        logs = [float(r["speed_log_mps"]) for r in csv.DictReader(f) if float(r["speed_log_mps"]) > 0.1]
+    log_speed = sum(logs) / len(logs)
+    true_k = -speed_bias / log_speed
+    true_heading = -compass
+    with open(os.path.join(run_dir("comb"), "fixes.csv")) as f:
+        sigmas = sorted({float(r["sigma_m"]) for r in csv.DictReader(f) if r["status"] == "ok"})
+    fixes = rep["comb_lsq"]["fixes"]
+
+    def deg(x, digits=2):
+        return minus(("%+." + str(digits) + "f°") % x if x else "0°")
+
+    def nav(name):
+        """|true − navigated| RMS and max: the corrected run's from its report, a flown run's before correction."""
+        e = rep[name]["navigation_error_m"]["after"] if rep[name] else rep[name + "_lsq"]["navigation_error_m"]["before"]
+        return "%.1f m, %.1f m" % (e["rms"], e["max"])
+
+    def estimate(r, pname, value, sigma):
+        p = param(r, pname)
+        if p["undetermined"]:
+            return "held: undetermined"
+        return value + ((" ± " + sigma) if p["sigma"] > 0 else "")
+
+    def row(label, name):
+        r = rep[name]
+        c = cc[name]
+        cells = ["", "", ""]
+        if r and r["method"] == "lsq":
+            th = r["theta"]
+            hb = param(r, "heading bias")
+            cells[0] = estimate(r, "heading bias", minus("%.2f°" % th["heading_bias_deg"]), "%.2f°" % math.degrees(hb["sigma"]))
+            ks = param(r, "speed scale")
+            cells[1] = estimate(r, "speed scale", minus("%.2f %%" % (100 * th["speed_scale"])), "%.2f %%" % (100 * ks["sigma"]))
+            cn, ce = param(r, "current north"), param(r, "current east")
+            if cn["undetermined"] and ce["undetermined"]:
+                cells[2] = "held: undetermined"
+            else:
+                cells[2] = minus("%.2f, %.2f" % (100 * cn["value"], 100 * ce["value"]))
+                s = max(cn["sigma"], ce["sigma"])
+                if s > 0:
+                    cells[2] += " ± " + sig1(100 * s)
+        return [label] + cells + [nav(name), "%.1f m, %.1f m" % (c["median_m"], c["p95_m"])]
+
+    ties = rep["comb_ties"]
+    rows = [row("as flown (navigator reset at each fix)", "comb"),
+            row("`--method lsq --no-ties`", "comb_lsq"),
+            row("`--method linear`", "comb_lin"),
+            row("`--method lsq` with relocation ties (%d ties from %d passes, σ 5 m)" % (ties["ties"], ties["contour_passes"]), "comb_ties"),
+            row("the same with `--tie-sigma-m 1`", "comb_ties1"),
+            row("the same mission with `vehicle_sideslip=0`, as flown", "comb_noslip"),
+            row("… `--method lsq --no-ties`", "comb_noslip_lsq"),
+            row("… `--method linear`", "comb_noslip_lin"),
+            row("… `--method lsq` with relocation ties", "comb_noslip_ties")]
+
+    w("## The combined case corrected after the mission (`afm correct-nav`, thesis §4.2)\n")
+    minutes = int(round(duration / 60))
+    w("The combined case of the table above (`%s`: compass %s, speed" % (mission, minus("%.1f°" % compass)))
+    w("log %s cm/s, a current of %s cm/s north and %s cm/s east, %d h %d min of dead" % (
+        minus("%+.0f" % (100 * speed_bias)), minus("%.1f" % (100 * cur_n)), minus("%.1f" % (100 * cur_e)), minutes // 60, minutes % 60))
+    w("reckoning), flown with a GPS fix at launch, every %s (`gps_surface_every`: the vehicle" % ("%g h" % (surface_every / 3600)))
+    w("surfaces, takes the fix, which resets its navigator, and dives again) and at recovery:")
+    w("%s fixes with σ %s. `afm correct-nav` estimates θ from the %s fixes and the sensors'" % (
+        words(fixes), " to ".join("%g m" % s for s in sigmas), words(fixes)))
+    w("readings, and rebuilds the map from the corrected pings; `afm contour-compare --zone`")
+    w("judges the mapped 7 m isobath (edgels) against the truth inside the zone. At a nearly")
+    w("constant speed the speed-log offset and scale cannot be told apart, so the scale is")
+    w("asked for (`--params heading,scale,current`); the log's %s cm/s at a mean reading of" % minus("%+.0f" % (100 * speed_bias)))
+    w("%.2f m/s is a scale k = %s = %s. The true heading bias is" % (
+        log_speed, minus("−%.2f/%.2f" % (speed_bias, log_speed)), minus("%.2f %%" % (100 * true_k))))
+    w("%s (the compass reads %.1f° %s).\n" % (deg(true_heading, 1), abs(compass), "low" if compass < 0 else "high"))
+    w(table(["run", "δψ ± 1σ", "k ± 1σ", "current N, E ± 1σ (cm/s)", "nav. error RMS, max",
+             "mapped 7 m isobath to the truth: median, p95"], rows))
+    w("")
+    w("    afm import data/synthetic/charles_basin.xyz -o basin.afmtin")
+    w("    afm simulate %s --terrain basin.afmtin -o runs/comb --set %s" % (mission, gps))
+    w("    afm correct-nav runs/comb -o runs/comb_lsq --no-ties --params heading,scale,current --json lsq.json")
+    w("    afm correct-nav runs/comb -o runs/comb_lin --method linear --json linear.json")
+    w("    afm correct-nav runs/comb -o runs/comb_ties --params heading,scale,current --json ties.json")
+    w("    afm correct-nav runs/comb -o runs/comb_ties1 --params heading,scale,current --tie-sigma-m 1 --json ties1.json")
+    w("    afm contour runs/comb_lsq -o comb_lsq.gpkg")
+    w("    afm contour-compare comb_lsq.gpkg --truth basin.afmtin --level 7 --zone runs/comb_lsq")
+    w("    (the same for runs/comb, runs/comb_lin, runs/comb_ties; and with --set vehicle_sideslip=0)\n")
+    figs = os.path.join(ROOT, "docs", "figures")
+    os.makedirs(figs, exist_ok=True)
+    afm("plot", run_dir("comb_lsq"), "--kind", "correction", "--truth", BASIN, "-o", os.path.join(figs, "correct_nav_combined.png"))
+    w("![The combined case: the navigated track as flown (orange) and corrected (red) over the true one (black)](figures/correct_nav_combined.png)\n")
+    w("    afm plot runs/comb_lsq --kind correction --truth basin.afmtin -o correct_nav_combined.png\n")
+
+    lsq, lsq0 = rep["comb_lsq"], rep["comb_noslip_lsq"]
+    k_off = abs(lsq["theta"]["speed_scale"] - true_k)
+    c_off = max(abs(param(lsq, "current north")["value"] - cur_n), abs(param(lsq, "current east")["value"] - cur_e))
+    h_off = lsq["theta"]["heading_bias_deg"] - true_heading
+    h_off0 = lsq0["theta"]["heading_bias_deg"] - true_heading
+    h_sig = sorted(math.degrees(param(r, "heading bias")["sigma"]) for r in (lsq, lsq0))
+    w("The estimate recovers the speed-log error to %.1f %% and the current to %.2f cm/s, and" % (100 * k_off, 100 * c_off))
+    w("the corrected map's isobath lies within %.1f m (p95) of the truth where the flown one" % cc["comb_lsq"]["p95_m"])
+    w("was %.0f m off; the linear method, which moves each stretch between fixes by a straight" % cc["comb"]["p95_m"])
+    w("ramp, leaves %.0f m. The heading bias comes out %.2f° %s with the vehicle's default" % (
+        cc["comb_lin"]["p95_m"], abs(h_off), "high" if h_off > 0 else "low"))
+    if abs(h_off) > abs(h_off0):
+        w("side-slip (4° in the tightest turn, which the speed log does not see and the model")
+        w("leaves out): trench_finder's spirals and contour runs turn mostly one way, and the mean")
+        w("slip reads as heading bias. Without side-slip it is %.2f° off." % abs(h_off0))
+    else:
+        w("side-slip (4° in the tightest turn, which the speed log does not see and the model")
+        w("leaves out); without side-slip it is %.2f° off." % abs(h_off0))
+    w("%s fixes of σ %s give δψ only to ±%.2f–%.2f° (1σ), so how close one run comes" % (
+        words(fixes).capitalize(), " to ".join("%g m" % s for s in sigmas), h_sig[0], h_sig[1]))
+    w("is not what such fixes guarantee; the test `CliCorrectNav.TheThesisCombinedErrorCaseIsEstimatedAndTheMapCorrected`")
+    w("(tests/cli) checks the side-slip-free case against 0.1°, 0.5 % and 0.5 cm/s, and")
+    w("p95 ≤ 10 m.\n")
+
+    lr, lrt = rep["lr_lsq"], rep["lr_ties"]
+    lr_fixes = lr["fixes"]
+    w("With the fixes at launch and recovery alone (the mission as printed, no surfacings), %s" % words(lr_fixes))
+    if lr["undetermined"]:
+        w("fixes cannot tell a heading bias, a speed scale and offset from a current: the report")
+        w("names %s as undetermined (rank %d of %d) and" % (join_names(lr["undetermined"]), lr["rank"], lr["parameters_asked"]))
+        w("holds them at zero, and the current alone (%s cm/s N, %s cm/s E) takes up the drift." % (
+            minus("%.2f" % (100 * lr["theta"]["current"][0]["north_mps"])), minus("%.2f" % (100 * lr["theta"]["current"][0]["east_mps"]))))
+    else:
+        w("fixes determine every parameter asked (rank %d of %d)." % (lr["rank"], lr["parameters_asked"]))
+    e = lr["navigation_error_m"]
+    w("The correction still improves the map: the navigation error falls from %.0f m to %.0f m" % (e["before"]["rms"], e["after"]["rms"]))
+    w("RMS, and the mapped isobath's p95 from %.0f m to %.0f m (median %.0f m to %.0f m).\n" % (
+        cc["lr"]["p95_m"], cc["lr_lsq"]["p95_m"], cc["lr"]["median_m"], cc["lr_lsq"]["median_m"]))
+    w("    afm simulate %s --terrain basin.afmtin -o runs/lr" % mission)
+    w("    afm correct-nav runs/lr -o runs/lr_lsq --no-ties --json lr.json\n")
+
+    t1 = rep["comb_ties1"]
+    cur_sig = max(param(ties, "current north")["sigma"], param(ties, "current east")["sigma"])
+    w("The relocation ties (on by default) add what the passes over the contour share: with")
+    w("their default σ of 5 m along the contour's normal they tighten the current to ±%s cm/s" % sig1(100 * cur_sig))
+    w("and bring the map to %.1f m (p95). Ties see a current but not a heading bias or a scale" % cc["comb_ties"]["p95_m"])
+    w("(those rotate and scale the whole map), so the heading and scale still come from the")
+    w("fixes. Made too tight (`--tie-sigma-m 1`, below the %.1f m RMS the ties actually scatter" % ties["residuals"]["after"]["tie_rms_m"])
+    w("by: the altimeter's footprint, the depth filter's lag), %d ties outweigh %s fixes, the" % (t1["ties"], words(t1["fixes"])))
+    if t1["undetermined"]:
+        w("robust loss down-weights %d observations, and the estimator finds" % t1["down_weighted"])
+        w("%s undetermined, names them and holds them at zero:" % the_names(t1["undetermined"]))
+        w("the speed-log error stays in the map (p95 %.0f m).\n" % cc["comb_ties1"]["p95_m"])
+    else:
+        w("robust loss down-weights %d observations, and the map's p95 is %.1f m.\n" % (t1["down_weighted"], cc["comb_ties1"]["p95_m"]))
+
+    w("With the launch and recovery fixes alone, the ties are what makes the correction: the")
+    w("many passes over the contour, hours apart, tie the shape of the drift between the %s" % words(lrt["fixes"]))
+    th = lrt["theta"]
+    if not lrt["undetermined"]:
+        w("fixes, and all %s parameters are determined (rank %d of %d: heading %s, speed offset" % (
+            words(lrt["parameters_asked"]), lrt["rank"], lrt["parameters_asked"], minus("%.2f°" % th["heading_bias_deg"])))
+    else:
+        w("fixes, and the estimator determines rank %d of %d (%s held at zero: heading %s, speed offset" % (
+            lrt["rank"], lrt["parameters_asked"], join_names(lrt["undetermined"]), minus("%.2f°" % th["heading_bias_deg"])))
+    w("%s cm/s, current %s cm/s N and %s cm/s E). The navigation error falls from %.0f m" % (
+        minus("%.1f" % (100 * th["speed_offset_mps"])), minus("%.2f" % (100 * th["current"][0]["north_mps"])),
+        minus("%.2f" % (100 * th["current"][0]["east_mps"])), lrt["navigation_error_m"]["before"]["rms"]))
+    w("to %.1f m RMS and the mapped isobath's p95 from %.0f m to %.1f m, against %.0f m with" % (
+        lrt["navigation_error_m"]["after"]["rms"], cc["lr"]["p95_m"], cc["lr_ties"]["p95_m"], cc["lr_lsq"]["p95_m"]))
+    w("`--no-ties`. The speed scale is sought within ±25 % (`maxSpeedScale`): unbounded, the")
+    w("solver could fall to a scale near −1, which shrinks the whole track to a point where")
+    w("every tie holds; a scale that ends on the bound is named undetermined and held at zero.\n")
+    w("    afm correct-nav runs/lr -o runs/lr_ties --json lr_ties.json\n")
+
+
 def main():
     global BASIN
     os.makedirs(os.path.join(OUT, "runs"), exist_ok=True)
@@ -111,7 +368,8 @@ def main():
     w("(`afm import data/synthetic/charles_basin.xyz -o basin.afmtin`), seed 1. This page is")
     w("written by `scripts/results.sh`, which runs every experiment below (about two minutes)")
     w("and takes each figure from the runs' `summary.json`, `hits.csv` and `track.csv` or from")
-    w("`afm metrics`; the command under each table reruns its rows. Recall is the share of the")
+    w("`afm metrics`, `afm correct-nav` and `afm contour-compare`; the command under each")
+    w("table reruns its rows. Recall is the share of the")
     w("true feature cells (the 10 m cells the true 7 m isobath crosses inside the zone) that")
     w("the vehicle mapped; precision the share of its mapped cells that are true ones.")
     w("These figures come from the terrain trench_finder was tuned on; [suite.md](suite.md) judges")
@@ -268,6 +526,9 @@ def main():
     w("1.1 cm/s gives %.0f m. With 11 cm/s the vehicle's believed position runs out of the zone's" % comb["metrics"]["navigation_error_m"]["final"])
     w("western edge again and again while it follows the contour, and after about three hours")
     w("it is carried off the basin.\n")
+
+    # ---------------------------------------------------------------- §4.2, corrected after the mission
+    correct_nav_section(w)
 
     # ---------------------------------------------------------------- §4.3
     w("## Parameter sensitivity (thesis §4.3)\n")
