@@ -302,8 +302,8 @@ def correct_nav_section(w):
     w("%s fixes of σ %s give δψ only to ±%.2f–%.2f° (1σ), so how close one run comes" % (
         words(fixes).capitalize(), " to ".join("%g m" % s for s in sigmas), h_sig[0], h_sig[1]))
     w("is not what such fixes guarantee; the test `CliCorrectNav.TheThesisCombinedErrorCaseIsEstimatedAndTheMapCorrected`")
-    w("(tests/cli) checks the side-slip-free case against 0.1°, 0.5 % and 0.5 cm/s, and")
-    w("p95 ≤ 10 m.\n")
+    w("(tests/cli) checks the side-slip-free case: δψ within two of its σ of the truth (σ under")
+    w("0.5°), the scale within 0.5 %, the current within 0.5 cm/s, and p95 ≤ 10 m.\n")
 
     lr, lrt = rep["lr_lsq"], rep["lr_ties"]
     lr_fixes = lr["fixes"]

@@ -327,6 +327,23 @@ def main():
     w("5.35 m, path to 0.9 at most half the best lawnmower's): today %d of %d terrains meet the" %
       (len(passing), len(table)))
     w("completeness and p95 part%s.\n" % ((": " + ", ".join(t["name"] for t in passing)) if passing else ""))
+    w("What the mission time allows: the path the mission flies (time × speed) against the path")
+    w("a tracker needs only to follow 90 % of the contour in the zone, crossing it at the")
+    w("tracking angle of 45° (0.9 × length / cos 45°), before any search for it. Where that")
+    w("share is large, no first search and no seeking leaves time to reach 0.9; where the")
+    w("contour is many small pieces (rings, the Boston channel, Bering Strait), finding the")
+    w("pieces, not following them, takes the path.\n")
+    w("| terrain | mission path (km) | path to follow 0.9 of the contour (km) | share of the mission path |")
+    w("|---|---|---|---|")
+    for t in table:
+        mv = mission_values(os.path.join(SUITE, next(r["mission"] for r in rows if r["name"] == t["name"])))
+        path_km = mv["time"] * mv["speed"] / 1000.0
+        if t["length"] is None:
+            w("| %s | %.1f | — | — |" % (t["name"], path_km))
+            continue
+        follow_km = 0.9 * t["length"] / math.cos(math.radians(45.0)) / 1000.0
+        w("| %s | %.1f | %.1f | %.0f %% |" % (t["name"], path_km, follow_km, 100.0 * follow_km / path_km))
+    w("")
     w("Feature cells, counted apart by where they came from (`afm metrics` `cells_by_source`,")
     w("medians over the seeds): the cells whose true feature trench_finder sensed with its own")
     w("pings, and those its contour tracking filled in between crossings.\n")

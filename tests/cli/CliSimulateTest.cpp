@@ -192,7 +192,9 @@ TEST_F(CliSimulate, TheAppendixAScriptRunsAsPrinted) {
   EXPECT_GT(j["mapping"]["feature_cells"].get<int>(), 100);
   EXPECT_TRUE(std::filesystem::exists(dir_ / "run_tf" / "hits.csv"));
   const std::string events = slurp(dir_ / "run_tf" / "events.jsonl");
-  EXPECT_NE(events.find("delay -> transit: to the search start (700.0, 800.0)"), std::string::npos);
+  // The first search is the zone sweep (search_sweep 1, afm's default); the thesis' spiral
+  // about search_center (700, 800) is search_sweep 0.
+  EXPECT_NE(events.find("delay -> transit: mission parameters read; zone sweep, lanes "), std::string::npos);
   EXPECT_NE(events.find("\"kind\":\"state\""), std::string::npos);
 
   // The acceptance figure of the appendix A experiment: at least 95 % of the true 7 m

@@ -118,6 +118,7 @@ const std::map<std::string, BehaviorFactory, std::less<>>& behaviorRegistry() {
          tp.trackAngleRad = degToRad(b.number("track_angle"));
          tp.maxChordM = b.number("track_chord");
          tp.chordBufferM = b.number("track_buffer");
+         tp.hysteresisM = b.number("track_hysteresis");
          tp.seekSpacingM = b.number("seek_spacing");
          tp.seekRadiusFraction = b.number("seek_radius");
          tp.zoneSweep = b.number("search_sweep") != 0;

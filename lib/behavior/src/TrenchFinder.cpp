@@ -213,7 +213,12 @@ void TrenchFinder::updateMaps(const Perception& p, bool& newFeatureCell, bool& f
     // A short gap (a steep wall's specular band, a few dropouts) is bridged: the crossing
     // lies between the last return before it and the first after it. A longer one ends
     // the chain.
-    if (prevFiltered_ && std::hypot(p.north - prevN_, p.east - prevE_) > kMaxGapM) prevFiltered_.reset();
+    if (prevFiltered_ && std::hypot(p.north - prevN_, p.east - prevE_) > kMaxGapM) {
+      prevFiltered_.reset();
+      side_.reset();
+      lastCross_.reset();
+      firstCross_.reset();
+    }
     // The detector would put a crossing in the gap at the first return after it; the
     // bridge below places it between the returns on either side instead.
     if (!inGap_) detector_.reset();
@@ -230,6 +235,9 @@ void TrenchFinder::updateMaps(const Perception& p, bool& newFeatureCell, bool& f
     const double raw = *p.rawBottomDepthM, f = (thr - *prevFiltered_) / (raw - *prevFiltered_);
     const Edgel e{prevN_ + f * (p.north - prevN_), prevE_ + f * (p.east - prevE_), p.timeS, raw > thr, p.headingRad};
     newEdgel_ = e;
+    side_ = raw > thr;
+    lastCross_.reset();
+    firstCross_.reset();
     trend_ = raw - *prevFiltered_;
     settleDeep_ = raw > thr;
     prevFiltered_.reset();
@@ -251,7 +259,25 @@ void TrenchFinder::updateMaps(const Perception& p, bool& newFeatureCell, bool& f
   }
   if (prevFiltered_ && (*prevFiltered_ - thr) * (d - thr) < 0) {
     const double f = (thr - *prevFiltered_) / (d - *prevFiltered_);
-    newEdgel_ = Edgel{prevN_ + f * (p.north - prevN_), prevE_ + f * (p.east - prevE_), p.timeS, d > thr, p.headingRad};
+    lastCross_ = Edgel{prevN_ + f * (p.north - prevN_), prevE_ + f * (p.east - prevE_), p.timeS, d > thr, p.headingRad};
+    if (!firstCross_) firstCross_ = lastCross_;
+  }
+  // A crossing counts once the depth is clear of the level on the new side: the noise of a
+  // gentle slope crosses the level back and forth within a few metres, and those chatters
+  // would turn the tracker about on the spot. The crossing is the last one of the level.
+  const std::optional<bool> firm = d > thr + p_.hysteresisM   ? std::optional<bool>(true)
+                                   : d < thr - p_.hysteresisM ? std::optional<bool>(false)
+                                                              : std::nullopt;
+  if (firm) {
+    if (side_ && *side_ != *firm && lastCross_ && lastCross_->toDeep == *firm) {
+      // The level lies among the crossings the noise made: halfway between the first and the last.
+      newEdgel_ = lastCross_;
+      newEdgel_->north = 0.5 * (firstCross_->north + lastCross_->north);
+      newEdgel_->east = 0.5 * (firstCross_->east + lastCross_->east);
+    }
+    side_ = firm;
+    lastCross_.reset();
+    firstCross_.reset();
   }
   if (prevFiltered_) trend_ = d - *prevFiltered_;
   prevFiltered_ = d;

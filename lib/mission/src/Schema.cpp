@@ -258,10 +258,12 @@ constexpr std::array kTrenchFinderArgs = {
     K{"delay", "s", R, 0, 0, 1e6, true, "wait this long after launch before starting"},
     K{"track_buffer", "m", R, 1, 0, 100, true,
       "contour tracking: cells within this distance of the chord between two crossings are marked too"},
+    K{"track_hysteresis", "m", R, 0.05, 0, 10, true,
+      "contour tracking: a crossing counts once the filtered depth is this far past the level on the new side"},
     K{"seek_spacing", "m", R, 50, 0.1, 1e5, true, "searches of unmapped regions for new features: lane or lap spacing"},
     K{"seek_radius", "0-1", R, 0.25, 0.01, 1, true,
       "searches of unmapped regions: the share of the region's radius searched before the next region"},
-    K{"search_sweep", "bool", B, 0, 0, 1, true,
+    K{"search_sweep", "bool", B, 1, 0, 1, true,
       "the first search sweeps the whole zone in lanes, coarse to fine, the nearest unvisited lane first, until a "
       "feature is found; 0: the search_mode pattern about the search start"},
     K{"sweep_share", "0-1", R, 0.25, 0.01, 1, true,

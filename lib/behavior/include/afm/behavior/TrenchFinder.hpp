@@ -49,6 +49,10 @@ struct TrenchFinderParams {
   //! uncertain by the navigation error, and the contour bends off it); 0 marks the cells
   //! the chord passes through only.
   double chordBufferM = 1;
+  //! Tracking: a crossing counts once the filtered depth is this far past the level on the
+  //! new side (the latest crossing of the level is the one taken): the noise of a gentle
+  //! slope crosses the level back and forth within metres. 0: every crossing counts.
+  double hysteresisM = 0.05;
   //! The searches of unmapped regions for new features: their lane or lap spacing, and
   //! the share of the region's radius they cover before the next largest region is
   //! tried (coarse to fine: a large region is crossed and sampled before it is combed).
@@ -60,7 +64,7 @@ struct TrenchFinderParams {
   //! mission's path (mission time × cruise speed); each further set lies halfway between
   //! the lanes flown, until lanes would be closer than two cells. False gives the
   //! search_mode pattern at the search start.
-  bool zoneSweep = false;
+  bool zoneSweep = true;
   double sweepShare = 0.25;
   double missionTimeS = 14400;  //!< the mission's time (mission_timer), for the sweep's spacing
   double cruiseSpeedMps = 1;    //!< the commanded speed (setpoint), for the sweep's spacing
@@ -148,16 +152,19 @@ class TrenchFinder final : public Behavior, public MapKeeper {
   // Contour tracking.
   std::optional<double> prevFiltered_;  // the previous ping's filtered depth and position
   double prevN_ = 0, prevE_ = 0;
-  double trend_ = 0;               // change of the filtered depth over the last ping
-  bool inGap_ = false;             // the latest pings had no return, since the last one that had
-  std::optional<bool> settleDeep_;  // after a crossing in a gap: the side the filter is to settle on
-  std::optional<Edgel> newEdgel_;  // an edgel found at this step
-  std::vector<Edgel> run_;         // edgels of the current tracking run
-  int orient_ = 1;                 // +1: the deep side is to the right of the tangent
-  Point2 tangent_{1, 0};           // unit vector along the contour, in the direction of progress
-  double sinceEdgelM_ = 0;         // distance run since the last edgel
-  double lastN_ = 0, lastE_ = 0;   // the position at the previous step
-  int knownStreak_ = 0;            // consecutive edgels in cells mapped some time ago
+  double trend_ = 0;                 // change of the filtered depth over the last ping
+  bool inGap_ = false;               // the latest pings had no return, since the last one that had
+  std::optional<bool> settleDeep_;   // after a crossing in a gap: the side the filter is to settle on
+  std::optional<bool> side_;         // the side the depth is clearly on (true: deep), if known
+  std::optional<Edgel> firstCross_;  // the first and the latest crossing of the level since the
+  std::optional<Edgel> lastCross_;   // depth was last clearly on one side
+  std::optional<Edgel> newEdgel_;    // an edgel found at this step
+  std::vector<Edgel> run_;           // edgels of the current tracking run
+  int orient_ = 1;                   // +1: the deep side is to the right of the tangent
+  Point2 tangent_{1, 0};             // unit vector along the contour, in the direction of progress
+  double sinceEdgelM_ = 0;           // distance run since the last edgel
+  double lastN_ = 0, lastE_ = 0;     // the position at the previous step
+  int knownStreak_ = 0;              // consecutive edgels in cells mapped some time ago
   int runNewCells_ = 0;
   std::vector<mapping::Cell> runCells_;  // feature cells the current run found
   bool haveTangent_ = false;
