@@ -171,6 +171,26 @@ TEST(TrenchFinder, TracksAContourInsideTheBlindBandOfASteepWall) {
   EXPECT_TRUE(run.saw("tracking the contour from"));
 }
 
+TEST(TrenchFinder, HysteresisKeepsTrackingAGentleNoisyContour) {
+  // A slope of 1 % with 3 cm of bottom roughness a metre across: within 3 m of the 7 m
+  // line the depth crosses the level back and forth. Counted at once, each of those
+  // crossings turns the tracker about; counted once the depth is 5 cm clear of the level,
+  // the crossings are the line's.
+  int rows[2] = {0, 0};
+  for (const int k : {0, 1}) {
+    TrenchFinderParams params = contourParams();
+    params.zoneSweep = false;
+    params.hysteresisM = k == 0 ? 0.0 : 0.05;
+    Sortie run(params, 200, 350);
+    run.maxTurnRadPerStep = degToRad(1.4);
+    run.depthAt = [](double n, double e) { return 7.0 + 0.01 * (e - 505.0) + 0.03 * std::sin(5.0 * (n + 0.7 * e)); };
+    run.fly(10000);  // 2000 s
+    for (int r = 0; r < run.tf.maps().spec().rows; ++r) rows[k] += run.tf.maps().isFeature({r, 20}) ? 1 : 0;
+  }
+  EXPECT_GE(rows[1], 38) << "of 40 rows, with the hysteresis";
+  EXPECT_LT(rows[0], rows[1] - 8) << "without it the chatter should cost rows: " << rows[0] << " of 40";
+}
+
 TEST(TrenchFinder, StopsTrackingAClosedContourOnceAroundAndSeeksElsewhere) {
   // A pit: depth 7 m on the circle of radius 80 m about (200, 500), deeper inside.
   TrenchFinderParams params = contourParams();
