@@ -140,6 +140,11 @@ TEST_F(CliSweep, BadSweepFilesGiveOneLineAndLeaveNoOutput) {
            {c + "range: real_u 1 2 0\n", 4,
             "bad.sweep:2: range 'real_u' has a step of 0; give a step other than 0 (negative to count down)"},
            {"case: basin a.msn none.afmtin\n", 3, "bad.sweep:1: case 'basin': the terrain '"},
+           {"\ncase: basin a.msn basin.afmtin trench_finder.follow_mode=sideways\n", 4,
+            "bad.sweep:2: case 'basin': --set 'trench_finder.follow_mode=sideways': "},
+           {"case: basin a.msn basin.afmtin mission_timer.time(s)=300\naxis: mission_timer.time 100\n", 4,
+            "bad.sweep:1: case 'basin' sets mission_timer.time, which is the axis on line 2; give the key as a "
+            "case's setting or as an axis, not both"},
        }) {
     writeText(dir_.path() / "bad.sweep", k.text);
     const auto r = afm("sweep bad.sweep -o sub/out");

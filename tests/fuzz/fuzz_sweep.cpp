@@ -39,7 +39,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const auto runs = afm::sweep::expandSweep(file);
     if (runs.size() != file.runs()) __builtin_trap();
     for (const auto& r : runs) {
-      if (r.overrides.size() != file.axes.size() || r.caseIndex >= file.cases.size()) __builtin_trap();
+      if (r.caseIndex >= file.cases.size()) __builtin_trap();
+      if (r.overrides.size() != file.cases[r.caseIndex].settings.size() + file.axes.size()) __builtin_trap();
     }
     for (const auto k : file.keep) {
       if (k >= runs.size()) __builtin_trap();

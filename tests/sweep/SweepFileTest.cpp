@@ -95,6 +95,70 @@ TEST(SweepFile, NoAxisIsOneCombinationPerCase) {
   EXPECT_EQ(runs[3].seed, 4U);
 }
 
+TEST(SweepFile, ACaseCarriesSettingsThatChangeTogetherBeforeTheAxes) {
+  Folder f;
+  fs::copy_file(f.dir.path() / "a.msn", f.dir.path() / "b.msn");
+  const auto s = f.parse(
+      "case: contour a.msn basin.afmtin\n"
+      "case: region b.msn basin.afmtin  trench_finder.detect_type=depth trench_finder.follow_mode=region  # §4.3.2\n"
+      "axis: real_current_east(m/s) 0 0.1\nseeds: 2\n");
+  ASSERT_EQ(s.cases.size(), 2U);
+  EXPECT_TRUE(s.cases[0].settings.empty());
+  EXPECT_EQ(s.cases[1].settings,
+            (std::vector<std::string>{"trench_finder.detect_type=depth", "trench_finder.follow_mode=region"}));
+  // The case's mission is the file as written; the settings are applied with the axes' values.
+  EXPECT_EQ(s.cases[1].mission.behavior("trench_finder")->choice("follow_mode"),
+            s.cases[0].mission.behavior("trench_finder")->choice("follow_mode"));
+  EXPECT_EQ(s.combinations(), 4U);
+  const auto runs = expandSweep(s);
+  ASSERT_EQ(runs.size(), 8U);
+  EXPECT_EQ(runs[0].overrides, (std::vector<std::string>{"real_current_east(m/s)=0"}));
+  EXPECT_EQ(runs[7].caseIndex, 1U);
+  EXPECT_EQ(runs[7].values, (std::vector<std::string>{"0.1"}));
+  EXPECT_EQ(runs[7].overrides,
+            (std::vector<std::string>{"trench_finder.detect_type=depth", "trench_finder.follow_mode=region",
+                                      "real_current_east(m/s)=0.1"}));
+}
+
+TEST(SweepFile, ACaseSettingChangesTheFingerprint) {
+  Folder f;
+  const auto plain = f.parse("case: b a.msn basin.afmtin\nseeds: 2\n");
+  const auto cut = f.parse("case: b a.msn basin.afmtin trench_finder.east_lim=1200\nseeds: 2\n");
+  const auto cutMore = f.parse("case: b a.msn basin.afmtin trench_finder.east_lim=1100\nseeds: 2\n");
+  EXPECT_NE(sweepFingerprint(plain), sweepFingerprint(cut));
+  EXPECT_NE(sweepFingerprint(cut), sweepFingerprint(cutMore));
+  EXPECT_EQ(sweepFingerprint(cut),
+            sweepFingerprint(f.parse("case:  b a.msn basin.afmtin   trench_finder.east_lim=1200 # cut\nseeds: 2\n")));
+}
+
+TEST(SweepFile, BadCaseSettingsAreRefusedInOneSentenceNamingTheLine) {
+  Folder f;
+  const std::string c = "case: b a.msn basin.afmtin ";
+  for (const auto& [text, expected] : std::vector<std::pair<std::string, std::string>>{
+           {"\n" + c + "region\n",
+            "s.sweep:2: case 'b': 'region' is not a setting; after the terrain write KEY=VALUE as afm simulate --set "
+            "takes it, e.g. trench_finder.follow_mode=region"},
+           {c + "=5\n", "s.sweep:1: case 'b': '=5' is not a setting"},
+           {c + "trench_finder.cell_size=5 trench_finder.cell_size(m)=20\n",
+            "s.sweep:1: case 'b' sets trench_finder.cell_size twice; give each key once"},
+           {c + "trench_finder.cellsize=5\n", "s.sweep:1: case 'b': --set 'trench_finder.cellsize=5': 'cellsize'"},
+           {c + "trench_finder.follow_mode=sideways\n",
+            "s.sweep:1: case 'b': --set 'trench_finder.follow_mode=sideways'"},
+           {c + "nowhere.x=1\n", "s.sweep:1: case 'b': --set 'nowhere.x=1': the mission has no behavior 'nowhere'"},
+           // A rule between keys: the zone's east limit west of its west limit.
+           {c + "trench_finder.east_lim=-100000\n",
+            "s.sweep:1: case 'b': with --set 'trench_finder.east_lim=-100000': "},
+           {"seeds: 2\n" + c + "trench_finder.cell_size=20\naxis: trench_finder.cell_size(m) 5 10\n",
+            "s.sweep:2: case 'b' sets trench_finder.cell_size, which is the axis on line 3; give the key as a case's "
+            "setting or as an axis, not both"},
+       }) {
+    const std::string m = f.error(text);
+    EXPECT_EQ(m.rfind(expected, 0), 0U) << text << "\n→ " << m;
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+    EXPECT_THROW(f.parse(text), ParseError) << text;
+  }
+}
+
 TEST(SweepFile, TheFingerprintFollowsTheRunsNotTheLayout) {
   Folder f;
   const auto a = f.parse("case: b a.msn basin.afmtin\naxis: real_u 1 2\nseeds: 2\n");

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "TestSupport.hpp"
@@ -178,6 +179,48 @@ TEST(Sweep, RefusesAnotherSweepsDirectory) {
   for (const auto& e : fs::directory_iterator(s.dir.path() / "busy"))
     files += e.path().filename() == "notes.txt" ? 1 : 100;
   EXPECT_EQ(files, 1U);
+}
+
+//! The cells of row `row` (1: the first run) of a runs.csv, by column name.
+std::map<std::string, std::string> rowOf(const std::string& csv, std::size_t row) {
+  const auto lines = linesOf(csv);
+  std::map<std::string, std::string> out;
+  if (row >= lines.size()) return out;
+  std::vector<std::string> names, cells;
+  std::stringstream h(lines[0]), r(lines[row]);
+  for (std::string c; std::getline(h, c, ',');) names.push_back(c);
+  for (std::string c; std::getline(r, c, ',');) cells.push_back(c);
+  if (lines[row].ends_with(',')) cells.emplace_back();  // the last cell, empty
+  for (std::size_t i = 0; i < names.size() && i < cells.size(); ++i) out[names[i]] = cells[i];
+  return out;
+}
+
+TEST(Sweep, ACasesSettingsFlyAsTheSameKeysGivenAsAxes) {
+  // The case 'coarse' sets its cells to 20 m; the same run as an axis of a sweep of its own.
+  Study s("case: coarse a.msn basin.afmtin trench_finder.cell_size(m)=20\naxis: mission_timer.time(s) 300\nkeep: 1\n");
+  s.run("cases", 1);
+  afm::test::writeFile(s.dir.path() / "axes.sweep",
+                       "case: basin a.msn basin.afmtin\naxis: trench_finder.cell_size(m) 20\n"
+                       "axis: mission_timer.time(s) 300\n");
+  SweepOptions o;
+  o.outDir = s.dir.path() / "axes";
+  o.jobs = 1;
+  runSweep(loadSweepFile(s.dir.path() / "axes.sweep"), o);
+  const auto base = rowOf(s.read("cases/runs.csv"), 1);
+  const auto coarse = rowOf(s.read("cases/runs.csv"), 2);
+  const auto axes = rowOf(s.read("axes/runs.csv"), 1);
+  EXPECT_EQ(base.at("case"), "basin");
+  EXPECT_EQ(coarse.at("case"), "coarse");
+  EXPECT_EQ(coarse.at("error"), "");
+  // 20 m cells: fewer true cells along the same isobath than the mission's own 10 m.
+  EXPECT_LT(std::stod(coarse.at("feature.true_cells")), std::stod(base.at("feature.true_cells")));
+  for (const char* metric :
+       {"feature.true_cells", "feature.mapped_cells", "feature.recall", "path_length_m", "navigation_error_m.rms"}) {
+    EXPECT_EQ(coarse.at(metric), axes.at(metric)) << metric;
+  }
+  // A kept run records the case's settings with the axis' value, as afm simulate --set would.
+  const auto summary = nlohmann::json::parse(s.read("cases/runs/1/summary.json"));
+  EXPECT_EQ(summary["overrides"], (nlohmann::json{"trench_finder.cell_size(m)=20", "mission_timer.time(s)=300"}));
 }
 
 TEST(Sweep, AKeptRunIsARunDirectoryThatAfmMetricsJudgesAsTheRowDoes) {

@@ -24,6 +24,12 @@ std::vector<std::string> words(std::string_view s) {
   return out;
 }
 
+//! The key of a setting ("trench_finder.cell_size(m)=5") or of an axis, without its unit.
+std::string settingKey(std::string_view s) {
+  s = s.substr(0, s.find('='));
+  return std::string(trim(s.substr(0, s.find('('))));
+}
+
 }  // namespace
 
 std::size_t SweepFile::combinationsPerCase() const {
@@ -53,9 +59,10 @@ SweepFile parseSweepFile(const std::string& text, const std::string& source, con
     const std::string key(trim(line.substr(0, colon)));
     const auto args = words(line.substr(colon + 1));
     if (key == "case") {
-      if (args.size() != 3) {
+      if (args.size() < 3) {
         throw ParseError(at +
-                         "case needs a name, a mission and a terrain (case: NAME MISSION.msn TERRAIN.afmtin), but " +
+                         "case needs a name, a mission and a terrain (case: NAME MISSION.msn TERRAIN.afmtin "
+                         "[KEY=VALUE …]), but " +
                          std::to_string(args.size()) + " words are given");
       }
       for (const auto& c : f.cases) {
@@ -82,6 +89,30 @@ SweepFile parseSweepFile(const std::string& text, const std::string& source, con
       c.mission = mission::loadMission(c.missionPath);
       c.missionHash = hashFile(c.missionPath);
       c.terrainHash = hashFile(c.terrainPath);
+      for (std::size_t i = 3; i < args.size(); ++i) {
+        const auto& w = args[i];
+        const auto eq = w.find('=');
+        if (eq == std::string::npos || eq == 0) {
+          throw ParseError(at + "case '" + c.name + "': '" + w +
+                           "' is not a setting; after the terrain write KEY=VALUE as afm simulate --set takes it, "
+                           "e.g. trench_finder.follow_mode=region");
+        }
+        for (const auto& earlier : c.settings) {
+          if (settingKey(earlier) == settingKey(w)) {
+            throw ParseError(at + "case '" + c.name + "' sets " + settingKey(w) + " twice; give each key once");
+          }
+        }
+        c.settings.push_back(w);
+      }
+      if (!c.settings.empty()) {
+        // The settings are checked together on the mission, as afm simulate checks its --set list.
+        mission::Mission m = c.mission;
+        try {
+          mission::applyOverrides(m, c.settings);
+        } catch (const UsageError& e) {
+          throw ParseError(at + "case '" + c.name + "': " + e.what());
+        }
+      }
       f.cases.push_back(std::move(c));
     } else if (key == "axis" || key == "range") {
       if (args.empty()) {
@@ -177,6 +208,17 @@ SweepFile parseSweepFile(const std::string& text, const std::string& source, con
     throw ParseError(source + " asks for " + formatDouble(runs) + " runs, more than " + std::to_string(kMaxRuns) +
                      "; give fewer values or seeds");
   }
+  for (const auto& c : f.cases) {
+    for (const auto& set : c.settings) {
+      for (const auto& a : f.axes) {
+        if (settingKey(a.key) == settingKey(set)) {
+          throw ParseError(source + ":" + std::to_string(c.line) + ": case '" + c.name + "' sets " + settingKey(set) +
+                           ", which is the axis on line " + std::to_string(a.line) +
+                           "; give the key as a case's setting or as an axis, not both");
+        }
+      }
+    }
+  }
   for (const auto& [run, line] : keepLines) {
     if (run >= f.runs()) {
       throw ParseError(source + ":" + std::to_string(line) + ": keep: run " + std::to_string(run) +
@@ -205,7 +247,7 @@ std::vector<SweepRun> expandSweep(const SweepFile& f) {
         values[a] = f.axes[a].values[rest % f.axes[a].values.size()];
         rest /= f.axes[a].values.size();
       }
-      std::vector<std::string> overrides;
+      std::vector<std::string> overrides = f.cases[c].settings;
       for (std::size_t a = 0; a < f.axes.size(); ++a) overrides.push_back(f.axes[a].key + "=" + values[a]);
       for (std::uint64_t s = 1; s <= f.seeds; ++s) {
         SweepRun r;
@@ -224,7 +266,12 @@ std::vector<SweepRun> expandSweep(const SweepFile& f) {
 
 std::string sweepFingerprint(const SweepFile& f) {
   std::string text = "afm sweep 1\n";
-  for (const auto& c : f.cases) text += "case " + c.name + " " + c.missionHash + " " + c.terrainHash + "\n";
+  for (const auto& c : f.cases) {
+    // A case without settings adds nothing, so the journals of earlier sweeps still resume.
+    text += "case " + c.name + " " + c.missionHash + " " + c.terrainHash;
+    for (const auto& set : c.settings) text += " " + set;
+    text += "\n";
+  }
   for (const auto& a : f.axes) {
     text += "axis " + a.key;
     for (const auto& v : a.values) text += " " + v;

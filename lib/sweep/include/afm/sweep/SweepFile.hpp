@@ -14,12 +14,16 @@
 
 namespace afm::sweep {
 
-//! A base mission flown over a terrain (`case: NAME MISSION TERRAIN`).
+//! A base mission flown over a terrain, with settings of its own (`case: NAME MISSION TERRAIN
+//! [KEY=VALUE …]`): settings that change together, such as a detector and a follow mode.
 struct SweepCase {
   std::string name;
   std::filesystem::path missionPath;  //!< as resolved against the sweep file's folder
   std::filesystem::path terrainPath;
-  mission::Mission mission;  //!< loaded and checked when the file is read
+  mission::Mission mission;  //!< loaded and checked when the file is read, without the settings
+  //! "KEY=VALUE" as `afm simulate --set` takes them, applied before the axes' values; checked
+  //! against the mission when the file is read.
+  std::vector<std::string> settings;
   std::string missionHash, terrainHash;
   int line = 0;
 };
@@ -55,7 +59,7 @@ struct SweepRun {
   std::size_t combination = 0;  //!< 0 … combinations − 1: the case and the axes' values
   std::size_t caseIndex = 0;
   std::vector<std::string> values;     //!< one per axis
-  std::vector<std::string> overrides;  //!< "KEY=VALUE", one per axis
+  std::vector<std::string> overrides;  //!< "KEY=VALUE": the case's settings, then one per axis
   std::uint64_t seed = 1;
 };
 
