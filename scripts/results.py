@@ -357,6 +357,72 @@ def correct_nav_section(w):
     w("    afm correct-nav runs/lr -o runs/lr_ties --json lr_ties.json\n")
 
 
+class SweepStudy:
+    """The summary of one of examples/NAME.sweep, flown over this page's TIN; writes its tables."""
+
+    def __init__(self, name, w):
+        self.name, self.w = name, w
+        # The sweep file with its cases pointed at this page's mission and TIN.
+        lines = []
+        with open(os.path.join(ROOT, "examples", name + ".sweep")) as f:
+            for line in f:
+                words_ = line.split()
+                if words_ and words_[0] == "case:":
+                    words_[2] = os.path.join(ROOT, "examples", words_[2])
+                    words_[3] = os.path.abspath(os.path.join(ROOT, BASIN))
+                    line = " ".join(words_) + "\n"
+                lines.append(line)
+        sweep_file = os.path.join(OUT, name + ".sweep")
+        with open(sweep_file, "w") as f:
+            f.write("".join(lines))
+        sweep_dir = os.path.join(OUT, "sweeps", name)
+        shutil.rmtree(sweep_dir, ignore_errors=True)  # a fresh sweep, never one resumed from an older tree
+        afm("--quiet", "sweep", sweep_file, "-o", sweep_dir)
+        self.stats = {}
+        with open(os.path.join(sweep_dir, "summary.csv")) as f:
+            reader = csv.reader(f)
+            header = next(reader)
+            axes = header[1:header.index("metric")]
+            for r in reader:
+                row = dict(zip(header, r))
+                self.stats[(row["case"], tuple(row[a] for a in axes), row["metric"])] = row
+
+    def _row(self, setting, metric):
+        return self.stats[(setting[0], tuple(setting[1]), metric)]
+
+    def interval(self, setting, metric, scale=1.0, digits=2):
+        r = self._row(setting, metric)
+        fmt = "%." + str(digits) + "f"
+        return (fmt + " [" + fmt + ", " + fmt + "]") % (scale * float(r["mean"]), scale * float(r["ci95_low"]),
+                                                         scale * float(r["ci95_high"]))
+
+    def spread(self, setting, metric, scale=1.0, digits=2):
+        r = self._row(setting, metric)
+        fmt = "%." + str(digits) + "f"
+        return (fmt + "–" + fmt) % (scale * float(r["min"]), scale * float(r["max"]))
+
+    def mean(self, setting, metric, digits=2):
+        return ("%." + str(digits) + "f") % float(self._row(setting, metric)["mean"])
+
+    def pct(self, setting):
+        return "%.1f %%" % (100 * float(self._row(setting, "feature.recall")["mean"]))
+
+    def table(self, rows_spec):
+        """rows_spec: (label, case, the axes' values) per row."""
+        rows = []
+        for label, case, values in rows_spec:
+            setting = (case, values)
+            rows.append([label, self._row(setting, "feature.recall")["n"],
+                         self.interval(setting, "feature.recall", 100, 1) + " %",
+                         self.spread(setting, "feature.recall", 100, 1) + " %",
+                         self.interval(setting, "feature.precision"),
+                         self.interval(setting, "contour.completeness")])
+        self.w(table(["setting", "runs", "recall", "recall, min–max", "precision", "zone completeness"], rows))
+        self.w("")
+        self.w("    afm sweep examples/%s.sweep -o sweeps/%s" % (self.name, self.name))
+        self.w("")
+
+
 def main():
     global BASIN
     os.makedirs(os.path.join(OUT, "runs"), exist_ok=True)
@@ -531,95 +597,68 @@ def main():
     correct_nav_section(w)
 
     # ---------------------------------------------------------------- §4.3
+    def sweep_study(name):
+        return SweepStudy(name, w)
     w("## Parameter sensitivity (thesis §4.3)\n")
-    w("Each row changes one setting of the appendix A mission.\n")
-    def sens(rows_spec, duration=None):
-        rows = []
-        cmds = []
-        for label, name, sets in rows_spec:
-            sets = list(sets)
-            if duration:
-                sets += ["mission_timer.time=%d" % duration, "setpoint.time=%d" % duration]
-            s, cmd = simulate(name, APPENDIX, *sets)
-            cmds.append(cmd)
-            ff = s["metrics"]["feature"]
-            rows.append([label, ff["true_cells"], ff["mapped_cells"], "%d (%s)" % (ff["found"], pct(ff["recall"])),
-                         "%.2f" % ff["precision"] if ff["mapped_cells"] else "–", "%.1f" % ff["found_per_km"]])
-        w(table(["setting", "true cells", "cells mapped", "found", "precision", "found per km"], rows))
-        w("")
-        for c in cmds:
-            w("    " + c)
-        w("")
+    w("Each row is the appendix A mission with the settings its table names changed, flown with")
+    w("seeds 1 to 20 by `afm sweep` from the sweep file under the table")
+    w("(`examples/chapter4*.sweep`; settings that change together, such as region mapping's")
+    w("detector and follow mode, are the cases of a sweep file, each with settings of its own).")
+    w("Each figure is the mean of the runs with its 95 % interval (Student's t), beside the")
+    w("spread of recall over the runs; zone completeness is the share of the true isobath inside")
+    w("the zone that the run's contour matches within the IHO S-44 order 1a tolerance, as")
+    w("`afm metrics` reports it.\n")
     w("### Map cell size, 2 h 40 min (§4.3.1)\n")
-    sens([("5 m cells", "cell_5", ["trench_finder.cell_size=5"]), ("10 m cells", "cell_10", []),
-          ("20 m cells", "cell_20", ["trench_finder.cell_size=20"])], duration=9600)
-    # The same study over 20 seeds: examples/chapter4.sweep, its case pointed at this page's TIN.
-    w("Over 20 seeds (`examples/chapter4.sweep`, `afm sweep`; the mean and its 95 % interval,")
-    w("Student's t, and the spread of the 20 runs):\n")
-    with open(os.path.join(ROOT, "examples", "chapter4.sweep")) as f:
-        sweep_text = f.read()
-    sweep_text = sweep_text.replace("case: basin thesis_appendix_a.msn ../basin.afmtin",
-                                    "case: basin %s %s" % (os.path.join(ROOT, APPENDIX), os.path.abspath(os.path.join(ROOT, BASIN))))
-    sweep_file = os.path.join(OUT, "chapter4.sweep")
-    with open(sweep_file, "w") as f:
-        f.write(sweep_text)
-    sweep_dir = os.path.join(OUT, "sweeps", "chapter4")
-    shutil.rmtree(sweep_dir, ignore_errors=True)  # a fresh sweep, never one resumed from an older tree
-    afm("--quiet", "sweep", sweep_file, "-o", sweep_dir)
-    stats = {}
-    with open(os.path.join(sweep_dir, "summary.csv")) as f:
-        for r in csv.DictReader(f):
-            stats[(r["trench_finder.cell_size(m)"], r["metric"])] = r
-    def interval(cell, metric, scale=1.0, digits=2):
-        r = stats[(cell, metric)]
-        fmt = "%." + str(digits) + "f"
-        return (fmt + " [" + fmt + ", " + fmt + "]") % (scale * float(r["mean"]), scale * float(r["ci95_low"]),
-                                                         scale * float(r["ci95_high"]))
-    def spread(cell, metric, scale=1.0, digits=2):
-        r = stats[(cell, metric)]
-        fmt = "%." + str(digits) + "f"
-        return (fmt + "–" + fmt) % (scale * float(r["min"]), scale * float(r["max"]))
-    rows = []
-    for cell in ("5", "10", "20"):
-        n = stats[(cell, "feature.recall")]["n"]
-        rows.append(["%s m cells" % cell, n, interval(cell, "feature.recall", 100, 1) + " %",
-                     spread(cell, "feature.recall", 100, 1) + " %", interval(cell, "feature.precision"),
-                     interval(cell, "contour.completeness")])
-    w(table(["setting", "runs", "recall", "recall, min–max", "precision", "zone completeness"], rows))
-    w("")
-    w("    afm sweep examples/chapter4.sweep -o sweeps/chapter4")
-    w("")
-    w("Contour tracking follows the contour at the same pace whatever the cells, so the share")
-    w("of the true cells found in the same time hardly depends on their size; small cells map")
-    w("the outline finer but less precisely (the chord's 1 m buffer and the navigation error are")
-    w("a larger part of a 5 m cell), large cells coarser and more precisely.\n")
+    cells = sweep_study("chapter4")
+    cells.table([("5 m cells", "basin", ("9600", "9600", "5")), ("10 m cells", "basin", ("9600", "9600", "10")),
+                 ("20 m cells", "basin", ("9600", "9600", "20"))])
+    c5, c20 = ("basin", ("9600", "9600", "5")), ("basin", ("9600", "9600", "20"))
+    w("Contour tracking follows the contour at the same pace whatever the cells, so the share of")
+    w("the true cells found in the same time changes by a few points while their number changes")
+    w("fourfold: %s of the %s true 5 m cells are found, %s of the %s 20 m ones."
+      % (cells.pct(c5), cells.mean(c5, "feature.true_cells", 0), cells.pct(c20), cells.mean(c20, "feature.true_cells", 0)))
+    w("Small cells map the outline finer but less precisely (the chord's 1 m buffer and the")
+    w("navigation error are a larger part of a 5 m cell: precision %s against %s), large cells"
+      % (cells.mean(c5, "feature.precision"), cells.mean(c20, "feature.precision")))
+    w("coarser and more precisely.\n")
     w("### Contour against region (§4.3.2)\n")
-    sens([("contour (appendix A)", "mode_contour", []),
-          ("region: deeper than 7 m", "mode_region", ["trench_finder.detect_type=depth", "trench_finder.follow_mode=region"])])
+    mode = sweep_study("chapter4_mode")
+    mode.table([("contour (appendix A)", "contour", ()), ("region: deeper than 7 m", "region", ())])
     w("In region mode the feature is the area inside the contour; its cells are visited one by")
-    w("one, and the true cells are the region's.\n")
+    w("one, and the true cells are the region's: %s of them in the mission's time, at a" % mode.pct(("region", ())))
+    w("precision of %s.\n" % mode.mean(("region", ()), "feature.precision"))
     w("### A feature cut by the zone boundary (§4.3.3)\n")
-    sens([("the whole zone", "zone_whole", []), ("zone ending at east 1200 m, through the main trench", "zone_cut",
-          ["trench_finder.east_lim=1200"])])
+    zone = sweep_study("chapter4_zone")
+    zone.table([("the whole zone", "whole", ()), ("zone ending at east 1200 m, through the main trench", "cut", ())])
     w("Where the contour leaves the zone, the vehicle goes back to where it picked the contour")
-    w("up and follows it the other way.\n")
+    w("up and follows it the other way, so the cut costs no recall: %s of the cut feature's" % zone.pct(("cut", ())))
+    w("true cells are found, against %s of the whole one's.\n" % zone.pct(("whole", ())))
     w("### Waypoint ranking on the 6 m contour (§4.3.4)\n")
     w("With contour tracking the ranking only chooses where to pick a contour up again; in the")
     w("thesis' cell-by-cell follow (`contour_tracking 0`) it chooses every step:\n")
-    sens([("LOOKUP, tracking", "rank_lookup", ["trench_finder.detect_thresh=6"]),
-          ("DIRECTIONAL, tracking", "rank_directional", ["trench_finder.detect_thresh=6", "trench_finder.waypoint_method=directional"]),
-          ("LOOKUP, cell by cell", "rank_lookup_cbc", ["trench_finder.detect_thresh=6", "trench_finder.contour_tracking=0"]),
-          ("DIRECTIONAL, cell by cell", "rank_directional_cbc", ["trench_finder.detect_thresh=6", "trench_finder.waypoint_method=directional",
-                                                                  "trench_finder.contour_tracking=0"])])
+    rank = sweep_study("chapter4_ranking")
+    rank.table([("LOOKUP, tracking", "contour_6m", ("1", "lookup")),
+                ("DIRECTIONAL, tracking", "contour_6m", ("1", "directional")),
+                ("LOOKUP, cell by cell", "contour_6m", ("0", "lookup")),
+                ("DIRECTIONAL, cell by cell", "contour_6m", ("0", "directional"))])
+    lt, dt = ("contour_6m", ("1", "lookup")), ("contour_6m", ("1", "directional"))
+    lc, dc = ("contour_6m", ("0", "lookup")), ("contour_6m", ("0", "directional"))
+    w("With tracking the two rankings find the same share of the contour (%s and %s);" % (rank.pct(lt), rank.pct(dt)))
+    w("cell by cell, where every step is the ranking's, the directional table, which favours")
+    w("progress along the heading, finds a little more (%s against %s), and both find less" % (rank.pct(dc), rank.pct(lc)))
+    w("than half of what tracking does.\n")
     w("### Cost-function ranking, W = α·d² + β·|Δψ| (eq. 4.1), cell by cell\n")
-    sens([("α:β = 1:1", "cost_1_1", ["trench_finder.waypoint_method=cost", "trench_finder.contour_tracking=0"]),
-          ("α:β = 50:1", "cost_50_1", ["trench_finder.waypoint_method=cost", "trench_finder.cost_alpha=50", "trench_finder.contour_tracking=0"]),
-          ("α:β = 1:50", "cost_1_50", ["trench_finder.waypoint_method=cost", "trench_finder.cost_beta=50", "trench_finder.contour_tracking=0"])])
+    cost = sweep_study("chapter4_cost")
+    cost.table([("α:β = 1:1", "cost_1_1", ()), ("α:β = 50:1", "cost_50_1", ()), ("α:β = 1:50", "cost_1_50", ())])
+    w("Weighting the turn (α:β = 1:50) finds the most of the contour, %s against %s with" % (cost.pct(("cost_1_50", ())), cost.pct(("cost_1_1", ()))))
+    w("1:1; weighting the distance (50:1) finds %s, its interval overlapping that of 1:1.\n" % cost.pct(("cost_50_1", ())))
     w("### Adjacency radius (§4.3.5), cell by cell\n")
-    sens([("radius 1", "adjacency_1", ["trench_finder.adjacency_radius=1", "trench_finder.contour_tracking=0"]),
-          ("radius 2", "adjacency_2", ["trench_finder.adjacency_radius=2", "trench_finder.contour_tracking=0"])])
+    adj = sweep_study("chapter4_adjacency")
+    r1, r2 = ("cell_by_cell", ("1",)), ("cell_by_cell", ("2",))
+    adj.table([("radius 1", r1[0], r1[1]), ("radius 2", r2[0], r2[1])])
     w("A wider radius makes more candidates about each feature cell: more of the band beside the")
-    w("contour is visited, at more cost per cell found.\n")
+    w("contour is visited, and more of the contour is found for the distance run (%s true cells" % adj.mean(r2, "feature.found_per_km", digits=1))
+    w("per km with radius 2 against %s with radius 1).\n" % adj.mean(r1, "feature.found_per_km", digits=1))
 
     # ---------------------------------------------------------------- real surveys
     w("## Real surveys\n")

@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "TestSupport.hpp"
+#include "afm/core/AtomicFile.hpp"
 #include "afm/core/Error.hpp"
 #include "afm/sweep/Sweep.hpp"
 
@@ -157,6 +158,31 @@ TEST(SweepFile, BadCaseSettingsAreRefusedInOneSentenceNamingTheLine) {
     EXPECT_EQ(m.find('\n'), std::string::npos) << m;
     EXPECT_THROW(f.parse(text), ParseError) << text;
   }
+}
+
+TEST(SweepFile, TheExampleSweepsReadAndHoldTheRunsTheirHeadersCount) {
+  // examples/*.sweep over a stand-in for the TIN the walkthrough imports at the top of the tree.
+  afm::test::ScratchDir dir;
+  const fs::path examples = afm::test::dataDir().parent_path() / "examples";
+  fs::create_directories(dir.path() / "examples");
+  afm::test::writeFile(dir.path() / "basin.afmtin", "stand-in");
+  std::size_t files = 0;
+  for (const auto& e : fs::directory_iterator(examples)) {
+    if (e.path().extension() == ".msn") fs::copy_file(e.path(), dir.path() / "examples" / e.path().filename());
+  }
+  for (const auto& e : fs::directory_iterator(examples)) {
+    if (e.path().extension() != ".sweep") continue;
+    ++files;
+    const std::string text = readTextFile(e.path());
+    const auto s = parseSweepFile(text, e.path().filename().string(), dir.path() / "examples");
+    // The header's "… = N runs".
+    const auto runs = text.find(" runs.");
+    ASSERT_NE(runs, std::string::npos) << e.path();
+    const auto eq = text.rfind("= ", runs);
+    ASSERT_NE(eq, std::string::npos) << e.path();
+    EXPECT_EQ(text.substr(eq + 2, runs - eq - 2), std::to_string(s.runs())) << e.path();
+  }
+  EXPECT_GE(files, 6U);
 }
 
 TEST(SweepFile, TheFingerprintFollowsTheRunsNotTheLayout) {
