@@ -223,6 +223,22 @@ TEST(Sweep, ACasesSettingsFlyAsTheSameKeysGivenAsAxes) {
   EXPECT_EQ(summary["overrides"], (nlohmann::json{"trench_finder.cell_size(m)=20", "mission_timer.time(s)=300"}));
 }
 
+TEST(Sweep, ACaseWithOtherSettingsIsAnotherSweepAndTheSameSettingsResume) {
+  Study s("case: short a.msn basin.afmtin mission_timer.time(s)=100\n");
+  s.run("out", 1);
+  const std::string table = s.read("out/runs.csv");
+  // The same file again: a finished sweep, nothing flown, the same table.
+  const auto again = s.run("out", 2);
+  EXPECT_EQ(again.computed, 0U);
+  EXPECT_EQ(again.resumed, 2U);
+  EXPECT_EQ(s.read("out/runs.csv"), table);
+  afm::test::writeFile(s.dir.path() / "s.sweep",
+                       "case: basin a.msn basin.afmtin\ncase: short a.msn basin.afmtin mission_timer.time(s)=150\n");
+  const std::string m = afm::test::messageOf([&] { s.run("out", 1); });
+  EXPECT_NE(m.find("holds the journal of another sweep"), std::string::npos) << m;
+  EXPECT_EQ(s.read("out/runs.csv"), table);
+}
+
 TEST(Sweep, AKeptRunIsARunDirectoryThatAfmMetricsJudgesAsTheRowDoes) {
   Study s("axis: mission_timer.time(s) 3000\nkeep: 0\n");
   s.run("out", 1);
