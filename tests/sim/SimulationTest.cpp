@@ -105,6 +105,16 @@ TEST(DeadReckoning, SpeedBiasGivesAlongTrackError) {
   EXPECT_NEAR(last.navEast - last.east, 0.17 * last.t, 0.02 * 0.17 * last.t);
 }
 
+TEST(DeadReckoning, SpeedScaleGivesAlongTrackErrorInProportionToTheSpeed) {
+  // The log reads 3 % low: the estimate falls behind along the leg by 3 % of the distance run.
+  const RunResult run = fly(kLeg + "sensor: speed_scale_noise -0.03\n");
+  const auto& last = run.track.back();
+  const double run_m = last.east - run.track.front().east;
+  EXPECT_GT(run_m, 100.0);
+  EXPECT_NEAR(last.navEast - last.east, -0.03 * run_m, 0.05 * 0.03 * run_m);
+  EXPECT_NEAR(last.navNorth - last.north, 0.0, 0.5);
+}
+
 const std::string kLbl =
     "sensor: real_lbl_timing_noise(mSec) 3\nsensor: u_lbl_beacon_number(#) 4\n"
     "sensor: u_lbl_1north(m) 500\nsensor: u_lbl_1east(m) 500\nsensor: u_lbl_1depth(m) 10\n"

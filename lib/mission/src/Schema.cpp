@@ -109,6 +109,8 @@ constexpr std::array kSensorKeys = {
       "depth command is the surface until the fix is taken (0: never)"},
     K{"compass_noise", "deg", R, 0, 0, 45, true, "compass noise, standard deviation"},
     K{"speed_noise", "m/s", R, 0, 0, 1, true, "speed log noise, standard deviation"},
+    K{"speed_scale_noise", "", R, 0, -0.5, 0.5, true,
+      "scale error of the speed log: it reads (1 + this) times the speed through the water, before its bias"},
     K{"sonar_cone", "deg", R, 20, 0, 90, true, "altimeter beam, full cone angle", {}, true},
     K{"sonar_max_range", "m", R, 40, 0, 500, true, "altimeter maximum range", {}, true},
     K{"sonar_rate", "Hz", R, 5, 0, 50, true, "altimeter ping rate", {}, true},

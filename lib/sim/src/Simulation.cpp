@@ -132,6 +132,7 @@ SimConfig configure(const mission::Mission& m, const terrain::TinTerrain& terrai
   c.compassNoiseRad = degToRad(m.sensor("compass_noise"));
   c.speedBiasMps = m.sensor("speed_bias_noise");
   c.speedNoiseMps = m.sensor("speed_noise");
+  c.speedScale = m.sensor("speed_scale_noise");
 
   auto& a = c.altimeter;
   a.coneFullAngleRad = degToRad(m.sensor("sonar_cone"));
@@ -320,7 +321,7 @@ class Flight {
                      (c_.compassNoiseRad > 0 ? rCompass_.normal(0, c_.compassNoiseRad) : 0.0));
   }
   double measureSpeed(double surge) {
-    return surge + c_.speedBiasMps + (c_.speedNoiseMps > 0 ? rSpeed_.normal(0, c_.speedNoiseMps) : 0.0);
+    return (1.0 + c_.speedScale) * surge + c_.speedBiasMps + (c_.speedNoiseMps > 0 ? rSpeed_.normal(0, c_.speedNoiseMps) : 0.0);
   }
   double measureDepth(double depth) { return depth + (c_.depthNoiseM > 0 ? rDepth_.normal(0, c_.depthNoiseM) : 0.0); }
 

@@ -37,7 +37,7 @@ struct SimConfig {
   double driftNorthMps = 0, driftEastMps = 0;
   double depthNoiseM = 0;
   double compassBiasRad = 0, compassNoiseRad = 0;
-  double speedBiasMps = 0, speedNoiseMps = 0;
+  double speedBiasMps = 0, speedNoiseMps = 0, speedScale = 0;
   AltimeterParams altimeter;
   double sonarRateHz = 5;
   int filterWindow = 5;
