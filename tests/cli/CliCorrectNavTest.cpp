@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -20,6 +21,10 @@ std::string example(const std::string& name) {
   return shellQuote((dataDir().parent_path() / "examples" / (name + ".msn")).string());
 }
 
+const std::string kStrong =
+    " --set compass_bias_noise=2.5 --set speed_scale_noise=-0.03 --set speed_bias_noise=0"
+    " --set real_current_north=0.015 --set real_current_east=0.026";
+
 class CliCorrectNav : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -31,6 +36,16 @@ class CliCorrectNav : public ::testing::Test {
     r = runAfm(dir_, "sim",
                "simulate " + example("tf_combined") +
                    " --terrain basin.afmtin -o combined --set gps_surface_every=7200 --set vehicle_sideslip=0",
+               dir_);
+    ASSERT_EQ(r.code, 0) << r.err;
+    r = runAfm(dir_, "sim_lr", "simulate " + example("tf_combined") + " --terrain basin.afmtin -o two_fixes", dir_);
+    ASSERT_EQ(r.code, 0) << r.err;
+    // The stronger case: the compass 2.5° high, the speed log 3 % low, a current of
+    // 3 cm/s (1.5 north, 2.6 east), the speed-log bias of the combined case removed, and a
+    // GPS fix every hour; the vehicle keeps its default side-slip.
+    r = runAfm(dir_, "sim_strong",
+               "simulate " + example("tf_combined") + " --terrain basin.afmtin -o strong" + kStrong +
+                   " --set gps_surface_every=3600",
                dir_);
     ASSERT_EQ(r.code, 0) << r.err;
     r = runAfm(dir_, "short",
@@ -141,8 +156,6 @@ TEST_F(CliCorrectNav, TheThesisCombinedErrorCaseIsEstimatedAndTheMapCorrected) {
 }
 
 TEST_F(CliCorrectNav, LaunchAndRecoveryFixesAloneNameTheUndeterminedAndStillImproveTheMap) {
-  auto s = runAfm(dir_, "sim_lr", "simulate " + example("tf_combined") + " --terrain basin.afmtin -o two_fixes", dir_);
-  ASSERT_EQ(s.code, 0) << s.err;
   const auto r = correct("lr", "two_fixes -o two_fixes_corrected --no-ties");
   EXPECT_EQ(r.at("fixes"), 2);
   const auto& u = r.at("undetermined");
@@ -162,6 +175,54 @@ TEST_F(CliCorrectNav, LaunchAndRecoveryFixesAloneNameTheUndeterminedAndStillImpr
   EXPECT_GT(t.at("theta").at("speed_scale").get<double>(), -0.2) << t.dump(1);
   EXPECT_LT(contourP95("two_fixes_ties"), 10.0);
   EXPECT_LT(t.at("navigation_error_m").at("after").at("rms").get<double>(), 10.0) << t.dump(1);
+}
+
+TEST_F(CliCorrectNav, AStrongerCaseWithHourlyFixesIsCorrectedToWithinTenMetres) {
+  const auto r = correct("strong_lsq", "strong -o strong_lsq --no-ties --params heading,scale,current");
+  EXPECT_EQ(r.at("fixes"), 10);  // launch, eight surfacings an hour apart, recovery
+  EXPECT_TRUE(r.at("undetermined").empty()) << r.dump(1);
+  constexpr double kPi = 3.14159265358979323846;
+  const double headingSigmaDeg = paramSigma(r, "heading bias") * 180 / kPi;
+  EXPECT_LT(headingSigmaDeg, 0.5);
+  // The compass reads 2.5° high: the true heading is the reading − 2.5°.
+  EXPECT_NEAR(param(r, "heading bias") * 180 / kPi, -2.5, std::max(0.1, 2 * headingSigmaDeg));
+  // The log reads 3 % low: the true speed is the reading × 1/0.97.
+  EXPECT_NEAR(param(r, "speed scale"), 1 / 0.97 - 1, 0.005);
+  EXPECT_NEAR(param(r, "current north"), 0.015, 0.005);
+  EXPECT_NEAR(param(r, "current east"), 0.026, 0.005);
+  const double flown = contourP95("strong");
+  const double corrected = contourP95("strong_lsq");
+  EXPECT_LE(corrected, 10.0);
+  EXPECT_GT(flown, 3 * corrected);
+  // With the ties, and the linear method beside: it meets the fixes but leaves the drift
+  // between them in the map.
+  const auto ties = correct("strong_ties", "strong -o strong_ties --params heading,scale,current");
+  EXPECT_GT(ties.at("ties").get<int>(), 100);
+  EXPECT_LE(contourP95("strong_ties"), 10.0);
+  const auto lin = correct("strong_linear", "strong -o strong_linear --method linear");
+  EXPECT_LT(lin.at("residuals").at("after").at("fix_rms_m").get<double>(), 1e-3);
+  EXPECT_LT(contourP95("strong_linear"), flown);
+}
+
+TEST_F(CliCorrectNav, TiesAloneGiveTheCurrentAndNameHeadingAndScaleUndetermined) {
+  // --fixes with a file that holds no fix: only the passes over the contour are left.
+  {
+    std::ofstream f(dir_ / "no_fixes.csv");
+    f << "t,north,east,sigma_m\n";
+  }
+  const auto r = correct("ties_alone", "two_fixes -o ties_alone --fixes no_fixes.csv");
+  EXPECT_EQ(r.at("fixes"), 0);
+  EXPECT_GT(r.at("ties").get<int>(), 100);
+  const auto& u = r.at("undetermined");
+  for (const char* name :
+       {"initial offset north", "initial offset east", "heading bias", "speed scale", "speed offset"}) {
+    EXPECT_NE(std::find(u.begin(), u.end(), name), u.end()) << name << "\n" << r.dump(1);
+  }
+  EXPECT_EQ(r.at("rank").get<int>(), 2);
+  EXPECT_NEAR(param(r, "current north"), 0.004, 0.005);
+  EXPECT_NEAR(param(r, "current east"), 0.011, 0.005);
+  EXPECT_GT(paramSigma(r, "current east"), 0.0);
+  EXPECT_LT(contourP95("ties_alone"), 0.5 * contourP95("two_fixes"));
 }
 
 TEST_F(CliCorrectNav, TheCorrectedRunIsACompleteRunDirectory) {

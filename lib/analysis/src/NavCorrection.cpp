@@ -669,8 +669,18 @@ NavCorrectionResult estimateNavBias(const NavigationLog& log, std::span<const Ab
   }
   order.insert(order.end(), {kHeading, kScale, kOffset});
 
-  // 1. Solve for everything asked for.
+  // Fewer than two absolute fixes leave the map free to rotate and scale about its one fixed
+  // point (about any point, with none): the ties and that fix hold whatever δψ and k are, and at
+  // a nearly constant speed b stands in for k. That is structure, not a question for the rank
+  // test below, which a tie's fixed normal can bend into a spurious answer: hold them, name them.
+  std::vector<bool> gauge(nPar, false);
+  if (fixes.size() < 2) gauge[kHeading] = gauge[kScale] = gauge[kOffset] = true;
+
+  // 1. Solve for everything asked for that the data can determine at all.
   est.free = asked;
+  for (std::size_t i = 0; i < nPar; ++i) {
+    if (gauge[i]) est.free[i] = false;
+  }
   est.solveStages();
 
   // 2. Observability at that solution: rank and condition of the scaled Jacobian, then admit
@@ -682,6 +692,8 @@ NavCorrectionResult estimateNavBias(const NavigationLog& log, std::span<const Ab
     if (asked[i]) askedIdx.push_back(i);
   }
   res.parametersAsked = askedIdx.size();
+  const std::vector<std::size_t> askedAll = askedIdx;
+  std::erase_if(askedIdx, [&](std::size_t i) { return gauge[i]; });
   {
     const Eigen::MatrixXd j = est.jacobian(scale);
     const Eigen::MatrixXd ja = columns(j, askedIdx);
@@ -691,9 +703,13 @@ NavCorrectionResult estimateNavBias(const NavigationLog& log, std::span<const Ab
     for (Eigen::Index i = 0; i < sv.size(); ++i) {
       if (sv(i) > options.rankTolerance * smax) ++res.rank;
     }
-    res.conditionNumberAsked = res.rank < askedIdx.size() ? std::numeric_limits<double>::infinity() : condition(sv);
+    res.conditionNumberAsked = res.rank < res.parametersAsked ? std::numeric_limits<double>::infinity() : condition(sv);
     std::vector<std::size_t> chosen;
-    for (std::size_t p : askedIdx) {
+    for (std::size_t p : askedAll) {
+      if (gauge[p]) {
+        res.undetermined.push_back(names[p]);
+        continue;
+      }
       std::vector<std::size_t> cand = chosen;
       cand.push_back(p);
       const Eigen::MatrixXd jc = columns(j, cand);

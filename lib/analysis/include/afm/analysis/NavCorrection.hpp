@@ -160,7 +160,8 @@ struct NavCorrectionResult {
 };
 
 //! Estimates θ by robust weighted non-linear least squares (Ceres), checks which parameters the
-//! data determine (those that are not are held at zero, re-solved and named), and takes the 1σ
+//! data determine (those that are not are held at zero, re-solved and named; with fewer than
+//! two fixes δψ, k and b always are, as the map's free rotation and scale), and takes the 1σ
 //! from the solver's covariance. Throws ParseError for malformed samples, fixes or ties (times
 //! not increasing, σ not positive, values not finite), GeometryError when there is nothing to
 //! estimate from or an observation lies outside the log's time span, UsageError for bad options.
