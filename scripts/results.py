@@ -356,6 +356,66 @@ def correct_nav_section(w):
     w("every tie holds; a scale that ends on the bound is named undetermined and held at zero.\n")
     w("    afm correct-nav runs/lr -o runs/lr_ties --json lr_ties.json\n")
 
+    # Ties alone: the same launch-and-recovery run, its fixes withheld.
+    no_fixes = os.path.join(OUT, "no_fixes.csv")
+    with open(no_fixes, "w") as f:
+        f.write("t,north,east,sigma_m\n")
+    ta = correct_nav("lr", "lr_ties_alone", "--fixes", no_fixes)
+    cc_ta = zone_compare("lr_ties_alone")
+    tn, te = param(ta, "current north"), param(ta, "current east")
+    w("With no fix at all (`--fixes` naming a file that holds none) only the ties are left.")
+    w("They hold whatever the map's rotation and scale are, so the report names %s" % join_names(ta["undetermined"]))
+    w("undetermined (rank %d of %d) and holds them at zero before any numerical test (models.md" % (ta["rank"], ta["parameters_asked"]))
+    w("says why). The current comes from %d ties alone: %s cm/s N and %s cm/s E ± %s, against" % (
+        ta["ties"], minus("%.2f" % (100 * tn["value"])), minus("%.2f" % (100 * te["value"])), sig1(100 * max(tn["sigma"], te["sigma"]))))
+    w("the true %s and %s; it is the current in the dead-reckoned map's frame, R(−δψ)·c/(1 + k)," % (
+        minus("%.1f" % (100 * cur_n)), minus("%.1f" % (100 * cur_e))))
+    w("which the uncorrected heading bias and speed scale turn and stretch. The map's p95 falls")
+    w("from %.0f m to %.0f m (median %.0f m to %.0f m); what is left is the rotation and scale no" % (
+        cc["lr"]["p95_m"], cc_ta["p95_m"], cc["lr"]["median_m"], cc_ta["median_m"]))
+    w("tie can see.\n")
+    w("    printf 't,north,east,sigma_m\\n' > no_fixes.csv")
+    w("    afm correct-nav runs/lr -o runs/lr_ties_alone --fixes no_fixes.csv --json ties_alone.json\n")
+
+    # A stronger case: larger errors, hourly fixes, the vehicle's default side-slip.
+    strong_sets = ["compass_bias_noise=2.5", "speed_scale_noise=-0.03", "speed_bias_noise=0",
+                   "real_current_north=0.015", "real_current_east=0.026", "gps_surface_every=3600"]
+    simulate("strong", mission, *strong_sets)
+    srep = {"strong_lsq": correct_nav("strong", "strong_lsq", "--no-ties", *asked),
+            "strong_lin": correct_nav("strong", "strong_lin", "--method", "linear"),
+            "strong_ties": correct_nav("strong", "strong_ties", *asked)}
+    scc = {name: zone_compare(name) for name in ("strong", "strong_lsq", "strong_lin", "strong_ties")}
+    rep.update(srep)
+    rep["strong"] = None
+    cc.update(scc)
+    s_scale = mission_value("strong", "speed_scale_noise")
+    s_cn, s_ce = mission_value("strong", "real_current_north"), mission_value("strong", "real_current_east")
+    s_true_k = 1 / (1 + s_scale) - 1
+    srows = [row("as flown (navigator reset at each fix)", "strong"),
+             row("`--method lsq --no-ties`", "strong_lsq"),
+             row("`--method linear`", "strong_lin"),
+             row("`--method lsq` with relocation ties (%d ties)" % srep["strong_ties"]["ties"], "strong_ties")]
+    w("**A stronger case.** The same mission with the compass %s, the speed log reading" % minus("%+.1f°" % mission_value("strong", "compass_bias_noise")))
+    w("%.0f %% low (`speed_scale_noise=%s`, so k = 1/(1 %s %.2f) − 1 = %s), no speed-log offset, a" % (
+        -100 * s_scale, minus("%g" % s_scale), "−" if s_scale < 0 else "+", abs(s_scale), minus("%+.2f %%" % (100 * s_true_k))))
+    w("current of %.0f cm/s (%s N, %s E), a GPS fix every hour (%s fixes) and the vehicle's" % (
+        100 * math.hypot(s_cn, s_ce), minus("%.1f" % (100 * s_cn)), minus("%.1f" % (100 * s_ce)), words(srep["strong_lsq"]["fixes"])))
+    w("default side-slip. The true heading bias is %s.\n" % deg(-mission_value("strong", "compass_bias_noise"), 1))
+    w(table(["run", "δψ ± 1σ", "k ± 1σ", "current N, E ± 1σ (cm/s)", "nav. error RMS, max",
+             "mapped 7 m isobath to the truth: median, p95"], srows))
+    w("")
+    w("    afm simulate %s --terrain basin.afmtin -o runs/strong %s" % (mission, " ".join("--set " + x for x in strong_sets)))
+    w("    afm correct-nav runs/strong -o runs/strong_lsq --no-ties --params heading,scale,current --json strong_lsq.json")
+    w("    afm correct-nav runs/strong -o runs/strong_lin --method linear --json strong_lin.json")
+    w("    afm correct-nav runs/strong -o runs/strong_ties --params heading,scale,current --json strong_ties.json\n")
+    sl = srep["strong_lsq"]
+    w("Hourly fixes far apart along the track pin the heading bias down to %s ± %.2f° and the" % (
+        minus("%.2f°" % sl["theta"]["heading_bias_deg"]), math.degrees(param(sl, "heading bias")["sigma"])))
+    w("scale to %s; the corrected isobath lies within %.1f m (p95) of the truth, where the" % (
+        minus("%.2f %%" % (100 * sl["theta"]["speed_scale"])), scc["strong_lsq"]["p95_m"]))
+    w("flown one, reset every hour, was %.0f m off and the linear method leaves %.0f m. The" % (scc["strong"]["p95_m"], scc["strong_lin"]["p95_m"]))
+    w("test `CliCorrectNav.AStrongerCaseWithHourlyFixesIsCorrectedToWithinTenMetres` checks it.\n")
+
 
 def main():
     global BASIN
