@@ -230,6 +230,26 @@ TEST_F(CliConventions, AZoneMostlyOffTheTerrainIsWarnedOfUnlessQuiet) {
   EXPECT_EQ(r.err, "");
 }
 
+TEST_F(CliConventions, CellsTooSmallForTheCellByCellFollowAreWarnedOf) {
+  // The thesis' rule: cells at least twice the turning radius (8 m), when the vehicle steers
+  // from cell to cell. The appendix A mission's 10 m cells with contour tracking: no warning.
+  const std::string args =
+      "simulate " + mission() + " --terrain basin.afmtin --set mission_timer.time=30 --set setpoint.time=30";
+  auto r = run("cbc", args + " -o runs/cbc --set trench_finder.contour_tracking=0");
+  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_EQ(r.errLines().size(), 1U) << r.err;
+  EXPECT_EQ(r.errLines()[0].rfind(
+                "afm simulate: warning: " + (dataDir().parent_path() / "examples" / "thesis_appendix_a.msn").string() +
+                    ":56: the cell_size of trench_finder (10 m) is less than twice",
+                0),
+            0U)
+      << r.err;
+  EXPECT_NE(r.err.find("give cell_size 16 m or more"), std::string::npos) << r.err;
+  r = run("cbc16", args + " -o runs/cbc16 --set trench_finder.contour_tracking=0 --set trench_finder.cell_size=16");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+}
+
 TEST_F(CliConventions, AnErrorCausedByASetNamesTheSet) {
   auto r =
       run("set-lim", "simulate " + mission() + " --terrain basin.afmtin -o runs/bad --set trench_finder.north_lim=100");

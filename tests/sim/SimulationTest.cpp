@@ -230,17 +230,27 @@ TEST(MissionChecks, WarnsOfCellsSmallerThanTwiceTheTurningRadius) {
   const std::string tf =
       "behavior: trench_finder 3\nb_arg: north_lim(m) 1000\nb_arg: south_lim(m) -1000\nb_arg: east_lim(m) 1000\n"
       "b_arg: west_lim(m) -1000\nb_arg: detect_thresh(m) 7\n";
-  // The default vehicle turns on 8 m: cells of 10 m (the default) are too small, 16 m are not.
-  auto w = cellSizeWarnings(mission::parseMission(kLeg + tf, "test.msn"));
+  // Contour tracking (the default) follows the contour whatever the cells: no warning.
+  EXPECT_TRUE(cellSizeWarnings(mission::parseMission(kLeg + tf, "test.msn")).empty());
+  // The cell-by-cell follow: the default vehicle turns on 8 m, so cells of 10 m (the default)
+  // are too small, 16 m are not.
+  const std::string cbc = "b_arg: contour_tracking 0\n";
+  auto w = cellSizeWarnings(mission::parseMission(kLeg + tf + cbc, "test.msn"));
   ASSERT_EQ(w.size(), 1U);
   EXPECT_EQ(w[0],
             "test.msn:12: the cell_size of trench_finder (10 m) is less than twice the vehicle's turning radius "
-            "(vehicle_turn_radius 8 m), so the vehicle cannot turn onto a cell next to the one it is in; give "
-            "cell_size 16 m or more");
-  EXPECT_TRUE(cellSizeWarnings(mission::parseMission(kLeg + tf + "b_arg: cell_size(m) 16\n", "test.msn")).empty());
+            "(vehicle_turn_radius 8 m), so in its cell-by-cell follow (contour_tracking 0) the vehicle cannot turn "
+            "onto a cell next to the one it is in; give cell_size 16 m or more");
+  EXPECT_TRUE(
+      cellSizeWarnings(mission::parseMission(kLeg + tf + cbc + "b_arg: cell_size(m) 16\n", "test.msn")).empty());
+  // The region follow visits cells one by one too.
+  w = cellSizeWarnings(mission::parseMission(kLeg + tf + "b_arg: follow_mode region\n", "test.msn"));
+  ASSERT_EQ(w.size(), 1U);
+  EXPECT_NE(w[0].find("(follow_mode region)"), std::string::npos) << w[0];
   // A vehicle turning on 4 m: 10 m cells are large enough.
   EXPECT_TRUE(
-      cellSizeWarnings(mission::parseMission("sensor: vehicle_turn_radius(m) 4\n" + kLeg + tf, "test.msn")).empty());
+      cellSizeWarnings(mission::parseMission("sensor: vehicle_turn_radius(m) 4\n" + kLeg + tf + cbc, "test.msn"))
+          .empty());
   // No trench_finder, no cells: nothing to warn of.
   EXPECT_TRUE(cellSizeWarnings(mission::parseMission(kLeg, "test.msn")).empty());
 }

@@ -32,6 +32,7 @@ nlohmann::json simulateToDirectory(const SimulateOptions& o, const std::function
                 " % off the terrain, so most of its pings will find no bottom; check its north_lim, south_lim, "
                 "east_lim and west_lim against the TIN's bounds_local (afm info)");
     }
+    for (const auto& w : sim::cellSizeWarnings(mission)) o.warning(w);
   }
   const double duration = mission.behavior("mission_timer")->number("time");
   RunInputs inputs;

@@ -196,9 +196,10 @@ std::vector<ZoneCoverage> missionZoneCoverage(const mission::Mission& mission, c
 
 //! One warning for every trench_finder of the mission whose cell_size is less than twice
 //! the vehicle's turning radius (vehicle_turn_radius), the thesis' rule for the cell size:
-//! a smaller cell cannot be turned onto from the one beside it. Each names the script
-//! line and the size that would do. Not yet called by `afm simulate`: the defaults (10 m
-//! cells, an 8 m turning radius) break the rule, so every example mission would warn.
+//! a smaller cell cannot be turned onto from the one beside it. Only for a follow that steers
+//! from cell to cell (follow_mode region, or contour_tracking 0): contour tracking follows the
+//! contour whatever the cells. Each names the script line and the size that would do.
+//! `afm simulate` prints them as warnings before it flies.
 std::vector<std::string> cellSizeWarnings(const mission::Mission& mission);
 
 //! Below this share over the terrain, `afm simulate` warns before flying a zone.
