@@ -102,7 +102,8 @@ def table(header, rows):
     return "\n".join(out)
 
 
-WORDS = ["no", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "eleven", "twelve"]
+WORDS = ["no", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "eleven", "twelve",
+         "thirteen", "fourteen", "fifteen", "sixteen", "seventeen", "eighteen", "nineteen", "twenty"]
 
 
 def words(n):
@@ -161,6 +162,37 @@ def join_names(names):
 def the_names(names):
     names = ["the " + n for n in names]
     return names[0] if len(names) == 1 else ", ".join(names[:-1]) + " and " + names[-1]
+
+
+def suite_section(w):
+    """The terrain suite's table and figures, as scripts/suite.py last wrote them into docs/suite.md."""
+    with open(os.path.join(ROOT, "docs", "suite.md")) as f:
+        lines = f.read().splitlines()
+    start = next(i for i, line in enumerate(lines) if line.startswith("| terrain | level"))
+    end = next(i for i in range(start, len(lines)) if not lines[i].startswith("|"))
+    rows = lines[start + 2:end]
+    meets = next((i for i, line in enumerate(lines) if line.startswith("The acceptance the mapper")), None)
+    figures = [line for line in lines if line.startswith("![")]
+    w("## The terrain suite: trench_finder on terrain it was never tuned on\n")
+    w("%s terrains (`examples/suite/suite.tsv`), synthetic and real surveys, each with one mission" % words(len(rows)).capitalize())
+    w("that gives only its zone, level, start and mission time; every trench_finder tuning")
+    w("argument at its default. The headline is the isobath mapped inside the zone against the")
+    w("true one inside it, at the IHO S-44 order 1a tolerance; the baseline is a lawnmower")
+    w("spaced to comb the whole zone in the same time, its soundings contoured through their")
+    w("TIN. The columns are explained on [suite.md](suite.md), which also gives what the mission")
+    w("time allows on each terrain.\n")
+    w("\n".join(lines[start:end]))
+    w("")
+    if meets is not None:
+        j = meets
+        while j < len(lines) and lines[j].strip():
+            w(lines[j])
+            j += 1
+        w("")
+    for fig in figures:
+        w(fig + "\n")
+    w("    scripts/suite.py --seeds 10 --lawnmower-seeds 3   # the suite: docs/suite.md and its figures")
+    w("    scripts/results.sh                                # this page, which copies the table from suite.md\n")
 
 
 def correct_nav_section(w):
@@ -498,8 +530,9 @@ def main():
     w("table reruns its rows. Recall is the share of the")
     w("true feature cells (the 10 m cells the true 7 m isobath crosses inside the zone) that")
     w("the vehicle mapped; precision the share of its mapped cells that are true ones.")
-    w("These figures come from the terrain trench_finder was tuned on; [suite.md](suite.md) judges")
-    w("it on twelve terrains over many seeds (`scripts/suite.py`).\n")
+    w("These figures come from the terrain trench_finder was tuned on; the terrain suite below")
+    w("(and [suite.md](suite.md)) judges it on terrains it was never tuned on, over many seeds.\n")
+    suite_section(w)
 
     # ---------------------------------------------------------------- §4.1.1
     tf, tf_cmd = simulate("appendix_a", APPENDIX)
