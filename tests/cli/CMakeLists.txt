@@ -78,3 +78,13 @@ afm_test(afm_cli_faults_tests
   LABELS cli
   TIMEOUT 600)
 add_dependencies(afm_cli_faults_tests afm)
+
+# ctest starts the longest programs first when it knows their cost (a clean build has no
+# record of earlier runs): the seconds each took under the sanitizers, where the whole
+# suite is longest. The golden test's is in tests/golden.
+set_tests_properties(afm_cli_tests PROPERTIES COST 175)
+set_tests_properties(afm_cli_walkthrough PROPERTIES COST 130)
+set_tests_properties(afm_cli_correct_nav_tests PROPERTIES COST 60)
+set_tests_properties(afm_cli_export_tests PROPERTIES COST 34)
+set_tests_properties(afm_cli_import_log_tests PROPERTIES COST 31)
+set_tests_properties(afm_cli_faults_tests PROPERTIES COST 30)

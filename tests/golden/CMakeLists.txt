@@ -9,3 +9,5 @@ afm_test(afm_golden_tests
 target_include_directories(afm_golden_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)
 target_compile_definitions(afm_golden_tests PRIVATE AFM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(afm_golden_tests afm)
+# About 60 s under the sanitizers: started among the first (tests/cli/CMakeLists.txt says why).
+set_tests_properties(afm_golden_tests PROPERTIES COST 60)
