@@ -157,12 +157,23 @@ void writeFileAtomically(const fs::path& target, const std::string& bytes) {
   out.commit();
 }
 
-std::string readFile(const fs::path& path) {
+namespace {
+
+// Opens `path` for reading in binary, or throws the IoError that says why not: no such file,
+// a directory, or no permission.
+std::ifstream openForRead(const fs::path& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw IoError("cannot open '" + path.string() + "': no such file");
   if (fs::is_directory(path, ec)) throw IoError("cannot read '" + path.string() + "': it is a directory, not a file");
   std::ifstream f(path, std::ios::binary);
   if (!f) throw IoError("cannot open '" + path.string() + "': permission denied");
+  return f;
+}
+
+}  // namespace
+
+std::string readFile(const fs::path& path) {
+  std::ifstream f = openForRead(path);
   std::string s;
   f.seekg(0, std::ios::end);
   auto n = f.tellg();
@@ -177,11 +188,8 @@ std::string readFile(const fs::path& path) {
 }
 
 std::string readTextFile(const fs::path& path, std::size_t maxLineBytes) {
+  std::ifstream f = openForRead(path);
   std::error_code ec;
-  if (!fs::exists(path, ec)) throw IoError("cannot open '" + path.string() + "': no such file");
-  if (fs::is_directory(path, ec)) throw IoError("cannot read '" + path.string() + "': it is a directory, not a file");
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw IoError("cannot open '" + path.string() + "': permission denied");
   std::string s;
   if (fs::is_regular_file(path, ec)) {
     const auto n = fs::file_size(path, ec);

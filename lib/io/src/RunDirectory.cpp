@@ -7,6 +7,7 @@
 #include <string_view>
 #include <system_error>
 
+#include "LineCursor.hpp"
 #include "afm/core/AtomicFile.hpp"
 #include "afm/core/Error.hpp"
 #include "afm/core/Numbers.hpp"
@@ -40,18 +41,7 @@ struct CsvReader {
 
     CsvTable t;
     t.path_ = path;
-    std::size_t pos = 0;
-    std::size_t lineNo = 0;
-    auto nextLine = [&](std::string_view& line) {
-      if (pos >= all.size()) return false;
-      std::size_t end = all.find('\n', pos);
-      if (end == std::string::npos) end = all.size();
-      line = std::string_view(all).substr(pos, end - pos);
-      if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-      pos = end + 1;
-      ++lineNo;
-      return true;
-    };
+    detail::LineCursor lines(all);
     auto split = [](std::string_view line, std::vector<std::string_view>& out) {
       out.clear();
       std::size_t start = 0;
@@ -67,7 +57,7 @@ struct CsvReader {
     };
 
     std::string_view line;
-    if (!nextLine(line) || trim(line).empty())
+    if (!lines.next(line) || trim(line).empty())
       throw ParseError(path.string() + " is empty; it should start with a header line");
     std::vector<std::string_view> fields;
     split(line, fields);
@@ -91,11 +81,11 @@ struct CsvReader {
         num[i] = &t.numbers_[t.header_[i]];
       }
     }
-    while (nextLine(line)) {
+    while (lines.next(line)) {
       if (line.empty()) continue;
       split(line, fields);
       if (fields.size() != n) {
-        throw ParseError(path.string() + ":" + std::to_string(lineNo) + ": " + std::to_string(fields.size()) +
+        throw ParseError(path.string() + ":" + std::to_string(lines.lineNo()) + ": " + std::to_string(fields.size()) +
                          " fields, but the header names " + std::to_string(n));
       }
       for (std::size_t i = 0; i < n; ++i) {
@@ -110,8 +100,8 @@ struct CsvReader {
         }
         const auto v = parseDouble(f);
         if (!v) {
-          throw ParseError(path.string() + ":" + std::to_string(lineNo) + ": column '" + t.header_[i] + "' is '" +
-                           std::string(f) + "', which is not a number");
+          throw ParseError(path.string() + ":" + std::to_string(lines.lineNo()) + ": column '" + t.header_[i] +
+                           "' is '" + std::string(f) + "', which is not a number");
         }
         num[i]->push_back(*v);
       }

@@ -11,6 +11,7 @@
 #include <string_view>
 #include <system_error>
 
+#include "LineCursor.hpp"
 #include "afm/core/AtomicFile.hpp"
 #include "afm/core/Error.hpp"
 #include "afm/core/Numbers.hpp"
@@ -62,21 +63,10 @@ VehicleLog readVehicleLog(const fs::path& path) {
   const std::string all = readTextFile(path);
   const std::string file = path.string();
   VehicleLog log;
-  std::size_t pos = 0, lineNo = 0;
+  detail::LineCursor lines(all);
   std::string_view line;
-  auto nextLine = [&]() {
-    while (pos < all.size()) {
-      std::size_t end = all.find('\n', pos);
-      if (end == std::string::npos) end = all.size();
-      line = std::string_view(all).substr(pos, end - pos);
-      if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-      pos = end + 1;
-      ++lineNo;
-      if (!trim(line).empty()) return true;
-    }
-    return false;
-  };
-  if (!nextLine()) throw ParseError(file + " is empty; it should start with a header line (" + kNeeds + ")");
+  if (!lines.nextNonBlank(line))
+    throw ParseError(file + " is empty; it should start with a header line (" + kNeeds + ")");
   std::vector<std::string_view> fields;
   split(line, fields);
   std::map<std::string, std::size_t> index;
@@ -84,12 +74,12 @@ VehicleLog readVehicleLog(const fs::path& path) {
     const std::string name = lower(fields[i]);
     if (name.empty()) continue;
     if (!index.emplace(name, i).second) {
-      std::string message = file + ":" + std::to_string(lineNo);
+      std::string message = file + ":" + std::to_string(lines.lineNo());
       message += ": the header names the column '" + name + "' twice; give each column once";
       throw ParseError(message);
     }
   }
-  const std::size_t headerLine = lineNo;
+  const std::size_t headerLine = lines.lineNo();
   const std::size_t headerFields = fields.size();
   auto has = [&](const char* name) { return index.count(name) != 0; };
   auto missing = [&](const std::string& name) {
@@ -137,9 +127,9 @@ VehicleLog readVehicleLog(const fs::path& path) {
   if (log.hasPitch) columns.push_back({"pitch_deg", &VehicleLogRow::pitchDeg, false});
 
   std::size_t lastLine = 0;
-  while (nextLine()) {
+  while (lines.nextNonBlank(line)) {
     split(line, fields);
-    const std::string where = file + ":" + std::to_string(lineNo) + ": ";
+    const std::string where = file + ":" + std::to_string(lines.lineNo()) + ": ";
     if (fields.size() != headerFields) {
       throw ParseError(where + std::to_string(fields.size()) + " fields, but the header names " +
                        std::to_string(headerFields));
@@ -170,7 +160,7 @@ VehicleLog readVehicleLog(const fs::path& path) {
                        ", but should be at least 0 m (the height above the bottom; empty for no return)");
     }
     log.rows.push_back(r);
-    lastLine = lineNo;
+    lastLine = lines.lineNo();
   }
   if (log.rows.empty()) throw ParseError(file + " has a header but no rows; a vehicle log needs at least one row");
   return log;
