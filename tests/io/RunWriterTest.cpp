@@ -77,6 +77,111 @@ TEST(RunWriter, StreamsRowsInTheDocumentedFormat) {
   EXPECT_EQ(run.track().text("state")[0], "lawnmower:lane 1");
 }
 
+TEST(RunDirectory, TrackPingsFixesAndEventsReadBackAsTheRecordsWritten) {
+  test::ScratchDir dir;
+  TrackRecord t;
+  t.t = 1.5;
+  t.north = 2.25;
+  t.east = -3.5;
+  t.depth = 4;
+  t.headingDeg = 359.5;
+  t.pitchDeg = -2.5;
+  t.speedMps = 1.25;
+  t.navNorth = 2.5;
+  t.navEast = -3.25;
+  t.navHeadingDeg = 1.5;
+  t.navErrorM = 0.354;
+  t.altitudeM = kNaN;
+  t.bottomDepthM = 7.125;
+  t.grounded = true;
+  t.state = "trench_finder:track";
+  t.compassDeg = 358.25;
+  t.speedLogMps = 1.3;
+  t.depthSensorM = kNaN;
+  const PingRecord p{0.2, 1, 2, 3, 4, 5, -1.25, "valid", 6.5, 11.5, 11.25};
+  const FixRecord f{30, "gps_surface", "ok", 1, 2, 1.5, 2.5, 0.5, 1.5, 0.707, 1.414, 0.25, 0, 3};
+  const EventRecord e{12.5, "trench_finder", "state", "seek -> track"};
+  {
+    RunWriter w(dir / "run", "P_state: one\n");
+    w.track(t);
+    w.ping(p);
+    w.fix(f);
+    w.event(e);
+    RunSummary s = summaryOf("round trip");
+    w.finish(s, nullptr, "", {});
+  }
+  const RunDirectory run = openRunDirectory(dir / "run");
+  const auto tracks = run.trackRecords();
+  ASSERT_EQ(tracks.size(), 1U);
+  const TrackRecord& u = tracks[0];
+  EXPECT_EQ(u.t, t.t);
+  EXPECT_EQ(u.north, t.north);
+  EXPECT_EQ(u.east, t.east);
+  EXPECT_EQ(u.depth, t.depth);
+  EXPECT_EQ(u.headingDeg, t.headingDeg);
+  EXPECT_EQ(u.pitchDeg, t.pitchDeg);
+  EXPECT_EQ(u.speedMps, t.speedMps);
+  EXPECT_EQ(u.navNorth, t.navNorth);
+  EXPECT_EQ(u.navEast, t.navEast);
+  EXPECT_EQ(u.navHeadingDeg, t.navHeadingDeg);
+  EXPECT_EQ(u.navErrorM, t.navErrorM);
+  EXPECT_TRUE(std::isnan(u.altitudeM));
+  EXPECT_EQ(u.bottomDepthM, t.bottomDepthM);
+  EXPECT_TRUE(u.grounded);
+  EXPECT_EQ(u.state, t.state);
+  EXPECT_EQ(u.compassDeg, t.compassDeg);
+  EXPECT_EQ(u.speedLogMps, t.speedLogMps);
+  EXPECT_TRUE(std::isnan(u.depthSensorM));
+  const auto pings = run.pingRecords();
+  ASSERT_EQ(pings.size(), 1U);
+  EXPECT_EQ(pings[0].t, p.t);
+  EXPECT_EQ(pings[0].navEast, p.navEast);
+  EXPECT_EQ(pings[0].pitchDeg, p.pitchDeg);
+  EXPECT_EQ(pings[0].status, p.status);
+  EXPECT_EQ(pings[0].slantRangeM, p.slantRangeM);
+  EXPECT_EQ(pings[0].filteredDepthM, p.filteredDepthM);
+  const auto fixes = run.fixRecords();
+  ASSERT_EQ(fixes.size(), 1U);
+  EXPECT_EQ(fixes[0].kind, f.kind);
+  EXPECT_EQ(fixes[0].trueEast, f.trueEast);
+  EXPECT_EQ(fixes[0].priorErrorM, f.priorErrorM);
+  EXPECT_EQ(fixes[0].residualM, f.residualM);
+  EXPECT_EQ(fixes[0].sigmaM, f.sigmaM);
+  const auto events = run.events();
+  ASSERT_EQ(events.size(), 1U);
+  EXPECT_EQ(events[0].t, e.t);
+  EXPECT_EQ(events[0].source, e.source);
+  EXPECT_EQ(events[0].kind, e.kind);
+  EXPECT_EQ(events[0].detail, e.detail);
+}
+
+TEST(RunDirectory, AnOlderTrackWithoutTheSensorColumnsReadsThemAsNaN) {
+  test::ScratchDir dir;
+  {
+    RunWriter w(dir / "run", "P_state: one\n");
+    RunSummary s = summaryOf("older");
+    w.finish(s, nullptr, "", {});
+  }
+  writeFileAtomically(dir / "run" / "track.csv",
+                      "t,north,east,depth,heading_deg,nav_north,nav_east,nav_error_m,altitude_m,bottom_depth_m,state\n"
+                      "0.0,1.000,2.000,3.000,90.00,1.000,2.000,0.000,4.000,7.000,none\n");
+  writeFileAtomically(dir / "run" / "events.jsonl", "{\"t\":1}\n\n[1,2]\n");
+  const RunDirectory run = openRunDirectory(dir / "run");
+  const auto tracks = run.trackRecords();
+  ASSERT_EQ(tracks.size(), 1U);
+  EXPECT_EQ(tracks[0].bottomDepthM, 7.0);
+  EXPECT_TRUE(std::isnan(tracks[0].compassDeg));
+  EXPECT_TRUE(std::isnan(tracks[0].speedLogMps));
+  EXPECT_FALSE(tracks[0].grounded);
+  try {
+    (void)run.events();
+    ADD_FAILURE() << "a line that is not an event object was read";
+  } catch (const ParseError& err) {
+    EXPECT_NE(std::string(err.what()).find("events.jsonl:3: not a JSON object with a time 't'"), std::string::npos)
+        << err.what();
+  }
+}
+
 TEST(RunWriter, WritesTheMapsCellsAndHitsAndTheReaderGetsTheCellsBack) {
   test::ScratchDir dir;
   mapping::GridMaps maps(mapping::GridSpec::forZone(0, 30, 0, 20, 10));

@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "afm/analysis/ContourRecon.hpp"
 #include "afm/analysis/RunJudge.hpp"
@@ -338,127 +337,48 @@ nlohmann::json correctRunNavigation(const io::RunDirectory& run, const fs::path&
   const double t0 = log.samples.front().timeS, t1 = log.samples.back().timeS;
   auto at = [&](double t) { return corrected->at(std::clamp(t, t0, t1)); };
   io::RunWriter w(out, readFile(run.file("mission.msn")));
-  const io::CsvTable track = run.track();
   {
-    const auto& t = track.numbers("t");
-    const auto& n = track.numbers("north");
-    const auto& e = track.numbers("east");
-    const auto& d = track.numbers("depth");
-    const auto& h = track.numbers("heading_deg");
-    const auto& p = track.numbers("pitch_deg");
-    const auto& u = track.numbers("speed_mps");
-    const auto& nh = track.numbers("nav_heading_deg");
-    const auto& alt = track.numbers("altitude_m");
-    const auto& bd = track.numbers("bottom_depth_m");
-    const auto& g = track.numbers("grounded");
-    const auto& st = track.text("state");
-    const auto& cd = track.numbers("compass_deg");
-    const auto& sl = track.numbers("speed_log_mps");
-    static const std::vector<double> kNone;
-    const auto& ds = track.has("depth_sensor_m") ? track.numbers("depth_sensor_m") : kNone;
     NavErrorStats before, after;
-    const auto& on = track.numbers("nav_north");
-    const auto& oe = track.numbers("nav_east");
-    for (std::size_t i = 0; i < track.rows(); ++i) {
-      const NorthEast c = at(t[i]);
-      io::TrackRecord r;
-      r.t = t[i];
-      r.north = n[i];
-      r.east = e[i];
-      r.depth = d[i];
-      r.headingDeg = h[i];
-      r.pitchDeg = p[i];
-      r.speedMps = u[i];
+    std::size_t rows = 0;
+    bool truth = false;
+    for (io::TrackRecord r : run.trackRecords()) {
+      const NorthEast c = at(r.t);
+      const double eb = std::hypot(r.north - r.navNorth, r.east - r.navEast);
       r.navNorth = c.northM;
       r.navEast = c.eastM;
-      double hd = nh[i] + radToDeg(headingBiasRad);
+      double hd = r.navHeadingDeg + radToDeg(headingBiasRad);
       hd = std::fmod(hd, 360.0);
       if (hd < 0) hd += 360.0;
       r.navHeadingDeg = hd;
-      r.navErrorM = std::hypot(n[i] - c.northM, e[i] - c.eastM);
-      r.altitudeM = alt[i];
-      r.bottomDepthM = bd[i];
-      r.grounded = g[i] != 0;
-      r.state = st[i];
-      r.compassDeg = cd[i];
-      r.speedLogMps = sl[i];
-      r.depthSensorM = ds.empty() ? std::nan("") : ds[i];
+      r.navErrorM = std::hypot(r.north - c.northM, r.east - c.eastM);
       w.track(r);
-      const double eb = std::hypot(n[i] - on[i], e[i] - oe[i]);
       before.rms += eb * eb;
       after.rms += r.navErrorM * r.navErrorM;
       before.max = std::max(before.max, eb);
       after.max = std::max(after.max, r.navErrorM);
       before.final = eb;
       after.final = r.navErrorM;
+      truth = truth || std::isfinite(r.north);
+      ++rows;
     }
-    const double rows = static_cast<double>(std::max<std::size_t>(1, track.rows()));
-    before.rms = std::sqrt(before.rms / rows);
-    after.rms = std::sqrt(after.rms / rows);
-    const bool truth = std::any_of(n.begin(), n.end(), [](double v) { return std::isfinite(v); });
+    const double n = static_cast<double>(std::max<std::size_t>(1, rows));
+    before.rms = std::sqrt(before.rms / n);
+    after.rms = std::sqrt(after.rms / n);
     if (truth) report["navigation_error_m"] = {{"before", navErrorJson(before)}, {"after", navErrorJson(after)}};
   }
 
   std::optional<mapping::PingMapper> mapper;
   std::optional<RunMapSpec> spec = runMapSpec(run);
   if (spec) mapper.emplace(spec->zone, spec->cellM, spec->detect);
-  {
-    const io::CsvTable pings = run.pings();
-    const auto& t = pings.numbers("t");
-    const auto& n = pings.numbers("north");
-    const auto& e = pings.numbers("east");
-    const auto& d = pings.numbers("depth");
-    const auto& p = pings.numbers("pitch_deg");
-    const auto& st = pings.text("status");
-    const auto& sr = pings.numbers("slant_range_m");
-    const auto& bd = pings.numbers("bottom_depth_m");
-    const auto& fd = pings.numbers("filtered_depth_m");
-    for (std::size_t i = 0; i < pings.rows(); ++i) {
-      const NorthEast c = at(t[i]);
-      w.ping({t[i], n[i], e[i], c.northM, c.eastM, d[i], p[i], st[i], sr[i], bd[i], fd[i]});
-      if (mapper) mapper->add({t[i], c.northM, c.eastM, bd[i], fd[i]});
-    }
+  for (io::PingRecord p : run.pingRecords()) {
+    const NorthEast c = at(p.t);
+    p.navNorth = c.northM;
+    p.navEast = c.eastM;
+    w.ping(p);
+    if (mapper) mapper->add({p.t, c.northM, c.eastM, p.bottomDepthM, p.filteredDepthM});
   }
-  {
-    const io::CsvTable f = run.fixes();
-    static const std::vector<double> kNone;
-    const auto& sg = f.has("sigma_m") ? f.numbers("sigma_m") : kNone;
-    const auto num = [&](const char* c) -> const std::vector<double>& { return f.numbers(c); };
-    for (std::size_t i = 0; i < f.rows(); ++i) {
-      io::FixRecord r;
-      r.t = num("t")[i];
-      r.kind = f.text("kind")[i];
-      r.status = f.text("status")[i];
-      r.north = num("north")[i];
-      r.east = num("east")[i];
-      r.trueNorth = num("true_north")[i];
-      r.trueEast = num("true_east")[i];
-      r.priorNorth = num("prior_north")[i];
-      r.priorEast = num("prior_east")[i];
-      r.errorM = num("error_m")[i];
-      r.priorErrorM = num("prior_error_m")[i];
-      r.residualM = num("residual_m")[i];
-      r.beacons = static_cast<int>(num("beacons")[i]);
-      r.sigmaM = sg.empty() ? std::nan("") : sg[i];
-      w.fix(r);
-    }
-  }
-  {
-    std::istringstream events(readFile(run.file("events.jsonl")));
-    std::string line;
-    std::size_t lineNo = 0;
-    while (std::getline(events, line)) {
-      ++lineNo;
-      if (line.empty()) continue;
-      const auto j = nlohmann::json::parse(line, nullptr, false);
-      if (j.is_discarded() || !j.is_object() || !j.contains("t") || !j["t"].is_number()) {
-        throw ParseError((run.dir / "events.jsonl").string() + ":" + std::to_string(lineNo) +
-                         ": not a JSON object with a time 't'");
-      }
-      auto s = [&](const char* k) { return j.contains(k) && j[k].is_string() ? j[k].get<std::string>() : ""; };
-      w.event({j["t"].get<double>(), s("source"), s("kind"), s("detail")});
-    }
-  }
+  for (const io::FixRecord& f : run.fixRecords()) w.fix(f);
+  for (const io::EventRecord& e : run.events()) w.event(e);
   io::RunSummary summary = summaryFrom(run);
   if (report.contains("navigation_error_m"))
     summary.metrics["navigation_error_m"] = report["navigation_error_m"]["after"];

@@ -143,6 +143,116 @@ CsvTable RunDirectory::fixes() const {
                       {"t", "kind", "status", "north", "east", "true_north", "true_east", "error_m"});
 }
 
+namespace {
+
+//! A numeric column of `t`, or a column of NaN (one per row) when the file leaves it out.
+class Columns {
+ public:
+  explicit Columns(const CsvTable& t) : t_(t), none_(t.rows(), std::nan("")) {}
+  [[nodiscard]] const std::vector<double>& operator()(const char* name) const {
+    return t_.has(name) ? t_.numbers(name) : none_;
+  }
+
+ private:
+  const CsvTable& t_;
+  std::vector<double> none_;
+};
+
+}  // namespace
+
+std::vector<TrackRecord> RunDirectory::trackRecords() const {
+  const CsvTable t = track();
+  const Columns c(t);
+  const auto &time = c("t"), &north = c("north"), &east = c("east"), &depth = c("depth");
+  const auto &heading = c("heading_deg"), &pitch = c("pitch_deg"), &speed = c("speed_mps");
+  const auto &navNorth = c("nav_north"), &navEast = c("nav_east"), &navHeading = c("nav_heading_deg");
+  const auto &navError = c("nav_error_m"), &altitude = c("altitude_m"), &bottom = c("bottom_depth_m");
+  const auto &grounded = c("grounded"), &compass = c("compass_deg"), &speedLog = c("speed_log_mps");
+  const auto& depthSensor = c("depth_sensor_m");
+  const auto& state = t.text("state");
+  std::vector<TrackRecord> out(t.rows());
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    TrackRecord& r = out[i];
+    r.t = time[i];
+    r.north = north[i];
+    r.east = east[i];
+    r.depth = depth[i];
+    r.headingDeg = heading[i];
+    r.pitchDeg = pitch[i];
+    r.speedMps = speed[i];
+    r.navNorth = navNorth[i];
+    r.navEast = navEast[i];
+    r.navHeadingDeg = navHeading[i];
+    r.navErrorM = navError[i];
+    r.altitudeM = altitude[i];
+    r.bottomDepthM = bottom[i];
+    r.grounded = std::isfinite(grounded[i]) && grounded[i] != 0;
+    r.state = state[i];
+    r.compassDeg = compass[i];
+    r.speedLogMps = speedLog[i];
+    r.depthSensorM = depthSensor[i];
+  }
+  return out;
+}
+
+std::vector<PingRecord> RunDirectory::pingRecords() const {
+  const CsvTable t = pings();
+  const Columns c(t);
+  const auto &time = c("t"), &north = c("north"), &east = c("east"), &navNorth = c("nav_north");
+  const auto &navEast = c("nav_east"), &depth = c("depth"), &pitch = c("pitch_deg");
+  const auto &slant = c("slant_range_m"), &bottom = c("bottom_depth_m"), &filtered = c("filtered_depth_m");
+  const auto& status = t.text("status");
+  std::vector<PingRecord> out(t.rows());
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    out[i] = {time[i],  north[i],  east[i],  navNorth[i], navEast[i], depth[i],
+              pitch[i], status[i], slant[i], bottom[i],   filtered[i]};
+  }
+  return out;
+}
+
+std::vector<FixRecord> RunDirectory::fixRecords() const {
+  const CsvTable t = fixes();
+  const Columns c(t);
+  const auto& beacons = c("beacons");
+  std::vector<FixRecord> out(t.rows());
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    FixRecord& r = out[i];
+    r.t = c("t")[i];
+    r.kind = t.text("kind")[i];
+    r.status = t.text("status")[i];
+    r.north = c("north")[i];
+    r.east = c("east")[i];
+    r.trueNorth = c("true_north")[i];
+    r.trueEast = c("true_east")[i];
+    r.priorNorth = c("prior_north")[i];
+    r.priorEast = c("prior_east")[i];
+    r.errorM = c("error_m")[i];
+    r.priorErrorM = c("prior_error_m")[i];
+    r.residualM = c("residual_m")[i];
+    r.beacons = std::isfinite(beacons[i]) ? static_cast<int>(beacons[i]) : 0;
+    r.sigmaM = c("sigma_m")[i];
+  }
+  return out;
+}
+
+std::vector<EventRecord> RunDirectory::events() const {
+  const fs::path path = file("events.jsonl");
+  const std::string all = readTextFile(path);
+  detail::LineCursor lines(all);
+  std::string_view line;
+  std::vector<EventRecord> out;
+  while (lines.next(line)) {
+    if (trim(line).empty()) continue;
+    const auto j = nlohmann::json::parse(line, nullptr, false);
+    if (j.is_discarded() || !j.is_object() || !j.contains("t") || !j["t"].is_number()) {
+      throw ParseError(path.string() + ":" + std::to_string(lines.lineNo()) + ": not a JSON object with a time 't'");
+    }
+    auto text = [&](const char* k) { return j.contains(k) && j[k].is_string() ? j[k].get<std::string>() : ""; };
+    out.push_back({j["t"].get<double>(), text("source"), text("kind"), text("detail")});
+  }
+  return out;
+}
+
 std::optional<std::vector<RunBehavior>> RunDirectory::missionBehaviors() const {
   std::error_code ec;
   if (!fs::is_regular_file(dir / "mission.msn", ec)) return std::nullopt;

@@ -70,6 +70,17 @@ struct RunDirectory {
   [[nodiscard]] CsvTable track() const;
   [[nodiscard]] CsvTable pings() const;
   [[nodiscard]] CsvTable fixes() const;
+  //! track.csv, pings.csv and fixes.csv as records, in file order, for a command that reads a
+  //! run and writes it again (afm correct-nav). The columns track(), pings() and fixes()
+  //! require are required; a later column an older run leaves out reads as NaN (false for
+  //! `grounded`, 0 for `beacons`). Throws as track(), pings() and fixes().
+  [[nodiscard]] std::vector<TrackRecord> trackRecords() const;
+  [[nodiscard]] std::vector<PingRecord> pingRecords() const;
+  [[nodiscard]] std::vector<FixRecord> fixRecords() const;
+  //! events.jsonl as records, in file order; blank lines are skipped. Throws IoError when it
+  //! is missing, ParseError naming the file and line for a line that is not a JSON object with
+  //! a numeric time `t` (a missing `source`, `kind` or `detail` reads as empty).
+  [[nodiscard]] std::vector<EventRecord> events() const;
   //! cells.csv as records, in file order; a column other than row and col that the file
   //! leaves out reads as NaN (0 for the counts). Throws IoError when it is missing, ParseError
   //! naming the file and line for a missing row or col column, a field that is not a number,
