@@ -243,12 +243,8 @@ void TrenchFinder::updateMaps(const Perception& p, bool& newFeatureCell, bool& f
     prevFiltered_.reset();
     featureSample = true;
     const auto ec = maps_.spec().cellAt(e.north, e.east);
-    if (ec && p_.zone.contains(e.north, e.east) && !maps_.isFeature(*ec)) {
-      maps_.addFeature(*ec, thr, p.timeS);
-      if (!(state_ == TfState::Follow && tracks())) candidates_.onFeature(*ec);
-      hits_.push_back({p.timeS, static_cast<double>(maps_.featureCellCount())});
+    if (ec && p_.zone.contains(e.north, e.east) && !maps_.isFeature(*ec) && markFeature(*ec, thr, p.timeS))
       newFeatureCell = true;
-    }
     inGap_ = false;
     return;
   }
@@ -284,17 +280,19 @@ void TrenchFinder::updateMaps(const Perception& p, bool& newFeatureCell, bool& f
   prevN_ = p.north;
   prevE_ = p.east;
   featureSample = detector_.update(p.north, p.east, *p.bottomDepthM);
-  if (featureSample && cell && p_.zone.contains(p.north, p.east)) {
-    const bool known = maps_.isFeature(*cell);
-    maps_.addFeature(*cell, *p.bottomDepthM, p.timeS);
-    if (!known) {
-      // While tracking, the crossings themselves lead along the contour: the cells around
-      // them become candidates only where a run ends without closing on mapped cells.
-      if (!(state_ == TfState::Follow && tracks())) candidates_.onFeature(*cell);
-      hits_.push_back({p.timeS, static_cast<double>(maps_.featureCellCount())});
-      newFeatureCell = true;
-    }
-  }
+  if (featureSample && cell && p_.zone.contains(p.north, p.east) && markFeature(*cell, *p.bottomDepthM, p.timeS))
+    newFeatureCell = true;
+}
+
+bool TrenchFinder::markFeature(mapping::Cell c, double depthM, double t) {
+  const bool known = maps_.isFeature(c);
+  maps_.addFeature(c, depthM, t);
+  if (known) return false;
+  // While tracking, the crossings themselves lead along the contour: the cells around
+  // them become candidates only where a run ends without closing on mapped cells.
+  if (!(state_ == TfState::Follow && tracks())) candidates_.onFeature(c);
+  hits_.push_back({t, static_cast<double>(maps_.featureCellCount())});
+  return true;
 }
 
 void TrenchFinder::startSearch(Point2 centre, double radiusM, double t, std::vector<Event>& events,
@@ -486,8 +484,7 @@ void TrenchFinder::markBetween(const Edgel& a, const Edgel& b, double t) {
   auto mark = [&](double n, double e) {
     const auto c = maps_.spec().cellAt(n, e);
     if (!c || !p_.zone.contains(n, e) || maps_.isFeature(*c)) return;
-    maps_.addFeature(*c, p_.detect.threshM, t);
-    hits_.push_back({t, static_cast<double>(maps_.featureCellCount())});
+    markFeature(*c, p_.detect.threshM, t);  // tracking: no candidates
     ++runNewCells_;
     runCells_.push_back(*c);
   };

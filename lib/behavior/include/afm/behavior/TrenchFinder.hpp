@@ -110,6 +110,10 @@ class TrenchFinder final : public Behavior, public MapKeeper {
     double headingRad = 0;  //!< the compass heading at the crossing
   };
   void updateMaps(const Perception& p, bool& newFeatureCell, bool& featureSample);
+  //! A feature sample at `depthM` in cell `c`; true when `c` becomes a feature cell by it:
+  //! then it is counted in hits() and, unless the contour is being tracked, the cells
+  //! around it become candidates. The callers check the cell lies in the zone.
+  bool markFeature(mapping::Cell c, double depthM, double t);
   void enter(TfState s, double t, const std::string& why, std::vector<Event>& events);
   void startSearch(Point2 centre, double radiusM, double t, std::vector<Event>& events, const std::string& why);
   void seekNewFeatures(const Perception& p, std::vector<Event>& events);
