@@ -171,6 +171,34 @@ TEST(TrenchFinder, TracksAContourInsideTheBlindBandOfASteepWall) {
   EXPECT_TRUE(run.saw("tracking the contour from"));
 }
 
+TEST(TrenchFinder, KeepsTrackingWhileInsideAWideBlindBand) {
+  // A wall whose blind band is 36 m wide (east 487-523): crossed at the tracking angle it
+  // takes some 50 m of track, which with the turn back on either side is more than the
+  // distance after which a contour with no crossing counts as lost. Inside the band the
+  // crossing is still to come, so the tracker holds on until the band ends (up to 90 m
+  // from the last crossing): a run goes along the wall to the zone's edge, and its
+  // crossings are placed on the contour.
+  TrenchFinderParams params = contourParams();
+  params.zoneSweep = false;
+  Sortie run(params, 200, 350);
+  run.maxTurnRadPerStep = degToRad(1.4);
+  run.depthAt = [](double, double e) { return std::clamp(7.0 + (e - 505.0) * 0.2, 4.0, 10.0); };
+  run.returns = [](double, double e) { return std::abs(e - 505.0) > 18.0; };
+  run.fly(10000);  // 2000 s
+  EXPECT_TRUE(run.saw("tracking the contour from"));
+  EXPECT_TRUE(run.saw("to follow the contour the other way"));
+  const auto& maps = run.tf.maps();
+  int cells = 0;
+  for (int r = 0; r < maps.spec().rows; ++r) {
+    for (int c = 0; c < maps.spec().cols; ++c) {
+      if (!maps.isFeature({r, c})) continue;
+      ++cells;
+      EXPECT_EQ(c, 20) << "feature cell at row " << r << ", column " << c;
+    }
+  }
+  EXPECT_GE(cells, 10);
+}
+
 TEST(TrenchFinder, HysteresisKeepsTrackingAGentleNoisyContour) {
   // A slope of 1 % with 3 cm of bottom roughness a metre across: within 3 m of the 7 m
   // line the depth crosses the level back and forth. Counted at once, each of those

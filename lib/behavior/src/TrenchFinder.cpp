@@ -535,7 +535,12 @@ Request TrenchFinder::trackStep(const Perception& p, std::vector<Event>& events,
     endTrack(p, events, "the contour ahead is mapped already", true);
     return r;
   }
-  if (sinceEdgelM_ > kTrackLostM) {
+  // Inside a gap the bridge may still find the crossing (a steep wall's blind band is
+  // crossed at the tracking angle, which makes it long): there the contour is lost only
+  // once the gap ends on the same side, grows too long to bridge, or the last crossing
+  // lies kTrackOverdueM beyond kTrackLostM.
+  const bool bridging = inGap_ && prevFiltered_.has_value() && sinceEdgelM_ <= kTrackLostM + kTrackOverdueM;
+  if (sinceEdgelM_ > kTrackLostM && !bridging) {
     endTrack(p, events, "lost the contour (no crossing for " + formatFixed(sinceEdgelM_, 0) + " m)", false);
     return r;
   }
