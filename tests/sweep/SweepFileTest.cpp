@@ -257,6 +257,16 @@ TEST(SweepFile, AMillionRunsAreTheMostASweepTakes) {
             "… N), e.g. seeds: 20");
   EXPECT_EQ(f.error("case: b a.msn basin.afmtin\nrange: real_u 0 2000000 1\n"),
             "s.sweep:2: range 'real_u' has more than 1000000 values; give a larger step");
+  // Ranges are refused before their values are made once the axes so far pass the cap: a
+  // file of many ranges of 10^6 values each must not fill memory with their strings first.
+  EXPECT_EQ(f.error("case: b a.msn basin.afmtin\nrange: real_u 0 999 1\nrange: real_z 0 9999 1\n"),
+            "s.sweep:3: range 'real_z' makes the axes so far 10000000 combinations, more than 1000000 runs; give a "
+            "larger step or fewer axes");
+  std::string many = "case: b a.msn basin.afmtin\n";
+  for (const char* key : {"real_u", "real_z", "real_x", "real_y", "real_psi"}) {
+    many += std::string("range: ") + key + " 0 999999 1\n";
+  }
+  EXPECT_EQ(f.error(many).rfind("s.sweep:3: range 'real_z' makes the axes so far ", 0), 0U) << f.error(many);
 }
 
 TEST(SweepTables, ANonFiniteMetricIsAnEmptyFieldNeverNanOrInf) {

@@ -42,6 +42,7 @@ SweepFile parseSweepFile(const std::string& text, const std::string& source, con
   SweepFile f;
   f.path = source;
   bool seedsGiven = false;
+  double combinations = 1;                             // the product of the axes read so far
   std::vector<std::pair<std::size_t, int>> keepLines;  // (run, line)
   std::istringstream in(text);
   int lineNo = 0;
@@ -169,10 +170,19 @@ SweepFile parseSweepFile(const std::string& text, const std::string& source, con
                            " values; give a larger step");
         }
         const auto n = static_cast<std::size_t>(std::floor(span + 1e-9)) + 1;
+        // Refused before its values are made: ranges of up to 10^6 values each, many of them,
+        // would otherwise hold far more strings than any sweep may fly.
+        if (const double c = combinations * static_cast<double>(n); c > static_cast<double>(kMaxRuns)) {
+          // c ≤ 10^6 · (10^6 + 1): a whole number a long long holds exactly enough to print.
+          throw ParseError(at + "range '" + a.key + "' makes the axes so far " +
+                           std::to_string(static_cast<long long>(c)) + " combinations, more than " +
+                           std::to_string(kMaxRuns) + " runs; give a larger step or fewer axes");
+        }
         for (std::size_t k = 0; k < n; ++k) {
           a.values.push_back(formatDouble(roundDecimals(from + static_cast<double>(k) * step, 10)));
         }
       }
+      combinations *= static_cast<double>(a.values.size());
       f.axes.push_back(std::move(a));
     } else if (key == "seeds") {
       const auto n = args.size() == 1 ? parseInteger(args[0]) : std::nullopt;
