@@ -324,13 +324,13 @@ def correct_nav_section(w):
     w("was %.0f m off; the linear method, which moves each stretch between fixes by a straight" % cc["comb"]["p95_m"])
     w("ramp, leaves %.0f m. The heading bias comes out %.2f° %s with the vehicle's default" % (
         cc["comb_lin"]["p95_m"], abs(h_off), "high" if h_off > 0 else "low"))
-    if abs(h_off) > abs(h_off0):
-        w("side-slip (4° in the tightest turn, which the speed log does not see and the model")
-        w("leaves out): trench_finder's spirals and contour runs turn mostly one way, and the mean")
-        w("slip reads as heading bias. Without side-slip it is %.2f° off." % abs(h_off0))
-    else:
-        w("side-slip (4° in the tightest turn, which the speed log does not see and the model")
-        w("leaves out); without side-slip it is %.2f° off." % abs(h_off0))
+    s_slip = math.degrees(param(lsq, "heading bias")["sigma"])
+    s_noslip = math.degrees(param(lsq0, "heading bias")["sigma"])
+    w("side-slip and %.2f° %s without it: %.1f and %.1f of their σ. The side-slip the speed log" % (
+        abs(h_off0), "high" if h_off0 > 0 else "low", abs(h_off) / s_slip, abs(h_off0) / s_noslip))
+    w("does not see moves the vehicle sideways by about 1 m at most (twice its slip per unit of")
+    w("curvature, 4° × 8 m, whatever the turns: ∫ψ̇·n(ψ) dt is the change of the heading's unit")
+    w("vector), so the two runs differ by their tracks and by the fixes' noise, not by a slip.")
     w("%s fixes of σ %s give δψ only to ±%.2f–%.2f° (1σ), so how close one run comes" % (
         words(fixes).capitalize(), " to ".join("%g m" % s for s in sigmas), h_sig[0], h_sig[1]))
     w("is not what such fixes guarantee; the test `CliCorrectNav.TheThesisCombinedErrorCaseIsEstimatedAndTheMapCorrected`")

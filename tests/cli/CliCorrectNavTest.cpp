@@ -31,8 +31,8 @@ class CliCorrectNav : public ::testing::Test {
     dir_ = freshSuiteDir("afm-cli-correct-nav");
     auto r = importBasin(dir_);
     ASSERT_EQ(r.code, 0) << r.err;
-    // The estimator models no side-slip in turns: with the vehicle's default 4° at the tightest
-    // turn, a vehicle turning mostly one way shows a mean slip as heading bias (docs/results.md).
+    // The side-slip-free vehicle, as docs/results.md's second half of the table (the slip the
+    // speed log does not see moves the vehicle sideways by about 1 m at most, whatever the turns).
     r = runAfm(dir_, "sim",
                "simulate " + example("tf_combined") +
                    " --terrain basin.afmtin -o combined --set gps_surface_every=7200 --set vehicle_sideslip=0",
