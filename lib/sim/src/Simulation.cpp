@@ -321,7 +321,8 @@ class Flight {
                      (c_.compassNoiseRad > 0 ? rCompass_.normal(0, c_.compassNoiseRad) : 0.0));
   }
   double measureSpeed(double surge) {
-    return (1.0 + c_.speedScale) * surge + c_.speedBiasMps + (c_.speedNoiseMps > 0 ? rSpeed_.normal(0, c_.speedNoiseMps) : 0.0);
+    return (1.0 + c_.speedScale) * surge + c_.speedBiasMps +
+           (c_.speedNoiseMps > 0 ? rSpeed_.normal(0, c_.speedNoiseMps) : 0.0);
   }
   double measureDepth(double depth) { return depth + (c_.depthNoiseM > 0 ? rDepth_.normal(0, c_.depthNoiseM) : 0.0); }
 
