@@ -159,7 +159,18 @@ TEST_F(CliConventions, OptionErrorsNameTheOptionTheValueAndWhatIsAccepted) {
        "afm contour-compare: error: --min-completeness is '2', but should be a number from 0 to 1; run 'afm "
        "contour-compare --help' for the options"},
       {"simulate m.msn --terrain basin.afmtin -o out/r --seed x",
-       "afm simulate: error: --seed is 'x', but should be a whole number; run 'afm simulate --help' for the options"},
+       "afm simulate: error: --seed is 'x', but should be a whole number of at least 0; run 'afm simulate --help' "
+       "for the options"},
+      // An unsigned option would otherwise take -1 as 2^64 − 1, or print the parser's own wording.
+      {"simulate m.msn --terrain basin.afmtin -o out/r --seed -1",
+       "afm simulate: error: --seed is '-1', but should be a whole number of at least 0; run 'afm simulate --help' "
+       "for the options"},
+      {"synth -o out/s.xyz --seed -1",
+       "afm synth: error: --seed is '-1', but should be a whole number of at least 0; run 'afm synth --help' for "
+       "the options"},
+      {"sweep s.sweep -o out/sw -j -1",
+       "afm sweep: error: --jobs is '-1', but should be a whole number of at least 0; run 'afm sweep --help' for "
+       "the options"},
       {"contour basin.afmtin -o out/x.gpkg --levels",
        "afm contour: error: --levels needs a value (a number); run 'afm contour --help' for the options"},
       {"import a.xyz -o out/a.afmtin --bogus",

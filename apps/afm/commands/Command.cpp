@@ -78,11 +78,14 @@ nlohmann::json crsReport(const geo::Crs& crs) {
   return geo::crsJson(crs);
 }
 
-CLI::Validator numberCheck(bool integer) {
+CLI::Validator numberCheck(bool integer, bool nonNegative) {
   return CLI::Validator(
-      [integer](std::string& v) -> std::string {
+      [integer, nonNegative](std::string& v) -> std::string {
         if (integer) {
-          if (!parseInteger(v)) return "is " + inQuotes(v) + ", but should be a whole number";
+          const auto n = parseInteger(v);
+          if (!n) return "is " + inQuotes(v) + ", but should be a whole number" + (nonNegative ? " of at least 0" : "");
+          // An unsigned option would take -1 as 2^64 − 1.
+          if (nonNegative && *n < 0) return "is " + inQuotes(v) + ", but should be a whole number of at least 0";
           return "";
         }
         const auto d = parseDouble(v);
@@ -144,8 +147,9 @@ void addNumberChecks(CLI::App& app) {
   for (CLI::Option* opt : app.get_options()) {
     const std::string type = opt->get_type_name();
     const bool isFloat = type.rfind("FLOAT", 0) == 0;
-    const bool isInt = type.rfind("INT", 0) == 0 || type.rfind("UINT", 0) == 0;
-    if (isFloat || isInt) opt->check(numberCheck(isInt));
+    const bool isUnsigned = type.rfind("UINT", 0) == 0;
+    const bool isInt = type.rfind("INT", 0) == 0 || isUnsigned;
+    if (isFloat || isInt) opt->check(numberCheck(isInt, isUnsigned));
     // An empty list or a 0 meaning "not given" is no default worth showing in --help.
     if (opt->get_default_str() == "[]") opt->default_str("");
   }

@@ -58,8 +58,9 @@ nlohmann::json crsReport(const geo::Crs& crs);
 
 //! afm's option checks, with messages naming the value and what is accepted (the option's
 //! name is put in front by main.cpp): a number, a number greater than 0, at least 0, or
-//! within [lo, hi].
-CLI::Validator numberCheck(bool integer);
+//! within [lo, hi]. numberCheck with `nonNegative` refuses a negative whole number (an
+//! unsigned option, which would otherwise take -1 as 2^64 − 1).
+CLI::Validator numberCheck(bool integer, bool nonNegative = false);
 CLI::Validator positiveCheck();
 CLI::Validator nonNegativeCheck();
 CLI::Validator rangeCheck(double lo, double hi);
