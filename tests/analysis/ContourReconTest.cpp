@@ -39,6 +39,57 @@ TEST(FindEdgels, ADepthAtTheLevelCountsDeepAndFarPairsGiveNone) {
   EXPECT_DOUBLE_EQ(e[0].east, 1.0);
 }
 
+// A wall crossed in a blind band: shoal (4 m) returns up to east 10, none from 11 to 29, deep
+// (14 m) returns from east 30 on; the filter is a window of 5 returns, so its first depths
+// after the gap still average the shoal ones and cross 7 m only at east 31.
+std::vector<PingSample> wallAcrossAGap(double gapEndEast) {
+  std::vector<double> window;
+  std::vector<PingSample> p;
+  auto add = [&](double east, double raw, bool afterGap) {
+    window.push_back(raw);
+    if (window.size() > 5) window.erase(window.begin());
+    double sum = 0;
+    for (double v : window) sum += v;
+    p.push_back({east, 0.0, east, sum / static_cast<double>(window.size()), raw, afterGap});
+  };
+  for (int i = 0; i <= 10; ++i) add(i, 4.0, false);
+  for (int i = 0; i <= 8; ++i) add(gapEndEast + i, 14.0, i == 0);
+  return p;
+}
+
+TEST(FindEdgels, AGapOfNoReturnsIsBridgedFromTheLastFilteredDepthToTheFirstReturn) {
+  const auto p = wallAcrossAGap(30);
+  // The crossing lies between east 10 (4 m, filtered) and east 30 (14 m, this return alone):
+  // 0.3 of the way. The window's own crossing (6 → 8 m between east 30 and 31) is its lag
+  // and gives none.
+  const auto e = findEdgels(p, 7.0, 15.0);
+  ASSERT_EQ(e.size(), 1U);
+  EXPECT_NEAR(e[0].east, 16.0, 1e-9);
+  EXPECT_TRUE(e[0].deepening);
+  EXPECT_EQ(e[0].ping, 10U);
+  // Without the raw depths (samples from elsewhere than pings.csv), the filtered depths alone.
+  auto filteredOnly = p;
+  for (auto& s : filteredOnly) s.afterGap = false;
+  const auto f = findEdgels(filteredOnly, 7.0, 15.0);
+  ASSERT_EQ(f.size(), 1U);
+  EXPECT_GT(f[0].east, 30.0);
+}
+
+TEST(FindEdgels, AGapLongerThanTwiceThePairLimitGivesNoCrossingNorTheWindowsLag) {
+  // 20 m: bridged at a pair limit of 10 m, not at 9 m; the lagging crossing is skipped either way.
+  EXPECT_EQ(findEdgels(wallAcrossAGap(30), 7.0, 10.0).size(), 1U);
+  EXPECT_TRUE(findEdgels(wallAcrossAGap(30), 7.0, 9.0).empty());
+}
+
+TEST(FindEdgels, AGapWithTheSameSideOnBothEndsChangesNothing) {
+  // Shoal before and after the gap: the filtered depths' own crossing later still counts.
+  std::vector<PingSample> p = {
+      {0, 0, 0, 5.0, 5.0, false}, {1, 0, 1, 5.0, 5.0, false}, {5, 0, 5, 5.5, 6.0, true}, {6, 0, 6, 8.0, 10.5, false}};
+  const auto e = findEdgels(p, 7.0, 10.0);
+  ASSERT_EQ(e.size(), 1U);
+  EXPECT_NEAR(e[0].east, 5.6, 1e-9);
+}
+
 std::vector<Edgel> ringEdgels(double r, int n, unsigned seed) {
   std::vector<Edgel> e;
   for (int i = 0; i < n; ++i) {

@@ -55,9 +55,11 @@ class SweepRecorder final : public sim::Recorder {
     metrics_.ping(r);
     if (dir_) dir_->ping(r);
     // As analysis::validPings reads them from pings.csv.
+    if (!std::isfinite(r.bottomDepthM)) gap_ = true;
     if (r.status == sim::PingStatus::Valid && std::isfinite(r.filteredDepthM) && std::isfinite(r.navNorth) &&
         std::isfinite(r.navEast)) {
-      pings_.push_back({r.t, r.navNorth, r.navEast, r.filteredDepthM});
+      pings_.push_back({r.t, r.navNorth, r.navEast, r.filteredDepthM, r.bottomDepthM, gap_ && !pings_.empty()});
+      gap_ = false;
     }
   }
   void fix(const sim::FixRow& r) override {
@@ -85,6 +87,7 @@ class SweepRecorder final : public sim::Recorder {
   std::optional<analysis::PassiveMapSpec> passive_;
   std::optional<DirectoryRecorder> dir_;
   std::vector<analysis::PingSample> pings_;
+  bool gap_ = false;  // a ping without a return since the last of pings_
   std::optional<double> cellM_;
 };
 

@@ -4,6 +4,7 @@
 //! Everything is in the local frame (north, east in m; depth positive down).
 
 #include <cstddef>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -11,12 +12,16 @@
 
 namespace afm::analysis {
 
-//! One valid ping as the vehicle knew it: time (s), navigated position (m), filtered depth (m).
+//! One valid ping as the vehicle knew it: time (s), navigated position (m), filtered depth (m),
+//! the depth rebuilt from this ping alone (m; NaN when not known) and whether pings without a
+//! return came between it and the previous sample.
 struct PingSample {
   double t = 0;
   double north = 0;
   double east = 0;
   double depthM = 0;
+  double rawDepthM = std::numeric_limits<double>::quiet_NaN();
+  bool afterGap = false;
 };
 
 //! A crossing of the level between two consecutive valid pings, linearly interpolated.
@@ -39,6 +44,13 @@ struct ReconLine {
 //! The crossings of `levelM` between consecutive samples (in input order; the caller gives
 //! them in time order). A depth equal to the level counts as deep, as in terrain isolines.
 //! A pair farther apart than `maxPairGapM` (a surfacing, a long dropout) gives no crossing.
+//! After a gap of pings without a return (`afterGap`) the filter's window still holds depths
+//! from before the gap, so the first sample's own depth (`rawDepthM`) stands for it: when it
+//! lies across the level from the last filtered depth before the gap, the level was crossed
+//! in the gap, and the crossing is placed between those two depths (as trench_finder places
+//! it) when they lie at most 2 × `maxPairGapM` apart (none otherwise: 60 m at the default
+//! 10 m cells, the gap trench_finder itself bridges). The filtered depths' crossings are then
+//! skipped until the filter has settled on the new side, as they only mark the window's lag.
 std::vector<Edgel> findEdgels(const std::vector<PingSample>& pings, double levelM, double maxPairGapM);
 
 //! Chains edgels spatially into polylines. From the earliest unused edgel a line grows at
