@@ -51,6 +51,13 @@ TEST(RunProducts, ValidPingsAreTheValidOnesWithAFilteredDepthAtTheirNavigatedPos
   EXPECT_DOUBLE_EQ(p[1].t, 2.0);
   EXPECT_DOUBLE_EQ(p[1].east, 3.0);  // nav_east, not east
   EXPECT_DOUBLE_EQ(p[2].depthM, 7.5);
+  // Each carries its own depth, and whether a ping without a return (the dropout) came
+  // before it; a valid ping left out for its filtered depth, or a false return, is no gap.
+  EXPECT_DOUBLE_EQ(p[1].rawDepthM, 6.5);
+  EXPECT_FALSE(p[0].afterGap);
+  EXPECT_TRUE(p[1].afterGap);
+  EXPECT_FALSE(p[2].afterGap);
+  EXPECT_FALSE(p[3].afterGap);
 }
 
 TEST(RunProducts, TheLevelComesFromTheOptionTheSummaryOrTheMission) {
