@@ -138,4 +138,20 @@ TEST(Units, WrapTwoPiLandsInTheHalfOpenInterval) {
 }
 
 }  // namespace
+TEST(Units, Wrap360LandsInTheHalfOpenIntervalOfDegrees) {
+  // A heading of −1e-14° is 360 − 1e-14, which rounds to 360 itself: it must read 0.
+  EXPECT_EQ(wrap360(0), 0);
+  EXPECT_EQ(wrap360(360), 0);
+  EXPECT_EQ(wrap360(-1e-14), 0);
+  EXPECT_EQ(wrap360(-90), 270);
+  EXPECT_EQ(wrap360(725), 5);
+  EXPECT_EQ(wrap360(359.5), 359.5);
+  for (double a = -1000; a <= 1000; a += 7.3) {
+    const double w = wrap360(a);
+    EXPECT_GE(w, 0) << a;
+    EXPECT_LT(w, 360) << a;
+    EXPECT_NEAR(std::remainder(w - a, 360), 0, 1e-9) << a;
+  }
+}
+
 }  // namespace afm

@@ -314,8 +314,7 @@ nlohmann::json importVehicleLog(const fs::path& logPath, const fs::path& out, co
     returns += ret ? 1 : 0;
     const double bottom = ret ? r.depthM + r.altitudeM : std::nan("");
     const double fd = log.hasFilteredDepth ? r.filteredDepthM : filtered[i];
-    double heading = std::fmod(r.headingDeg, 360.0);
-    if (heading < 0) heading += 360.0;
+    const double heading = wrap360(r.headingDeg);
     io::TrackRecord tr;
     tr.t = time[i];
     tr.north = tr.east = tr.depth = tr.headingDeg = tr.pitchDeg = tr.speedMps = std::nan("");

@@ -346,10 +346,7 @@ nlohmann::json correctRunNavigation(const io::RunDirectory& run, const fs::path&
       const double eb = std::hypot(r.north - r.navNorth, r.east - r.navEast);
       r.navNorth = c.northM;
       r.navEast = c.eastM;
-      double hd = r.navHeadingDeg + radToDeg(headingBiasRad);
-      hd = std::fmod(hd, 360.0);
-      if (hd < 0) hd += 360.0;
-      r.navHeadingDeg = hd;
+      r.navHeadingDeg = wrap360(r.navHeadingDeg + radToDeg(headingBiasRad));
       r.navErrorM = std::hypot(r.north - c.northM, r.east - c.eastM);
       w.track(r);
       before.rms += eb * eb;

@@ -125,4 +125,10 @@ double wrapTwoPi(double a) {
   return a < 2.0 * kPi ? a : 0.0;
 }
 
+double wrap360(double deg) {
+  deg = std::fmod(deg, 360.0);
+  if (deg < 0.0) deg += 360.0;
+  return deg < 360.0 ? deg : 0.0;  // as wrapTwoPi: −1e-17 + 360 rounds to 360
+}
+
 }  // namespace afm

@@ -1,7 +1,6 @@
 #include "afm/io/RunDirectory.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <optional>
 #include <sstream>
 #include <string_view>
@@ -33,11 +32,8 @@ const std::vector<std::string>& CsvTable::text(const std::string& column) const 
 struct CsvReader {
   static CsvTable read(const fs::path& path, const std::set<std::string>& textColumns,
                        const std::vector<std::string>& required) {
-    {
-      std::ifstream in(path, std::ios::binary);
-      if (!in) throw IoError("cannot open " + path.string() + " for reading");
-    }
-    const std::string all = readTextFile(path);  // a line over 1 MiB is refused
+    // A missing or unreadable file, and a line over 1 MiB, are refused by readTextFile.
+    const std::string all = readTextFile(path);
 
     CsvTable t;
     t.path_ = path;
@@ -213,24 +209,28 @@ std::vector<PingRecord> RunDirectory::pingRecords() const {
 std::vector<FixRecord> RunDirectory::fixRecords() const {
   const CsvTable t = fixes();
   const Columns c(t);
-  const auto& beacons = c("beacons");
+  const auto &time = c("t"), &north = c("north"), &east = c("east"), &trueNorth = c("true_north");
+  const auto &trueEast = c("true_east"), &priorNorth = c("prior_north"), &priorEast = c("prior_east");
+  const auto &error = c("error_m"), &priorError = c("prior_error_m"), &residual = c("residual_m");
+  const auto &beacons = c("beacons"), &sigma = c("sigma_m");
+  const auto &kind = t.text("kind"), &status = t.text("status");
   std::vector<FixRecord> out(t.rows());
   for (std::size_t i = 0; i < out.size(); ++i) {
     FixRecord& r = out[i];
-    r.t = c("t")[i];
-    r.kind = t.text("kind")[i];
-    r.status = t.text("status")[i];
-    r.north = c("north")[i];
-    r.east = c("east")[i];
-    r.trueNorth = c("true_north")[i];
-    r.trueEast = c("true_east")[i];
-    r.priorNorth = c("prior_north")[i];
-    r.priorEast = c("prior_east")[i];
-    r.errorM = c("error_m")[i];
-    r.priorErrorM = c("prior_error_m")[i];
-    r.residualM = c("residual_m")[i];
+    r.t = time[i];
+    r.kind = kind[i];
+    r.status = status[i];
+    r.north = north[i];
+    r.east = east[i];
+    r.trueNorth = trueNorth[i];
+    r.trueEast = trueEast[i];
+    r.priorNorth = priorNorth[i];
+    r.priorEast = priorEast[i];
+    r.errorM = error[i];
+    r.priorErrorM = priorError[i];
+    r.residualM = residual[i];
     r.beacons = std::isfinite(beacons[i]) ? static_cast<int>(beacons[i]) : 0;
-    r.sigmaM = c("sigma_m")[i];
+    r.sigmaM = sigma[i];
   }
   return out;
 }
@@ -262,8 +262,7 @@ std::optional<std::vector<RunBehavior>> RunDirectory::missionBehaviors() const {
 std::vector<CellRecord> RunDirectory::cells() const {
   const CsvTable t = readCsvTable(file("cells.csv"), {}, {"row", "col"});
   // The columns beyond row and col may be left out of a hand-made table: NaN, or 0 for counts.
-  const std::vector<double> none(t.rows(), std::nan(""));
-  auto column = [&](const char* name) -> const std::vector<double>& { return t.has(name) ? t.numbers(name) : none; };
+  const Columns column(t);
   const auto& row = t.numbers("row");
   const auto& col = t.numbers("col");
   const auto& north = column("north");
@@ -308,10 +307,9 @@ RunDirectory openRunDirectory(const fs::path& dir) {
   RunDirectory run;
   run.dir = dir;
   const fs::path summaryPath = run.file("summary.json");
-  std::ifstream in(summaryPath, std::ios::binary);
-  if (!in) throw IoError("cannot open " + summaryPath.string() + " for reading");
+  const std::string summaryText = readFile(summaryPath);
   try {
-    run.summary = nlohmann::json::parse(in);
+    run.summary = nlohmann::json::parse(summaryText);
   } catch (const nlohmann::json::exception& e) {
     throw ParseError(summaryPath.string() + " is not valid JSON (" + e.what() + ")");
   }

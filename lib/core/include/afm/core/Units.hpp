@@ -40,5 +40,7 @@ constexpr double radToDeg(double rad) {
 double wrapPi(double a);
 //! Wraps an angle to [0, 2π).
 double wrapTwoPi(double a);
+//! Wraps a heading in degrees to [0, 360).
+double wrap360(double deg);
 
 }  // namespace afm
