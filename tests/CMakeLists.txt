@@ -51,3 +51,8 @@ add_subdirectory(sim)
 add_subdirectory(sweep)
 add_subdirectory(plot)
 add_subdirectory(golden)
+
+# The module boundaries the compiler does not enforce (docs/architecture.md, "Dependencies").
+add_test(NAME afm_layering COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P
+                                   ${CMAKE_CURRENT_SOURCE_DIR}/Layering.cmake)
+set_tests_properties(afm_layering PROPERTIES LABELS unit)

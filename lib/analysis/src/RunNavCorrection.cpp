@@ -14,7 +14,7 @@
 #include "afm/core/Units.hpp"
 #include "afm/io/RunWriter.hpp"
 #include "afm/mapping/PingMapper.hpp"
-#include "afm/mission/Mission.hpp"
+#include "afm/mission/Schema.hpp"
 
 namespace afm::analysis {
 namespace fs = std::filesystem;
@@ -144,23 +144,31 @@ struct RunMapSpec {
   mapping::DetectParams detect;
 };
 
-std::optional<RunMapSpec> runMapSpec(const io::RunDirectory& run) {
-  const mission::Mission m = mission::loadMission(run.file("mission.msn"));
-  for (const auto& b : m.behaviors) {
-    if (b.type != "trench_finder") continue;
-    RunMapSpec s;
-    s.behavior = b.type;
-    s.zone = {b.number("south_lim"), b.number("north_lim"), b.number("west_lim"), b.number("east_lim")};
+//! The map spec of one behavior of the run's mission.msn (afm's canonical script, which
+//! leaves out the arguments at their defaults: the cell size's is the schema's, the
+//! detector's are runDetector's).
+RunMapSpec mapSpecOf(const io::RunBehavior& b) {
+  RunMapSpec s;
+  s.behavior = b.type;
+  s.zone = {b.number("south_lim"), b.number("north_lim"), b.number("west_lim"), b.number("east_lim")};
+  if (b.has("cell_size")) {
     s.cellM = b.number("cell_size");
-    s.detect.type = mapping::parseDetectType(b.choice("detect_type"));
-    s.detect.threshM = b.number("detect_thresh");
-    s.detect.thresh2M = b.number("detect_thresh2");
-    s.detect.deadBandM = b.number("dead_band");
-    s.detect.slopeThreshRad = degToRad(b.number("slope_thresh"));
-    s.detect.follow = mapping::parseFollowMode(b.choice("follow_mode"));
-    return s;
+  } else if (const mission::BehaviorSpec* spec = mission::findBehavior(b.type)) {
+    if (const mission::KeySpec* k = mission::findArg(*spec, "cell_size")) s.cellM = k->defaultValue;
   }
-  if (const auto p = passiveMapSpec(m)) return RunMapSpec{p->behavior, p->zone, p->cellM, p->detect};
+  s.detect = runDetector(&b, b.number("detect_thresh"));
+  return s;
+}
+
+std::optional<RunMapSpec> runMapSpec(const io::RunDirectory& run) {
+  (void)run.file("mission.msn");  // the IoError naming the run when it has none
+  const auto behaviors = run.missionBehaviors();
+  for (const auto& b : *behaviors) {
+    if (b.type == "trench_finder") return mapSpecOf(b);
+  }
+  for (const auto& b : *behaviors) {
+    if (b.type == "lawnmower" && b.has("detect_thresh")) return mapSpecOf(b);
+  }
   return std::nullopt;
 }
 
