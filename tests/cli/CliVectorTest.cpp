@@ -375,6 +375,24 @@ TEST_F(CliVector, CompareReprojectsTheReconAndRejectsAMissingCrs) {
               "or 2");
 }
 
+TEST_F(CliVector, CompareRefusesAVertexThatIsNotAFiniteNumber) {
+  // GDAL's text drivers read "nan" and 1e999 as coordinates; afm refuses the file, naming the
+  // feature, rather than comparing with NaN distances.
+  writeText(dir_ / "nan.kml",
+            "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<kml xmlns=\"http://www.opengis.net/kml/2.2\"><Document>"
+            "<Placemark><name>a</name><LineString><coordinates>-70.9,42.3 nan,nan -70.8,42.3</coordinates>"
+            "</LineString></Placemark></Document></kml>\n");
+  writeText(dir_ / "inf.geojson",
+            "{\"type\":\"FeatureCollection\",\"features\":[{\"type\":\"Feature\",\"properties\":{\"level\":7},"
+            "\"geometry\":{\"type\":\"LineString\",\"coordinates\":[[-70.9,42.3],[1e999,42.3]]}}]}\n");
+  expectError("nan", "contour-compare nan.kml --truth basin.afmtin --level 7 --json n.json", 6, "n.json",
+              "afm contour-compare: error: 'nan.kml' layer 'nan', feature 1: a vertex is (nan, nan), but coordinates "
+              "should be finite numbers");
+  expectError("inf", "contour-compare inf.geojson --truth basin.afmtin --level 7 --json i.json", 6, "i.json",
+              "afm contour-compare: error: 'inf.geojson' layer 'inf', feature 0: a vertex is (inf, 42.3), but "
+              "coordinates should be finite numbers");
+}
+
 TEST_F(CliVector, ExportVectorWritesEveryLayerAtTheRightPlace) {
   const auto r = runAfm(dir_, "ev", "export-vector run_tf -o run.gpkg", dir_);
   ASSERT_EQ(r.code, 0) << r.err;

@@ -14,6 +14,7 @@
 #include "Kml.hpp"
 #include "afm/core/AtomicFile.hpp"
 #include "afm/core/Error.hpp"
+#include "afm/core/Numbers.hpp"
 
 namespace afm::geo {
 namespace {
@@ -118,6 +119,15 @@ OpenedLayers openLayers(const std::string& spec, const std::string& what) {
   return o;
 }
 
+// A vertex read from a vector file is a finite number, or the file is refused: GDAL's text
+// drivers read "nan" and "inf" (and 1e999) as coordinates, which no comparison can use.
+void requireFinite(double x, double y, const std::string& file, OGRLayer& layer, const OGRFeature& feature) {
+  if (std::isfinite(x) && std::isfinite(y)) return;
+  throw GeometryError("'" + file + "' layer '" + layer.GetName() + "', feature " + std::to_string(feature.GetFID()) +
+                      ": a vertex is (" + formatDouble(x) + ", " + formatDouble(y) +
+                      "), but coordinates should be finite numbers");
+}
+
 }  // namespace
 
 std::vector<Polygon> readPolygons(const std::string& spec, const Crs& target) {
@@ -147,7 +157,10 @@ std::vector<Polygon> readPolygons(const std::string& spec, const Crs& target) {
         for (const OGRLinearRing* r : *p) {
           Ring ring;
           ring.reserve(static_cast<size_t>(r->getNumPoints()));
-          for (const auto& pt : *r) ring.push_back({pt.getX(), pt.getY()});
+          for (const auto& pt : *r) {
+            requireFinite(pt.getX(), pt.getY(), spec, *layer, *feature);
+            ring.push_back({pt.getX(), pt.getY()});
+          }
           if (ring.size() >= 3) poly.push_back(std::move(ring));
         }
         if (!poly.empty()) out.push_back(std::move(poly));
@@ -459,7 +472,10 @@ LineSet readLines(const std::string& spec) {
       }
       auto addCurve = [&](const OGRSimpleCurve* c) {
         ReadLine line = proto;
-        for (const auto& pt : *c) line.points.push_back({pt.getX(), pt.getY()});
+        for (const auto& pt : *c) {
+          requireFinite(pt.getX(), pt.getY(), file, *layer, *feature);
+          line.points.push_back({pt.getX(), pt.getY()});
+        }
         if (line.points.size() >= 2) set.lines.push_back(std::move(line));
       };
       const OGRwkbGeometryType t = wkbFlatten(g->getGeometryType());
