@@ -3,6 +3,7 @@ afm_module(behavior
     src/Arbiter.cpp
     src/Basic.cpp
     src/Patterns.cpp
+    src/ContourTracker.cpp
     src/Registry.cpp
     src/TrenchFinder.cpp
   PUBLIC_DEPS afm::core afm::mapping afm::mission)

@@ -11,15 +11,6 @@
 namespace afm::behavior {
 namespace {
 
-// Contour tracking, in metres of track (a few turning circles of an AUV like Odyssey II):
-// the tangent is taken over crossings at least kTangentBaseM apart; a crossing is overdue
-// after kTrackOverdueM (steer by turning instead), and the contour lost after kTrackLostM.
-// A run reverses at the zone edge only when it began more than kTrackOverdueM away.
-constexpr double kTangentBaseM = 5;
-constexpr double kTrackOverdueM = 30;
-constexpr double kTrackLostM = 60;
-constexpr double kMaxGapM = kTrackLostM;
-
 std::string at(double n, double e) {
   return "(" + formatFixed(n, 1) + ", " + formatFixed(e, 1) + ")";
 }
@@ -101,6 +92,7 @@ TrenchFinder::TrenchFinder(int priority, TrenchFinderParams params, RandomStream
       maps_(mapping::GridSpec::forZone(p_.zone.south, p_.zone.north, p_.zone.west, p_.zone.east, p_.cellM)),
       detector_(p_.detect),
       candidates_(maps_, p_.adjacencyRadius),
+      tracker_({p_.detect.threshM, p_.hysteresisM, p_.cellM, p_.trackAngleRad, p_.maxChordM, p_.chordBufferM}),
       sweepSpacing0_(sweepFirstSpacing(p_.zone, p_.sweepShare, p_.missionTimeS, p_.cruiseSpeedMps)) {}
 
 bool TrenchFinder::nextSweepLevel() {
@@ -210,75 +202,23 @@ void TrenchFinder::updateMaps(const Perception& p, bool& newFeatureCell, bool& f
     candidates_.onVisit(*cell);
   }
   if (!p.rawBottomDepthM || !p.bottomDepthM) {  // no return this ping: nothing to detect
-    // A short gap (a steep wall's specular band, a few dropouts) is bridged: the crossing
-    // lies between the last return before it and the first after it. A longer one ends
-    // the chain.
-    if (prevFiltered_ && std::hypot(p.north - prevN_, p.east - prevE_) > kMaxGapM) {
-      prevFiltered_.reset();
-      side_.reset();
-      lastCross_.reset();
-      firstCross_.reset();
-    }
     // The detector would put a crossing in the gap at the first return after it; the
-    // bridge below places it between the returns on either side instead.
-    if (!inGap_) detector_.reset();
-    inGap_ = true;
+    // tracker's bridge places it between the returns on either side instead.
+    if (tracker_.noReturn(p.north, p.east)) detector_.reset();
     return;
   }
   if (cell) maps_.addDepth(*cell, *p.bottomDepthM);
-  const double thr = p_.detect.threshM, d = *p.bottomDepthM;
-  if (inGap_ && prevFiltered_ && (*prevFiltered_ - thr) * (*p.rawBottomDepthM - thr) < 0) {
-    // The first return after a gap lies on the other side of the contour: it was crossed in
-    // the gap. The filtered depth lags behind this return, so the crossing is placed between
-    // the last depth before the gap and this return, and the filter is left to settle on
-    // this side before crossings are sought again.
-    const double raw = *p.rawBottomDepthM, f = (thr - *prevFiltered_) / (raw - *prevFiltered_);
-    const Edgel e{prevN_ + f * (p.north - prevN_), prevE_ + f * (p.east - prevE_), p.timeS, raw > thr, p.headingRad};
-    newEdgel_ = e;
-    side_ = raw > thr;
-    lastCross_.reset();
-    firstCross_.reset();
-    trend_ = raw - *prevFiltered_;
-    settleDeep_ = raw > thr;
-    prevFiltered_.reset();
+  const double thr = p_.detect.threshM;
+  const auto ping = tracker_.ping(p.north, p.east, p.timeS, p.headingRad, *p.rawBottomDepthM, *p.bottomDepthM);
+  if (ping == ContourTracker::Ping::GapCrossing) {
+    const Edgel& e = *tracker_.edgel();
     featureSample = true;
     const auto ec = maps_.spec().cellAt(e.north, e.east);
     if (ec && p_.zone.contains(e.north, e.east) && !maps_.isFeature(*ec) && markFeature(*ec, thr, p.timeS))
       newFeatureCell = true;
-    inGap_ = false;
     return;
   }
-  inGap_ = false;
-  if (settleDeep_) {
-    if ((d > thr) != *settleDeep_) return;  // the filter still holds depths from before the gap
-    settleDeep_.reset();
-  }
-  if (prevFiltered_ && (*prevFiltered_ - thr) * (d - thr) < 0) {
-    const double f = (thr - *prevFiltered_) / (d - *prevFiltered_);
-    lastCross_ = Edgel{prevN_ + f * (p.north - prevN_), prevE_ + f * (p.east - prevE_), p.timeS, d > thr, p.headingRad};
-    if (!firstCross_) firstCross_ = lastCross_;
-  }
-  // A crossing counts once the depth is clear of the level on the new side: the noise of a
-  // gentle slope crosses the level back and forth within a few metres, and those chatters
-  // would turn the tracker about on the spot. The crossing is the last one of the level.
-  const std::optional<bool> firm = d > thr + p_.hysteresisM   ? std::optional<bool>(true)
-                                   : d < thr - p_.hysteresisM ? std::optional<bool>(false)
-                                                              : std::nullopt;
-  if (firm) {
-    if (side_ && *side_ != *firm && lastCross_ && lastCross_->toDeep == *firm) {
-      // The level lies among the crossings the noise made: halfway between the first and the last.
-      newEdgel_ = lastCross_;
-      newEdgel_->north = 0.5 * (firstCross_->north + lastCross_->north);
-      newEdgel_->east = 0.5 * (firstCross_->east + lastCross_->east);
-    }
-    side_ = firm;
-    lastCross_.reset();
-    firstCross_.reset();
-  }
-  if (prevFiltered_) trend_ = d - *prevFiltered_;
-  prevFiltered_ = d;
-  prevN_ = p.north;
-  prevE_ = p.east;
+  if (ping == ContourTracker::Ping::Settling) return;
   featureSample = detector_.update(p.north, p.east, *p.bottomDepthM);
   if (featureSample && cell && p_.zone.contains(p.north, p.east) && markFeature(*cell, *p.bottomDepthM, p.timeS))
     newFeatureCell = true;
@@ -378,91 +318,35 @@ bool TrenchFinder::tracks() const {
          (type == mapping::DetectType::Contour || type == mapping::DetectType::ContourOrSlope);
 }
 
-Event TrenchFinder::trackEvent(double t, const std::string& why, Point2 from) const {
-  return {t, name(), "track",
-          why + "; tracking the contour from " + at(from.north, from.east) + " towards bearing " +
-              formatFixed(radToDeg(wrapTwoPi(std::atan2(tangent_.east, tangent_.north))), 0) +
-              "°, the deep side on the " + (orient_ > 0 ? "right" : "left")};
+std::optional<mapping::Cell> TrenchFinder::markContourCell(double n, double e, double t) {
+  const auto c = maps_.spec().cellAt(n, e);
+  if (!c || !p_.zone.contains(n, e) || maps_.isFeature(*c)) return std::nullopt;
+  markFeature(*c, p_.detect.threshM, t);  // tracking: no candidates
+  return c;
 }
 
-void TrenchFinder::rememberReverse() {
-  // The way the run left its start: from its first crossing to the first one kTrackOverdueM
-  // on (the first few crossings may loop while the vehicle turns onto the contour).
-  if (run_.empty()) return;
-  const Edgel& e0 = run_.front();
-  const Edgel* far = &run_.back();
-  for (const Edgel& e : run_) {
-    if (std::hypot(e.north - e0.north, e.east - e0.east) >= kTrackOverdueM) {
-      far = &e;
-      break;
-    }
-  }
-  const double dn = far->north - e0.north, de = far->east - e0.east, len = std::hypot(dn, de);
-  const Point2 t = len > 0 ? Point2{dn / len, de / len} : tangent_;
-  reverseTangent_ = Point2{-t.north, -t.east};
-  reverseOrient_ = -orient_;
+bool TrenchFinder::mappedBefore(double n, double e, double t) const {
+  const auto c = maps_.spec().cellAt(n, e);
+  return c && maps_.isFeature(*c) && maps_.firstFeatureS(*c) < t;
+}
+
+double TrenchFinder::startCost(double n, double e) const {
+  const auto c = maps_.spec().cellAt(n, e);
+  if (!c || !p_.zone.contains(n, e)) return 3;
+  if (maps_.isFeature(*c)) return 2;
+  if (maps_.visited(*c)) return 1;
+  return 0;
 }
 
 void TrenchFinder::startTrack(const Perception& p, std::vector<Event>& events, const std::string& why, bool reversed) {
-  run_.clear();
-  runCells_.clear();
-  knownStreak_ = 0;
-  runNewCells_ = 0;
-  sinceEdgelM_ = 0;
-  haveTangent_ = false;
-  runReversed_ = reversed;
-  if (reversed) {
-    // Resume along the known contour, the other way: no crossing yet, the sense known.
-    tangent_ = reverseTangent_;
-    orient_ = reverseOrient_;
-    haveTangent_ = true;
-    events.push_back(trackEvent(p.timeS, why, {p.north, p.east}));
-    return;
-  }
-  // Without a crossing at this ping (a depth inside the dead band), the depth's trend
-  // tells which side lies ahead.
-  const Edgel e0 = newEdgel_.value_or(Edgel{p.north, p.east, p.timeS, trend_ > 0, p.headingRad});
-  run_.push_back(e0);
-  // The contour runs across the track. Of its two directions, take the one whose next
-  // cells are not mapped yet (the deep side to the right when both are new).
-  const double deepDir = e0.toDeep ? p.headingRad : p.headingRad + kPi;
-  double best = std::numeric_limits<double>::infinity();
-  for (int o : {1, -1}) {
-    const double dir = deepDir - o * kPi / 2;
-    const Point2 t{std::cos(dir), std::sin(dir)};
-    double score = 0;
-    for (int k = 1; k <= 3; ++k) {
-      const auto c = maps_.spec().cellAt(e0.north + k * p_.cellM * t.north, e0.east + k * p_.cellM * t.east);
-      if (!c || !p_.zone.contains(e0.north + k * p_.cellM * t.north, e0.east + k * p_.cellM * t.east)) {
-        score += 3;
-      } else if (maps_.isFeature(*c)) {
-        score += 2;
-      } else if (maps_.visited(*c)) {
-        score += 1;
-      }
-    }
-    if (score < best) {
-      best = score;
-      orient_ = o;
-      tangent_ = t;
-    }
-  }
-  haveTangent_ = true;  // assumed across the track until the next crossing measures it
-  events.push_back(trackEvent(p.timeS, why, {e0.north, e0.east}));
+  events.push_back(
+      {p.timeS, name(), "track", tracker_.start(*this, p.north, p.east, p.timeS, p.headingRad, why, reversed)});
 }
 
 void TrenchFinder::endTrack(const Perception& p, std::vector<Event>& events, const std::string& why, bool closed) {
-  if (!closed) {
-    for (std::size_t k = runCells_.size() > 2 ? runCells_.size() - 2 : 0; k < runCells_.size(); ++k)
-      candidates_.onFeature(runCells_[k]);
-    if (runCells_.empty() && reverseCell_) candidates_.onFeature(*reverseCell_);
-    reverseCell_.reset();
-    if (!runCells_.empty()) reverseCell_ = runCells_.front();
-  }
-  events.push_back({p.timeS, name(), "track_end",
-                    why + " after " + std::to_string(run_.size()) + " crossings and " + std::to_string(runNewCells_) +
-                        " new feature cells"});
-  run_.clear();
+  std::string text;
+  for (const mapping::Cell& c : tracker_.end(closed, why, text)) candidates_.onFeature(c);
+  events.push_back({p.timeS, name(), "track_end", text});
   // (A run that reaches the zone's edge does not end here: step() sends it back to where
   // it began.)
   if (!candidates_.empty() && chooseWaypoint(p, events)) {
@@ -472,115 +356,29 @@ void TrenchFinder::endTrack(const Perception& p, std::vector<Event>& events, con
   }
 }
 
-void TrenchFinder::markBetween(const Edgel& a, const Edgel& b, double t) {
-  // Between two successive crossings the vehicle stayed on one side, so the contour joins
-  // them: the cells along the chord are feature cells too (at the contour's depth), and
-  // so are the cells the chord passes within chordBufferM of (the contour bends off the
-  // chord). Only for crossings close together, where the chord stays near the contour.
-  const double len = std::hypot(b.north - a.north, b.east - a.east);
-  if (len > p_.maxChordM) return;
-  const double buf = p_.chordBufferM;
-  const int steps = std::max(1, static_cast<int>(std::ceil(4 * len / p_.cellM)));
-  auto mark = [&](double n, double e) {
-    const auto c = maps_.spec().cellAt(n, e);
-    if (!c || !p_.zone.contains(n, e) || maps_.isFeature(*c)) return;
-    markFeature(*c, p_.detect.threshM, t);  // tracking: no candidates
-    ++runNewCells_;
-    runCells_.push_back(*c);
-  };
-  const double un = len > 0 ? (b.north - a.north) / len : 0, ue = len > 0 ? (b.east - a.east) / len : 0;
-  for (int k = 0; k <= steps; ++k) {
-    const double f = static_cast<double>(k) / steps;
-    const double n = a.north + f * (b.north - a.north), e = a.east + f * (b.east - a.east);
-    mark(n, e);
-    if (buf > 0) {
-      mark(n + buf * ue, e - buf * un);
-      mark(n - buf * ue, e + buf * un);
-    }
-  }
-}
-
 Request TrenchFinder::trackStep(const Perception& p, std::vector<Event>& events, bool newFeatureCell) {
-  Request r;
-  if (newFeatureCell) {
-    ++runNewCells_;
-    if (const auto c = maps_.spec().cellAt(p.north, p.east)) runCells_.push_back(*c);
-  }
-  if (newEdgel_ && !(run_.size() == 1 && run_.back().t == newEdgel_->t)) {
-    const Edgel e = *newEdgel_;
-    if (!run_.empty()) markBetween(run_.back(), e, p.timeS);
-    run_.push_back(e);
-    sinceEdgelM_ = 0;
-    const auto c = maps_.spec().cellAt(e.north, e.east);
-    const bool old = c && maps_.isFeature(*c) && maps_.firstFeatureS(*c) < p.timeS - 120.0;
-    knownStreak_ = old ? knownStreak_ + 1 : 0;
-    // The tangent: from the latest earlier edgel at least half a cell away to this one.
-    haveTangent_ = false;
-    for (auto it = run_.rbegin() + 1; it != run_.rend(); ++it) {
-      const double dn = e.north - it->north, de = e.east - it->east;
-      const double len = std::hypot(dn, de);
-      if (len >= kTangentBaseM) {
-        tangent_ = {dn / len, de / len};
-        // The tangent's sense is the way the crossings progress; the crossing's heading
-        // tells on which side of it the deep water lies (this crossing went into it, or
-        // out of it). Both measured, so the steering agrees with the vehicle's motion.
-        const double right = std::atan2(tangent_.east, tangent_.north) + kPi / 2;
-        orient_ = std::cos(e.headingRad - right) * (e.toDeep ? 1 : -1) >= 0 ? 1 : -1;
-        haveTangent_ = true;
-        break;
-      }
-    }
-  }
-  if (knownStreak_ >= 4) {
+  if (newFeatureCell) tracker_.newCell(maps_.spec().cellAt(p.north, p.east));
+  const ContourTracker::Step s = tracker_.step(*this, p.timeS, p.headingRad, p.bottomDepthM);
+  if (s.end == ContourTracker::End::Closed) {
     endTrack(p, events, "the contour ahead is mapped already", true);
-    return r;
+  } else if (s.end == ContourTracker::End::Lost) {
+    endTrack(p, events, "lost the contour (no crossing for " + formatFixed(tracker_.sinceEdgelM(), 0) + " m)", false);
   }
-  // Inside a gap the bridge may still find the crossing (a steep wall's blind band is
-  // crossed at the tracking angle, which makes it long): there the contour is lost only
-  // once the gap ends on the same side, grows too long to bridge, or the last crossing
-  // lies kTrackOverdueM beyond kTrackLostM.
-  const bool bridging = inGap_ && prevFiltered_.has_value() && sinceEdgelM_ <= kTrackLostM + kTrackOverdueM;
-  if (sinceEdgelM_ > kTrackLostM && !bridging) {
-    endTrack(p, events, "lost the contour (no crossing for " + formatFixed(sinceEdgelM_, 0) + " m)", false);
-    return r;
-  }
-  // Cross back towards the side the vehicle is not on. With a tangent from the last
-  // crossings: at the tracking angle off it. Without one (the first crossing, or a
-  // crossing overdue): turn steadily towards the other side, which meets the contour
-  // again within a turning circle.
-  const bool deep = p.bottomDepthM.value_or(p_.detect.threshM) > p_.detect.threshM;
-  const double toward = orient_ * (deep ? -1.0 : 1.0);  // +1: turn right (clockwise)
-  if (haveTangent_ && sinceEdgelM_ <= kTrackOverdueM) {
-    r.headingRad = wrapTwoPi(std::atan2(tangent_.east, tangent_.north) + toward * p_.trackAngleRad);
-    return r;
-  }
-  // Inside a gap in the returns (a wall too steep to echo) the side is not known: hold the
-  // heading, which carries the vehicle across the gap, instead of circling back out of it.
-  r.headingRad = inGap_ ? p.headingRad : wrapTwoPi(p.headingRad + toward * degToRad(40.0));
+  Request r;
+  r.headingRad = s.headingRad;
   return r;
 }
 
 Request TrenchFinder::step(const Perception& p, std::vector<Event>& events) {
   bool newFeatureCell = false, featureSample = false;
-  newEdgel_.reset();
+  tracker_.beginStep();
   if (p.newPing) updateMaps(p, newFeatureCell, featureSample);
-  sinceEdgelM_ += std::hypot(p.north - lastN_, p.east - lastE_);
-  lastN_ = p.north;
-  lastE_ = p.east;
+  tracker_.moved(p.north, p.east);
   const bool inside = p_.zone.contains(p.north, p.east);
   const double t = p.timeS;
 
   if ((state_ == TfState::Follow || state_ == TfState::Waypoint || state_ == TfState::Search) && !inside) {
-    if (state_ == TfState::Follow && tracks() && !run_.empty() && !runReversed_) {
-      // The contour runs out of the zone: follow it the other way from where this run began.
-      const Edgel& first = run_.front();
-      if (std::hypot(first.north - p.north, first.east - p.east) > kTrackOverdueM) {
-        reverseTo_ = Point2{first.north, first.east};
-        rememberReverse();
-      }
-      if (!runCells_.empty()) reverseCell_ = runCells_.front();
-      run_.clear();
-    }
+    if (state_ == TfState::Follow && tracks()) tracker_.leftZone(p.north, p.east);
     beforeBoundary_ = state_;
     enter(TfState::Boundary, t, "left the zone at " + at(p.north, p.east), events);
   }
@@ -610,7 +408,7 @@ Request TrenchFinder::step(const Perception& p, std::vector<Event>& events) {
         followMisses_ = 0;
         enter(TfState::Follow, t, "feature detected in transit at " + at(p.north, p.east), events);
         if (tracks()) {
-          reverseTo_.reset();
+          tracker_.clearReverse();
           startTrack(p, events, "feature detected in transit");
           r = trackStep(p, events, newFeatureCell);
         }
@@ -618,9 +416,9 @@ Request TrenchFinder::step(const Perception& p, std::vector<Event>& events) {
       }
       if (std::hypot(transitTarget_.north - p.north, transitTarget_.east - p.east) <
           std::max(p_.cellM, p_.lookaheadM)) {
-        if (reverseTo_) {
+        if (tracker_.reverseTo()) {
           // Back where the last run began: track from here the other way.
-          reverseTo_.reset();
+          tracker_.clearReverse();
           enter(TfState::Follow, t, "back at the start of the last run", events);
           startTrack(p, events, "back at the start of the last run", true);
           r = trackStep(p, events, newFeatureCell);
@@ -742,10 +540,10 @@ Request TrenchFinder::step(const Perception& p, std::vector<Event>& events) {
       const Zone inner{p_.zone.south + p_.cellM, p_.zone.north - p_.cellM, p_.zone.west + p_.cellM,
                        p_.zone.east - p_.cellM};
       if (inner.contains(p.north, p.east)) {
-        if (reverseTo_) {
-          transitTarget_ = *reverseTo_;
+        if (const auto& back = tracker_.reverseTo()) {
+          transitTarget_ = *back;
           enter(TfState::Transit, t,
-                "back inside the zone; to " + at(reverseTo_->north, reverseTo_->east) +
+                "back inside the zone; to " + at(back->north, back->east) +
                     ", where the last run began, to follow the contour the other way",
                 events);
           break;

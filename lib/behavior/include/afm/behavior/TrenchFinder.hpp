@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "afm/behavior/Behavior.hpp"
+#include "afm/behavior/ContourTracker.hpp"
 #include "afm/behavior/Patterns.hpp"
 #include "afm/core/Random.hpp"
 #include "afm/mapping/Candidates.hpp"
@@ -90,7 +91,7 @@ const char* toString(TfState s);
 //! (north-south zone) end.
 Point2 defaultSearchStart(const Zone& zone);
 
-class TrenchFinder final : public Behavior, public MapKeeper {
+class TrenchFinder final : public Behavior, public MapKeeper, private ContourMap {
  public:
   TrenchFinder(int priority, TrenchFinderParams params, RandomStream rng);
   Request step(const Perception& p, std::vector<Event>& events) override;
@@ -103,12 +104,6 @@ class TrenchFinder final : public Behavior, public MapKeeper {
   [[nodiscard]] const std::vector<std::array<double, 2>>& hits() const override { return hits_; }
 
  private:
-  //! A crossing of the contour, at the navigated position interpolated between pings.
-  struct Edgel {
-    double north = 0, east = 0, t = 0;
-    bool toDeep = false;    //!< the crossing went from the shoal to the deep side
-    double headingRad = 0;  //!< the compass heading at the crossing
-  };
   void updateMaps(const Perception& p, bool& newFeatureCell, bool& featureSample);
   //! A feature sample at `depthM` in cell `c`; true when `c` becomes a feature cell by it:
   //! then it is counted in hits() and, unless the contour is being tracked, the cells
@@ -127,12 +122,12 @@ class TrenchFinder final : public Behavior, public MapKeeper {
   bool chooseWaypoint(const Perception& p, std::vector<Event>& events);
   [[nodiscard]] bool tracks() const;
   void startTrack(const Perception& p, std::vector<Event>& events, const std::string& why, bool reversed = false);
-  void rememberReverse();
-  void markBetween(const Edgel& a, const Edgel& b, double t);
   Request trackStep(const Perception& p, std::vector<Event>& events, bool newFeatureCell);
   void endTrack(const Perception& p, std::vector<Event>& events, const std::string& why, bool closed);
-  //! The "track" event: a run starting at `from`, with the current tangent and deep side.
-  [[nodiscard]] Event trackEvent(double t, const std::string& why, Point2 from) const;
+  // ContourMap: what the tracker sees of the maps.
+  std::optional<mapping::Cell> markContourCell(double n, double e, double t) override;
+  [[nodiscard]] bool mappedBefore(double n, double e, double t) const override;
+  [[nodiscard]] double startCost(double n, double e) const override;
 
   TrenchFinderParams p_;
   RandomStream rng_;
@@ -153,30 +148,7 @@ class TrenchFinder final : public Behavior, public MapKeeper {
   std::uint64_t rankedVersion_ = ~0ULL;
   std::vector<std::array<double, 2>> hits_;
   std::vector<mapping::Cell> searched_;  // centres of finished searches, not searched again
-  // Contour tracking.
-  std::optional<double> prevFiltered_;  // the previous ping's filtered depth and position
-  double prevN_ = 0, prevE_ = 0;
-  double trend_ = 0;                 // change of the filtered depth over the last ping
-  bool inGap_ = false;               // the latest pings had no return, since the last one that had
-  std::optional<bool> settleDeep_;   // after a crossing in a gap: the side the filter is to settle on
-  std::optional<bool> side_;         // the side the depth is clearly on (true: deep), if known
-  std::optional<Edgel> firstCross_;  // the first and the latest crossing of the level since the
-  std::optional<Edgel> lastCross_;   // depth was last clearly on one side
-  std::optional<Edgel> newEdgel_;    // an edgel found at this step
-  std::vector<Edgel> run_;           // edgels of the current tracking run
-  int orient_ = 1;                   // +1: the deep side is to the right of the tangent
-  Point2 tangent_{1, 0};             // unit vector along the contour, in the direction of progress
-  double sinceEdgelM_ = 0;           // distance run since the last edgel
-  double lastN_ = 0, lastE_ = 0;     // the position at the previous step
-  int knownStreak_ = 0;              // consecutive edgels in cells mapped some time ago
-  int runNewCells_ = 0;
-  std::vector<mapping::Cell> runCells_;  // feature cells the current run found
-  bool haveTangent_ = false;
-  Point2 reverseTangent_{1, 0};  // where reverseTo_ leads: the sense to track from there
-  int reverseOrient_ = 1;
-  bool runReversed_ = false;                  // the current run went back to follow a contour the other way
-  std::optional<mapping::Cell> reverseCell_;  // the first cell of the run reverseTo_ returns to
-  std::optional<Point2> reverseTo_;           // after the zone edge: the run's start, to follow the other way
+  ContourTracker tracker_;
   // The zone sweep.
   struct Lane {
     Point2 a, b;  // its ends, inside the zone

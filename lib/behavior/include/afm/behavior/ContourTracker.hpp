@@ -1,0 +1,141 @@
+#pragma once
+//! trench_finder's contour tracking (docs/models.md, "Follow by contour tracking"): the
+//! crossings of the contour found in each ping's filtered depth (with hysteresis, and
+//! bridged across a gap of no returns), and the run that follows the contour by crossing it
+//! back and forth at the tracking angle off its tangent. It sees the maps only through
+//! ContourMap.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "afm/behavior/Patterns.hpp"
+#include "afm/mapping/GridMaps.hpp"
+
+namespace afm::behavior {
+
+//! What the tracker needs of the maps.
+class ContourMap {
+ public:
+  virtual ~ContourMap() = default;
+  //! Marks the cell at (n, e) as a feature cell at the contour's depth at time t, when it
+  //! lies in the zone and is no feature cell yet; returns the cell then.
+  virtual std::optional<mapping::Cell> markContourCell(double n, double e, double t) = 0;
+  //! Whether the cell at (n, e) became a feature cell before time t.
+  [[nodiscard]] virtual bool mappedBefore(double n, double e, double t) const = 0;
+  //! The cost of a run's first cells at (n, e): 3 outside the grid or the zone, 2 a feature
+  //! cell, 1 a visited cell, 0 otherwise.
+  [[nodiscard]] virtual double startCost(double n, double e) const = 0;
+};
+
+struct ContourTrackerParams {
+  double threshM = 7;                         //!< the contour's depth
+  double hysteresisM = 0.05;                  //!< TrenchFinderParams::hysteresisM
+  double cellM = 10;                          //!< the grid's cell size
+  double trackAngleRad = 0.7853981633974483;  //!< TrenchFinderParams::trackAngleRad
+  double maxChordM = 40;                      //!< TrenchFinderParams::maxChordM
+  double chordBufferM = 1;                    //!< TrenchFinderParams::chordBufferM
+};
+
+//! A crossing of the contour, at the navigated position interpolated between pings.
+struct Edgel {
+  double north = 0, east = 0, t = 0;
+  bool toDeep = false;    //!< the crossing went from the shoal to the deep side
+  double headingRad = 0;  //!< the compass heading at the crossing
+};
+
+class ContourTracker {
+ public:
+  // In metres of track (a few turning circles of an AUV like Odyssey II): the tangent is
+  // taken over crossings at least kTangentBaseM apart; a crossing is overdue after
+  // kTrackOverdueM (steer by turning instead), and the contour lost after kTrackLostM. A
+  // run reverses at the zone edge only when it began more than kTrackOverdueM away.
+  static constexpr double kTangentBaseM = 5;
+  static constexpr double kTrackOverdueM = 30;
+  static constexpr double kTrackLostM = 60;
+  static constexpr double kMaxGapM = kTrackLostM;
+
+  //! What a ping with a return did.
+  enum class Ping {
+    GapCrossing,  //!< the first return after a gap lies on the other side: edgel() is the crossing
+    Settling,     //!< the filter still holds depths from before such a gap
+    Depth,        //!< an ordinary return (edgel() holds a crossing if one became firm)
+  };
+  //! Why a run ended.
+  enum class End { None, Closed, Lost };
+  struct Step {
+    std::optional<double> headingRad;  //!< the heading to steer, unless the run ended
+    End end = End::None;
+  };
+
+  explicit ContourTracker(ContourTrackerParams params) : p_(params) {}
+
+  //! At the start of each step: no edgel found yet.
+  void beginStep() { newEdgel_.reset(); }
+  //! A ping without a return at (n, e); true when it begins a gap.
+  bool noReturn(double n, double e);
+  //! A ping with a return: the raw and filtered depths at (n, e), time t, heading h.
+  Ping ping(double n, double e, double t, double headingRad, double rawM, double filteredM);
+  //! The vehicle is at (n, e): counts the distance run since the last edgel.
+  void moved(double n, double e);
+  //! The crossing found at this step, if any.
+  [[nodiscard]] const std::optional<Edgel>& edgel() const { return newEdgel_; }
+  [[nodiscard]] bool inGap() const { return inGap_; }
+
+  //! Starts a run here; `reversed`: back at the start of the last one, to follow it the
+  //! other way. Returns the description of the run for the "track" event.
+  std::string start(ContourMap& map, double n, double e, double t, double headingRad, const std::string& why,
+                    bool reversed = false);
+  //! A new feature cell the vehicle's own sample found at this step, in the run.
+  void newCell(std::optional<mapping::Cell> c);
+  //! One step of the run: the heading to steer, or why it ended. `filteredM`: the
+  //! filtered depth (none without a return).
+  Step step(ContourMap& map, double t, double headingRad, std::optional<double> filteredM);
+  //! Ends the run: returns the cells around which candidates are to be put (none for a
+  //! run that closed on mapped cells) and the description for the "track_end" event.
+  std::vector<mapping::Cell> end(bool closed, const std::string& why, std::string& text);
+  //! The vehicle left the zone at (n, e) while the run went on: remember where it began,
+  //! to follow the contour the other way from there.
+  void leftZone(double n, double e);
+  //! Where to go back to after the zone edge, if anywhere.
+  [[nodiscard]] const std::optional<Point2>& reverseTo() const { return reverseTo_; }
+  void clearReverse() { reverseTo_.reset(); }
+
+  [[nodiscard]] double sinceEdgelM() const { return sinceEdgelM_; }
+  [[nodiscard]] const std::vector<Edgel>& run() const { return run_; }
+  [[nodiscard]] Point2 tangent() const { return tangent_; }
+  [[nodiscard]] int orient() const { return orient_; }  //!< +1: the deep side is to the right
+  [[nodiscard]] bool haveTangent() const { return haveTangent_; }
+
+ private:
+  void rememberReverse();
+  void markBetween(ContourMap& map, const Edgel& a, const Edgel& b, double t);
+  [[nodiscard]] std::string describe(const std::string& why, Point2 from) const;
+
+  ContourTrackerParams p_;
+  std::optional<double> prevFiltered_;  // the previous ping's filtered depth and position
+  double prevN_ = 0, prevE_ = 0;
+  double trend_ = 0;                 // change of the filtered depth over the last ping
+  bool inGap_ = false;               // the latest pings had no return, since the last one that had
+  std::optional<bool> settleDeep_;   // after a crossing in a gap: the side the filter is to settle on
+  std::optional<bool> side_;         // the side the depth is clearly on (true: deep), if known
+  std::optional<Edgel> firstCross_;  // the first and the latest crossing of the level since the
+  std::optional<Edgel> lastCross_;   // depth was last clearly on one side
+  std::optional<Edgel> newEdgel_;    // an edgel found at this step
+  std::vector<Edgel> run_;           // edgels of the current tracking run
+  int orient_ = 1;                   // +1: the deep side is to the right of the tangent
+  Point2 tangent_{1, 0};             // unit vector along the contour, in the direction of progress
+  double sinceEdgelM_ = 0;           // distance run since the last edgel
+  double lastN_ = 0, lastE_ = 0;     // the position at the previous step
+  int knownStreak_ = 0;              // consecutive edgels in cells mapped some time ago
+  int runNewCells_ = 0;
+  std::vector<mapping::Cell> runCells_;  // feature cells the current run found
+  bool haveTangent_ = false;
+  Point2 reverseTangent_{1, 0};  // where reverseTo_ leads: the sense to track from there
+  int reverseOrient_ = 1;
+  bool runReversed_ = false;                  // the current run went back to follow a contour the other way
+  std::optional<mapping::Cell> reverseCell_;  // the first cell of the run reverseTo_ returns to
+  std::optional<Point2> reverseTo_;           // after the zone edge: the run's start, to follow the other way
+};
+
+}  // namespace afm::behavior

@@ -1,0 +1,273 @@
+#include "afm/behavior/ContourTracker.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "afm/core/Numbers.hpp"
+#include "afm/core/Units.hpp"
+
+namespace afm::behavior {
+namespace {
+
+std::string at(double n, double e) {
+  return "(" + formatFixed(n, 1) + ", " + formatFixed(e, 1) + ")";
+}
+
+}  // namespace
+
+bool ContourTracker::noReturn(double n, double e) {
+  // A short gap (a steep wall's specular band, a few dropouts) is bridged: the crossing
+  // lies between the last return before it and the first after it. A longer one ends
+  // the chain.
+  if (prevFiltered_ && std::hypot(n - prevN_, e - prevE_) > kMaxGapM) {
+    prevFiltered_.reset();
+    side_.reset();
+    lastCross_.reset();
+    firstCross_.reset();
+  }
+  const bool begins = !inGap_;
+  inGap_ = true;
+  return begins;
+}
+
+ContourTracker::Ping ContourTracker::ping(double n, double e, double t, double headingRad, double rawM,
+                                          double filteredM) {
+  const double thr = p_.threshM, d = filteredM;
+  if (inGap_ && prevFiltered_ && (*prevFiltered_ - thr) * (rawM - thr) < 0) {
+    // The first return after a gap lies on the other side of the contour: it was crossed in
+    // the gap. The filtered depth lags behind this return, so the crossing is placed between
+    // the last depth before the gap and this return, and the filter is left to settle on
+    // this side before crossings are sought again.
+    const double raw = rawM, f = (thr - *prevFiltered_) / (raw - *prevFiltered_);
+    const Edgel edg{prevN_ + f * (n - prevN_), prevE_ + f * (e - prevE_), t, raw > thr, headingRad};
+    newEdgel_ = edg;
+    side_ = raw > thr;
+    lastCross_.reset();
+    firstCross_.reset();
+    trend_ = raw - *prevFiltered_;
+    settleDeep_ = raw > thr;
+    prevFiltered_.reset();
+    inGap_ = false;
+    return Ping::GapCrossing;
+  }
+  inGap_ = false;
+  if (settleDeep_) {
+    if ((d > thr) != *settleDeep_) return Ping::Settling;  // the filter still holds depths from before the gap
+    settleDeep_.reset();
+  }
+  if (prevFiltered_ && (*prevFiltered_ - thr) * (d - thr) < 0) {
+    const double f = (thr - *prevFiltered_) / (d - *prevFiltered_);
+    lastCross_ = Edgel{prevN_ + f * (n - prevN_), prevE_ + f * (e - prevE_), t, d > thr, headingRad};
+    if (!firstCross_) firstCross_ = lastCross_;
+  }
+  // A crossing counts once the depth is clear of the level on the new side: the noise of a
+  // gentle slope crosses the level back and forth within a few metres, and those chatters
+  // would turn the tracker about on the spot. The crossing is the last one of the level.
+  const std::optional<bool> firm = d > thr + p_.hysteresisM   ? std::optional<bool>(true)
+                                   : d < thr - p_.hysteresisM ? std::optional<bool>(false)
+                                                              : std::nullopt;
+  if (firm) {
+    if (side_ && *side_ != *firm && lastCross_ && lastCross_->toDeep == *firm) {
+      // The level lies among the crossings the noise made: halfway between the first and the last.
+      newEdgel_ = lastCross_;
+      newEdgel_->north = 0.5 * (firstCross_->north + lastCross_->north);
+      newEdgel_->east = 0.5 * (firstCross_->east + lastCross_->east);
+    }
+    side_ = firm;
+    lastCross_.reset();
+    firstCross_.reset();
+  }
+  if (prevFiltered_) trend_ = d - *prevFiltered_;
+  prevFiltered_ = d;
+  prevN_ = n;
+  prevE_ = e;
+  return Ping::Depth;
+}
+
+void ContourTracker::moved(double n, double e) {
+  sinceEdgelM_ += std::hypot(n - lastN_, e - lastE_);
+  lastN_ = n;
+  lastE_ = e;
+}
+
+std::string ContourTracker::describe(const std::string& why, Point2 from) const {
+  return why + "; tracking the contour from " + at(from.north, from.east) + " towards bearing " +
+         formatFixed(radToDeg(wrapTwoPi(std::atan2(tangent_.east, tangent_.north))), 0) + "°, the deep side on the " +
+         (orient_ > 0 ? "right" : "left");
+}
+
+void ContourTracker::rememberReverse() {
+  // The way the run left its start: from its first crossing to the first one kTrackOverdueM
+  // on (the first few crossings may loop while the vehicle turns onto the contour).
+  if (run_.empty()) return;
+  const Edgel& e0 = run_.front();
+  const Edgel* far = &run_.back();
+  for (const Edgel& e : run_) {
+    if (std::hypot(e.north - e0.north, e.east - e0.east) >= kTrackOverdueM) {
+      far = &e;
+      break;
+    }
+  }
+  const double dn = far->north - e0.north, de = far->east - e0.east, len = std::hypot(dn, de);
+  const Point2 t = len > 0 ? Point2{dn / len, de / len} : tangent_;
+  reverseTangent_ = Point2{-t.north, -t.east};
+  reverseOrient_ = -orient_;
+}
+
+std::string ContourTracker::start(ContourMap& map, double n, double e, double t, double headingRad,
+                                  const std::string& why, bool reversed) {
+  run_.clear();
+  runCells_.clear();
+  knownStreak_ = 0;
+  runNewCells_ = 0;
+  sinceEdgelM_ = 0;
+  haveTangent_ = false;
+  runReversed_ = reversed;
+  if (reversed) {
+    // Resume along the known contour, the other way: no crossing yet, the sense known.
+    tangent_ = reverseTangent_;
+    orient_ = reverseOrient_;
+    haveTangent_ = true;
+    return describe(why, {n, e});
+  }
+  // Without a crossing at this ping (a depth inside the dead band), the depth's trend
+  // tells which side lies ahead.
+  const Edgel e0 = newEdgel_.value_or(Edgel{n, e, t, trend_ > 0, headingRad});
+  run_.push_back(e0);
+  // The contour runs across the track. Of its two directions, take the one whose next
+  // cells are not mapped yet (the deep side to the right when both are new).
+  const double deepDir = e0.toDeep ? headingRad : headingRad + kPi;
+  double best = std::numeric_limits<double>::infinity();
+  for (int o : {1, -1}) {
+    const double dir = deepDir - o * kPi / 2;
+    const Point2 tn{std::cos(dir), std::sin(dir)};
+    double score = 0;
+    for (int k = 1; k <= 3; ++k)
+      score += map.startCost(e0.north + k * p_.cellM * tn.north, e0.east + k * p_.cellM * tn.east);
+    if (score < best) {
+      best = score;
+      orient_ = o;
+      tangent_ = tn;
+    }
+  }
+  haveTangent_ = true;  // assumed across the track until the next crossing measures it
+  return describe(why, {e0.north, e0.east});
+}
+
+void ContourTracker::newCell(std::optional<mapping::Cell> c) {
+  ++runNewCells_;
+  if (c) runCells_.push_back(*c);
+}
+
+void ContourTracker::markBetween(ContourMap& map, const Edgel& a, const Edgel& b, double t) {
+  // Between two successive crossings the vehicle stayed on one side, so the contour joins
+  // them: the cells along the chord are feature cells too (at the contour's depth), and
+  // so are the cells the chord passes within chordBufferM of (the contour bends off the
+  // chord). Only for crossings close together, where the chord stays near the contour.
+  const double len = std::hypot(b.north - a.north, b.east - a.east);
+  if (len > p_.maxChordM) return;
+  const double buf = p_.chordBufferM;
+  const int steps = std::max(1, static_cast<int>(std::ceil(4 * len / p_.cellM)));
+  auto mark = [&](double n, double e) {
+    const auto c = map.markContourCell(n, e, t);
+    if (!c) return;
+    ++runNewCells_;
+    runCells_.push_back(*c);
+  };
+  const double un = len > 0 ? (b.north - a.north) / len : 0, ue = len > 0 ? (b.east - a.east) / len : 0;
+  for (int k = 0; k <= steps; ++k) {
+    const double f = static_cast<double>(k) / steps;
+    const double n = a.north + f * (b.north - a.north), e = a.east + f * (b.east - a.east);
+    mark(n, e);
+    if (buf > 0) {
+      mark(n + buf * ue, e - buf * un);
+      mark(n - buf * ue, e + buf * un);
+    }
+  }
+}
+
+ContourTracker::Step ContourTracker::step(ContourMap& map, double t, double headingRad,
+                                          std::optional<double> filteredM) {
+  Step r;
+  if (newEdgel_ && !(run_.size() == 1 && run_.back().t == newEdgel_->t)) {
+    const Edgel e = *newEdgel_;
+    if (!run_.empty()) markBetween(map, run_.back(), e, t);
+    run_.push_back(e);
+    sinceEdgelM_ = 0;
+    const bool old = map.mappedBefore(e.north, e.east, t - 120.0);
+    knownStreak_ = old ? knownStreak_ + 1 : 0;
+    // The tangent: from the latest earlier edgel at least half a cell away to this one.
+    haveTangent_ = false;
+    for (auto it = run_.rbegin() + 1; it != run_.rend(); ++it) {
+      const double dn = e.north - it->north, de = e.east - it->east;
+      const double len = std::hypot(dn, de);
+      if (len >= kTangentBaseM) {
+        tangent_ = {dn / len, de / len};
+        // The tangent's sense is the way the crossings progress; the crossing's heading
+        // tells on which side of it the deep water lies (this crossing went into it, or
+        // out of it). Both measured, so the steering agrees with the vehicle's motion.
+        const double right = std::atan2(tangent_.east, tangent_.north) + kPi / 2;
+        orient_ = std::cos(e.headingRad - right) * (e.toDeep ? 1 : -1) >= 0 ? 1 : -1;
+        haveTangent_ = true;
+        break;
+      }
+    }
+  }
+  if (knownStreak_ >= 4) {
+    r.end = End::Closed;
+    return r;
+  }
+  // Inside a gap the bridge may still find the crossing (a steep wall's blind band is
+  // crossed at the tracking angle, which makes it long): there the contour is lost only
+  // once the gap ends on the same side, grows too long to bridge, or the last crossing
+  // lies kTrackOverdueM beyond kTrackLostM.
+  const bool bridging = inGap_ && prevFiltered_.has_value() && sinceEdgelM_ <= kTrackLostM + kTrackOverdueM;
+  if (sinceEdgelM_ > kTrackLostM && !bridging) {
+    r.end = End::Lost;
+    return r;
+  }
+  // Cross back towards the side the vehicle is not on. With a tangent from the last
+  // crossings: at the tracking angle off it. Without one (the first crossing, or a
+  // crossing overdue): turn steadily towards the other side, which meets the contour
+  // again within a turning circle.
+  const bool deep = filteredM.value_or(p_.threshM) > p_.threshM;
+  const double toward = orient_ * (deep ? -1.0 : 1.0);  // +1: turn right (clockwise)
+  if (haveTangent_ && sinceEdgelM_ <= kTrackOverdueM) {
+    r.headingRad = wrapTwoPi(std::atan2(tangent_.east, tangent_.north) + toward * p_.trackAngleRad);
+    return r;
+  }
+  // Inside a gap in the returns (a wall too steep to echo) the side is not known: hold the
+  // heading, which carries the vehicle across the gap, instead of circling back out of it.
+  r.headingRad = inGap_ ? headingRad : wrapTwoPi(headingRad + toward * degToRad(40.0));
+  return r;
+}
+
+std::vector<mapping::Cell> ContourTracker::end(bool closed, const std::string& why, std::string& text) {
+  std::vector<mapping::Cell> around;
+  if (!closed) {
+    for (std::size_t k = runCells_.size() > 2 ? runCells_.size() - 2 : 0; k < runCells_.size(); ++k)
+      around.push_back(runCells_[k]);
+    if (runCells_.empty() && reverseCell_) around.push_back(*reverseCell_);
+    reverseCell_.reset();
+    if (!runCells_.empty()) reverseCell_ = runCells_.front();
+  }
+  text = why + " after " + std::to_string(run_.size()) + " crossings and " + std::to_string(runNewCells_) +
+         " new feature cells";
+  run_.clear();
+  return around;
+}
+
+void ContourTracker::leftZone(double n, double e) {
+  if (run_.empty() || runReversed_) return;
+  // The contour runs out of the zone: follow it the other way from where this run began.
+  const Edgel& first = run_.front();
+  if (std::hypot(first.north - n, first.east - e) > kTrackOverdueM) {
+    reverseTo_ = Point2{first.north, first.east};
+    rememberReverse();
+  }
+  if (!runCells_.empty()) reverseCell_ = runCells_.front();
+  run_.clear();
+}
+
+}  // namespace afm::behavior
