@@ -1,0 +1,203 @@
+#include "afm/behavior/ContourTracker.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <optional>
+#include <vector>
+
+#include "afm/core/Units.hpp"
+
+namespace afm::behavior {
+namespace {
+
+//! The maps as trench_finder keeps them: a 10 m grid over a zone, feature cells marked at
+//! the contour's depth.
+class GridContourMap final : public ContourMap {
+ public:
+  Zone zone{-100, 300, -100, 200};
+  mapping::GridMaps maps{mapping::GridSpec::forZone(zone.south, zone.north, zone.west, zone.east, 10)};
+
+  std::optional<mapping::Cell> markContourCell(double n, double e, double t) override {
+    const auto c = maps.spec().cellAt(n, e);
+    if (!c || !zone.contains(n, e) || maps.isFeature(*c)) return std::nullopt;
+    maps.addFeature(*c, 7, t);
+    return c;
+  }
+  [[nodiscard]] bool mappedBefore(double n, double e, double t) const override {
+    const auto c = maps.spec().cellAt(n, e);
+    return c && maps.isFeature(*c) && maps.firstFeatureS(*c) < t;
+  }
+  [[nodiscard]] double startCost(double n, double e) const override {
+    const auto c = maps.spec().cellAt(n, e);
+    if (!c || !zone.contains(n, e)) return 3;
+    if (maps.isFeature(*c)) return 2;
+    return maps.visited(*c) ? 1 : 0;
+  }
+  [[nodiscard]] bool featureAt(double n, double e) const {
+    const auto c = maps.spec().cellAt(n, e);
+    return c && maps.isFeature(*c);
+  }
+};
+
+//! Feeds filtered depths (raw = filtered) along the line north = 0, one ping a metre east;
+//! returns the edgels found.
+std::vector<Edgel> crossings(ContourTracker& tr, const std::vector<double>& depths) {
+  std::vector<Edgel> out;
+  for (std::size_t k = 0; k < depths.size(); ++k) {
+    tr.beginStep();
+    tr.ping(0, static_cast<double>(k), static_cast<double>(k), kPi / 2, depths[k], depths[k]);
+    if (tr.edgel()) out.push_back(*tr.edgel());
+  }
+  return out;
+}
+
+const std::vector<double> kNoisy{6.8, 6.9, 6.98, 7.02, 6.99, 7.03, 7.01, 7.1, 7.2};
+
+TEST(ContourTracker, NoiseWithinTheHysteresisGivesOneCrossing) {
+  ContourTracker tr({.threshM = 7, .hysteresisM = 0.05});
+  const auto found = crossings(tr, kNoisy);
+  ASSERT_EQ(found.size(), 1U);
+  EXPECT_TRUE(found[0].toDeep);
+  EXPECT_DOUBLE_EQ(found[0].t, 5);  // the time of the last crossing of the level
+  // It counts only once the depth is 0.05 m past the level: not before 7.1.
+  ContourTracker early({.threshM = 7, .hysteresisM = 0.05});
+  EXPECT_TRUE(crossings(early, {kNoisy.begin(), kNoisy.begin() + 7}).empty());
+}
+
+TEST(ContourTracker, WithoutHysteresisEveryCrossingCounts) {
+  ContourTracker tr({.threshM = 7, .hysteresisM = 0});
+  EXPECT_EQ(crossings(tr, kNoisy).size(), 3U);
+}
+
+TEST(ContourTracker, TheCrossingLiesHalfwayBetweenTheFirstAndTheLastCrossing) {
+  ContourTracker tr({.threshM = 7, .hysteresisM = 0.05});
+  const auto found = crossings(tr, kNoisy);
+  ASSERT_EQ(found.size(), 1U);
+  // The first crossing of the level between east 2 and 3 (at 2.5), the last between 4 and 5
+  // (6.99 to 7.03: at 4.25); the crossing back to the shoal side between them is not taken.
+  EXPECT_NEAR(found[0].east, 0.5 * (2.5 + 4.25), 1e-9);
+  EXPECT_DOUBLE_EQ(found[0].north, 0);
+}
+
+//! Returns on the shoal side up to east 10, no return until `returnAtE`, then a return on
+//! the deep side whose filtered depth still lags on the shoal side.
+ContourTracker::Ping afterGap(ContourTracker& tr, double returnAtE) {
+  for (int e = 0; e <= 10; ++e) {
+    tr.beginStep();
+    tr.ping(0, e, e, kPi / 2, 6.5, 6.5);
+  }
+  for (int e = 11; e < returnAtE; ++e) {
+    tr.beginStep();
+    tr.noReturn(0, e);
+  }
+  tr.beginStep();
+  return tr.ping(0, returnAtE, returnAtE, kPi / 2, 7.5, 6.6);
+}
+
+TEST(ContourTracker, AGapOfNoReturnsIsBridgedUpToItsLimit) {
+  ContourTracker tr({.threshM = 7});
+  ASSERT_EQ(afterGap(tr, 50), ContourTracker::Ping::GapCrossing);
+  ASSERT_TRUE(tr.edgel());
+  // Between the last return before the gap (6.5 at east 10) and the first after it (raw
+  // 7.5 at east 50): halfway.
+  EXPECT_NEAR(tr.edgel()->east, 30, 1e-9);
+  EXPECT_TRUE(tr.edgel()->toDeep);
+  // The filter still holds the shoal depths from before the gap: no crossing is sought.
+  tr.beginStep();
+  EXPECT_EQ(tr.ping(0, 51, 51, kPi / 2, 7.5, 6.7), ContourTracker::Ping::Settling);
+  EXPECT_FALSE(tr.edgel());
+}
+
+TEST(ContourTracker, AGapLongerThanItsLimitIsNotBridged) {
+  ContourTracker tr({.threshM = 7});
+  const double beyond = 10 + ContourTracker::kMaxGapM + 10;
+  EXPECT_EQ(afterGap(tr, beyond), ContourTracker::Ping::Depth);
+  EXPECT_FALSE(tr.edgel());
+}
+
+//! A vehicle over a bottom whose 7 m contour is the line east = 50, deeper to the east.
+struct Track {
+  GridContourMap map;
+  ContourTracker tr{ContourTrackerParams{.threshM = 7}};
+  double t = 0;
+  bool running = false;
+  static double depth(double e) { return 7 + 0.1 * (e - 50); }
+  //! One step with a ping at (n, e); starts the run when asked to. Before the run starts,
+  //! no step of it.
+  ContourTracker::Step at(double n, double e, double heading, bool start = false) {
+    t += 1;
+    tr.beginStep();
+    tr.ping(n, e, t, heading, depth(e), depth(e));
+    tr.moved(n, e);
+    if (start) {
+      tr.start(map, n, e, t, heading, "test");
+      running = true;
+    }
+    if (!running) return {};
+    return tr.step(map, t, heading, depth(e));
+  }
+  //! Crosses the contour at north n from the side it is on to the other.
+  ContourTracker::Step cross(double n, bool toDeep, bool start = false) {
+    const double from = toDeep ? 49 : 51, to = toDeep ? 51 : 49;
+    at(n, from, toDeep ? kPi / 2 : 3 * kPi / 2);
+    return at(n, to, toDeep ? kPi / 2 : 3 * kPi / 2, start);
+  }
+};
+
+TEST(ContourTracker, TwoCrossingsGiveTheTangentAndTheDeepSide) {
+  Track v;
+  v.cross(0, true, true);
+  ASSERT_EQ(v.tr.run().size(), 1U);
+  const auto s = v.cross(20, false);
+  ASSERT_EQ(v.tr.run().size(), 2U);
+  EXPECT_EQ(s.end, ContourTracker::End::None);
+  EXPECT_NEAR(v.tr.tangent().north, 1, 1e-12);  // the crossings progress north
+  EXPECT_NEAR(v.tr.tangent().east, 0, 1e-12);
+  EXPECT_EQ(v.tr.orient(), 1);  // the deep (east) side to the right
+  // On the shoal side: back towards the deep side, 45° off the tangent.
+  ASSERT_TRUE(s.headingRad);
+  EXPECT_NEAR(*s.headingRad, kPi / 4, 1e-12);
+  // The chord between the crossings is marked.
+  EXPECT_TRUE(v.map.featureAt(10, 50));
+  EXPECT_FALSE(v.map.featureAt(10, 70));
+}
+
+TEST(ContourTracker, ARunIsLostAfterTheNoCrossingDistance) {
+  Track v;
+  v.cross(0, true, true);
+  // On along the deep side without crossing again, a metre a step.
+  double n = 0;
+  while (v.tr.sinceEdgelM() + 1 <= ContourTracker::kTrackLostM) {
+    n += 1;
+    EXPECT_EQ(v.at(n, 51, 0).end, ContourTracker::End::None) << n;
+  }
+  EXPECT_EQ(v.at(n + 1, 51, 0).end, ContourTracker::End::Lost);
+  EXPECT_GT(v.tr.sinceEdgelM(), ContourTracker::kTrackLostM);
+}
+
+//! Crossings every 10 m north along the contour, its cells mapped at `mappedS`; the run
+//! starts at t = 1000. Returns the number of crossings after which the run ended closed
+//! (0: it did not).
+std::size_t closedAfter(double mappedS) {
+  Track v;
+  for (double n = -50; n <= 250; n += 5) v.map.markContourCell(n, 50, mappedS);
+  v.t = 1000;
+  bool toDeep = true;
+  for (int k = 0; k < 8; ++k, toDeep = !toDeep) {
+    if (v.cross(10.0 * k, toDeep, k == 0).end == ContourTracker::End::Closed) return v.tr.run().size();
+  }
+  return 0;
+}
+
+TEST(ContourTracker, FourCrossingsInLongMappedCellsCloseTheRun) {
+  // The first crossing starts the run; the next four lie in cells mapped long ago.
+  EXPECT_EQ(closedAfter(0), 5U);
+}
+
+TEST(ContourTracker, CrossingsInCellsJustMappedDoNotCloseTheRun) {
+  EXPECT_EQ(closedAfter(990), 0U);
+}
+
+}  // namespace
+}  // namespace afm::behavior
