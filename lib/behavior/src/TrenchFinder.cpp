@@ -369,10 +369,202 @@ Request TrenchFinder::trackStep(const Perception& p, std::vector<Event>& events,
   return r;
 }
 
+Request TrenchFinder::inDelay(const Perception& p, std::vector<Event>& events) {
+  Request r;
+  const double t = p.timeS;
+  if (t < p_.delayS || !p.bottomDepthM) return r;  // wait for the filter to fill
+  if (p_.surveyIntervalM) {
+    pattern_ = std::make_unique<PathFollower>(lawnmowerPath(p_.zone, *p_.surveyIntervalM, 0, {p.north, p.east}),
+                                              p_.lookaheadM);
+    enter(TfState::Survey, t, "coarse survey at " + formatFixed(*p_.surveyIntervalM, 0) + " m lanes", events);
+    return r;
+  }
+  if (p_.zoneSweep && resumeSweep(p, events, "mission parameters read")) return r;
+  transitTarget_ = p_.searchStart.value_or(defaultSearchStart(p_.zone));
+  searchRadius_ = p_.zone.farthestCornerFrom(transitTarget_);
+  enter(TfState::Transit, t, "to the search start " + at(transitTarget_.north, transitTarget_.east), events);
+  return r;
+}
+
+Request TrenchFinder::inTransit(const Perception& p, std::vector<Event>& events, Sensed s) {
+  Request r;
+  const double t = p.timeS;
+  const bool inside = p_.zone.contains(p.north, p.east);
+  if (tracks() ? (s.newFeatureCell && inside) : (s.featureSample && inside)) {
+    followHeading_ = p.headingRad;
+    followMisses_ = 0;
+    enter(TfState::Follow, t, "feature detected in transit at " + at(p.north, p.east), events);
+    if (tracks()) {
+      tracker_.clearReverse();
+      startTrack(p, events, "feature detected in transit");
+      r = trackStep(p, events, s.newFeatureCell);
+    }
+    return r;
+  }
+  if (std::hypot(transitTarget_.north - p.north, transitTarget_.east - p.east) < std::max(p_.cellM, p_.lookaheadM)) {
+    if (tracker_.reverseTo()) {
+      // Back where the last run began: track from here the other way.
+      tracker_.clearReverse();
+      enter(TfState::Follow, t, "back at the start of the last run", events);
+      startTrack(p, events, "back at the start of the last run", true);
+      r = trackStep(p, events, s.newFeatureCell);
+      return r;
+    }
+    if (lane_ && laneSpan_) {
+      pattern_ = std::make_unique<PathFollower>(Path({(*laneSpan_)[0], (*laneSpan_)[1]}), p_.lookaheadM);
+      enter(TfState::Search, t, "on the sweep lane", events);
+      r.headingRad = pattern_->heading(p.north, p.east);
+      return r;
+    }
+    startSearch(transitTarget_, seeking_ ? searchRadius_ * p_.seekRadiusFraction : searchRadius_, t, events, "arrived");
+    return r;
+  }
+  r.headingRad = bearing(p.north, p.east, transitTarget_.north, transitTarget_.east);
+  return r;
+}
+
+Request TrenchFinder::inSurvey(const Perception& p, std::vector<Event>& events) {
+  Request r;
+  const double t = p.timeS;
+  r.headingRad = pattern_->heading(p.north, p.east);
+  if (pattern_->done()) {
+    pattern_.reset();
+    if (!candidates_.empty() && chooseWaypoint(p, events)) {
+      enter(TfState::Waypoint, t, "coarse survey done; " + std::to_string(candidates_.size()) + " candidates", events);
+    } else {
+      seekNewFeatures(p, events);
+    }
+  }
+  return r;
+}
+
+Request TrenchFinder::inSearch(const Perception& p, std::vector<Event>& events, Sensed s) {
+  Request r;
+  const double t = p.timeS;
+  if (tracks() ? s.newFeatureCell : s.featureSample) {
+    followHeading_ = p.headingRad;
+    followMisses_ = 0;
+    enter(TfState::Follow, t, "feature detected at " + at(p.north, p.east), events);
+    if (tracks()) {
+      startTrack(p, events, "feature detected in the search");
+      r = trackStep(p, events, s.newFeatureCell);
+    }
+    return r;
+  }
+  if (!candidates_.empty() && chooseWaypoint(p, events)) {
+    enter(TfState::Waypoint, t, "candidate cells available", events);
+    return r;
+  }
+  if (reactive_) {
+    r = reactive_->step(p, events);
+    r.depthM.reset();
+    r.speedMps.reset();
+    return r;
+  }
+  if (!pattern_ || pattern_->done()) {
+    if (lane_) {
+      lanes_[*lane_].done = true;
+      lane_.reset();
+      laneSpan_.reset();
+    }
+    events.push_back({t, name(), "pattern_done", "the search covered its area without a feature"});
+    seekNewFeatures(p, events);
+    return r;
+  }
+  r.headingRad = pattern_->heading(p.north, p.east);
+  return r;
+}
+
+Request TrenchFinder::inFollow(const Perception& p, std::vector<Event>& events, Sensed s) {
+  Request r;
+  const double t = p.timeS;
+  if (tracks()) {
+    r = trackStep(p, events, s.newFeatureCell);
+    return r;
+  }
+  // Hold course until the feature is passed (three pings without a feature sample).
+  followMisses_ = s.featureSample ? 0 : followMisses_ + (p.newPing ? 1 : 0);
+  if (followMisses_ >= 3) {
+    if (chooseWaypoint(p, events)) {
+      enter(TfState::Waypoint, t, "feature passed; " + std::to_string(candidates_.size()) + " candidates", events);
+    } else {
+      seekNewFeatures(p, events);
+    }
+    return r;
+  }
+  r.headingRad = followHeading_;
+  return r;
+}
+
+Request TrenchFinder::inWaypoint(const Perception& p, std::vector<Event>& events, Sensed s) {
+  Request r;
+  const double t = p.timeS;
+  if (s.newFeatureCell) {
+    followHeading_ = p.headingRad;
+    followMisses_ = 0;
+    enter(TfState::Follow, t, "new feature cell at " + at(p.north, p.east), events);
+    r.headingRad = followHeading_;
+    if (tracks()) {
+      startTrack(p, events, "new feature cell");
+      r = trackStep(p, events, s.newFeatureCell);
+    }
+    return r;
+  }
+  const bool stale = !target_ || !candidates_.contains(*target_) || maps_.version() != rankedVersion_;
+  if (stale && !chooseWaypoint(p, events)) {
+    target_.reset();
+    seekNewFeatures(p, events);
+    return r;
+  }
+  const auto c = maps_.spec().centre(*target_);
+  const double d = std::hypot(c.north - p.north, c.east - p.east);
+  if (d < bestDistance_ - 1.0) {
+    bestDistance_ = d;
+    bestTime_ = t;
+  } else if (t - bestTime_ > p_.trapTimeS) {
+    events.push_back({t, name(), "trapped",
+                      "no progress towards cell " + at(c.north, c.east) + " for " + formatFixed(p_.trapTimeS, 0) +
+                          " s; waypoint dropped"});
+    candidates_.exclude(*target_);
+    target_.reset();
+    return r;
+  }
+  r.headingRad = bearing(p.north, p.east, c.north, c.east);
+  return r;
+}
+
+Request TrenchFinder::inBoundary(const Perception& p, std::vector<Event>& events) {
+  Request r;
+  const double t = p.timeS;
+  const Zone inner{p_.zone.south + p_.cellM, p_.zone.north - p_.cellM, p_.zone.west + p_.cellM,
+                   p_.zone.east - p_.cellM};
+  if (inner.contains(p.north, p.east)) {
+    if (const auto& back = tracker_.reverseTo()) {
+      transitTarget_ = *back;
+      enter(TfState::Transit, t,
+            "back inside the zone; to " + at(back->north, back->east) +
+                ", where the last run began, to follow the contour the other way",
+            events);
+      return r;
+    }
+    if (!candidates_.empty() && chooseWaypoint(p, events)) {
+      enter(TfState::Waypoint, t, "back inside the zone", events);
+    } else if (beforeBoundary_ == TfState::Search && (pattern_ || reactive_)) {
+      enter(TfState::Search, t, "back inside the zone", events);
+    } else {
+      seekNewFeatures(p, events);
+    }
+    return r;
+  }
+  const Point2 c = p_.zone.centre();
+  r.headingRad = bearing(p.north, p.east, c.north, c.east);
+  return r;
+}
+
 Request TrenchFinder::step(const Perception& p, std::vector<Event>& events) {
-  bool newFeatureCell = false, featureSample = false;
+  Sensed s;
   tracker_.beginStep();
-  if (p.newPing) updateMaps(p, newFeatureCell, featureSample);
+  if (p.newPing) updateMaps(p, s.newFeatureCell, s.featureSample);
   tracker_.moved(p.north, p.east);
   const bool inside = p_.zone.contains(p.north, p.east);
   const double t = p.timeS;
@@ -383,186 +575,27 @@ Request TrenchFinder::step(const Perception& p, std::vector<Event>& events) {
     enter(TfState::Boundary, t, "left the zone at " + at(p.north, p.east), events);
   }
 
-  Request r;
+  // The states of figure 3-20.
   switch (state_) {
     case TfState::Initialize:
       enter(TfState::Delay, t, "mission parameters read", events);
       [[fallthrough]];
-    case TfState::Delay: {
-      if (t < p_.delayS || !p.bottomDepthM) break;  // wait for the filter to fill
-      if (p_.surveyIntervalM) {
-        pattern_ = std::make_unique<PathFollower>(lawnmowerPath(p_.zone, *p_.surveyIntervalM, 0, {p.north, p.east}),
-                                                  p_.lookaheadM);
-        enter(TfState::Survey, t, "coarse survey at " + formatFixed(*p_.surveyIntervalM, 0) + " m lanes", events);
-        break;
-      }
-      if (p_.zoneSweep && resumeSweep(p, events, "mission parameters read")) break;
-      transitTarget_ = p_.searchStart.value_or(defaultSearchStart(p_.zone));
-      searchRadius_ = p_.zone.farthestCornerFrom(transitTarget_);
-      enter(TfState::Transit, t, "to the search start " + at(transitTarget_.north, transitTarget_.east), events);
-      break;
-    }
-    case TfState::Transit: {
-      if (tracks() ? (newFeatureCell && inside) : (featureSample && inside)) {
-        followHeading_ = p.headingRad;
-        followMisses_ = 0;
-        enter(TfState::Follow, t, "feature detected in transit at " + at(p.north, p.east), events);
-        if (tracks()) {
-          tracker_.clearReverse();
-          startTrack(p, events, "feature detected in transit");
-          r = trackStep(p, events, newFeatureCell);
-        }
-        break;
-      }
-      if (std::hypot(transitTarget_.north - p.north, transitTarget_.east - p.east) <
-          std::max(p_.cellM, p_.lookaheadM)) {
-        if (tracker_.reverseTo()) {
-          // Back where the last run began: track from here the other way.
-          tracker_.clearReverse();
-          enter(TfState::Follow, t, "back at the start of the last run", events);
-          startTrack(p, events, "back at the start of the last run", true);
-          r = trackStep(p, events, newFeatureCell);
-          break;
-        }
-        if (lane_ && laneSpan_) {
-          pattern_ = std::make_unique<PathFollower>(Path({(*laneSpan_)[0], (*laneSpan_)[1]}), p_.lookaheadM);
-          enter(TfState::Search, t, "on the sweep lane", events);
-          r.headingRad = pattern_->heading(p.north, p.east);
-          break;
-        }
-        startSearch(transitTarget_, seeking_ ? searchRadius_ * p_.seekRadiusFraction : searchRadius_, t, events,
-                    "arrived");
-        break;
-      }
-      r.headingRad = bearing(p.north, p.east, transitTarget_.north, transitTarget_.east);
-      break;
-    }
-    case TfState::Survey: {
-      r.headingRad = pattern_->heading(p.north, p.east);
-      if (pattern_->done()) {
-        pattern_.reset();
-        if (!candidates_.empty() && chooseWaypoint(p, events)) {
-          enter(TfState::Waypoint, t, "coarse survey done; " + std::to_string(candidates_.size()) + " candidates",
-                events);
-        } else {
-          seekNewFeatures(p, events);
-        }
-      }
-      break;
-    }
-    case TfState::Search: {
-      if (tracks() ? newFeatureCell : featureSample) {
-        followHeading_ = p.headingRad;
-        followMisses_ = 0;
-        enter(TfState::Follow, t, "feature detected at " + at(p.north, p.east), events);
-        if (tracks()) {
-          startTrack(p, events, "feature detected in the search");
-          r = trackStep(p, events, newFeatureCell);
-        }
-        break;
-      }
-      if (!candidates_.empty() && chooseWaypoint(p, events)) {
-        enter(TfState::Waypoint, t, "candidate cells available", events);
-        break;
-      }
-      if (reactive_) {
-        r = reactive_->step(p, events);
-        r.depthM.reset();
-        r.speedMps.reset();
-        break;
-      }
-      if (!pattern_ || pattern_->done()) {
-        if (lane_) {
-          lanes_[*lane_].done = true;
-          lane_.reset();
-          laneSpan_.reset();
-        }
-        events.push_back({t, name(), "pattern_done", "the search covered its area without a feature"});
-        seekNewFeatures(p, events);
-        break;
-      }
-      r.headingRad = pattern_->heading(p.north, p.east);
-      break;
-    }
-    case TfState::Follow: {
-      if (tracks()) {
-        r = trackStep(p, events, newFeatureCell);
-        break;
-      }
-      // Hold course until the feature is passed (three pings without a feature sample).
-      followMisses_ = featureSample ? 0 : followMisses_ + (p.newPing ? 1 : 0);
-      if (followMisses_ >= 3) {
-        if (chooseWaypoint(p, events)) {
-          enter(TfState::Waypoint, t, "feature passed; " + std::to_string(candidates_.size()) + " candidates", events);
-        } else {
-          seekNewFeatures(p, events);
-        }
-        break;
-      }
-      r.headingRad = followHeading_;
-      break;
-    }
-    case TfState::Waypoint: {
-      if (newFeatureCell) {
-        followHeading_ = p.headingRad;
-        followMisses_ = 0;
-        enter(TfState::Follow, t, "new feature cell at " + at(p.north, p.east), events);
-        r.headingRad = followHeading_;
-        if (tracks()) {
-          startTrack(p, events, "new feature cell");
-          r = trackStep(p, events, newFeatureCell);
-        }
-        break;
-      }
-      const bool stale = !target_ || !candidates_.contains(*target_) || maps_.version() != rankedVersion_;
-      if (stale && !chooseWaypoint(p, events)) {
-        target_.reset();
-        seekNewFeatures(p, events);
-        break;
-      }
-      const auto c = maps_.spec().centre(*target_);
-      const double d = std::hypot(c.north - p.north, c.east - p.east);
-      if (d < bestDistance_ - 1.0) {
-        bestDistance_ = d;
-        bestTime_ = t;
-      } else if (t - bestTime_ > p_.trapTimeS) {
-        events.push_back({t, name(), "trapped",
-                          "no progress towards cell " + at(c.north, c.east) + " for " + formatFixed(p_.trapTimeS, 0) +
-                              " s; waypoint dropped"});
-        candidates_.exclude(*target_);
-        target_.reset();
-        break;
-      }
-      r.headingRad = bearing(p.north, p.east, c.north, c.east);
-      break;
-    }
-    case TfState::Boundary: {
-      const Zone inner{p_.zone.south + p_.cellM, p_.zone.north - p_.cellM, p_.zone.west + p_.cellM,
-                       p_.zone.east - p_.cellM};
-      if (inner.contains(p.north, p.east)) {
-        if (const auto& back = tracker_.reverseTo()) {
-          transitTarget_ = *back;
-          enter(TfState::Transit, t,
-                "back inside the zone; to " + at(back->north, back->east) +
-                    ", where the last run began, to follow the contour the other way",
-                events);
-          break;
-        }
-        if (!candidates_.empty() && chooseWaypoint(p, events)) {
-          enter(TfState::Waypoint, t, "back inside the zone", events);
-        } else if (beforeBoundary_ == TfState::Search && (pattern_ || reactive_)) {
-          enter(TfState::Search, t, "back inside the zone", events);
-        } else {
-          seekNewFeatures(p, events);
-        }
-        break;
-      }
-      const Point2 c = p_.zone.centre();
-      r.headingRad = bearing(p.north, p.east, c.north, c.east);
-      break;
-    }
+    case TfState::Delay:
+      return inDelay(p, events);
+    case TfState::Transit:
+      return inTransit(p, events, s);
+    case TfState::Survey:
+      return inSurvey(p, events);
+    case TfState::Search:
+      return inSearch(p, events, s);
+    case TfState::Follow:
+      return inFollow(p, events, s);
+    case TfState::Waypoint:
+      return inWaypoint(p, events, s);
+    case TfState::Boundary:
+      return inBoundary(p, events);
   }
-  return r;
+  return {};
 }
 
 }  // namespace afm::behavior

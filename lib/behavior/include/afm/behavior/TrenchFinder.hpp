@@ -104,6 +104,18 @@ class TrenchFinder final : public Behavior, public MapKeeper, private ContourMap
   [[nodiscard]] const std::vector<std::array<double, 2>>& hits() const override { return hits_; }
 
  private:
+  //! What this step's ping found: a new feature cell, a feature sample.
+  struct Sensed {
+    bool newFeatureCell = false, featureSample = false;
+  };
+  // One step in each state of figure 3-20.
+  Request inDelay(const Perception& p, std::vector<Event>& events);
+  Request inTransit(const Perception& p, std::vector<Event>& events, Sensed s);
+  Request inSurvey(const Perception& p, std::vector<Event>& events);
+  Request inSearch(const Perception& p, std::vector<Event>& events, Sensed s);
+  Request inFollow(const Perception& p, std::vector<Event>& events, Sensed s);
+  Request inWaypoint(const Perception& p, std::vector<Event>& events, Sensed s);
+  Request inBoundary(const Perception& p, std::vector<Event>& events);
   void updateMaps(const Perception& p, bool& newFeatureCell, bool& featureSample);
   //! A feature sample at `depthM` in cell `c`; true when `c` becomes a feature cell by it:
   //! then it is counted in hits() and, unless the contour is being tracked, the cells
