@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "afm/core/Units.hpp"
@@ -174,6 +175,22 @@ TEST(ContourTracker, ARunIsLostAfterTheNoCrossingDistance) {
   }
   EXPECT_EQ(v.at(n + 1, 51, 0).end, ContourTracker::End::Lost);
   EXPECT_GT(v.tr.sinceEdgelM(), ContourTracker::kTrackLostM);
+}
+
+TEST(ContourTracker, ALostRunEndsWithCandidatesAroundItsLastCellsAClosedOneWithout) {
+  Track lost;
+  lost.cross(0, true, true);
+  lost.cross(20, false);  // the chord between the crossings marks new cells
+  const auto ended = lost.tr.end(false, "lost");
+  ASSERT_EQ(ended.around.size(), 2U);
+  for (const auto& c : ended.around) EXPECT_TRUE(lost.map.maps.isFeature(c));
+  EXPECT_NE(ended.text.find("lost after 2 crossings"), std::string::npos) << ended.text;
+  EXPECT_TRUE(lost.tr.run().empty());
+
+  Track closed;
+  closed.cross(0, true, true);
+  closed.cross(20, false);
+  EXPECT_TRUE(closed.tr.end(true, "closed").around.empty());
 }
 
 //! Crossings every 10 m north along the contour, its cells mapped at `mappedS`; the run

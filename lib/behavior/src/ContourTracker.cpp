@@ -243,19 +243,19 @@ ContourTracker::Step ContourTracker::step(ContourMap& map, double t, double head
   return r;
 }
 
-std::vector<mapping::Cell> ContourTracker::end(bool closed, const std::string& why, std::string& text) {
-  std::vector<mapping::Cell> around;
+ContourTracker::Ended ContourTracker::end(bool closed, const std::string& why) {
+  Ended r;
   if (!closed) {
     for (std::size_t k = runCells_.size() > 2 ? runCells_.size() - 2 : 0; k < runCells_.size(); ++k)
-      around.push_back(runCells_[k]);
-    if (runCells_.empty() && reverseCell_) around.push_back(*reverseCell_);
+      r.around.push_back(runCells_[k]);
+    if (runCells_.empty() && reverseCell_) r.around.push_back(*reverseCell_);
     reverseCell_.reset();
     if (!runCells_.empty()) reverseCell_ = runCells_.front();
   }
-  text = why + " after " + std::to_string(run_.size()) + " crossings and " + std::to_string(runNewCells_) +
-         " new feature cells";
+  r.text = why + " after " + std::to_string(run_.size()) + " crossings and " + std::to_string(runNewCells_) +
+           " new feature cells";
   run_.clear();
-  return around;
+  return r;
 }
 
 void ContourTracker::leftZone(double n, double e) {

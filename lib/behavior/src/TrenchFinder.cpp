@@ -344,9 +344,9 @@ void TrenchFinder::startTrack(const Perception& p, std::vector<Event>& events, c
 }
 
 void TrenchFinder::endTrack(const Perception& p, std::vector<Event>& events, const std::string& why, bool closed) {
-  std::string text;
-  for (const mapping::Cell& c : tracker_.end(closed, why, text)) candidates_.onFeature(c);
-  events.push_back({p.timeS, name(), "track_end", text});
+  const ContourTracker::Ended ended = tracker_.end(closed, why);
+  for (const mapping::Cell& c : ended.around) candidates_.onFeature(c);
+  events.push_back({p.timeS, name(), "track_end", ended.text});
   // (A run that reaches the zone's edge does not end here: step() sends it back to where
   // it began.)
   if (!candidates_.empty() && chooseWaypoint(p, events)) {

@@ -91,9 +91,14 @@ class ContourTracker {
   //! One step of the run: the heading to steer, or why it ended. `filteredM`: the
   //! filtered depth (none without a return).
   Step step(ContourMap& map, double t, double headingRad, std::optional<double> filteredM);
-  //! Ends the run: returns the cells around which candidates are to be put (none for a
-  //! run that closed on mapped cells) and the description for the "track_end" event.
-  std::vector<mapping::Cell> end(bool closed, const std::string& why, std::string& text);
+  //! A run's end: the cells around which candidates are to be put (none for a run that
+  //! closed on mapped cells), and the description for the "track_end" event.
+  struct Ended {
+    std::vector<mapping::Cell> around;
+    std::string text;
+  };
+  //! Ends the run, for the reason `why`.
+  Ended end(bool closed, const std::string& why);
   //! The vehicle left the zone at (n, e) while the run went on: remember where it began,
   //! to follow the contour the other way from there.
   void leftZone(double n, double e);
