@@ -289,6 +289,19 @@ TEST_F(CliSimulate, MetricsMapARunWithoutMapsFromItsPingsAndCompareWithABaseline
   EXPECT_EQ(bj["baseline"]["contour"]["method"], "tin");
   EXPECT_EQ(bj["versus_baseline"]["path_ratio"], 1.0);
   EXPECT_TRUE(bj["versus_baseline"]["baseline_reached"].get<bool>());
+  // A run whose mission has no zone (no lawnmower or trench_finder) has nothing to map its
+  // pings over: its mission.msn does not hold what the metrics need, a parse error.
+  const std::string lawnmower = kMission.substr(
+      kMission.find("behavior: lawnmower"), kMission.find("behavior: setpoint") - kMission.find("behavior: lawnmower"));
+  std::string noZone = kMission;
+  noZone.erase(noZone.find(lawnmower), lawnmower.size());
+  writeText(dir_ / "nozone.msn", noZone);
+  ASSERT_EQ(runAfm(dir_, "nozone", "simulate nozone.msn --terrain basin.afmtin -o run_nozone", dir_).code, 0);
+  const auto nz = runAfm(dir_, "nozone_metrics", "metrics run_nozone --truth basin.afmtin --level 5", dir_);
+  EXPECT_EQ(nz.code, 4);
+  EXPECT_EQ(nz.errLines().at(0),
+            "afm metrics: error: run_nozone/mission.msn has no lawnmower or trench_finder, so no zone to map the pings "
+            "over");
   const auto missing = runAfm(dir_, "missing", "metrics no_such_run --truth basin.afmtin --level 5", dir_);
   EXPECT_EQ(missing.code, 3);
   EXPECT_EQ(missing.errLines().at(0),

@@ -46,8 +46,8 @@ std::vector<Cell> bruteForce(const GridMaps& m, int radius, const std::set<Cell>
 
 TEST(Candidates, RadiusMustBeOneOrTwo) {
   const GridMaps m = grid(3, 3);
-  EXPECT_THROW(CandidateSet(m, 0), afm::SimulationError);
-  EXPECT_THROW(CandidateSet(m, 3), afm::SimulationError);
+  EXPECT_THROW(CandidateSet(m, 0), afm::UsageError);
+  EXPECT_THROW(CandidateSet(m, 3), afm::UsageError);
   EXPECT_NO_THROW(CandidateSet(m, 1));
   EXPECT_NO_THROW(CandidateSet(m, 2));
 }

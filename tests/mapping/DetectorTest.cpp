@@ -59,25 +59,25 @@ TEST(Detector, ParseNames) {
 
 TEST(Detector, RejectsBadParams) {
   auto p = params(DetectType::DepthRange, 5);
-  EXPECT_THROW(FeatureDetector{p}, afm::SimulationError);  // thresh2 NaN
+  EXPECT_THROW(FeatureDetector{p}, afm::UsageError);  // thresh2 NaN
   p.thresh2M = 4;
-  EXPECT_THROW(FeatureDetector{p}, afm::SimulationError);  // thresh2 < thresh
+  EXPECT_THROW(FeatureDetector{p}, afm::UsageError);  // thresh2 < thresh
   p.thresh2M = 5;
   EXPECT_NO_THROW(FeatureDetector{p});
   auto q = params(DetectType::Contour, 7);
   q.deadBandM = -0.1;
-  EXPECT_THROW(FeatureDetector{q}, afm::SimulationError);
+  EXPECT_THROW(FeatureDetector{q}, afm::UsageError);
   q.deadBandM = 0.02;
   q.slopeBaselineM = 0;
-  EXPECT_THROW(FeatureDetector{q}, afm::SimulationError);
+  EXPECT_THROW(FeatureDetector{q}, afm::UsageError);
   q.slopeBaselineM = 5;
   q.slopeThreshRad = 0;
-  EXPECT_THROW(FeatureDetector{q}, afm::SimulationError);
+  EXPECT_THROW(FeatureDetector{q}, afm::UsageError);
   q.slopeThreshRad = afm::kPi / 2;
-  EXPECT_THROW(FeatureDetector{q}, afm::SimulationError);
+  EXPECT_THROW(FeatureDetector{q}, afm::UsageError);
   q.slopeThreshRad = 0.1;
   q.threshM = NAN;
-  EXPECT_THROW(FeatureDetector{q}, afm::SimulationError);
+  EXPECT_THROW(FeatureDetector{q}, afm::UsageError);
 }
 
 TEST(Detector, Depth) {

@@ -28,11 +28,11 @@ TEST(GridSpec, ForZoneRoundsUpAndToleratesRounding) {
 }
 
 TEST(GridSpec, ForZoneRejectsBadZones) {
-  EXPECT_THROW(GridSpec::forZone(0, 10, 0, 10, 0), afm::SimulationError);
-  EXPECT_THROW(GridSpec::forZone(0, 10, 0, 10, -1), afm::SimulationError);
-  EXPECT_THROW(GridSpec::forZone(10, 10, 0, 10, 1), afm::SimulationError);
-  EXPECT_THROW(GridSpec::forZone(0, 10, 5, 4, 1), afm::SimulationError);
-  EXPECT_THROW(GridSpec::forZone(0, NAN, 0, 10, 1), afm::SimulationError);
+  EXPECT_THROW(GridSpec::forZone(0, 10, 0, 10, 0), afm::UsageError);
+  EXPECT_THROW(GridSpec::forZone(0, 10, 0, 10, -1), afm::UsageError);
+  EXPECT_THROW(GridSpec::forZone(10, 10, 0, 10, 1), afm::UsageError);
+  EXPECT_THROW(GridSpec::forZone(0, 10, 5, 4, 1), afm::UsageError);
+  EXPECT_THROW(GridSpec::forZone(0, NAN, 0, 10, 1), afm::UsageError);
 }
 
 TEST(GridSpec, IndexCentreContains) {
@@ -184,6 +184,6 @@ TEST(GridMaps, NamedLayers) {
 }
 
 TEST(GridMaps, RejectsEmptyGrid) {
-  EXPECT_THROW(GridMaps(GridSpec{0, 0, 1, 0, 3}), afm::SimulationError);
-  EXPECT_THROW(GridMaps(GridSpec{0, 0, 0, 3, 3}), afm::SimulationError);
+  EXPECT_THROW(GridMaps(GridSpec{0, 0, 1, 0, 3}), afm::UsageError);
+  EXPECT_THROW(GridMaps(GridSpec{0, 0, 0, 3, 3}), afm::UsageError);
 }

@@ -142,7 +142,13 @@ std::vector<std::unique_ptr<Behavior>> makeBehaviors(const mission::Mission& m, 
                             " is not yet supported by this afm; the other behaviors of the script run without it "
                             "if you remove it");
     }
-    out.push_back(it->second(b, ctx));
+    // The schema has checked each argument; a combination the mapper or a pattern still
+    // refuses (a UsageError of its parameters) is this mission's, named by its line.
+    try {
+      out.push_back(it->second(b, ctx));
+    } catch (const UsageError& e) {
+      throw SimulationError(m.source + ":" + std::to_string(b.line) + ": behavior " + b.type + ": " + e.what());
+    }
   }
   return out;
 }

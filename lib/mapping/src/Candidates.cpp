@@ -12,7 +12,7 @@ CandidateSet::CandidateSet(const GridMaps& maps, int adjacencyRadius)
       member_(maps.spec().cellCount(), 0),
       excluded_(maps.spec().cellCount(), 0) {
   if (adjacencyRadius != 1 && adjacencyRadius != 2) {
-    throw SimulationError("the waypoint adjacency radius must be 1 or 2 cells, not " + std::to_string(adjacencyRadius));
+    throw UsageError("the waypoint adjacency radius must be 1 or 2 cells, not " + std::to_string(adjacencyRadius));
   }
 }
 

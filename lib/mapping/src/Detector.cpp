@@ -60,22 +60,22 @@ const char* followModeName(FollowMode m) {
 
 FeatureDetector::FeatureDetector(DetectParams params) : params_(params) {
   const DetectParams& p = params_;
-  if (!std::isfinite(p.threshM)) throw SimulationError("the detection threshold must be a finite depth");
+  if (!std::isfinite(p.threshM)) throw UsageError("the detection threshold must be a finite depth");
   if (!(p.deadBandM >= 0) || !std::isfinite(p.deadBandM)) {
-    throw SimulationError("the dead band must be a finite length ≥ 0, not " + formatDouble(p.deadBandM) + " m");
+    throw UsageError("the dead band must be a finite length ≥ 0, not " + formatDouble(p.deadBandM) + " m");
   }
   if (!(p.slopeBaselineM > 0) || !std::isfinite(p.slopeBaselineM)) {
-    throw SimulationError("the slope baseline must be a positive length, not " + formatDouble(p.slopeBaselineM) + " m");
+    throw UsageError("the slope baseline must be a positive length, not " + formatDouble(p.slopeBaselineM) + " m");
   }
   if (!(p.slopeThreshRad > 0 && p.slopeThreshRad < kPi / 2)) {
-    throw SimulationError("the slope threshold must lie strictly between 0 and 90°, not " +
-                          formatDouble(radToDeg(p.slopeThreshRad)) + "°");
+    throw UsageError("the slope threshold must lie strictly between 0 and 90°, not " +
+                     formatDouble(radToDeg(p.slopeThreshRad)) + "°");
   }
   if (p.type == DetectType::DepthRange) {
-    if (!std::isfinite(p.thresh2M)) throw SimulationError("a depth_range detector needs a finite second threshold");
+    if (!std::isfinite(p.thresh2M)) throw UsageError("a depth_range detector needs a finite second threshold");
     if (p.thresh2M < p.threshM) {
-      throw SimulationError("the depth range's upper threshold (" + formatDouble(p.thresh2M) +
-                            " m) is less than its lower threshold (" + formatDouble(p.threshM) + " m)");
+      throw UsageError("the depth range's upper threshold (" + formatDouble(p.thresh2M) +
+                       " m) is less than its lower threshold (" + formatDouble(p.threshM) + " m)");
     }
   }
 }

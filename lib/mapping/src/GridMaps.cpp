@@ -18,7 +18,7 @@ int cellsAcross(double span, double cellM) {
   const double nearest = std::round(q);
   const double n = std::abs(q - nearest) <= 1e-9 * std::max(1.0, q) ? nearest : std::ceil(q);
   if (n > static_cast<double>(std::numeric_limits<int>::max() / 2)) {
-    throw SimulationError("the map grid would have too many cells (" + formatDouble(q) + " across)");
+    throw UsageError("the map grid would have too many cells (" + formatDouble(q) + " across)");
   }
   return std::max(1, static_cast<int>(n));
 }
@@ -28,16 +28,16 @@ int cellsAcross(double span, double cellM) {
 GridSpec GridSpec::forZone(double south, double north, double west, double east, double cellM) {
   if (!std::isfinite(south) || !std::isfinite(north) || !std::isfinite(west) || !std::isfinite(east) ||
       !std::isfinite(cellM)) {
-    throw SimulationError("the map zone and cell size must be finite numbers");
+    throw UsageError("the map zone and cell size must be finite numbers");
   }
-  if (!(cellM > 0)) throw SimulationError("the map cell size must be positive, not " + formatDouble(cellM) + " m");
+  if (!(cellM > 0)) throw UsageError("the map cell size must be positive, not " + formatDouble(cellM) + " m");
   if (!(north > south)) {
-    throw SimulationError("the map zone's north limit (" + formatDouble(north) + " m) must exceed its south limit (" +
-                          formatDouble(south) + " m)");
+    throw UsageError("the map zone's north limit (" + formatDouble(north) + " m) must exceed its south limit (" +
+                     formatDouble(south) + " m)");
   }
   if (!(east > west)) {
-    throw SimulationError("the map zone's east limit (" + formatDouble(east) + " m) must exceed its west limit (" +
-                          formatDouble(west) + " m)");
+    throw UsageError("the map zone's east limit (" + formatDouble(east) + " m) must exceed its west limit (" +
+                     formatDouble(west) + " m)");
   }
   GridSpec s;
   s.southM = south;
@@ -67,7 +67,7 @@ Layer::Layer(std::string name, const GridSpec& spec, double fill)
 
 GridMaps::GridMaps(GridSpec spec) : spec_(spec) {
   if (spec_.rows <= 0 || spec_.cols <= 0 || !(spec_.cellM > 0) || !std::isfinite(spec_.cellM)) {
-    throw SimulationError("a map grid needs at least one row and one column and a positive cell size");
+    throw UsageError("a map grid needs at least one row and one column and a positive cell size");
   }
   const std::size_t n = spec_.cellCount();
   visitCounts_.assign(n, 0);

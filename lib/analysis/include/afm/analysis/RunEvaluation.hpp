@@ -41,8 +41,8 @@ struct EvaluationOptions {
 //! saying why (no zone, the true isobath does not enter it).
 //! Throws afm::UsageError when the run was imported from a vehicle log (it has no truth) or
 //! has no maps and no level is given, afm::IoError /
-//! afm::ParseError for missing or malformed run files, afm::SimulationError when the
-//! mission has no zone to map.
+//! afm::ParseError for missing or malformed run files, and when the run's mission.msn has no
+//! zone to map (no lawnmower or trench_finder).
 nlohmann::json evaluateRun(const io::RunDirectory& run, const terrain::TinTerrain& truth,
                            const EvaluationOptions& options);
 

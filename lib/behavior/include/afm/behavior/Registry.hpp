@@ -30,7 +30,8 @@ using BehaviorFactory = std::function<std::unique_ptr<Behavior>(const mission::B
 const std::map<std::string, BehaviorFactory, std::less<>>& behaviorRegistry();
 
 //! The mission's behaviors, in script order. Throws SimulationError naming the script line
-//! for a type the registry does not hold, and what a behavior throws for bad arguments.
+//! for a type the registry does not hold, or for arguments the behavior's mapper refuses
+//! (their afm::UsageError, prefixed by the line), and what a behavior throws otherwise.
 std::vector<std::unique_ptr<Behavior>> makeBehaviors(const mission::Mission& mission, const BuildContext& context);
 
 }  // namespace afm::behavior

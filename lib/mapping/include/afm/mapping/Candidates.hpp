@@ -23,7 +23,7 @@ namespace afm::mapping {
 //! The set keeps a reference to `maps`, which must outlive it.
 class CandidateSet {
  public:
-  //! Throws afm::SimulationError unless adjacencyRadius is 1 or 2.
+  //! Throws afm::UsageError unless adjacencyRadius is 1 or 2.
   CandidateSet(const GridMaps& maps, int adjacencyRadius);
 
   [[nodiscard]] int adjacencyRadius() const { return radius_; }

@@ -75,7 +75,7 @@ struct DetectParams {
 //! history is reset.
 class FeatureDetector {
  public:
-  //! Throws afm::SimulationError for inconsistent parameters: a non-finite threshM,
+  //! Throws afm::UsageError for inconsistent parameters: a non-finite threshM,
   //! deadBandM < 0, slopeBaselineM ≤ 0, slopeThreshRad outside (0, π/2), or for
   //! DepthRange a thresh2M that is NaN or below threshM.
   explicit FeatureDetector(DetectParams params);

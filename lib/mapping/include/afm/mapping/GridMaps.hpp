@@ -49,7 +49,7 @@ struct GridSpec {
   //! `cellM`: rows = ceil((north − south)/cellM), cols = ceil((east − west)/cellM) (a
   //! quotient within 1e-9 relative of an integer counts as that integer, so a 100 m zone
   //! of 0.1 m cells has 1000 rows, not 1001). The grid may overhang the zone's north and
-  //! east edges by less than a cell. Throws afm::SimulationError unless cellM > 0,
+  //! east edges by less than a cell. Throws afm::UsageError unless cellM > 0,
   //! north > south and east > west (all finite).
   static GridSpec forZone(double south, double north, double west, double east, double cellM);
 
@@ -106,7 +106,7 @@ class Layer {
 //! never-touched value (0, NaN or false) instead.
 class GridMaps {
  public:
-  //! Throws afm::SimulationError unless spec.rows > 0, spec.cols > 0, spec.cellM > 0.
+  //! Throws afm::UsageError unless spec.rows > 0, spec.cols > 0, spec.cellM > 0.
   explicit GridMaps(GridSpec spec);
   [[nodiscard]] const GridSpec& spec() const { return spec_; }
 

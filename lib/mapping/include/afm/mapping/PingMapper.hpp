@@ -35,7 +35,7 @@ struct PingMap {
 //! Maps pings one at a time, as they come (mapPings' rules, below).
 class PingMapper {
  public:
-  //! Throws afm::SimulationError for an empty zone or a bad cell size, and what the detector
+  //! Throws afm::UsageError for an empty zone or a bad cell size, and what the detector
   //! throws for bad parameters.
   PingMapper(const MapZone& zone, double cellM, const DetectParams& detect);
   void add(const PingSample& ping);
@@ -55,7 +55,7 @@ class PingMapper {
 //! visits its cell; a ping with a return and a filtered depth adds that depth to its cell
 //! (inside the grid) and is a feature sample when the detector says so, which marks its
 //! cell when inside the zone; a ping without a return feeds nothing to the detector.
-//! Throws afm::SimulationError for an empty zone or a bad cell size, and what the
+//! Throws afm::UsageError for an empty zone or a bad cell size, and what the
 //! detector throws for bad parameters.
 PingMap mapPings(const std::vector<PingSample>& pings, const MapZone& zone, double cellM, const DetectParams& detect);
 
