@@ -1,9 +1,9 @@
 // Faults as a user meets them: a disk that fills up part-way (RLIMIT_FSIZE, set with
 // `ulimit -f` in the shell that starts afm, SIGXFSZ ignored so that a write fails as on a full
-// disk) during simulate, import, export-geotiff and sweep; SIGINT and SIGTERM during import
-// and export-geotiff. Each time the command stops with one clear line (or dies of the
-// signal), the previous output is byte for byte as it was and no partial or temporary file
-// is left; a sweep started again afterwards loses no finished run.
+// disk) during simulate, import, export-geotiff, contour (vector files), plot and sweep; SIGINT
+// and SIGTERM during import and export-geotiff. Each time the command stops with one clear line
+// (or dies of the signal), the previous output is byte for byte as it was and no partial or
+// temporary file is left; a sweep started again afterwards loses no finished run.
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
@@ -138,6 +138,32 @@ TEST_F(CliFaults, ADiskFullDuringExportGeoTiffKeepsThePreviousGeoTiff) {
             0U)
       << r.err;
   EXPECT_EQ(read("d.tif"), before);
+  expectNoTemporaries();
+}
+
+TEST_F(CliFaults, ADiskFullDuringContourKeepsThePreviousVectorFile) {
+  // GeoJSON (which GDAL writes without checking its writes) and GeoPackage alike.
+  for (const std::string out : {"c.geojson", "c.gpkg"}) {
+    ASSERT_EQ(afm("contour basin.afmtin --levels 7 -o " + out).code, 0) << out;
+    const std::string before = read(out);
+    const auto r = afm("contour basin.afmtin --interval 0.5 -o " + out, kSmallDisk);
+    EXPECT_EQ(r.code, 3) << out << ": " << r.err;
+    ASSERT_EQ(r.errLines().size(), 1U) << r.err;
+    EXPECT_EQ(r.err.rfind("afm contour: error: cannot ", 0), 0U) << r.err;
+    EXPECT_NE(r.err.find("'" + out + "'"), std::string::npos) << r.err;
+    EXPECT_EQ(read(out), before) << out;
+    expectNoTemporaries();
+  }
+}
+
+TEST_F(CliFaults, ADiskFullDuringPlotKeepsThePreviousFigure) {
+  ASSERT_EQ(afm("simulate a.msn --terrain basin.afmtin --set 'mission_timer.time(s)=300' -o run").code, 0);
+  ASSERT_EQ(afm("plot run --kind track --width-px 200 --height-px 200 -o fig.png").code, 0);
+  const std::string before = read("fig.png");
+  const auto r = afm("plot run --kind track --width-px 2000 --height-px 2000 -o fig.png", kSmallDisk);
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_EQ(r.errLines(), std::vector<std::string>{"afm plot: error: cannot write 'fig.png': the disk may be full"});
+  EXPECT_EQ(read("fig.png"), before);
   expectNoTemporaries();
 }
 

@@ -1,13 +1,16 @@
 #include "afm/geo/Gdal.hpp"
 
+#include <cpl_vsi.h>
 #include <gdal.h>
 #include <gdal_priv.h>
 #include <ogr_spatialref.h>
 #include <ogrsf_frmts.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <string_view>
 
@@ -311,11 +314,30 @@ void writeVectorLayers(const std::filesystem::path& path, const Crs& crs, const 
 
   GDALDriver* driver = GetGDALDriverManager()->GetDriverByName(driverName.c_str());
   if (driver == nullptr) throw IoError("GDAL has no " + driverName + " driver on this machine");
-  AtomicOutput out(path);
+  // GDAL's GeoJSON writer does not check its writes, so a full disk would leave a truncated file
+  // that looks written: it writes to memory, and afm writes the bytes to the file, checked.
+  const bool inMemory = driverName == "GeoJSON";
+  std::optional<AtomicOutput> out;
+  if (!inMemory) out.emplace(path);
+  static std::atomic<unsigned> memoryFiles{0};
+  const std::string target =
+      inMemory ? "/vsimem/afm-vector-" + std::to_string(memoryFiles++) + ".geojson" : out->tempPath().string();
+  struct MemoryFileGuard {
+    std::string name;
+    ~MemoryFileGuard() {
+      if (!name.empty()) VSIUnlink(name.c_str());
+    }
+  } memoryGuard{inMemory ? target : std::string()};
+  (void)takeGdalError();
+  // What GDAL reports while writing, or while closing (where a GeoJSON file is completed and a
+  // full disk shows), names the file the user asked for, not the temporary.
+  const auto failed = [&path](const std::string& what) {
+    return IoError("cannot " + what + " '" + path.string() +
+                   "' (is the disk full, or the folder not writable?): " + takeGdalError());
+  };
   {
-    std::unique_ptr<GDALDataset, GdalDatasetCloser> ds(
-        driver->Create(out.tempPath().c_str(), 0, 0, 0, GDT_Unknown, nullptr));
-    if (!ds) throw IoError("cannot create '" + path.string() + "': " + takeGdalError());
+    std::unique_ptr<GDALDataset, GdalDatasetCloser> ds(driver->Create(target.c_str(), 0, 0, 0, GDT_Unknown, nullptr));
+    if (!ds) throw failed("create");
     // A GeoJSON file names its CRS by code only, so a compound CRS without one (a horizontal CRS
     // and a vertical datum) is written as its horizontal part rather than lost.
     const bool horizontalOnly = driverName == "GeoJSON" && crs.authorityCode().empty();
@@ -326,10 +348,10 @@ void writeVectorLayers(const std::filesystem::path& path, const Crs& crs, const 
         layerOptions.SetNameValue("DESCRIPTION", pl.description.c_str());
       }
       OGRLayer* layer = ds->CreateLayer(pl.name.c_str(), crs.empty() ? nullptr : &srs, pl.type, layerOptions.List());
-      if (layer == nullptr) throw IoError("cannot create layer '" + pl.name + "' in '" + path.string() + "'");
+      if (layer == nullptr) throw failed("create the layer '" + pl.name + "' in");
       for (const auto& f : pl.fields) {
         OGRFieldDefn defn(f.name.c_str(), ogrType(f.type));
-        if (layer->CreateField(&defn) != OGRERR_NONE) throw IoError("cannot create field '" + f.name + "'");
+        if (layer->CreateField(&defn) != OGRERR_NONE) throw failed("create the field '" + f.name + "' in");
       }
       // A driver may put fields of its own before afm's (a GeoPackage's fid, …), so
       // every value is set at the index the layer reports for its field's name.
@@ -344,7 +366,7 @@ void writeVectorLayers(const std::filesystem::path& path, const Crs& crs, const 
       };
       const int layerFieldIdx = pl.layerField ? indexOf("layer") : -1;
       if (driverName == "GPKG" && layer->StartTransaction() != OGRERR_NONE) {
-        throw IoError("cannot start writing '" + path.string() + "': " + takeGdalError());
+        throw failed("start writing");
       }
       for (const auto& [src, fieldNames] : pl.sources) {
         const VectorLayer& vl = layers[src];
@@ -376,17 +398,28 @@ void writeVectorLayers(const std::filesystem::path& path, const Crs& crs, const 
           if (vf.points.empty()) throw Error("a feature of layer '" + vl.name + "' has no point");
           feat.SetGeometryDirectly(makeGeometry(vl.geometry, vf, measured).release());
           if (layer->CreateFeature(&feat) != OGRERR_NONE) {
-            throw IoError("cannot write a feature to '" + path.string() + "': " + takeGdalError());
+            throw failed("write a feature to");
           }
         }
       }
       if (driverName == "GPKG" && layer->CommitTransaction() != OGRERR_NONE) {
-        throw IoError("cannot finish writing '" + path.string() + "': " + takeGdalError());
+        throw failed("finish writing");
       }
     }
     ds->FlushCache();
+  }  // closes the file
+  if (std::string e = takeGdalError(); !e.empty()) {
+    throw IoError("cannot finish writing '" + path.string() +
+                  "' (is the disk full, or the folder not writable?): " + e);
   }
-  out.commit();
+  if (inMemory) {
+    vsi_l_offset length = 0;
+    const GByte* data = VSIGetMemFileBuffer(target.c_str(), &length, FALSE);
+    if (data == nullptr) throw IoError("cannot finish writing '" + path.string() + "': GDAL kept no bytes of it");
+    writeFileAtomically(path, std::string(reinterpret_cast<const char*>(data), static_cast<std::size_t>(length)));
+  } else {
+    out->commit();
+  }
 }
 
 void writeLineLayer(const std::filesystem::path& path, const Crs& crs, const std::string& layerName,

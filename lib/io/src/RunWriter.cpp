@@ -68,6 +68,7 @@ void writeText(const fs::path& p, const std::string& s) {
   std::ofstream f(p, std::ios::binary | std::ios::trunc);
   if (!f) throw IoError("cannot create '" + p.string() + "'");
   f.write(s.data(), static_cast<std::streamsize>(s.size()));
+  f.close();  // a short file sits in the stream's buffer until then; a full disk shows here
   if (!f) throw IoError("cannot write '" + p.string() + "': the disk may be full");
 }
 
