@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
-# Checks afm's sources: their formatting with the committed .clang-format, and clang-tidy
-# with the committed .clang-tidy over the library and the command (their headers through
-# the sources that include them). Exits 1 when a file needs formatting or clang-tidy has a
+# Checks afm's sources: their formatting with the committed .clang-format, that no string
+# of the library names a command-line flag, and clang-tidy with the committed .clang-tidy
+# over the library and the command (their headers through the sources that include them).
+# Exits 1 when a file needs formatting, a library string names a flag or clang-tidy has a
 # finding, and prints how many of each.
 #   scripts/lint.sh              check everything (clang-tidy takes several minutes on 2 cores)
 #   scripts/lint.sh --fix        reformat the files in place (clang-tidy's findings are left to you)
-#   AFM_TIDY=0 scripts/lint.sh   formatting only
+#   AFM_TIDY=0 scripts/lint.sh   formatting and flags only
 #   AFM_LINT_REPORT=FILE         also write clang-tidy's findings there, one a line
 #   AFM_BUILD_DIR=DIR            the build whose compile_commands.json clang-tidy reads (default build)
 #   AFM_JOBS=N                   clang-tidy processes at once (default: the number of cores)
@@ -31,6 +32,29 @@ else
     echo "lint: $(echo "$unformatted" | wc -l) files need formatting; scripts/lint.sh --fix formats them" >&2
     status=1
   fi
+fi
+
+# The library names an option by its key (afm::option("band"), docs/architecture.md); only the
+# command spells it as a flag. A string literal in lib/ that names a --flag is an error, but for
+# these, each with its reason:
+#   RunEvaluation.cpp: the afm command lines to run instead on a run imported from a log, a
+#     workflow of afm's commands (afm contour, afm contour-compare) rather than an option
+flag_exceptions=(
+  'lib/analysis/src/RunEvaluation.cpp:" -o mapped.gpkg, then afm contour-compare mapped.gpkg --truth SURVEY"'
+)
+flagged=$(git ls-files 'lib/*.cpp' 'lib/*.hpp' | xargs grep -nHE '"' |
+  grep -vE '^[^:]+:[0-9]+:[[:space:]]*(//|\*)' |
+  grep -oE '^[^:]+:[0-9]+:|"([^"\\]|\\.)*"' |
+  awk '/^[^"].*:[0-9]+:$/ { loc = $0; next } /--[a-z]/ { print loc $0 }' |
+  grep -E '"([^"]*[^A-Za-z0-9-])?--[a-z]' || true)
+for e in "${flag_exceptions[@]}"; do
+  flagged=$(printf '%s\n' "$flagged" | awk -v e="$e" '{ f = $0; sub(/:[0-9]+:/, ":", f); if (f != e) print }')
+done
+flagged=$(printf '%s\n' "$flagged" | sed '/^$/d')
+if [ -n "$flagged" ]; then
+  echo "$flagged" | sed 's/^/names a command-line flag: /'
+  echo "lint: $(echo "$flagged" | wc -l) strings in lib/ name a --flag; name the option by its key with afm::option()" >&2
+  status=1
 fi
 
 if [ "${AFM_TIDY:-1}" != 0 ]; then

@@ -75,8 +75,10 @@ const std::map<std::string, std::string>& examples() {
   return e;
 }
 
-// --debug: the command whose error is being traced, for the first line of the trace.
+// --debug: the command whose error is being traced, for the first line of the trace, and
+// the one that spells the options its message names.
 std::string debugWhere = "afm";
+const afm::cli::Command* debugCommand = nullptr;
 
 std::string demangle(const char* mangled) {
   int status = 0;
@@ -100,7 +102,7 @@ std::string demangle(const char* mangled) {
       std::rethrow_exception(ep);
     } catch (const afm::Error& e) {
       type = demangle(typeid(e).name());
-      what = e.what();
+      what = debugCommand != nullptr ? debugCommand->render(e.marked()) : e.what();
       code = static_cast<int>(e.code());
     } catch (const std::exception& e) {
       type = demangle(typeid(e).name());
@@ -196,6 +198,7 @@ int main(int argc, char** argv) {
   for (auto& c : commands) {
     CLI::App* sub = app.add_subcommand(c->name(), c->description());
     c->setup(*sub);
+    c->attach(*sub);
     afm::cli::addNumberChecks(*sub);
     const auto ex = examples().find(c->name());
     if (ex != examples().end()) sub->footer("Example:\n  " + ex->second + "\n");
@@ -249,6 +252,7 @@ int main(int argc, char** argv) {
     const std::string where = std::string("afm ") + cmd->name();
     if (debug) {
       debugWhere = where;
+      debugCommand = cmd;
       std::set_terminate(debugTerminate);
       cmd->createOutputParents();
       return cmd->run();
@@ -257,7 +261,8 @@ int main(int argc, char** argv) {
       cmd->createOutputParents();
       return cmd->run();
     } catch (const afm::Error& e) {
-      std::cerr << where << ": error: " << e.what() << "\n";
+      // The library names options by their keys; the command spells them as its flags.
+      std::cerr << where << ": error: " << cmd->render(e.marked()) << "\n";
       return static_cast<int>(e.code());
     } catch (const std::bad_alloc&) {
       std::cerr << where << ": error: out of memory\n";

@@ -38,7 +38,7 @@ TEST(S44, HorizontalUncertaintyByOrder) {
     (void)parseS44Order("3");
     FAIL() << "no error";
   } catch (const UsageError& e) {
-    EXPECT_STREQ(e.what(), "--s44-order '3' is not an IHO S-44 order; give exclusive, special, 1a, 1b or 2");
+    EXPECT_STREQ(e.what(), "s44_order '3' is not an IHO S-44 order; give exclusive, special, 1a, 1b or 2");
   }
 }
 
@@ -257,12 +257,12 @@ TEST(ZoneSpec, FourNumbersOrARunDirectory) {
     return std::string("no error");
   };
   EXPECT_EQ(message("200,1600,2000,200"),
-            "--zone '200,1600,2000,200' is not a zone: give N,S,E,W with north > south and east > west (m)");
+            "zone '200,1600,2000,200' is not a zone: give N,S,E,W with north > south and east > west (m)");
   EXPECT_EQ(message("1600,200,x,200"),
-            "--zone '1600,200,x,200': 'x' is not a number; give N,S,E,W (the zone's limits in the local frame, m) or "
+            "zone '1600,200,x,200': 'x' is not a number; give N,S,E,W (the zone's limits in the local frame, m) or "
             "a run directory");
   EXPECT_EQ(message("no_such_run"),
-            "--zone 'no_such_run' is neither N,S,E,W (four numbers, the zone's limits in the local frame, m) nor a run "
+            "zone 'no_such_run' is neither N,S,E,W (four numbers, the zone's limits in the local frame, m) nor a run "
             "directory");
 }
 

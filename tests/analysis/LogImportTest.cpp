@@ -53,7 +53,7 @@ TEST(LogImport, FilterIsTheMovingWindowOfTheReturns) {
   EXPECT_DOUBLE_EQ(f[4], 5.0);    // (4 + 6) / 2
   EXPECT_DOUBLE_EQ(f[5], 7.0);    // (6 + 8) / 2
   EXPECT_EQ(messageOf([&] { (void)filteredBottomDepths(log, 0); }),
-            "--filter-window is 0, but should be a whole number of at least 1");
+            "filter_window is 0, but should be a whole number of at least 1");
 }
 
 TEST(LogImport, PlaneLogMapsItsKnownIsobath) {
@@ -186,7 +186,7 @@ TEST(LogImport, ProjectedLogLandsWhereItsLocalTwinDoes) {
   const auto report = importVehicleLog(dir / "xy.csv", dir / "xy", o);
   EXPECT_EQ(report.at("positions"), "x,y");
   EXPECT_EQ(report.at("crs").at("code"), "EPSG:32619");
-  EXPECT_EQ(report.at("origin").at("source"), "--origin");
+  EXPECT_EQ(report.at("origin").at("source"), afm::option("origin"));  // spelt --origin by afm import-log
   EXPECT_EQ(readFile(dir / "local" / "pings.csv"), readFile(dir / "xy" / "pings.csv"));
   EXPECT_EQ(readFile(dir / "local" / "cells.csv"), readFile(dir / "xy" / "cells.csv"));
   // A run without a CRS has no longitudes and latitudes to export.
@@ -292,25 +292,25 @@ class LogImportErrors : public ::testing::Test {
 };
 
 TEST_F(LogImportErrors, Options) {
-  EXPECT_EQ(error({}), "--level is required: the depth of the feature to map (m)");
+  EXPECT_EQ(error({}), "level is required: the depth of the feature to map (m)");
   auto o = level7();
   o.zone = mapping::MapZone{10, 5, 0, 100};
   EXPECT_EQ(error(o),
-            "--zone is north 5, south 10, east 100, west 0: north should be greater than south and east "
+            "zone is north 5, south 10, east 100, west 0: north should be greater than south and east "
             "greater than west");
   o = level7();
   o.targetCrs = "EPSG:32619";
   EXPECT_EQ(error(o),
-            "--t-srs applies to a log of lon,lat or x,y positions; a north,east log is in its own local "
-            "frame: give that frame's projected CRS with --crs");
+            "target_srs applies to a log of lon,lat or x,y positions; a north,east log is in its own local "
+            "frame: give that frame's projected CRS with crs");
   o = level7();
   o.crs = "EPSG:4326";
   EXPECT_EQ(error(o),
-            "--crs 'EPSG:4326' is not a projected CRS; the north,east of a log are metres in a projected "
+            "crs 'EPSG:4326' is not a projected CRS; the north,east of a log are metres in a projected "
             "CRS, e.g. a UTM zone such as EPSG:32615");
   writeFile(dir_ / "xy.csv", "t,x,y,heading_deg,speed_mps,depth_m,altitude_m\n0,327600,4690400,0,1,0,2\n");
   EXPECT_EQ(error(level7(), "xy.csv"),
-            "the log gives x,y positions, whose CRS afm cannot guess; give it with --crs (for example --crs "
+            "the log gives x,y positions, whose CRS afm cannot guess; give it with crs (for example crs "
             "EPSG:32615)");
   fs::create_directories(dir_ / "out");
   writeFile(dir_ / "out" / "keep.txt", "mine");

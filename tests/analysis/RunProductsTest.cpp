@@ -57,7 +57,7 @@ TEST(RunProducts, TheLevelComesFromTheOptionTheSummaryOrTheMission) {
   test::ScratchDir d;
   writeRun(d / "run", true, true);
   writeRun(d / "bare", false, false);
-  EXPECT_EQ(runLevel(io::openRunDirectory(d / "run"), 6.5)->source, "--level");
+  EXPECT_EQ(runLevel(io::openRunDirectory(d / "run"), 6.5)->source, afm::option("level"));
   const auto fromSummary = runLevel(io::openRunDirectory(d / "run"), std::nullopt);
   ASSERT_TRUE(fromSummary);
   EXPECT_DOUBLE_EQ(fromSummary->levelM, 7.0);
@@ -144,7 +144,7 @@ TEST(ContourFiles, AVectorContourIsFilteredByLevelAndMethod) {
     FAIL() << "no error";
   } catch (const GeometryError& e) {
     EXPECT_EQ(std::string(e.what()),
-              "the truth '" + p + "' has no line at level 8 m (its levels: 6, 7); give --level one of its levels");
+              "the truth '" + p + "' has no line at level 8 m (its levels: 6, 7); give level one of its levels");
   }
 }
 

@@ -81,11 +81,11 @@ TEST_F(TruthCheck, TheRefusalIsAUsageErrorUnlessAllowed) {
     FAIL() << "no refusal";
   } catch (const UsageError& e) {
     EXPECT_STREQ(e.what(),
-                 "--truth 'other.afmtin' is not the TIN the run runs/a was simulated over: its hash is x, the run's "
-                 "terrain has y; give that TIN, or --allow-other-truth to use this one anyway");
+                 "truth 'other.afmtin' is not the TIN the run runs/a was simulated over: its hash is x, the run's "
+                 "terrain has y; give that TIN, or allow_other_truth to use this one anyway");
   }
-  EXPECT_EQ(refuseOtherTruth(why, "other.afmtin", "runs/a", true),
-            "--truth 'other.afmtin' is not the TIN the run runs/a was simulated over: its hash is x, the run's "
+  EXPECT_EQ(renderOptions(refuseOtherTruth(why, "other.afmtin", "runs/a", true)),
+            "truth 'other.afmtin' is not the TIN the run runs/a was simulated over: its hash is x, the run's "
             "terrain has y");
 }
 

@@ -65,7 +65,7 @@ TEST(PingContour, NamesOfTheMethods) {
     (void)parseContourFrom("grid");
     FAIL() << "no error";
   } catch (const UsageError& e) {
-    EXPECT_STREQ(e.what(), "--contour-from 'grid' is not a way to contour pings; give edgels or tin");
+    EXPECT_STREQ(e.what(), "contour_from 'grid' is not a way to contour pings; give edgels or tin");
   }
 }
 

@@ -141,7 +141,7 @@ TEST_F(CliSweep, BadSweepFilesGiveOneLineAndLeaveNoOutput) {
             "bad.sweep:2: range 'real_u' has a step of 0; give a step other than 0 (negative to count down)"},
            {"case: basin a.msn none.afmtin\n", 3, "bad.sweep:1: case 'basin': the terrain '"},
            {"\ncase: basin a.msn basin.afmtin trench_finder.follow_mode=sideways\n", 4,
-            "bad.sweep:2: case 'basin': --set 'trench_finder.follow_mode=sideways': "},
+            "bad.sweep:2: case 'basin': setting 'trench_finder.follow_mode=sideways': "},
            {"case: basin a.msn basin.afmtin mission_timer.time(s)=300\naxis: mission_timer.time 100\n", 4,
             "bad.sweep:1: case 'basin' sets mission_timer.time, which is the axis on line 2; give the key as a "
             "case's setting or as an axis, not both"},

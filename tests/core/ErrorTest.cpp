@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <string>
+#include <string_view>
+
+#include "afm/core/Option.hpp"
 
 namespace afm {
 namespace {
@@ -51,6 +55,34 @@ TEST(Error, ThePlainErrorIsAnInternalErrorUnlessToldOtherwise) {
   const Error no("threshold failed", ExitCode::No);
   EXPECT_EQ(no.code(), ExitCode::No);
   EXPECT_STREQ(no.what(), "threshold failed");
+}
+
+TEST(Option, AMessageNamesAnOptionByItsKeyUnlessAProgramSpellsIt) {
+  const std::string marked =
+      "value of " + option("band") + " is 4; give " + option("source_srs") + " or " + option("override") + " 'x=1'";
+  // Without a spelling (a library caller, a sweep file): the keys.
+  EXPECT_EQ(renderOptions(marked), "value of band is 4; give source_srs or override 'x=1'");
+  // A program's own spelling, and the key for an option it does not have.
+  const OptionSpelling cli = [](std::string_view key) -> std::optional<std::string> {
+    if (key == "band") return std::string("--band");
+    if (key == "source_srs") return std::string("--s-srs");
+    return std::nullopt;
+  };
+  EXPECT_EQ(renderOptions(marked, cli), "value of --band is 4; give --s-srs or override 'x=1'");
+  // Text without marks, and an unclosed mark, are left as they are.
+  EXPECT_EQ(renderOptions("no option here", cli), "no option here");
+  EXPECT_EQ(renderOptions(std::string("a ") + kOptionOpen + "band", cli), std::string("a ") + kOptionOpen + "band");
+}
+
+TEST(Option, AnErrorGivesItsMessageByKeyAndKeepsTheMarksForTheProgram) {
+  const UsageError e("value of " + option("band") + " is 4");
+  EXPECT_STREQ(e.what(), "value of band is 4");
+  EXPECT_EQ(e.marked(), "value of " + option("band") + " is 4");
+  // An error composed from another keeps its marks; a std::exception gives its what().
+  const ParseError wrapped("s.sweep:2: " + markedMessage(e));
+  EXPECT_EQ(renderOptions(wrapped.marked(), [](std::string_view) { return std::optional<std::string>("--band"); }),
+            "s.sweep:2: value of --band is 4");
+  EXPECT_EQ(markedMessage(std::runtime_error("plain")), "plain");
 }
 
 }  // namespace

@@ -103,13 +103,13 @@ TEST(ImportErrors, NanDepthIsAParseErrorNamingFileAndLine) {
     const auto path = dir / (std::string("depth-") + value + ".xyz");
     writeText(path, std::string("0 0 1\n10 0 2\n\n0 10 ") + value + "\n10 10 3\n");
     EXPECT_EQ(importError<ParseError>(path), path.string() + ":4: z value '" + value +
-                                                 "' is not a finite number; remove the line or use --skip-bad-lines");
+                                                 "' is not a finite number; remove the line or use skip_bad_lines");
   }
   // A NaN coordinate is as bad as a NaN depth.
   const auto coord = dir / "coord-nan.xyz";
   writeText(coord, "0 0 1\nnan 0 2\n");
   EXPECT_EQ(importError<ParseError>(coord),
-            coord.string() + ":2: x value 'nan' is not a finite number; remove the line or use --skip-bad-lines");
+            coord.string() + ":2: x value 'nan' is not a finite number; remove the line or use skip_bad_lines");
 }
 
 TEST(ImportErrors, EmptyFilesAreParseErrorsNamingTheFile) {
@@ -194,7 +194,7 @@ TEST(ImportErrors, RasterWithoutCrsNeedsSSrs) {
   const auto path = dir / "no-crs.tif";
   writeGeoTiff(path, false);
   EXPECT_EQ(importError<CrsError>(path, nullptr),
-            path.string() + " carries no CRS; give its CRS with --s-srs (for example --s-srs EPSG:32619)");
+            path.string() + " carries no CRS; give its CRS with source_srs (for example source_srs EPSG:32619)");
 
   // With --s-srs it imports: cell centres, nodata left out, depths as stored (positive down).
   const auto result = importTin(optionsFor(path));
@@ -230,7 +230,7 @@ TEST(ImportErrors, CrsProblems) {
   writeText(path, "0 0 1\n10 0 2\n0 10 3\n");
   // A text file without a '# crs:' line and no --s-srs.
   EXPECT_EQ(importError<CrsError>(path, nullptr),
-            path.string() + " carries no CRS; give its CRS with --s-srs (for example --s-srs EPSG:32619)");
+            path.string() + " carries no CRS; give its CRS with source_srs (for example source_srs EPSG:32619)");
   // An unknown --s-srs.
   EXPECT_NE(importError<CrsError>(path, "EPSG:999999").find("'EPSG:999999'"), std::string::npos);
   // An unknown '# crs:' line names the file.
@@ -241,7 +241,7 @@ TEST(ImportErrors, CrsProblems) {
   auto o = optionsFor(path);
   o.targetSrs = "EPSG:4326";
   const auto msg = thrownMessage<UsageError>([&] { (void)importTin(o); });
-  EXPECT_NE(msg.find("--t-srs 'EPSG:4326' is not a projected CRS"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("target_srs 'EPSG:4326' is not a projected CRS"), std::string::npos) << msg;
 }
 
 TEST(ImportErrors, FileThatGdalCannotReadIsAParseError) {

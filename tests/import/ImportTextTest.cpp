@@ -133,7 +133,7 @@ TEST(ImportText, ColumnIndexOutsideOneToAHundredThousandIsAUsageError) {
       terrain::parseTextPoints(body, "c.xyz", o);
       FAIL() << columns;
     } catch (const UsageError& e) {
-      EXPECT_NE(std::string(e.what()).find("in --columns should be from 1 to 100000"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("in columns should be from 1 to 100000"), std::string::npos) << e.what();
     }
   }
 }
@@ -195,7 +195,7 @@ TEST(ImportText, ColumnsByHeaderNameAndByIndex) {
   auto two = optionsFor(headerless);
   two.columns = "1,2";
   msg = thrownMessage<UsageError>([&] { (void)readTextPoints(headerless.string(), two); });
-  EXPECT_NE(msg.find("--columns"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("value of columns is '1,2'"), std::string::npos) << msg;
 }
 
 TEST(ImportText, HeaderWithoutRecognisedNamesIsAParseErrorNamingFileAndLine) {
@@ -204,7 +204,7 @@ TEST(ImportText, HeaderWithoutRecognisedNamesIsAParseErrorNamingFileAndLine) {
   writeText(path, "# comment\nfoo,bar,baz\n1,2,3\n");
   const auto msg = thrownMessage<ParseError>([&] { (void)readTextPoints(path.string(), optionsFor(path)); });
   EXPECT_NE(msg.find(path.string() + ":2:"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("--columns"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("choose the columns with columns x,y,z"), std::string::npos) << msg;
 }
 
 TEST(ImportText, ElevationsAreNegatedWithZPositiveUp) {
@@ -308,7 +308,7 @@ TEST(ImportText, NumbersParseTheSameUnderAGermanLocale) {
   bad.maxEdgeM = -1.5;
   const auto deMessage = thrownMessage<UsageError>([&] { (void)importTin(bad); });
   EXPECT_EQ(deMessage, cMessage);
-  EXPECT_EQ(deMessage, "value of --max-edge-m is -1.5, but should be > 0");
+  EXPECT_EQ(deMessage, "value of max_edge_m is -1.5, but should be > 0");
 
   // And a decimal comma is still an error, even where the locale writes numbers that way.
   const auto comma = dir / "comma.xyz";

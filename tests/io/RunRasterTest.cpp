@@ -94,7 +94,7 @@ TEST(RunRaster, CountsStopOneBelowTheNodataValue) {
 
 TEST(RunRaster, UnknownLayerNamesTheAcceptedOnes) {
   EXPECT_EQ(test::messageOf([] { (void)parseRunLayer("features"); }),
-            "--layer 'features' is not a layer of a run; use one of feature, feature-depth, visitation, count, depth, "
+            "layer 'features' is not a layer of a run; use one of feature, feature-depth, visitation, count, depth, "
             "first-visit");
 }
 

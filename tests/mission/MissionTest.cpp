@@ -193,7 +193,7 @@ TEST(Mission, OverridesReplaceValuesAndCheckThem) {
     FAIL() << "no error";
   } catch (const UsageError& e) {
     EXPECT_STREQ(e.what(),
-                 "--set 'real_curent_east=0.1': 'real_curent_east' is not a sensor key; did you mean "
+                 "override 'real_curent_east=0.1': 'real_curent_east' is not a sensor key; did you mean "
                  "'real_current_east'?");
   }
   EXPECT_THROW(applyOverride(m, "setpoint.speed=-2"), UsageError);
@@ -210,13 +210,14 @@ TEST(Mission, AnErrorCausedByAnOverrideNamesTheOverrideNotTheLine) {
     applyOverrides(m, {"lawnmower.north_lim=-100"});
     FAIL() << "no error";
   } catch (const UsageError& e) {
-    EXPECT_STREQ(e.what(),
-                 "with --set 'lawnmower.north_lim=-100': m.msn:8: behavior lawnmower has north_lim -100 m not north of "
-                 "south_lim 0 m");
+    EXPECT_STREQ(
+        e.what(),
+        "with override 'lawnmower.north_lim=-100': m.msn:8: behavior lawnmower has north_lim -100 m not north of "
+        "south_lim 0 m");
   }
   applyOverride(m, "real_x=40");
-  EXPECT_EQ(m.where("real_x"), "--set 'real_x=40'");
-  EXPECT_EQ(m.where("real_y"), "m.msn");  // a default: no line to name
+  EXPECT_EQ(renderOptions(m.where("real_x")), "override 'real_x=40'");  // marked, for a program to spell
+  EXPECT_EQ(m.where("real_y"), "m.msn");                                // a default: no line to name
 }
 
 // A trench_finder zone (north 1600, south 200) moved 5.4 km south by two overrides: the
@@ -252,7 +253,7 @@ TEST(Mission, OverridesThatLeaveTheMissionInvalidAreRefusedTogether) {
   EXPECT_EQ(messageOf([&] {
               applyOverrides(m, {"trench_finder.north_lim=-3800", "trench_finder.east_lim=900"});
             }),
-            "with --set 'trench_finder.north_lim=-3800' --set 'trench_finder.east_lim=900': m.msn:3: behavior "
+            "with override 'trench_finder.north_lim=-3800' override 'trench_finder.east_lim=900': m.msn:3: behavior "
             "trench_finder has north_lim -3800 m not north of south_lim 200 m");
   EXPECT_THROW(applyOverrides(m, {"trench_finder.north_lim=-3800"}), UsageError);
   EXPECT_EQ(m.toScript(), before.toScript()) << "a refused set of overrides changes nothing";
@@ -260,9 +261,9 @@ TEST(Mission, OverridesThatLeaveTheMissionInvalidAreRefusedTogether) {
   EXPECT_EQ(messageOf([&] {
               applyOverrides(m, {"trench_finder.north_lim=-3800", "real_u=9"});
             }),
-            "--set 'real_u=9': real_u(m/s) is 9, but should be between 0 and 3 m/s");
+            "override 'real_u=9': real_u(m/s) is 9, but should be between 0 and 3 m/s");
   EXPECT_EQ(messageOf([&] { applyOverrides(m, {"nav_mode=lbl"}); }),
-            "--set 'nav_mode=lbl': nav_mode lbl needs at least 3 beacons, but u_lbl_beacon_number is 0");
+            "override 'nav_mode=lbl': nav_mode lbl needs at least 3 beacons, but u_lbl_beacon_number is 0");
   // One override at a time checks its value only; checkMission then finds the inverted zone.
   applyOverride(m, "trench_finder.north_lim=-3800");
   EXPECT_THROW(checkMission(m), ParseError);
@@ -315,7 +316,8 @@ TEST(Mission, AnOverrideTheMissionChecksRejectLeavesTheMissionAsItWas) {
     applyOverrides(m, {"nav_mode=lbl"});
     FAIL() << "no error";
   } catch (const UsageError& e) {
-    EXPECT_STREQ(e.what(), "--set 'nav_mode=lbl': nav_mode lbl needs at least 3 beacons, but u_lbl_beacon_number is 0");
+    EXPECT_STREQ(e.what(),
+                 "override 'nav_mode=lbl': nav_mode lbl needs at least 3 beacons, but u_lbl_beacon_number is 0");
   }
   EXPECT_EQ(m.toScript(), before);
   EXPECT_NO_THROW(parseMission(m.toScript(), "again.msn"));
@@ -331,7 +333,7 @@ TEST(Mission, AnOverrideTheMissionChecksRejectLeavesTheMissionAsItWas) {
     FAIL() << "no error";
   } catch (const UsageError& e) {
     EXPECT_STREQ(e.what(),
-                 "with --set 'boundary.north_lim=-5': m.msn:8: behavior boundary has north_lim -5 m not north "
+                 "with override 'boundary.north_lim=-5': m.msn:8: behavior boundary has north_lim -5 m not north "
                  "of south_lim 0 m");
   }
   EXPECT_EQ(zone.toScript(), zoneBefore);

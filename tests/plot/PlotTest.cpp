@@ -140,12 +140,12 @@ TEST(Plot, BadRequestsAreRefusedAndLeaveNoFile) {
   const auto run = straightRun(dir);
   const auto before = dir.files();
   PlotOptions o;
-  EXPECT_EQ(test::messageOf([&] { (void)plotRun(run, dir / "x.jpg", o); }),
-            "--output '" + (dir / "x.jpg").string() +
-                "' does not end in .png, .svg or .pdf; the format follows the extension");
+  EXPECT_EQ(
+      test::messageOf([&] { (void)plotRun(run, dir / "x.jpg", o); }),
+      "output '" + (dir / "x.jpg").string() + "' does not end in .png, .svg or .pdf; the format follows the extension");
   o.widthPx = 50;
   EXPECT_EQ(test::messageOf([&] { (void)plotRun(run, dir / "x.png", o); }),
-            "--width-px is 50, but should be from 200 to 8000");
+            "width_px is 50, but should be from 200 to 8000");
   o.widthPx = 800;
   o.kind = PlotKind::Maps;
   EXPECT_THROW((void)plotRun(run, dir / "x.png", o), IoError);  // no mapping in the summary
@@ -156,7 +156,7 @@ TEST(Plot, BadRequestsAreRefusedAndLeaveNoFile) {
   EXPECT_EQ(parsePlotKind("correction"), PlotKind::Correction);
   EXPECT_STREQ(plotKindName(PlotKind::Correction), "correction");
   EXPECT_EQ(test::messageOf([] { (void)parsePlotKind("map"); }),
-            "--kind 'map' is not a kind of plot; use track, maps, hits, nav-error, correction or all");
+            "kind 'map' is not a kind of plot; use track, maps, hits, nav-error, correction or all");
   EXPECT_EQ(dir.files(), before);
 }
 

@@ -137,18 +137,18 @@ TEST(SweepFile, BadCaseSettingsAreRefusedInOneSentenceNamingTheLine) {
   const std::string c = "case: b a.msn basin.afmtin ";
   for (const auto& [text, expected] : std::vector<std::pair<std::string, std::string>>{
            {"\n" + c + "region\n",
-            "s.sweep:2: case 'b': 'region' is not a setting; after the terrain write KEY=VALUE as afm simulate --set "
-            "takes it, e.g. trench_finder.follow_mode=region"},
+            "s.sweep:2: case 'b': 'region' is not a setting; after the terrain write KEY=VALUE, a mission key and its "
+            "value, e.g. trench_finder.follow_mode=region"},
            {c + "=5\n", "s.sweep:1: case 'b': '=5' is not a setting"},
            {c + "trench_finder.cell_size=5 trench_finder.cell_size(m)=20\n",
             "s.sweep:1: case 'b' sets trench_finder.cell_size twice; give each key once"},
-           {c + "trench_finder.cellsize=5\n", "s.sweep:1: case 'b': --set 'trench_finder.cellsize=5': 'cellsize'"},
+           {c + "trench_finder.cellsize=5\n", "s.sweep:1: case 'b': setting 'trench_finder.cellsize=5': 'cellsize'"},
            {c + "trench_finder.follow_mode=sideways\n",
-            "s.sweep:1: case 'b': --set 'trench_finder.follow_mode=sideways'"},
-           {c + "nowhere.x=1\n", "s.sweep:1: case 'b': --set 'nowhere.x=1': the mission has no behavior 'nowhere'"},
+            "s.sweep:1: case 'b': setting 'trench_finder.follow_mode=sideways'"},
+           {c + "nowhere.x=1\n", "s.sweep:1: case 'b': setting 'nowhere.x=1': the mission has no behavior 'nowhere'"},
            // A rule between keys: the zone's east limit west of its west limit.
            {c + "trench_finder.east_lim=-100000\n",
-            "s.sweep:1: case 'b': with --set 'trench_finder.east_lim=-100000': "},
+            "s.sweep:1: case 'b': with setting 'trench_finder.east_lim=-100000': "},
            {"seeds: 2\n" + c + "trench_finder.cell_size=20\naxis: trench_finder.cell_size(m) 5 10\n",
             "s.sweep:2: case 'b' sets trench_finder.cell_size, which is the axis on line 3; give the key as a case's "
             "setting or as an axis, not both"},

@@ -37,9 +37,8 @@ TEST(Synth, KindsByName) {
     (void)parseSynthKind("canyon");
     FAIL() << "no error";
   } catch (const UsageError& e) {
-    EXPECT_STREQ(
-        e.what(),
-        "--kind 'canyon' is not a synthetic terrain; give basin, trench, ridge, features, steep, rings or pit");
+    EXPECT_STREQ(e.what(),
+                 "kind 'canyon' is not a synthetic terrain; give basin, trench, ridge, features, steep, rings or pit");
   }
   EXPECT_THROW(SynthTerrain(SynthKind::Pit, 1, -0.1), UsageError);
 }

@@ -1,5 +1,6 @@
 #include "Command.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <limits>
@@ -7,6 +8,7 @@
 #include "afm/core/AtomicFile.hpp"
 #include "afm/core/Error.hpp"
 #include "afm/core/Numbers.hpp"
+#include "afm/core/Option.hpp"
 #include "afm/core/ReportRounding.hpp"
 #include "afm/core/Version.hpp"
 #include "afm/geo/Crs.hpp"
@@ -19,6 +21,27 @@ bool quietFlag = false;
 
 std::string inQuotes(const std::string& v) {
   return "'" + v + "'";
+}
+
+//! The flag of the option the library calls `key`: --KEY with '-' for '_', but for the
+//! options whose flags are the short names GDAL's tools use, and --set for an override.
+std::string flagOf(std::string_view key) {
+  if (key == "source_srs") return "--s-srs";
+  if (key == "target_srs") return "--t-srs";
+  if (key == "override") return "--set";
+  std::string flag = "--" + std::string(key);
+  std::replace(flag.begin(), flag.end(), '_', '-');
+  return flag;
+}
+
+//! Every string of `j`, rendered by `command`.
+void renderStrings(nlohmann::json& j, const Command& command) {
+  if (j.is_string()) {
+    const auto& s = j.get_ref<const std::string&>();
+    if (s.find(kOptionOpen) != std::string::npos) j = command.render(s);
+  } else if (j.is_structured()) {
+    for (auto& v : j) renderStrings(v, command);
+  }
 }
 
 }  // namespace
@@ -59,7 +82,16 @@ void Command::createOutputParents() const {
   }
 }
 
+std::string Command::render(std::string_view text) const {
+  return renderOptions(text, [this](std::string_view key) -> std::optional<std::string> {
+    std::string flag = flagOf(key);
+    if (app_ == nullptr || app_->get_option_no_throw(flag) == nullptr) return std::nullopt;
+    return flag;
+  });
+}
+
 void Command::emit(nlohmann::json report) const {
+  renderStrings(report, *this);
   if (report.is_object()) report["afm_version"] = afm::version();
   roundLengths(report);
   const std::string text = report.dump(2) + "\n";
@@ -71,7 +103,7 @@ void Command::emit(nlohmann::json report) const {
 }
 
 void Command::warn(const std::string& message) const {
-  if (!quietFlag) std::cerr << "afm " << name() << ": warning: " << message << "\n";
+  if (!quietFlag) std::cerr << "afm " << name() << ": warning: " << render(message) << "\n";
 }
 
 nlohmann::json crsReport(const geo::Crs& crs) {

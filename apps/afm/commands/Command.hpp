@@ -1,13 +1,14 @@
 #pragma once
 // One subcommand of afm: declares its options on a CLI11 sub-app, then calls one library function.
 // What every command shares lives here: the --json report, output paths whose parent
-// directories are created, warnings that --quiet silences, afm's own option checks and the
-// one shape of a CRS in a report.
+// directories are created, warnings that --quiet silences, afm's own option checks, the
+// one shape of a CRS in a report, and the spelling of the options a library message names.
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace afm::geo {
@@ -33,6 +34,14 @@ class Command {
   static void setQuiet(bool quiet) noexcept;
   [[nodiscard]] static bool quiet() noexcept;
 
+  //! The sub-app setup() declared the options on, whose flags render() spells.
+  void attach(const CLI::App& app) { app_ = &app; }
+  //! `text` (a library's message, warning or report string) with each option the library
+  //! names by its key (afm::option) spelt as this command's flag: "band" as --band,
+  //! "source_srs" as --s-srs, "target_srs" as --t-srs, "override" as --set. A key the command
+  //! has no flag for stays as the library wrote it.
+  [[nodiscard]] std::string render(std::string_view text) const;
+
  protected:
   //! Adds --json FILE to the command.
   CLI::Option* addJsonOption(CLI::App& app);
@@ -50,6 +59,7 @@ class Command {
  private:
   std::string jsonPath_;
   std::vector<const std::string*> outputs_;
+  const CLI::App* app_ = nullptr;
 };
 
 //! The one shape of a CRS in every report: {"name", "code" (when it has one), "wkt"}; null

@@ -60,7 +60,7 @@ int ContourCompareCommand::run() {
   if (outcome.failures.empty()) return 0;
   std::string line;
   for (const auto& f : outcome.failures) line += (line.empty() ? "" : "; ") + f;
-  std::cerr << "afm contour-compare: no: " << line << "\n";
+  std::cerr << "afm contour-compare: no: " << render(line) << "\n";
   return static_cast<int>(ExitCode::No);
 }
 

@@ -9,6 +9,7 @@
 
 #include "afm/core/Error.hpp"
 #include "afm/core/Numbers.hpp"
+#include "afm/core/Option.hpp"
 
 namespace afm::analysis {
 
@@ -18,7 +19,8 @@ S44Order parseS44Order(const std::string& name) {
   if (name == "1a") return S44Order::Order1a;
   if (name == "1b") return S44Order::Order1b;
   if (name == "2") return S44Order::Order2;
-  throw UsageError("--s44-order '" + name + "' is not an IHO S-44 order; give exclusive, special, 1a, 1b or 2");
+  throw UsageError(option("s44_order") + " '" + name +
+                   "' is not an IHO S-44 order; give exclusive, special, 1a, 1b or 2");
 }
 
 std::string s44OrderName(S44Order order) {
@@ -272,10 +274,12 @@ SideStats sideStats(std::vector<std::pair<double, double>> dw, double reconLengt
 CompareResult compareContours(const std::vector<Polyline>& recon, const std::vector<Polyline>& truth,
                               const CompareOptions& options) {
   if (!(options.densifyM > 0)) {
-    throw UsageError("--densify-m is " + formatDouble(options.densifyM) + ", but should be greater than 0 m");
+    throw UsageError(option("densify_m") + " is " + formatDouble(options.densifyM) +
+                     ", but should be greater than 0 m");
   }
   if (!(options.toleranceM > 0)) {
-    throw UsageError("--tolerance-m is " + formatDouble(options.toleranceM) + ", but should be greater than 0 m");
+    throw UsageError(option("tolerance_m") + " is " + formatDouble(options.toleranceM) +
+                     ", but should be greater than 0 m");
   }
   const double reconLen = totalLength(recon), truthLen = totalLength(truth);
   if (!(reconLen > 0) && !options.allowEmptyRecon) {

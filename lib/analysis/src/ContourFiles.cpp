@@ -10,6 +10,7 @@
 #include "afm/analysis/RunProducts.hpp"
 #include "afm/core/Error.hpp"
 #include "afm/core/Numbers.hpp"
+#include "afm/core/Option.hpp"
 #include "afm/core/Version.hpp"
 #include "afm/geo/CrsJson.hpp"
 #include "afm/io/RunDirectory.hpp"
@@ -104,7 +105,7 @@ ContourSource loadContourSource(const std::string& path, double levelM, const st
     if (kept.empty()) {
       throw GeometryError(std::string("the ") + role + " '" + path + "' has no line at level " + formatDouble(levelM) +
                           " m" + (hasLevel ? " (its levels: " + listLevels({levels.begin(), levels.end()}) + ")" : "") +
-                          "; give --level one of its levels");
+                          "; give " + option("level") + " one of its levels");
     }
     std::set<std::string> methods;
     for (const auto* l : kept) {
@@ -154,13 +155,14 @@ ZoneSpec parseZoneSpec(const std::string& text) {
       const auto d = parseDouble(parts[i]);
       if (!d || !std::isfinite(*d)) {
         throw UsageError(
-            "--zone '" + text + "': '" + parts[i] +
+            option("zone") + " '" + text + "': '" + parts[i] +
             "' is not a number; give N,S,E,W (the zone's limits in the local frame, m) or a run directory");
       }
       v[i] = *d;
     }
     if (!(v[0] > v[1]) || !(v[2] > v[3])) {
-      throw UsageError("--zone '" + text + "' is not a zone: give N,S,E,W with north > south and east > west (m)");
+      throw UsageError(option("zone") + " '" + text +
+                       "' is not a zone: give N,S,E,W with north > south and east > west (m)");
     }
     z.north = v[0];
     z.south = v[1];
@@ -170,7 +172,7 @@ ZoneSpec parseZoneSpec(const std::string& text) {
   }
   if (!std::filesystem::is_directory(text)) {
     throw UsageError(
-        "--zone '" + text +
+        option("zone") + " '" + text +
         "' is neither N,S,E,W (four numbers, the zone's limits in the local frame, m) nor a run directory");
   }
   z.runDir = text;
@@ -178,14 +180,14 @@ ZoneSpec parseZoneSpec(const std::string& text) {
 }
 
 ContourCompareOutcome compareContourFiles(const ContourCompareOptions& o) {
-  std::string levelSource = "--level";
+  std::string levelSource = option("level");
   double level = 0;
   if (o.levelM) {
     level = *o.levelM;
   } else {
     const auto levels = vectorLevels(o.reconPath);
     if (levels.size() != 1) {
-      throw UsageError("give the level to compare with --level" +
+      throw UsageError("give the level to compare with " + option("level") +
                        (levels.empty() ? std::string(" (the recon '" + o.reconPath + "' has no level attribute)")
                                        : " (the recon '" + o.reconPath + "' holds levels " + listLevels(levels) + ")"));
     }
@@ -221,7 +223,7 @@ ContourCompareOutcome compareContourFiles(const ContourCompareOptions& o) {
       }
     } catch (const CrsError& e) {
       throw CrsError("cannot reproject the recon '" + recon.path + "' from " + recon.crs.name() + " into the truth's " +
-                     truth.crs.name() + " (" + e.what() + "); write both files in one CRS");
+                     truth.crs.name() + " (" + e.marked() + "); write both files in one CRS");
     }
     reprojected = true;
   }
@@ -232,7 +234,7 @@ ContourCompareOutcome compareContourFiles(const ContourCompareOptions& o) {
   std::string tolSource;
   if (o.toleranceM) {
     co.toleranceM = *o.toleranceM;
-    tolSource = "--tolerance-m";
+    tolSource = option("tolerance_m");
   } else {
     co.toleranceM = s44HorizontalUncertaintyM(o.order, level);
     const std::string formula = o.order == S44Order::Exclusive ? "1 m"
@@ -247,13 +249,13 @@ ContourCompareOutcome compareContourFiles(const ContourCompareOptions& o) {
   nlohmann::json zoneJson = nullptr;
   if (o.zone) {
     double n = o.zone->north, sth = o.zone->south, e = o.zone->east, w = o.zone->west;
-    std::string source = "--zone limits";
+    std::string source = option("zone") + " limits";
     geo::LocalFrame frame;
     if (!o.zone->runDir.empty()) {
       const auto run = io::openRunDirectory(o.zone->runDir);
       const auto z = runZone(run);
       if (!z) {
-        throw UsageError("--zone '" + o.zone->runDir +
+        throw UsageError(option("zone") + " '" + o.zone->runDir +
                          "': the run's mission.msn gives no zone limits and the run has no map grid; give N,S,E,W");
       }
       if (!truth.crs.empty() && !run.frame.crs.empty() && !run.frame.crs.equivalentTo(truth.crs)) {
@@ -268,7 +270,7 @@ ContourCompareOutcome compareContourFiles(const ContourCompareOptions& o) {
       frame = run.frame;
     } else {
       if (!truth.frame) {
-        throw UsageError("--zone N,S,E,W is in the local frame of a TIN, but the truth '" + truth.path +
+        throw UsageError(option("zone") + " N,S,E,W is in the local frame of a TIN, but the truth '" + truth.path +
                          "' is a vector file; give the truth as a .afmtin, or the zone as a run directory");
       }
       frame = *truth.frame;
@@ -323,7 +325,7 @@ ContourCompareOutcome compareContourFiles(const ContourCompareOptions& o) {
     const bool ok = p95 <= *o.maxP95M;
     thresholds["max_p95_m"] = {{"limit", *o.maxP95M}, {"value", m3(p95)}, {"pass", ok}};
     if (!ok) {
-      out.failures.push_back("the p95 distance " + formatFixed(p95, 3) + " m exceeds --max-p95-m " +
+      out.failures.push_back("the p95 distance " + formatFixed(p95, 3) + " m exceeds " + option("max_p95_m") + " " +
                              formatDouble(*o.maxP95M));
     }
   }
@@ -332,7 +334,7 @@ ContourCompareOutcome compareContourFiles(const ContourCompareOptions& o) {
     const bool ok = c >= *o.minCompleteness;
     thresholds["min_completeness"] = {{"limit", *o.minCompleteness}, {"value", roundDecimals(c, 6)}, {"pass", ok}};
     if (!ok) {
-      out.failures.push_back("the completeness " + formatFixed(c, 4) + " is below --min-completeness " +
+      out.failures.push_back("the completeness " + formatFixed(c, 4) + " is below " + option("min_completeness") + " " +
                              formatDouble(*o.minCompleteness));
     }
   }

@@ -10,6 +10,7 @@
 #include "afm/core/Error.hpp"
 #include "afm/core/Hash.hpp"
 #include "afm/core/Numbers.hpp"
+#include "afm/core/Option.hpp"
 #include "afm/core/Units.hpp"
 #include "afm/geo/Crs.hpp"
 #include "afm/geo/CrsJson.hpp"
@@ -38,46 +39,47 @@ LogFrame logFrame(const io::VehicleLog& log, const LogImportOptions& o) {
   LogFrame f;
   if (log.position == io::LogPosition::Local) {
     if (o.targetCrs) {
-      throw UsageError(
-          "--t-srs applies to a log of lon,lat or x,y positions; a north,east log is in its own local "
-          "frame: give that frame's projected CRS with --crs");
+      throw UsageError(option("target_srs") +
+                       " applies to a log of lon,lat or x,y positions; a north,east log is in its own local "
+                       "frame: give that frame's projected CRS with " +
+                       option("crs"));
     }
     if (o.crs) {
-      f.frame.crs = geo::Crs::fromUserText(*o.crs, "--crs");
+      f.frame.crs = geo::Crs::fromUserText(*o.crs, option("crs"));
       if (!f.frame.crs.isProjected()) {
-        throw UsageError("--crs '" + *o.crs +
+        throw UsageError(option("crs") + " '" + *o.crs +
                          "' is not a projected CRS; the north,east of a log are metres in a "
                          "projected CRS, e.g. a UTM zone such as EPSG:32615");
       }
     }
     f.frame.originX = o.origin ? o.origin->first : 0.0;
     f.frame.originY = o.origin ? o.origin->second : 0.0;
-    f.originSource = o.origin ? "--origin" : "the log's own frame (0, 0)";
+    f.originSource = o.origin ? option("origin") : "the log's own frame (0, 0)";
     return f;
   }
   geo::Crs source;
   if (log.position == io::LogPosition::Geographic) {
-    source = geo::Crs::fromUserText(o.crs.value_or("EPSG:4326"), "--crs");
+    source = geo::Crs::fromUserText(o.crs.value_or("EPSG:4326"), option("crs"));
     if (!source.isGeographic()) {
-      throw UsageError("--crs '" + o.crs.value_or("") +
-                       "' is not a geographic CRS, but the log gives lon,lat; give e.g. --crs EPSG:4326, or name "
+      throw UsageError(option("crs") + " '" + o.crs.value_or("") +
+                       "' is not a geographic CRS, but the log gives lon,lat; give e.g. " + option("crs") +
+                       " EPSG:4326, or name "
                        "the columns x,y for projected coordinates");
     }
   } else {
     if (!o.crs) {
-      throw UsageError(
-          "the log gives x,y positions, whose CRS afm cannot guess; give it with --crs (for example "
-          "--crs EPSG:32615)");
+      throw UsageError("the log gives x,y positions, whose CRS afm cannot guess; give it with " + option("crs") +
+                       " (for example " + option("crs") + " EPSG:32615)");
     }
-    source = geo::Crs::fromUserText(*o.crs, "--crs");
+    source = geo::Crs::fromUserText(*o.crs, option("crs"));
     if (!source.isProjected()) {
-      throw UsageError("--crs '" + *o.crs +
+      throw UsageError(option("crs") + " '" + *o.crs +
                        "' is not a projected CRS, but the log gives x,y in metres; name the "
                        "columns lon,lat for longitudes and latitudes");
     }
   }
   if (o.targetCrs) {
-    f.frame.crs = geo::Crs::fromUserText(*o.targetCrs, "--t-srs");
+    f.frame.crs = geo::Crs::fromUserText(*o.targetCrs, option("target_srs"));
   } else if (log.position == io::LogPosition::Projected) {
     f.frame.crs = source;
   } else {
@@ -89,7 +91,7 @@ LogFrame logFrame(const io::VehicleLog& log, const LogImportOptions& o) {
     f.frame.crs = geo::Crs::utmFor(median(lon), median(lat));
   }
   if (!f.frame.crs.isProjected()) {
-    throw UsageError("--t-srs '" + o.targetCrs.value_or("") +
+    throw UsageError(option("target_srs") + " '" + o.targetCrs.value_or("") +
                      "' is not a projected CRS; afm works in metres, so give e.g. a UTM zone such as EPSG:32615");
   }
   f.toWorking.emplace(source, f.frame.crs);
@@ -185,7 +187,8 @@ std::string missionScript(const fs::path& logPath, double durationS, const mappi
 
 std::vector<double> filteredBottomDepths(const io::VehicleLog& log, int window) {
   if (window < 1) {
-    throw UsageError("--filter-window is " + std::to_string(window) + ", but should be a whole number of at least 1");
+    throw UsageError(option("filter_window") + " is " + std::to_string(window) +
+                     ", but should be a whole number of at least 1");
   }
   const auto w = static_cast<std::size_t>(window);
   std::vector<double> ring(w, 0.0);
@@ -211,9 +214,10 @@ std::vector<double> filteredBottomDepths(const io::VehicleLog& log, int window) 
 nlohmann::json importVehicleLog(const fs::path& logPath, const fs::path& out, const LogImportOptions& o) {
   // Everything is read and checked before anything is written.
   io::checkRunOutput(out);
-  if (!std::isfinite(o.levelM)) throw UsageError("--level is required: the depth of the feature to map (m)");
+  if (!std::isfinite(o.levelM)) throw UsageError(option("level") + " is required: the depth of the feature to map (m)");
   if (!(o.cellM > 0) || !std::isfinite(o.cellM)) {
-    throw UsageError("--cell-size-m is " + formatDouble(o.cellM) + ", but should be a number greater than 0");
+    throw UsageError(option("cell_size_m") + " is " + formatDouble(o.cellM) +
+                     ", but should be a number greater than 0");
   }
   mapping::DetectParams detect;
   detect.type = mapping::parseDetectType(lowerAscii(o.detectType));
@@ -221,9 +225,9 @@ nlohmann::json importVehicleLog(const fs::path& logPath, const fs::path& out, co
   detect.threshM = o.levelM;
   detect.deadBandM = o.deadBandM;
   if (detect.type == mapping::DetectType::DepthRange) {
-    throw UsageError(
-        "--detect-type depth_range needs a second threshold, which afm import-log does not take; give "
-        "contour, depth, slope, contour_or_slope or depth_and_slope");
+    throw UsageError(option("detect_type") +
+                     " depth_range needs a second threshold, which afm import-log does not take; give "
+                     "contour, depth, slope, contour_or_slope or depth_and_slope");
   }
   const io::VehicleLog log = io::readVehicleLog(logPath);
   LogFrame lf = logFrame(log, o);
@@ -243,7 +247,7 @@ nlohmann::json importVehicleLog(const fs::path& logPath, const fs::path& out, co
   } else if (lf.toWorking) {
     lf.frame.originX = o.origin->first;
     lf.frame.originY = o.origin->second;
-    lf.originSource = "--origin";
+    lf.originSource = option("origin");
   }
   const double t0 = log.rows.front().t;
   std::vector<double> north(n), east(n);
@@ -283,11 +287,11 @@ nlohmann::json importVehicleLog(const fs::path& logPath, const fs::path& out, co
   std::string zoneSource;
   if (o.zone) {
     zone = *o.zone;
-    zoneSource = "--zone";
+    zoneSource = option("zone");
     if (!(zone.north > zone.south) || !(zone.east > zone.west)) {
-      throw UsageError("--zone is north " + formatDouble(zone.north) + ", south " + formatDouble(zone.south) +
-                       ", east " + formatDouble(zone.east) + ", west " + formatDouble(zone.west) +
-                       ": north should be greater than south and east greater than west");
+      throw UsageError(option("zone") + " is north " + formatDouble(zone.north) + ", south " +
+                       formatDouble(zone.south) + ", east " + formatDouble(zone.east) + ", west " +
+                       formatDouble(zone.west) + ": north should be greater than south and east greater than west");
     }
   } else {
     const auto [nlo, nhi] = std::minmax_element(north.begin(), north.end());

@@ -10,6 +10,7 @@
 #include "afm/analysis/TruthCells.hpp"
 #include "afm/core/Error.hpp"
 #include "afm/core/Numbers.hpp"
+#include "afm/core/Option.hpp"
 #include "afm/io/RunRaster.hpp"
 #include "afm/mapping/PingMapper.hpp"
 
@@ -78,8 +79,8 @@ nlohmann::json evaluateRun(const io::RunDirectory& run, const terrain::TinTerrai
   std::optional<double> level = options.levelM;
   if (!level) level = run.featureLevelM();
   if (!level) {
-    throw UsageError("the run " + run.dir.string() +
-                     " has no feature map of its own; give the feature's depth with --level (for example --level 7)");
+    throw UsageError("the run " + run.dir.string() + " has no feature map of its own; give the feature's depth with " +
+                     option("level") + " (for example " + option("level") + " 7)");
   }
   TruthMode mode = TruthMode::Contour;
   std::string modeName = "contour";
@@ -150,7 +151,7 @@ nlohmann::json evaluateRun(const io::RunDirectory& run, const terrain::TinTerrai
   } catch (const Error& e) {
     if (e.code() != ExitCode::Usage && e.code() != ExitCode::Geometry) throw;
     j["contour"] = nullptr;
-    j["contour_unavailable"] = e.what();
+    j["contour_unavailable"] = e.marked();
   }
   return j;
 }
@@ -159,7 +160,8 @@ nlohmann::json compareWithBaseline(const nlohmann::json& run, const nlohmann::js
   if (run["level_m"] != baseline["level_m"] || run["cell_size_m"] != baseline["cell_size_m"]) {
     throw UsageError("the run and its baseline are judged at different levels or cell sizes (" + run["level_m"].dump() +
                      " m in " + run["cell_size_m"].dump() + " m cells against " + baseline["level_m"].dump() +
-                     " m in " + baseline["cell_size_m"].dump() + " m cells); give the same --level and --cell-size-m");
+                     " m in " + baseline["cell_size_m"].dump() + " m cells); give the same " + option("level") +
+                     " and " + option("cell_size_m"));
   }
   nlohmann::json c;
   const double r = run["recall"].get<double>(), b = baseline["recall"].get<double>();

@@ -10,6 +10,7 @@
 #include "afm/core/AtomicFile.hpp"
 #include "afm/core/Error.hpp"
 #include "afm/core/Numbers.hpp"
+#include "afm/core/Option.hpp"
 #include "afm/core/ReportRounding.hpp"
 #include "afm/core/Units.hpp"
 #include "afm/io/RunWriter.hpp"
@@ -22,7 +23,7 @@ namespace fs = std::filesystem;
 CorrectionMethod parseCorrectionMethod(const std::string& name) {
   if (name == "lsq") return CorrectionMethod::Lsq;
   if (name == "linear") return CorrectionMethod::Linear;
-  throw UsageError("--method is '" + name + "', but should be one of lsq or linear");
+  throw UsageError(option("method") + " is '" + name + "', but should be one of lsq or linear");
 }
 
 namespace {
@@ -72,7 +73,7 @@ std::vector<AbsoluteFix> runFixes(const io::RunDirectory& run) {
   const auto& t = f.numbers("t");
   const auto& n = f.numbers("north");
   const auto& e = f.numbers("east");
-  const auto& s = column(f, "sigma_m", "the 1σ of each fix; re-run afm simulate, or give --fixes FILE");
+  const auto& s = column(f, "sigma_m", "the 1σ of each fix; re-run afm simulate, or give " + option("fixes") + " FILE");
   const auto& kind = f.text("kind");
   const auto& status = f.text("status");
   std::vector<AbsoluteFix> out;
@@ -118,7 +119,8 @@ NavCorrectionOptions estimatorOptions(const std::vector<std::string>& params) {
     } else if (p == "current") {
       o.estimateCurrent = true;
     } else {
-      throw UsageError("--params names '" + p + "', but should list some of heading, scale, offset, current");
+      throw UsageError(option("params") + " names '" + p +
+                       "', but should list some of heading, scale, offset, current");
     }
   }
   return o;
@@ -231,7 +233,8 @@ nlohmann::json correctRunNavigation(const io::RunDirectory& run, const fs::path&
   }
   io::checkRunOutput(out);
   if (!(options.tieSigmaM > 0) || !std::isfinite(options.tieSigmaM)) {
-    throw UsageError("--tie-sigma-m is " + formatDouble(options.tieSigmaM) + ", but should be a number greater than 0");
+    throw UsageError(option("tie_sigma_m") + " is " + formatDouble(options.tieSigmaM) +
+                     ", but should be a number greater than 0");
   }
   const NavCorrectionOptions est = estimatorOptions(options.params);
   const std::vector<AbsoluteFix> fixes = options.fixesPath ? readFixesCsv(*options.fixesPath) : runFixes(run);
@@ -239,9 +242,10 @@ nlohmann::json correctRunNavigation(const io::RunDirectory& run, const fs::path&
   const bool useTies = options.ties && options.method == CorrectionMethod::Lsq;
   if (fixes.empty() && !useTies) {
     throw UsageError(fixesFrom + " holds no fix to correct the navigation with, and " +
-                     (options.ties ? std::string("--method linear uses fixes only")
-                                   : std::string("--no-ties leaves no relocation ties")) +
-                     "; give a fixes file with --fixes" + (options.ties ? "" : ", or drop --no-ties"));
+                     (options.ties ? std::string(option("method") + " linear uses fixes only")
+                                   : std::string(option("no_ties") + " leaves no relocation ties")) +
+                     "; give a fixes file with " + option("fixes") +
+                     (options.ties ? "" : ", or drop " + option("no_ties")));
   }
   const NavigationLog log = runNavigationLog(run);
   if (!log.samples.empty()) {
@@ -287,7 +291,8 @@ nlohmann::json correctRunNavigation(const io::RunDirectory& run, const fs::path&
         report["ties_converged"] = tr.converged;
       } else if (fixes.empty()) {
         throw GeometryError("the run " + run.dir.string() + " has " + std::to_string(cp.size()) +
-                            " pass over its feature contour, too few for relocation ties, and no fixes; give --fixes");
+                            " pass over its feature contour, too few for relocation ties, and no fixes; give " +
+                            option("fixes"));
       } else {
         r = estimateNavBias(log, fixes, {}, est);
       }

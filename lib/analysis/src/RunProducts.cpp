@@ -9,6 +9,7 @@
 
 #include "afm/core/Error.hpp"
 #include "afm/core/Numbers.hpp"
+#include "afm/core/Option.hpp"
 #include "afm/io/RunRaster.hpp"
 
 namespace afm::analysis {
@@ -34,7 +35,7 @@ double m3(double v) {
 }  // namespace
 
 std::optional<LevelChoice> runLevel(const io::RunDirectory& run, std::optional<double> given) {
-  if (given) return LevelChoice{*given, "--level"};
+  if (given) return LevelChoice{*given, option("level")};
   if (const auto level = run.featureLevelM()) return LevelChoice{*level, "summary.json metrics.feature.level_m"};
   if (const auto b = runBehavior(run, "trench_finder")) {
     const double v = b->number("detect_thresh");
@@ -87,8 +88,9 @@ mapping::DetectParams runDetector(const io::RunBehavior* behavior, double levelM
 mapping::GridSpec gridForContours(const io::RunDirectory& run) {
   const auto& s = run.summary;
   if (!s.contains("mapping") || !s["mapping"].is_object()) {
-    throw UsageError("the run directory " + run.dir.string() +
-                     " has no maps (summary.json has no 'mapping'), so --method grid cannot be used; use --method "
+    throw UsageError("the run directory " + run.dir.string() + " has no maps (summary.json has no 'mapping'), so " +
+                     option("method") + " grid cannot be used; use " + option("method") +
+                     " "
                      "edgels, which works for any run");
   }
   return io::runGrid(run);
@@ -113,7 +115,7 @@ ReconMethod parseReconMethod(const std::string& name) {
   if (name == "edgels") return ReconMethod::Edgels;
   if (name == "grid") return ReconMethod::Grid;
   if (name == "both") return ReconMethod::Both;
-  throw UsageError("--method '" + name + "' is not a reconstruction method; give edgels, grid or both");
+  throw UsageError(option("method") + " '" + name + "' is not a reconstruction method; give edgels, grid or both");
 }
 
 RunContour reconstructRunContour(const io::RunDirectory& run, const RunContourOptions& options) {
@@ -122,17 +124,19 @@ RunContour reconstructRunContour(const io::RunDirectory& run, const RunContourOp
   if (!level) {
     throw UsageError("the run directory " + run.dir.string() +
                      " names no feature level (no metrics.feature.level_m in summary.json, no trench_finder "
-                     "detect_thresh in mission.msn); give one with --level, e.g. --level 7");
+                     "detect_thresh in mission.msn); give one with " +
+                     option("level") + ", e.g. " + option("level") + " 7");
   }
   rc.level = *level;
   rc.method = options.method;
   const double L = rc.level.levelM;
-  if (!std::isfinite(L)) throw UsageError("--level must be a finite depth in metres");
+  if (!std::isfinite(L)) throw UsageError(option("level") + " must be a finite depth in metres");
   std::optional<mapping::GridSpec> grid;
   if (run.hasMaps()) grid = gridForContours(run);
   if (options.maxGapM) {
     if (!(*options.maxGapM > 0)) {
-      throw UsageError("--max-gap-m is " + formatDouble(*options.maxGapM) + ", but should be greater than 0 m");
+      throw UsageError(option("max_gap_m") + " is " + formatDouble(*options.maxGapM) +
+                       ", but should be greater than 0 m");
     }
     rc.maxGapM = *options.maxGapM;
   } else {
@@ -305,7 +309,8 @@ std::vector<geo::VectorLayer> runVectorLayers(const io::RunDirectory& run, const
   }
 
   if (!withPings) {
-    omitted["pings"] = "a KML file leaves the pings out (a placemark each); give --pings to include them";
+    omitted["pings"] =
+        "a KML file leaves the pings out (a placemark each); give " + option("pings") + " to include them";
   } else {
     const auto pings = run.pings();
     geo::VectorLayer l;
@@ -355,7 +360,7 @@ std::vector<geo::VectorLayer> runVectorLayers(const io::RunDirectory& run, const
     report["level_source"] = level->source;
     layers.push_back(std::move(l));
   } else {
-    omitted["edgels"] = "the run names no feature level; give one with --level";
+    omitted["edgels"] = "the run names no feature level; give one with " + option("level");
   }
 
   {

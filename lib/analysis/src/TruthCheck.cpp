@@ -7,6 +7,7 @@
 #include "afm/core/Error.hpp"
 #include "afm/core/Hash.hpp"
 #include "afm/core/Numbers.hpp"
+#include "afm/core/Option.hpp"
 #include "afm/geo/Gdal.hpp"
 
 namespace afm::analysis {
@@ -86,8 +87,9 @@ std::string refuseOtherTruth(const std::optional<std::string>& mismatch, const s
                              const std::string& runName, bool allowOther) {
   if (!mismatch) return "";
   const std::string what =
-      "--truth '" + truthPath + "' is not the TIN the run " + runName + " was simulated over: " + *mismatch;
-  if (!allowOther) throw UsageError(what + "; give that TIN, or --allow-other-truth to use this one anyway");
+      option("truth") + " '" + truthPath + "' is not the TIN the run " + runName + " was simulated over: " + *mismatch;
+  if (!allowOther)
+    throw UsageError(what + "; give that TIN, or " + option("allow_other_truth") + " to use this one anyway");
   return what;
 }
 

@@ -7,6 +7,7 @@
 #include "afm/analysis/RunProducts.hpp"
 #include "afm/core/Error.hpp"
 #include "afm/core/Numbers.hpp"
+#include "afm/core/Option.hpp"
 #include "afm/io/RunRaster.hpp"
 #include "afm/mapping/PingMapper.hpp"
 #include "afm/terrain/Isolines.hpp"
@@ -17,7 +18,7 @@ namespace afm::analysis {
 ContourFrom parseContourFrom(const std::string& name) {
   if (name == "edgels") return ContourFrom::Edgels;
   if (name == "tin") return ContourFrom::Tin;
-  throw UsageError("--contour-from '" + name + "' is not a way to contour pings; give edgels or tin");
+  throw UsageError(option("contour_from") + " '" + name + "' is not a way to contour pings; give edgels or tin");
 }
 
 std::string contourFromName(ContourFrom from) {

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "afm/core/Error.hpp"
+#include "afm/core/Option.hpp"
 
 namespace afm::geo {
 namespace {
@@ -211,7 +212,8 @@ void Transformer::transform(std::vector<double>& x, std::vector<double>& y, cons
   for (size_t i = 0; i < n; ++i) {
     if (!std::isfinite(x[i]) || !std::isfinite(y[i])) {
       throw CrsError("point " + std::to_string(i + 1) + " of " + what + " cannot be transformed from " +
-                     impl_->description + "; check the source CRS (--s-srs) and the coordinate order");
+                     impl_->description + "; check the source CRS (" + option("source_srs") +
+                     ") and the coordinate order");
     }
   }
 }

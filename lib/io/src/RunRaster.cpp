@@ -6,6 +6,7 @@
 
 #include "afm/core/Error.hpp"
 #include "afm/core/Numbers.hpp"
+#include "afm/core/Option.hpp"
 #include "afm/core/Version.hpp"
 
 namespace afm::io {
@@ -64,7 +65,8 @@ RunLayer parseRunLayer(std::string_view name) {
   for (const auto& l : kLayers) {
     if (name == l.name) return l.layer;
   }
-  throw UsageError("--layer '" + std::string(name) + "' is not a layer of a run; use one of " + runLayerNames());
+  throw UsageError(option("layer") + " '" + std::string(name) + "' is not a layer of a run; use one of " +
+                   runLayerNames());
 }
 
 const char* runLayerName(RunLayer layer) {

@@ -371,7 +371,8 @@ std::string Mission::where(std::string_view key) const {
   (void)declaredSensor(key, "where()");
   auto it = sensors.find(key);
   if (it != sensors.end() && it->second.line > 0) return source + ":" + std::to_string(it->second.line);
-  // A value given by an override is named by it ("--set 'real_x=9000'"), not by the script.
+  // A value given by an override is named by it ("override 'real_x=9000'", the option marked
+  // for a program to spell as its own: the afm binary's --set), not by the script.
   if (it != sensors.end() && !it->second.asWritten.empty()) return it->second.asWritten;
   return source;
 }
@@ -589,10 +590,11 @@ void checkMission(const Mission& mission) {
 }
 
 void applyOverride(Mission& mission, std::string_view assignment) {
-  const std::string what = "--set '" + std::string(assignment) + "'";
+  const std::string what = option("override") + " '" + std::string(assignment) + "'";
   auto fail = [&](const std::string& msg) { throw UsageError(msg); };
   const auto eq = assignment.find('=');
-  if (eq == std::string_view::npos) fail(what + " should read KEY=VALUE, e.g. --set real_current_east=0.15");
+  if (eq == std::string_view::npos)
+    fail(what + " should read KEY=VALUE, e.g. " + option("override") + " real_current_east=0.15");
   const std::string_view lhs = trim(assignment.substr(0, eq));
   const auto vals = words(assignment.substr(eq + 1));
   const auto dot = lhs.find('.');
@@ -638,10 +640,11 @@ void applyOverrides(Mission& mission, const std::vector<std::string>& assignment
     checkMission(changed);
   } catch (const ParseError& e) {
     // A message that names its cause by a value an override gave (Mission::where) says enough.
-    if (std::string_view(e.what()).starts_with("--set '")) throw UsageError(e.what());
+    const std::string message = markedMessage(e);
+    if (message.starts_with(option("override") + " '")) throw UsageError(message);
     std::string given;
-    for (const auto& a : assignments) given += (given.empty() ? "" : " ") + std::string("--set '") + a + "'";
-    throw UsageError("with " + given + ": " + e.what());
+    for (const auto& a : assignments) given += (given.empty() ? "" : " ") + option("override") + " '" + a + "'";
+    throw UsageError("with " + given + ": " + message);
   }
   mission = std::move(changed);
 }

@@ -14,6 +14,7 @@
 #include "afm/core/AtomicFile.hpp"
 #include "afm/core/Error.hpp"
 #include "afm/core/Numbers.hpp"
+#include "afm/core/Option.hpp"
 #include "afm/core/Version.hpp"
 #include "afm/io/RunRaster.hpp"
 #include "afm/terrain/Isolines.hpp"
@@ -908,7 +909,8 @@ void checkCairo(cairo_status_t status, const std::filesystem::path& path) {
 }
 
 void checkSize(const PlotOptions& options) {
-  for (const auto& [what, v] : {std::pair{"--width-px", options.widthPx}, {"--height-px", options.heightPx}}) {
+  for (const auto& [what, v] :
+       {std::pair{option("width_px"), options.widthPx}, {option("height_px"), options.heightPx}}) {
     if (v < kMinSidePx || v > kMaxSidePx) {
       throw UsageError(std::string(what) + " is " + std::to_string(v) + ", but should be from " +
                        std::to_string(kMinSidePx) + " to " + std::to_string(kMaxSidePx));
@@ -923,8 +925,9 @@ Figure loadFigure(const io::RunDirectory& run, const PlotOptions& options) {
   fig.noTruth = run.isImportedLog();
   if (fig.noTruth && kind == PlotKind::NavError) {
     throw UsageError("the run " + run.dir.string() +
-                     " was imported from a vehicle log (afm import-log) and has no truth, so it has no navigation "
-                     "error to draw; use --kind track, maps or hits");
+                     " was imported from a vehicle log (afm import-log) and has no truth, so it has no "
+                     "navigation error to draw; use " +
+                     option("kind") + " track, maps or hits");
   }
   if (kind != PlotKind::Maps && kind != PlotKind::Hits) {
     fig.track = run.track();
@@ -935,8 +938,8 @@ Figure loadFigure(const io::RunDirectory& run, const PlotOptions& options) {
     if (!m.is_object() || !m.contains("navigation_correction") || !m["navigation_correction"].is_object() ||
         !m["navigation_correction"].contains("from") || !m["navigation_correction"]["from"].is_string()) {
       throw UsageError("the run directory " + run.dir.string() +
-                       " was not written by afm correct-nav (summary.json has no metrics.navigation_correction), so "
-                       "--kind correction cannot be drawn; use --kind track");
+                       " was not written by afm correct-nav (summary.json has no metrics.navigation_correction), so " +
+                       option("kind") + " correction cannot be drawn; use " + option("kind") + " track");
     }
     const std::string from = m["navigation_correction"]["from"].get<std::string>();
     if (!std::filesystem::is_directory(from)) {
@@ -1025,7 +1028,7 @@ PlotKind parsePlotKind(std::string_view name) {
        {PlotKind::Track, PlotKind::Maps, PlotKind::Hits, PlotKind::NavError, PlotKind::Correction, PlotKind::All}) {
     if (name == plotKindName(k)) return k;
   }
-  throw UsageError("--kind '" + std::string(name) +
+  throw UsageError(option("kind") + " '" + std::string(name) +
                    "' is not a kind of plot; use track, maps, hits, nav-error, correction or all");
 }
 
@@ -1053,7 +1056,7 @@ ImageFormat imageFormatFor(const std::filesystem::path& path) {
   if (ext == ".png") return ImageFormat::Png;
   if (ext == ".svg") return ImageFormat::Svg;
   if (ext == ".pdf") return ImageFormat::Pdf;
-  throw UsageError("--output '" + path.string() +
+  throw UsageError(option("output") + " '" + path.string() +
                    "' does not end in .png, .svg or .pdf; the format follows the extension");
 }
 

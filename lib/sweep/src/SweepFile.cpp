@@ -1,12 +1,16 @@
 #include "afm/sweep/SweepFile.hpp"
 
 #include <cmath>
+#include <optional>
 #include <sstream>
+#include <string>
+#include <string_view>
 
 #include "afm/core/AtomicFile.hpp"
 #include "afm/core/Error.hpp"
 #include "afm/core/Hash.hpp"
 #include "afm/core/Numbers.hpp"
+#include "afm/core/Option.hpp"
 
 namespace afm::sweep {
 namespace fs = std::filesystem;
@@ -28,6 +32,12 @@ std::vector<std::string> words(std::string_view s) {
 std::string settingKey(std::string_view s) {
   s = s.substr(0, s.find('='));
   return std::string(trim(s.substr(0, s.find('('))));
+}
+
+//! A sweep file's words for the options a message names: a mission override is a case's setting.
+std::optional<std::string> sweepSpelling(std::string_view key) {
+  if (key == "override") return std::string("setting");
+  return std::nullopt;
 }
 
 }  // namespace
@@ -95,7 +105,7 @@ SweepFile parseSweepFile(const std::string& text, const std::string& source, con
         const auto eq = w.find('=');
         if (eq == std::string::npos || eq == 0) {
           throw ParseError(at + "case '" + c.name + "': '" + w +
-                           "' is not a setting; after the terrain write KEY=VALUE as afm simulate --set takes it, "
+                           "' is not a setting; after the terrain write KEY=VALUE, a mission key and its value, "
                            "e.g. trench_finder.follow_mode=region");
         }
         for (const auto& earlier : c.settings) {
@@ -106,12 +116,13 @@ SweepFile parseSweepFile(const std::string& text, const std::string& source, con
         c.settings.push_back(w);
       }
       if (!c.settings.empty()) {
-        // The settings are checked together on the mission, as afm simulate checks its --set list.
+        // The settings are checked together on the mission, as afm simulate checks its overrides;
+        // an override is a setting in a sweep file, and its message says so.
         mission::Mission m = c.mission;
         try {
           mission::applyOverrides(m, c.settings);
         } catch (const UsageError& e) {
-          throw ParseError(at + "case '" + c.name + "': " + e.what());
+          throw ParseError(at + "case '" + c.name + "': " + renderOptions(markedMessage(e), sweepSpelling));
         }
       }
       f.cases.push_back(std::move(c));

@@ -8,6 +8,7 @@
 
 #include "PolygonMask.hpp"
 #include "afm/core/Error.hpp"
+#include "afm/core/Option.hpp"
 #include "afm/core/Version.hpp"
 #include "afm/geo/CrsJson.hpp"
 #include "afm/geo/Gdal.hpp"
@@ -26,9 +27,9 @@ namespace {
 //! data when the input is geographic.
 geo::Crs workingCrs(const ImportOptions& options, const std::vector<RawPoints>& inputs) {
   if (options.targetSrs) {
-    geo::Crs t = geo::Crs::fromUserText(*options.targetSrs, "--t-srs").horizontal();
+    geo::Crs t = geo::Crs::fromUserText(*options.targetSrs, option("target_srs")).horizontal();
     if (!t.isProjected()) {
-      throw UsageError("--t-srs '" + *options.targetSrs +
+      throw UsageError(option("target_srs") + " '" + *options.targetSrs +
                        "' is not a projected CRS; afm works in metres, so give e.g. a UTM zone such as EPSG:32619");
     }
     return t;
@@ -37,7 +38,7 @@ geo::Crs workingCrs(const ImportOptions& options, const std::vector<RawPoints>& 
   if (first.isProjected()) return first;
   if (!first.isGeographic()) {
     throw CrsError("the CRS of " + inputs.front().info.value("path", std::string("the first input")) +
-                   " is neither projected nor geographic; give a projected working CRS with --t-srs");
+                   " is neither projected nor geographic; give a projected working CRS with " + option("target_srs"));
   }
   // Centre of the first input in longitude and latitude (GIS order after normalisation).
   std::vector<double> x = inputs.front().x;
@@ -48,7 +49,8 @@ geo::Crs workingCrs(const ImportOptions& options, const std::vector<RawPoints>& 
   const double lon = x[static_cast<std::size_t>(mid)];
   const double lat = y[static_cast<std::size_t>(mid)];
   if (std::abs(lat) > 84.0) {
-    throw CrsError("the data lie at latitude " + formatDouble(lat) + ", outside the UTM zones; give --t-srs");
+    throw CrsError("the data lie at latitude " + formatDouble(lat) + ", outside the UTM zones; give " +
+                   option("target_srs"));
   }
   return geo::Crs::utmFor(lon, lat);
 }
@@ -59,17 +61,18 @@ ZPositive parseZPositive(const std::string& text) {
   if (text == "auto") return ZPositive::Auto;
   if (text == "up") return ZPositive::Up;
   if (text == "down") return ZPositive::Down;
-  throw UsageError("value of --z-positive is '" + text + "', but should be up, down or auto");
+  throw UsageError("value of " + option("z_positive") + " is '" + text + "', but should be up, down or auto");
 }
 
 ImportResult importTin(const ImportOptions& options) {
   if (options.inputs.empty()) throw UsageError("no input given; name one or more files of soundings");
   if (options.maxEdgeM && !(*options.maxEdgeM > 0)) {
-    throw UsageError("value of --max-edge-m is " + formatDouble(*options.maxEdgeM) + ", but should be > 0");
+    throw UsageError("value of " + option("max_edge_m") + " is " + formatDouble(*options.maxEdgeM) +
+                     ", but should be > 0");
   }
   // An unknown --s-srs is refused whether or not the inputs name their own CRS.
   std::optional<geo::Crs> given;
-  if (options.sourceSrs) given = geo::Crs::fromUserText(*options.sourceSrs, "--s-srs");
+  if (options.sourceSrs) given = geo::Crs::fromUserText(*options.sourceSrs, option("source_srs"));
   std::vector<std::string> warnings;
   std::vector<RawPoints> inputs;
   for (const auto& path : options.inputs) {
@@ -78,14 +81,15 @@ ImportResult importTin(const ImportOptions& options) {
       // As GDAL's -s_srs: the given CRS overrides the file's own, but not silently. A given
       // CRS that is the file's horizontal part keeps the file's CRS (and its vertical datum).
       if (!given->verticalName().empty() || !pts.crs.horizontal().equivalentTo(*given)) {
-        warnings.push_back(path + " names its own CRS " + pts.crs.name() + ", but --s-srs '" + *options.sourceSrs +
-                           "' (" + given->name() + ") overrides it");
+        warnings.push_back(path + " names its own CRS " + pts.crs.name() + ", but " + option("source_srs") + " '" +
+                           *options.sourceSrs + "' (" + given->name() + ") overrides it");
         pts.info["crs_in_file"] = {{"name", pts.crs.name()}};
         pts.crs = *given;
       }
     }
     if (pts.crs.empty()) {
-      throw CrsError(path + " carries no CRS; give its CRS with --s-srs (for example --s-srs EPSG:32619)");
+      throw CrsError(path + " carries no CRS; give its CRS with " + option("source_srs") + " (for example " +
+                     option("source_srs") + " EPSG:32619)");
     }
     pts.info["crs"] = {{"name", pts.crs.name()}};
     if (!pts.crs.authorityCode().empty()) pts.info["crs"]["code"] = pts.crs.authorityCode();
@@ -205,8 +209,8 @@ ImportResult importTin(const ImportOptions& options) {
   applyMask(options.exclude, false, kMaskExcluded, excluded);
   const std::size_t masked = tin.maskedCount();
   if (masked == tin.triangles.size()) {
-    throw GeometryError("every one of the " + std::to_string(masked) +
-                        " triangles is masked; check --max-edge-m, --clip and --exclude");
+    throw GeometryError("every one of the " + std::to_string(masked) + " triangles is masked; check " +
+                        option("max_edge_m") + ", " + option("clip") + " and " + option("exclude"));
   }
 
   double minD = std::numeric_limits<double>::infinity(), maxD = -minD;
@@ -227,7 +231,7 @@ ImportResult importTin(const ImportOptions& options) {
   report["crs"] = geo::crsJson(tin.frame.crs);
   report["origin"] = {{"x", tin.frame.originX},
                       {"y", tin.frame.originY},
-                      {"from", options.origin ? "--origin"
+                      {"from", options.origin ? option("origin")
                                : hint         ? "input"
                                               : "centre of the data"}};
   report["points"] = stats.inputPoints;

@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "afm/core/Error.hpp"
+#include "afm/core/Option.hpp"
 #include "afm/geo/Gdal.hpp"
 #include "afm/terrain/Import.hpp"
 
@@ -41,7 +42,7 @@ std::string lowerCopy(std::string s) {
 void readRaster(GDALDataset& ds, const std::string& path, const ImportOptions& options, RawPoints& pts) {
   const int bands = ds.GetRasterCount();
   if (options.band < 1 || options.band > bands) {
-    throw UsageError("value of --band is " + std::to_string(options.band) + ", but " + path + " has " +
+    throw UsageError("value of " + option("band") + " is " + std::to_string(options.band) + ", but " + path + " has " +
                      std::to_string(bands) + " band" + (bands == 1 ? "" : "s") + "; use 1 to " + std::to_string(bands));
   }
   GDALRasterBand* band = ds.GetRasterBand(options.band);
@@ -187,7 +188,7 @@ void readVector(GDALDataset& ds, const std::string& path, const std::string& lay
     if (used == 0) {
       if (!all) {
         throw ParseError("layer '" + std::string(layer->GetName()) + "' of " + path +
-                         " has no point or line with a depth; name the depth attribute with --depth-field");
+                         " has no point or line with a depth; name the depth attribute with " + option("depth_field"));
       }
       continue;
     }
@@ -205,9 +206,8 @@ void readVector(GDALDataset& ds, const std::string& path, const std::string& lay
                          {"rejected", {{"no_depth", noDepth}, {"other_geometry", skippedGeometry}}}});
   }
   if (pts.x.empty()) {
-    throw ParseError(path +
-                     " has no point or line with a depth in any layer; choose a layer with --layer and its "
-                     "depth attribute with --depth-field");
+    throw ParseError(path + " has no point or line with a depth in any layer; choose a layer with " + option("layer") +
+                     " and its depth attribute with " + option("depth_field"));
   }
   pts.crs = layerCrs;
   pts.info["format"] = "vector";
@@ -257,7 +257,7 @@ RawPoints readGdalPoints(const std::string& spec, const ImportOptions& options) 
   } else {
     throw ParseError("'" + path + "' holds neither a raster band nor a vector layer");
   }
-  if (pts.crs.empty() && options.sourceSrs) pts.crs = geo::Crs::fromUserText(*options.sourceSrs, "--s-srs");
+  if (pts.crs.empty() && options.sourceSrs) pts.crs = geo::Crs::fromUserText(*options.sourceSrs, option("source_srs"));
   auto warnings = geo::takeGdalWarnings();
   if (!warnings.empty()) pts.info["gdal_warnings"] = warnings;
   return pts;

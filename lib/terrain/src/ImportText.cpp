@@ -9,6 +9,7 @@
 #include "afm/core/Error.hpp"
 #include "afm/core/Memory.hpp"
 #include "afm/core/Numbers.hpp"
+#include "afm/core/Option.hpp"
 #include "afm/terrain/Import.hpp"
 
 namespace afm::terrain {
@@ -180,7 +181,7 @@ RawPoints parseTextPoints(std::string_view text, const std::string& path, const 
       std::vector<std::string_view> parts;
       split(*options.columns, Delimiter::Comma, parts);
       if (parts.size() != 3) {
-        throw UsageError("value of --columns is '" + *options.columns +
+        throw UsageError("value of " + option("columns") + " is '" + *options.columns +
                          "', but should name three columns x,y,z by header name or 1-based index");
       }
       for (int k = 0; k < 3; ++k) {
@@ -189,8 +190,8 @@ RawPoints parseTextPoints(std::string_view text, const std::string& path, const 
           // Bounded so that the column count computed from it cannot overflow an int.
           constexpr long long kMaxColumn = 100000;
           if (*idx < 1 || *idx > kMaxColumn) {
-            throw UsageError("column index " + std::to_string(*idx) + " in --columns should be from 1 to " +
-                             std::to_string(kMaxColumn));
+            throw UsageError("column index " + std::to_string(*idx) + " in " + option("columns") +
+                             " should be from 1 to " + std::to_string(kMaxColumn));
           }
           col[static_cast<std::size_t>(k)] = static_cast<int>(*idx - 1);
         } else {
@@ -200,7 +201,7 @@ RawPoints parseTextPoints(std::string_view text, const std::string& path, const 
             std::string names;
             for (const auto& h : header) names += (names.empty() ? "" : ", ") + h;
             throw UsageError(
-                "--columns names '" + std::string(parts[static_cast<std::size_t>(k)]) + "', but " + path +
+                option("columns") + " names '" + std::string(parts[static_cast<std::size_t>(k)]) + "', but " + path +
                 (header.empty() ? " has no header line; give 1-based indices" : " has the columns: " + names));
           }
           col[static_cast<std::size_t>(k)] = static_cast<int>(it - header.begin());
@@ -215,7 +216,7 @@ RawPoints parseTextPoints(std::string_view text, const std::string& path, const 
           std::string names;
           for (const auto& h : header) names += (names.empty() ? "" : ", ") + h;
           throw ParseError(path + ":" + std::to_string(lineNo) + ": no column of the header (" + names + ") is the " +
-                           axisName[k] + " coordinate; choose the columns with --columns x,y,z");
+                           axisName[k] + " coordinate; choose the columns with " + option("columns") + " x,y,z");
         }
       }
     }
@@ -289,7 +290,7 @@ RawPoints parseTextPoints(std::string_view text, const std::string& path, const 
       if (!std::isfinite(*d)) {
         if (!options.skipBadLines) {
           throw ParseError(path + ":" + std::to_string(lineNo) + ": " + axisName[k] + " value '" + std::string(f) +
-                           "' is not a finite number; remove the line or use --skip-bad-lines");
+                           "' is not a finite number; remove the line or use " + option("skip_bad_lines"));
         }
         ++nonFinite;
         ok = false;
@@ -310,7 +311,7 @@ RawPoints parseTextPoints(std::string_view text, const std::string& path, const 
   if (!crsText.empty()) {
     pts.crs = geo::Crs::fromUserText(crsText, path + " ('# crs:' line)");
   } else if (options.sourceSrs) {
-    pts.crs = geo::Crs::fromUserText(*options.sourceSrs, "--s-srs");
+    pts.crs = geo::Crs::fromUserText(*options.sourceSrs, option("source_srs"));
   }
   pts.info = {{"path", path},
               {"format", "text"},

@@ -9,6 +9,7 @@
 
 #include "afm/core/Error.hpp"
 #include "afm/core/Numbers.hpp"
+#include "afm/core/Option.hpp"
 
 namespace afm::terrain {
 namespace {
@@ -258,7 +259,7 @@ std::vector<double> contourLevels(const Tin& tin, const std::vector<double>& exp
   }
   if (intervalM) {
     if (!(*intervalM > 0)) {
-      throw UsageError("value of --interval is " + formatDouble(*intervalM) + ", but should be > 0");
+      throw UsageError("value of " + option("interval") + " is " + formatDouble(*intervalM) + ", but should be > 0");
     }
     if (std::isfinite(lo)) {
       const double step = *intervalM;
@@ -268,7 +269,8 @@ std::vector<double> contourLevels(const Tin& tin, const std::vector<double>& exp
       const double first = std::floor(lo / step);
       const double last = std::floor(hi / step) + 1.0;
       if (last - first > 100000) {
-        throw UsageError("--interval " + formatDouble(step) + " gives more than 100000 levels; use a larger interval");
+        throw UsageError(option("interval") + " " + formatDouble(step) +
+                         " gives more than 100000 levels; use a larger interval");
       }
       const int decimals = decimalPlaces(step);
       for (double k = first; k <= last; k += 1.0) {
@@ -284,9 +286,10 @@ std::vector<double> contourLevels(const Tin& tin, const std::vector<double>& exp
   std::sort(levels.begin(), levels.end());
   levels.erase(std::unique(levels.begin(), levels.end()), levels.end());
   if (requireInside) {
-    if (levels.empty() && !intervalM) throw UsageError("no contour level given; use --levels or --interval");
+    if (levels.empty() && !intervalM)
+      throw UsageError("no contour level given; use " + option("levels") + " or " + option("interval"));
     if (levels.empty()) {
-      throw GeometryError("no multiple of --interval " + formatDouble(*intervalM) +
+      throw GeometryError("no multiple of " + option("interval") + " " + formatDouble(*intervalM) +
                           " m lies inside the depth range of the TIN, " + formatFixed(lo, 2) + " to " +
                           formatFixed(hi, 2) + " m");
     }

@@ -5,6 +5,7 @@
 
 #include "afm/core/Error.hpp"
 #include "afm/core/Numbers.hpp"
+#include "afm/core/Option.hpp"
 #include "afm/core/Random.hpp"
 
 namespace afm::terrain {
@@ -102,7 +103,7 @@ SynthKind parseSynthKind(const std::string& name) {
   if (name == "steep") return SynthKind::Steep;
   if (name == "rings") return SynthKind::Rings;
   if (name == "pit") return SynthKind::Pit;
-  throw UsageError("--kind '" + name +
+  throw UsageError(option("kind") + " '" + name +
                    "' is not a synthetic terrain; give basin, trench, ridge, features, steep, rings or pit");
 }
 
@@ -129,7 +130,7 @@ std::string synthKindName(SynthKind kind) {
 SynthTerrain::SynthTerrain(SynthKind kind, std::uint64_t seed, double roughnessM)
     : kind_(kind), seed_(seed), roughnessM_(roughnessM), basin_(seed) {
   if (!(roughnessM >= 0) || !std::isfinite(roughnessM)) {
-    throw UsageError("--roughness-m is " + formatDouble(roughnessM) + ", but should be at least 0 m");
+    throw UsageError(option("roughness_m") + " is " + formatDouble(roughnessM) + ", but should be at least 0 m");
   }
   if (kind == SynthKind::Features) {
     // Four pits of different sizes and depths, well apart.

@@ -20,8 +20,9 @@ namespace afm::analysis {
 //! The level to contour and where it came from.
 struct LevelChoice {
   double levelM = 0;
-  std::string
-      source;  //!< "--level", "summary.json metrics.feature.level_m" or "mission.msn trench_finder detect_thresh"
+  //! option("level") (the level given), "summary.json metrics.feature.level_m" or
+  //! "mission.msn trench_finder detect_thresh"
+  std::string source;
 };
 
 //! `given` when set; otherwise the run's feature level (summary.json metrics.feature.level_m),

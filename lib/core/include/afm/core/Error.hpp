@@ -1,9 +1,13 @@
 #pragma once
 //! afm's error hierarchy. The library throws these and never prints or exits; the afm
 //! binary catches them once and maps each category to the exit code of docs/errors.md.
+//! A message names options by their keys (afm/core/Option.hpp), never by a program's flags.
 
+#include <exception>
 #include <stdexcept>
 #include <string>
+
+#include "afm/core/Option.hpp"
 
 namespace afm {
 
@@ -20,16 +24,28 @@ enum class ExitCode : int {
   Internal = 10,   //!< a bug in afm: please report it
 };
 
-//! Base of every error afm throws; what() is one sentence for the user.
+//! Base of every error afm throws; what() is one sentence for the user, naming each option
+//! by its key. The message may mark options with afm::option(); marked() keeps the marks, for
+//! a program to render in its own spelling (renderOptions).
 class Error : public std::runtime_error {
  public:
   explicit Error(const std::string& message, ExitCode code = ExitCode::Internal)
-      : std::runtime_error(message), code_(code) {}
+      : std::runtime_error(renderOptions(message)), marked_(message), code_(code) {}
   [[nodiscard]] ExitCode code() const noexcept { return code_; }
+  //! The message with its option marks.
+  [[nodiscard]] const std::string& marked() const noexcept { return marked_; }
 
  private:
+  std::string marked_;
   ExitCode code_;
 };
+
+//! The message of `e` with its option marks (an afm::Error's marked()), to compose into
+//! another error's message: what() would name the options by their keys for good.
+inline std::string markedMessage(const std::exception& e) {
+  if (const auto* a = dynamic_cast<const Error*>(&e)) return a->marked();
+  return e.what();
+}
 
 //! A command line that cannot be honoured.
 class UsageError : public Error {

@@ -2,7 +2,8 @@
 //! The validated mission: what a mission script (.msn) says, with every value
 //! converted to the unit its key names, checked against its range, and tied to
 //! the line it came from. Parsing throws afm::ParseError naming file and line;
-//! overrides (`--set`) throw afm::UsageError naming the override. Asking for a key
+//! overrides throw afm::UsageError naming the override (as option("override") 'KEY=VALUE',
+//! which the afm binary spells `--set`, a sweep file "setting"). Asking for a key
 //! the schema does not declare (a misspelt name in code) throws afm::Error with
 //! ExitCode::Internal: it is a bug in the caller, never an answer of NaN.
 
@@ -88,7 +89,7 @@ Mission loadMission(const std::filesystem::path& path);
 void checkMission(const Mission& mission);
 
 //! Applies overrides "KEY[(UNIT)]=VALUE" (a sensor key) or "BEHAVIOR.ARG[(UNIT)]=VALUE" (an
-//! argument of the first behavior of that type), as `--set` gives them, in order (a later one
+//! argument of the first behavior of that type), as `afm simulate --set` takes them, in order (a later one
 //! wins), then checks the mission once: each value is checked as it is applied, the rules
 //! between keys only after all of them, so overrides that move a zone's two limits together
 //! work whatever the order. Throws afm::UsageError; the mission is unchanged when it throws.

@@ -21,14 +21,14 @@ struct SweepCase {
   std::filesystem::path missionPath;  //!< as resolved against the sweep file's folder
   std::filesystem::path terrainPath;
   mission::Mission mission;  //!< loaded and checked when the file is read, without the settings
-  //! "KEY=VALUE" as `afm simulate --set` takes them, applied before the axes' values; checked
+  //! "KEY=VALUE" as mission::applyOverrides takes them, applied before the axes' values; checked
   //! against the mission when the file is read.
   std::vector<std::string> settings;
   std::string missionHash, terrainHash;
   int line = 0;
 };
 
-//! One axis: a mission key (as `afm simulate --set` takes it) and its values, as text.
+//! One axis: a mission key (as mission::applyOverrides takes it) and its values, as text.
 struct SweepAxis {
   std::string key;
   std::vector<std::string> values;
