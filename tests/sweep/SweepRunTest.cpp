@@ -111,6 +111,9 @@ TEST(Sweep, AFailedRunIsARowWithItsErrorAndTheOthersComplete) {
   EXPECT_NE(rows[1].find(",200,"), std::string::npos);
   EXPECT_EQ(rows[2].rfind("1,basin,-5,1,", 0), 0U) << rows[2];
   EXPECT_NE(rows[2].find("mission_timer.time(s)=-5"), std::string::npos) << rows[2];
+  // In a sweep's words: the axis' value is a setting of the run, not an option of afm simulate.
+  EXPECT_NE(rows[2].find("setting 'mission_timer.time(s)=-5'"), std::string::npos) << rows[2];
+  EXPECT_EQ(rows[2].find("--set"), std::string::npos) << rows[2];
   // The failed run counts as failed in its combination's summary and gives no values.
   bool saw = false;
   for (const auto& l : linesOf(s.read("out/summary.csv"))) {

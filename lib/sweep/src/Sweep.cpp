@@ -22,6 +22,7 @@
 #include "afm/sweep/Recorders.hpp"
 #include "afm/sweep/SimulateRun.hpp"
 #include "afm/sweep/Stats.hpp"
+#include "afm/sweep/SweepFile.hpp"
 #include "afm/terrain/TinFile.hpp"
 
 namespace afm::sweep {
@@ -222,7 +223,7 @@ RunRow runOne(const SweepFile& file, const SweepRun& run, const terrain::TinTerr
     if (const auto z = zoneCompleteness(m, terrain, rec)) row.columns["contour.completeness"] = *z;
   } catch (const std::exception& e) {
     row.columns = nlohmann::json::object();
-    row.error = e.what();
+    row.error = renderOptions(markedMessage(e), sweepSpelling);
     if (row.error.empty()) row.error = "the run failed";
   }
   return row;

@@ -34,13 +34,12 @@ std::string settingKey(std::string_view s) {
   return std::string(trim(s.substr(0, s.find('('))));
 }
 
-//! A sweep file's words for the options a message names: a mission override is a case's setting.
+}  // namespace
+
 std::optional<std::string> sweepSpelling(std::string_view key) {
   if (key == "override") return std::string("setting");
   return std::nullopt;
 }
-
-}  // namespace
 
 std::size_t SweepFile::combinationsPerCase() const {
   std::size_t n = 1;

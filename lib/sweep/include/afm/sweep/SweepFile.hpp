@@ -6,8 +6,10 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "afm/mission/Mission.hpp"
@@ -45,6 +47,10 @@ struct SweepFile {
   [[nodiscard]] std::size_t combinations() const { return cases.size() * combinationsPerCase(); }
   [[nodiscard]] std::size_t runs() const { return combinations() * static_cast<std::size_t>(seeds); }
 };
+
+//! A sweep file's words for the options a message names (afm::option): a mission override is a
+//! case's setting. Its messages, and the errors of its runs, are rendered with it.
+std::optional<std::string> sweepSpelling(std::string_view key);
 
 //! Parses a sweep file's text; relative paths are resolved against `baseDir`. Each missing
 //! terrain or mission file is an afm::IoError, every other fault an afm::ParseError, one
