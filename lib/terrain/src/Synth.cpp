@@ -127,7 +127,7 @@ std::string synthKindName(SynthKind kind) {
 }
 
 SynthTerrain::SynthTerrain(SynthKind kind, std::uint64_t seed, double roughnessM)
-    : kind_(kind), seed_(seed), roughnessM_(roughnessM), basin_(seed) {
+    : kind_(kind), roughnessM_(roughnessM), basin_(seed) {
   if (!(roughnessM >= 0) || !std::isfinite(roughnessM)) {
     throw UsageError("--roughness-m is " + formatDouble(roughnessM) + ", but should be at least 0 m");
   }

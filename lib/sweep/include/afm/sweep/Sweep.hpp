@@ -78,7 +78,7 @@ class MpiWorld {
 
  private:
   int rank_ = 0, size_ = 1;
-  bool initialised_ = false;
+  [[maybe_unused]] bool initialised_ = false;  // read by SweepMpi.cpp only, not in a build without MPI
 };
 
 //! runSweep over the ranks of `world` (runSweep itself for one rank): rank 0 checks the

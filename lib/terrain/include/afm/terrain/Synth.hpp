@@ -76,7 +76,6 @@ class SynthTerrain {
 
  private:
   SynthKind kind_;
-  std::uint64_t seed_;
   double roughnessM_;
   SynthBasin basin_;
   std::vector<std::array<double, 4>> pits_;  //!< north, east, sigma, amplitude (Features, Rings)
