@@ -1,21 +1,27 @@
 #!/usr/bin/env bash
 # Builds afm's libFuzzer targets (tests/fuzz) in build-fuzz/ with clang and runs each for
-# SECONDS (default 30), one after the other on one core. Fails on the first finding; the
-# input that found it is left in build-fuzz/findings/<target>/. docs/reliability.md.
+# SECONDS (default 30), AFM_JOBS of them at a time (default: the number of cores), each on one
+# core. Fails on a finding; the input that found it is left in build-fuzz/findings/<target>/.
+# docs/reliability.md.
 #
 #   scripts/fuzz.sh [SECONDS [TARGET ...]]
 #
 # With TARGETs, only those run (e.g. scripts/fuzz.sh 30 fuzz_sweep fuzz_rundir).
+#   AFM_FUZZ_BUILD=DIR   use DIR, a build configured with -DAFM_FUZZ=ON (scripts/test.sh's
+#                        build-asan/, which holds the targets and the test suite), instead of
+#                        configuring build-fuzz/; the targets are built there when missing
+#   AFM_JOBS=N           targets fuzzed at once (default: the number of cores)
 #
-# Not part of scripts/test.sh: the fuzz build needs clang and libFuzzer, which the normal
-# build does not; this script installs them when they are missing.
+# scripts/test.sh runs it (20 s per target) on its sanitizer build; standalone, it installs
+# clang and libFuzzer when they are missing.
 set -euo pipefail
 
 seconds="${1:-30}"
 shift || true
 only=("$@")
 root="$(cd "$(dirname "$0")/.." && pwd)"
-build="$root/build-fuzz"
+build="${AFM_FUZZ_BUILD:-$root/build-fuzz}"
+jobs="${AFM_JOBS:-$(nproc)}"
 corpus="$root/tests/fuzz/corpus"
 dicts="$root/tests/fuzz"
 
@@ -31,11 +37,13 @@ if [ "${#need[@]}" -gt 0 ]; then
 fi
 bash "$root/scripts/install-deps.sh"
 
-launcher=()
-if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
-cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
-  -DAFM_FUZZ=ON -DAFM_BUILD_TESTS=OFF -DAFM_BUILD_BENCHMARKS=OFF "${launcher[@]}" >/dev/null
-cmake --build "$build" -j"${AFM_JOBS:-2}" --target afm_fuzz
+if [ -z "${AFM_FUZZ_BUILD:-}" ]; then
+  launcher=()
+  if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
+  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
+    -DAFM_FUZZ=ON -DAFM_BUILD_TESTS=OFF -DAFM_BUILD_BENCHMARKS=OFF "${launcher[@]}" >/dev/null
+fi
+cmake --build "$build" -j"$jobs" --target afm_fuzz
 
 # target  max_len  dictionary
 targets=(
@@ -54,25 +62,48 @@ export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}"
 export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$root/tests/lsan-suppressions.txt}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 
+# One target: its output in $build/<target>.log, exit status that of libFuzzer.
+fuzz_one() {
+  local name=$1 maxlen=$2 dict=$3
+  local work="$build/corpus/$name"   # the grown corpus, kept between runs, never committed
+  local findings="$build/findings/$name"
+  mkdir -p "$work" "$findings"
+  local args=(-max_len="$maxlen" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048
+              -print_final_stats=1 -artifact_prefix="$findings/")
+  if [ "$dict" != "-" ]; then args+=(-dict="$dicts/$dict"); fi
+  (cd "$build" && "$build/tests/fuzz/$name" "${args[@]}" "$work" "$corpus/$name" >"$build/$name.log" 2>&1)
+}
+
+# After a target ends: its last status line, e.g. "#123456 DONE cov: 812 ft: 2345 corp:
+# 210/30Kb exec/s: 4115 ...", or, on a finding, the end of its log.
+report() {
+  local name=$1 rc=$2 log="$build/$1.log"
+  if [ "$rc" -ne 0 ]; then
+    echo "fuzz: $name found a problem; see $log and $build/findings/$name/" >&2
+    tail -n 40 "$log" >&2
+    return 1
+  fi
+  grep -E '^#[0-9]+[[:space:]]+DONE' "$log" | tail -n 1 | sed "s/^/fuzz: $name /" >&2 || true
+}
+
+# Up to $jobs targets at a time (libFuzzer runs one input at a time: one core each). After a
+# finding no new target starts; those running finish.
 status=0
+declare -A running=()   # pid -> target
+wait_one() {
+  local pid rc=0
+  wait -n -p pid "${!running[@]}" || rc=$?
+  report "${running[$pid]}" "$rc" || status=1
+  unset "running[$pid]"
+}
 for entry in "${targets[@]}"; do
   read -r name maxlen dict <<<"$entry"
   if [ "${#only[@]}" -gt 0 ] && [[ " ${only[*]} " != *" $name "* ]]; then continue; fi
-  work="$build/corpus/$name"        # the grown corpus, kept between runs, never committed
-  findings="$build/findings/$name"
-  mkdir -p "$work" "$findings"
-  args=(-max_len="$maxlen" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048
-        -print_final_stats=1 -artifact_prefix="$findings/")
-  if [ "$dict" != "-" ]; then args+=(-dict="$dicts/$dict"); fi
+  while [ "${#running[@]}" -ge "$jobs" ]; do wait_one; done
+  [ "$status" -eq 0 ] || break
   echo "fuzz: $name for ${seconds}s (max_len $maxlen)" >&2
-  log="$build/$name.log"
-  if ! (cd "$build" && "$build/tests/fuzz/$name" "${args[@]}" "$work" "$corpus/$name" >"$log" 2>&1); then
-    echo "fuzz: $name found a problem; see $log and $findings/" >&2
-    tail -n 40 "$log" >&2
-    status=1
-    break
-  fi
-  # The last status line, e.g. "#123456 DONE cov: 812 ft: 2345 corp: 210/30Kb exec/s: 4115 ...".
-  grep -E '^#[0-9]+[[:space:]]+DONE' "$log" | tail -n 1 | sed "s/^/fuzz: $name /" >&2 || true
+  fuzz_one "$name" "$maxlen" "$dict" &
+  running[$!]=$name
 done
+while [ "${#running[@]}" -gt 0 ]; do wait_one; done
 exit $status

@@ -15,10 +15,11 @@ packages=(
   libopenmpi-dev openmpi-bin
   libgtest-dev libgmock-dev libbenchmark-dev
   locales hyperfine clang-format clang-tidy python3
+  clang-14 libclang-rt-14-dev
 )
 
-# The fuzz build (clang-14, libclang-rt-14-dev) is installed by scripts/fuzz.sh, which
-# alone needs it.
+# clang 14 and its sanitizer and libFuzzer runtimes: scripts/test.sh's sanitizer build,
+# which also holds the fuzz targets (scripts/fuzz.sh).
 
 missing=()
 for p in "${packages[@]}"; do

@@ -6,7 +6,13 @@
 # process, seconds), `cli` (runs the afm binary), `slow` (over about 20 s in Release; left out
 # of the fast subset `ctest -LE slow`). Default: unit. TIMEOUT (default 300 s, far above what
 # any library test needs, so that a hang fails rather than blocks) is the limit in a Release
-# build; an AFM_SANITIZERS build, several times slower, gets four times as long.
+# build; a sanitizer build (AFM_SANITIZERS or AFM_FUZZ), several times slower, gets four times
+# as long.
+# AFM_TEST_COMPILE_OPTIONS: compile options for the test programs alone, after the build
+# type's (the libraries and the afm binary the tests check keep those). scripts/test.sh gives
+# -O0: the test programs' own code (GoogleTest's expanded assertions) is no faster to run at
+# -O1 or -O3, only about twice as slow to compile (docs/performance.md, "CI time").
+set(AFM_TEST_COMPILE_OPTIONS "" CACHE STRING "Compile options for the test programs only (e.g. -O0)")
 set(AFM_LSAN_OPTIONS "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan-suppressions.txt:print_suppressions=0")
 function(afm_test name)
   cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
@@ -16,11 +22,12 @@ function(afm_test name)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
   endif()
-  if(AFM_SANITIZERS)
+  if(AFM_SANITIZERS OR AFM_FUZZ)
     math(EXPR ARG_TIMEOUT "${ARG_TIMEOUT} * 4")
   endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} afm_test_support GTest::gtest GTest::gtest_main afm_warnings)
+  target_compile_options(${name} PRIVATE ${AFM_TEST_COMPILE_OPTIONS})
   # One CTest test per program: each process start loads GDAL's ~100 shared
   # libraries, so a process per GoogleTest case would cost minutes under ASan.
   add_test(NAME ${name} COMMAND ${name} --gtest_brief=1 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
