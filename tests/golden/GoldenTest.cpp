@@ -9,7 +9,8 @@
 // The table holds the environment it was made in (GDAL, PROJ, Cairo, zlib, the C library,
 // the compiler, the CPU): GeoPackage and GeoTIFF bytes and the CRS WKT in summary.json
 // depend on those libraries' versions, so on another environment the test is skipped with
-// a note saying how to make a table for it.
+// a note saying how to make a table for it. "# also: …" lines name further environments
+// checked to give every byte the same (CI's clang sanitizer build), where the test runs too.
 #include <cairo.h>
 #include <gdal.h>
 #include <gnu/libc-version.h>
@@ -17,6 +18,7 @@
 #include <proj.h>
 #include <zlib.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -75,9 +77,10 @@ struct Entry {
   std::uintmax_t bytes = 0;
 };
 
-//! hashes.txt: comment lines, "# environment: …", then "HASH BYTES PATH" a line.
+//! hashes.txt: comment lines, "# environment: …", "# also: …" lines, then "HASH BYTES PATH" a line.
 struct Table {
   std::string environment;
+  std::vector<std::string> also;  //!< other environments that give the same bytes
   std::map<std::string, Entry> entries;
   bool dirty = false;
 
@@ -86,6 +89,8 @@ struct Table {
     for (std::string line; std::getline(f, line);) {
       if (line.rfind("# environment: ", 0) == 0) {
         environment = line.substr(15);
+      } else if (line.rfind("# also: ", 0) == 0) {
+        also.push_back(line.substr(8));
       } else if (!line.empty() && line[0] != '#') {
         std::istringstream l(line);
         Entry e;
@@ -103,6 +108,7 @@ struct Table {
         "# Regenerate: AFM_GOLDEN_UPDATE=1 ctest -R afm_golden_tests (or scripts/golden-update.sh).\n"
         "# environment: " +
         environment + "\n";
+    for (const auto& a : also) out += "# also: " + a + "\n";
     for (const auto& [path, e] : entries) out += e.hash + " " + std::to_string(e.bytes) + " " + path + "\n";
     afm::writeFileAtomically(kTablePath, out);
   }
@@ -251,7 +257,9 @@ std::vector<std::string> exampleMissions() {
 class TableWriter : public ::testing::Environment {
  public:
   void SetUp() override {
-    if (!updating() && !table().environment.empty() && table().environment != environment()) {
+    const auto& also = table().also;
+    if (!updating() && !table().environment.empty() && table().environment != environment() &&
+        std::find(also.begin(), also.end(), environment()) == also.end()) {
       skip_ = "the table was made with " + table().environment + ", this machine has " + environment() +
               "; the bytes of GeoPackages, GeoTIFFs and the CRS WKT differ between those versions. Make a table "
               "for this machine with AFM_GOLDEN_UPDATE=1 (and do not commit it unless it is the reference "
