@@ -56,6 +56,7 @@ targets=(
   "fuzz_fixes 4096 csv.dict"
   "fuzz_rundir 16384 csv.dict"
   "fuzz_vehicle_log 8192 vehicle_log.dict"
+  "fuzz_vector 8192 vector.dict"
 )
 
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}"
