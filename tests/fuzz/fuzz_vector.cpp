@@ -9,6 +9,8 @@
 // say whether they are numbers.
 #include <unistd.h>
 
+#include <cstdlib>
+
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -32,6 +34,12 @@ std::filesystem::path scratch(const char* extension) {
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) {
+  // GDAL 3.6's NAS driver (German cadastre GML, tried on any .gml naming a NAS namespace)
+  // leaks an OGRSpatialReference for some files (3.6 kB; the input is the seed
+  // `gml_nas_leak`): a leak inside GDAL that afm cannot free, found by this target. The
+  // driver is skipped here so that the target goes on finding afm's faults; the afm binary
+  // leaves it on (a command leaks those few kB once and exits).
+  ::setenv("GDAL_SKIP", "NAS", 0);
   afm::geo::ensureGdal();
   return 0;
 }
