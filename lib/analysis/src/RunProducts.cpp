@@ -52,15 +52,9 @@ std::vector<PingSample> validPings(const io::RunDirectory& run) {
   const auto& d = t.numbers("filtered_depth_m");
   const auto& raw = t.numbers("bottom_depth_m");
   const auto& status = t.text("status");
-  std::vector<PingSample> out;
-  bool gap = false;  // a ping without a return since the last sample
-  for (std::size_t i = 0; i < t.rows(); ++i) {
-    if (!std::isfinite(raw[i])) gap = true;
-    if (status[i] != "valid" || !std::isfinite(d[i]) || !std::isfinite(n[i]) || !std::isfinite(e[i])) continue;
-    out.push_back({time[i], n[i], e[i], d[i], raw[i], gap && !out.empty()});
-    gap = false;
-  }
-  return out;
+  PingSamples out;
+  for (std::size_t i = 0; i < t.rows(); ++i) out.add(time[i], n[i], e[i], d[i], raw[i], status[i] == "valid");
+  return out.take();
 }
 
 std::vector<mapping::PingSample> mapperPings(const io::RunDirectory& run) {

@@ -56,12 +56,7 @@ class SweepRecorder final : public sim::Recorder {
     metrics_.ping(r);
     if (dir_) dir_->ping(r);
     // As analysis::validPings reads them from pings.csv.
-    if (!std::isfinite(r.bottomDepthM)) gap_ = true;
-    if (r.status == sim::PingStatus::Valid && std::isfinite(r.filteredDepthM) && std::isfinite(r.navNorth) &&
-        std::isfinite(r.navEast)) {
-      pings_.push_back({r.t, r.navNorth, r.navEast, r.filteredDepthM, r.bottomDepthM, gap_ && !pings_.empty()});
-      gap_ = false;
-    }
+    pings_.add(r.t, r.navNorth, r.navEast, r.filteredDepthM, r.bottomDepthM, r.status == sim::PingStatus::Valid);
   }
   void fix(const sim::FixRow& r) override {
     if (dir_) dir_->fix(r);
@@ -79,7 +74,7 @@ class SweepRecorder final : public sim::Recorder {
     }
   }
   [[nodiscard]] const nlohmann::json& metrics() const { return metrics_.metrics(); }
-  [[nodiscard]] const std::vector<analysis::PingSample>& pings() const { return pings_; }
+  [[nodiscard]] const std::vector<analysis::PingSample>& pings() const { return pings_.samples(); }
   //! The map cell size when the run has maps (as its run directory's summary.json says).
   [[nodiscard]] std::optional<double> cellM() const { return cellM_; }
 
@@ -87,8 +82,7 @@ class SweepRecorder final : public sim::Recorder {
   MetricsRecorder metrics_;
   std::optional<analysis::PassiveMapSpec> passive_;
   std::optional<DirectoryRecorder> dir_;
-  std::vector<analysis::PingSample> pings_;
-  bool gap_ = false;  // a ping without a return since the last of pings_
+  analysis::PingSamples pings_;
   std::optional<double> cellM_;
 };
 

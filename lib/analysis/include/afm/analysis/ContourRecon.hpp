@@ -3,6 +3,7 @@
 //! filtered depths (edgels), or the mean depths of the cells it visited (marching squares).
 //! Everything is in the local frame (north, east in m; depth positive down).
 
+#include <cmath>
 #include <cstddef>
 #include <limits>
 #include <string>
@@ -22,6 +23,27 @@ struct PingSample {
   double depthM = 0;
   double rawDepthM = std::numeric_limits<double>::quiet_NaN();
   bool afterGap = false;
+};
+
+//! The judge's samples, made from a run's pings one at a time (pings.csv by validPings, the
+//! records by afm sweep): a ping counts when its status is valid and its filtered depth and
+//! navigated position are finite; a sample is afterGap when a ping without a return
+//! (a NaN raw depth) came since the sample before it.
+class PingSamples {
+ public:
+  void reserve(std::size_t n) { samples_.reserve(n); }
+  void add(double t, double north, double east, double filteredDepthM, double rawDepthM, bool valid) {
+    if (!std::isfinite(rawDepthM)) gap_ = true;
+    if (!valid || !std::isfinite(filteredDepthM) || !std::isfinite(north) || !std::isfinite(east)) return;
+    samples_.push_back({t, north, east, filteredDepthM, rawDepthM, gap_ && !samples_.empty()});
+    gap_ = false;
+  }
+  [[nodiscard]] const std::vector<PingSample>& samples() const { return samples_; }
+  [[nodiscard]] std::vector<PingSample> take() { return std::move(samples_); }
+
+ private:
+  std::vector<PingSample> samples_;
+  bool gap_ = false;  // a ping without a return since the last sample
 };
 
 //! A crossing of the level between two consecutive valid pings, linearly interpolated.
