@@ -243,10 +243,10 @@ TEST(CompareContours, AnEmptyReconInTheZoneIsNotComplete) {
 TEST(ZoneSpec, FourNumbersOrARunDirectory) {
   const auto z = parseZoneSpec("1600, 200,2000,200");
   EXPECT_TRUE(z.runDir.empty());
-  EXPECT_DOUBLE_EQ(z.north, 1600);
-  EXPECT_DOUBLE_EQ(z.south, 200);
-  EXPECT_DOUBLE_EQ(z.east, 2000);
-  EXPECT_DOUBLE_EQ(z.west, 200);
+  EXPECT_DOUBLE_EQ(z.zone.north, 1600);
+  EXPECT_DOUBLE_EQ(z.zone.south, 200);
+  EXPECT_DOUBLE_EQ(z.zone.east, 2000);
+  EXPECT_DOUBLE_EQ(z.zone.west, 200);
   EXPECT_EQ(parseZoneSpec(".").runDir, ".");
   auto message = [](const std::string& text) {
     try {

@@ -203,7 +203,7 @@ TEST(GridIsolines, SaddlesFollowTheMeanOfTheFourCorners) {
   ASSERT_EQ(lines.size(), 2U);
   // Each line cuts off one shallow corner (SE at east 5/north 105, NW at −45/115... of the grid).
   const auto se = g.centre({0, 1}), nw = g.centre({1, 0});
-  auto nearCorner = [](const ReconLine& l, const mapping::MapPoint& p) {
+  auto nearCorner = [](const ReconLine& l, const Point2& p) {
     return std::hypot(l.points[0].north - p.north, l.points[0].east - p.east) < 10;
   };
   EXPECT_TRUE((nearCorner(lines[0], se) && nearCorner(lines[1], nw)) ||

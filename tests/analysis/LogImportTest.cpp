@@ -137,7 +137,7 @@ TEST(LogImport, ExportedRunImportsBackToTheSameMaps) {
   LogImportOptions o;
   o.levelM = 7;
   o.cellM = 5;
-  o.zone = mapping::MapZone{0, 30, -10, 420};
+  o.zone = Zone{0, 30, -10, 420};
   importVehicleLog(dir / "plane.csv", dir / "a", o);
   const auto a = io::openRunDirectory(dir / "a");
   exportVehicleLog(a, dir / "a.csv", {});
@@ -294,7 +294,7 @@ class LogImportErrors : public ::testing::Test {
 TEST_F(LogImportErrors, Options) {
   EXPECT_EQ(error({}), "level is required: the depth of the feature to map (m)");
   auto o = level7();
-  o.zone = mapping::MapZone{10, 5, 0, 100};
+  o.zone = Zone{10, 5, 0, 100};
   EXPECT_EQ(error(o),
             "zone is north 5, south 10, east 100, west 0: north should be greater than south and east "
             "greater than west");

@@ -26,26 +26,26 @@ struct Leg {
 };
 
 struct Truth {
-  NorthEast e0;
+  Point2 e0;
   double headingBiasRad = 0;
   double speedScale = 0;
   double speedOffsetMps = 0;
-  std::vector<NorthEast> currentMps{{0, 0}};
+  std::vector<Point2> currentMps{{0, 0}};
   std::vector<double> segmentStartS{0};  // must fall on sample times
 };
 
 struct Scenario {
   NavigationLog log;
-  std::vector<NorthEast> truth;       // true position at each sample
+  std::vector<Point2> truth;          // true position at each sample
   std::vector<std::size_t> legStart;  // sample index where each leg begins
   double dtS = 1;
 
-  [[nodiscard]] NorthEast truthAt(double t) const {
+  [[nodiscard]] Point2 truthAt(double t) const {
     const double x = t / dtS;
     const auto i = std::min(static_cast<std::size_t>(std::floor(x)), truth.size() - 2);
     const double f = x - static_cast<double>(i);
-    return {truth[i].northM + f * (truth[i + 1].northM - truth[i].northM),
-            truth[i].eastM + f * (truth[i + 1].eastM - truth[i].eastM)};
+    return {truth[i].north + f * (truth[i + 1].north - truth[i].north),
+            truth[i].east + f * (truth[i + 1].east - truth[i].east)};
   }
 };
 
@@ -98,8 +98,8 @@ Scenario makeScenario(const std::vector<Leg>& legs, const Truth& th, double dtS 
     }
   }
   sc.log.samples.push_back({static_cast<double>(i) * dtS, legs.back().headingDeg * kDeg, legs.back().speedMps});
-  NorthEast p{sc.log.start.northM + th.e0.northM, sc.log.start.eastM + th.e0.eastM};
-  NorthEast nav = sc.log.start;
+  Point2 p{sc.log.start.north + th.e0.north, sc.log.start.east + th.e0.east};
+  Point2 nav = sc.log.start;
   std::size_t seg = 0;
   for (std::size_t k = 0; k < sc.log.samples.size(); ++k) {
     sc.truth.push_back(p);
@@ -108,10 +108,10 @@ Scenario makeScenario(const std::vector<Leg>& legs, const Truth& th, double dtS 
     const auto& s = sc.log.samples[k];
     while (seg + 1 < th.segmentStartS.size() && s.timeS >= th.segmentStartS[seg + 1]) ++seg;
     const double w = (1 + th.speedScale) * s.speedMps + th.speedOffsetMps;
-    p.northM += (w * std::cos(s.headingRad + th.headingBiasRad) + th.currentMps[seg].northM) * dtS;
-    p.eastM += (w * std::sin(s.headingRad + th.headingBiasRad) + th.currentMps[seg].eastM) * dtS;
-    nav.northM += s.speedMps * std::cos(s.headingRad) * dtS;
-    nav.eastM += s.speedMps * std::sin(s.headingRad) * dtS;
+    p.north += (w * std::cos(s.headingRad + th.headingBiasRad) + th.currentMps[seg].north) * dtS;
+    p.east += (w * std::sin(s.headingRad + th.headingBiasRad) + th.currentMps[seg].east) * dtS;
+    nav.north += s.speedMps * std::cos(s.headingRad) * dtS;
+    nav.east += s.speedMps * std::sin(s.headingRad) * dtS;
   }
   return sc;
 }
@@ -125,13 +125,13 @@ std::vector<AbsoluteFix> fixesEvery(const Scenario& sc, double intervalS, double
   times.push_back(end);
   std::vector<AbsoluteFix> fixes;
   for (double t : times) {
-    const NorthEast p = sc.truthAt(t);
-    fixes.push_back({t, {p.northM + noiseM * rng.normal(), p.eastM + noiseM * rng.normal()}, sigmaM, "gps"});
+    const Point2 p = sc.truthAt(t);
+    fixes.push_back({t, {p.north + noiseM * rng.normal(), p.east + noiseM * rng.normal()}, sigmaM, "gps"});
   }
   return fixes;
 }
 
-RelocationTie tie(double ta, double tb, double sigmaM, std::optional<NorthEast> normal = std::nullopt) {
+RelocationTie tie(double ta, double tb, double sigmaM, std::optional<Point2> normal = std::nullopt) {
   RelocationTie t;
   t.timeAS = ta;
   t.timeBS = tb;
@@ -147,13 +147,13 @@ std::vector<RelocationTie> crossings(const Scenario& sc, double sigmaM) {
   auto end = [&](std::size_t leg) { return leg + 1 < n ? sc.legStart[leg + 1] : sc.truth.size() - 1; };
   for (std::size_t a = 0; a < n; ++a) {
     for (std::size_t b = a + 2; b < n; ++b) {
-      const NorthEast p = sc.truth[sc.legStart[a]], q = sc.truth[end(a)];
-      const NorthEast r = sc.truth[sc.legStart[b]], s = sc.truth[end(b)];
-      const double d1n = q.northM - p.northM, d1e = q.eastM - p.eastM;
-      const double d2n = s.northM - r.northM, d2e = s.eastM - r.eastM;
+      const Point2 p = sc.truth[sc.legStart[a]], q = sc.truth[end(a)];
+      const Point2 r = sc.truth[sc.legStart[b]], s = sc.truth[end(b)];
+      const double d1n = q.north - p.north, d1e = q.east - p.east;
+      const double d2n = s.north - r.north, d2e = s.east - r.east;
       const double den = d1n * d2e - d1e * d2n;
       if (std::abs(den) < 1e-9) continue;
-      const double wn = r.northM - p.northM, we = r.eastM - p.eastM;
+      const double wn = r.north - p.north, we = r.east - p.east;
       const double u = (wn * d2e - we * d2n) / den;
       const double v = (wn * d1e - we * d1n) / den;
       if (u <= 0.01 || u >= 0.99 || v <= 0.01 || v >= 0.99) continue;
@@ -171,8 +171,8 @@ double trueRmsError(const Scenario& sc, const CorrectedTrack& track) {
   double sum = 0;
   std::size_t n = 0;
   for (std::size_t i = 0; i < sc.truth.size(); i += 10, ++n) {
-    const NorthEast p = track.at(sc.log.samples[i].timeS);
-    sum += std::pow(p.northM - sc.truth[i].northM, 2) + std::pow(p.eastM - sc.truth[i].eastM, 2);
+    const Point2 p = track.at(sc.log.samples[i].timeS);
+    sum += std::pow(p.north - sc.truth[i].north, 2) + std::pow(p.east - sc.truth[i].east, 2);
   }
   return std::sqrt(sum / static_cast<double>(n));
 }
@@ -219,14 +219,14 @@ TEST(NavCorrection, NoiseFreeRecoversEveryParameter) {
   EXPECT_TRUE(r.undetermined.empty());
   EXPECT_EQ(r.rank, 7u);
   EXPECT_EQ(r.parametersAsked, 7u);
-  EXPECT_NEAR(r.bias.initialOffset.northM, 4.0, 4e-6);
-  EXPECT_NEAR(r.bias.initialOffset.eastM, -3.0, 3e-6);
+  EXPECT_NEAR(r.bias.initialOffset.north, 4.0, 4e-6);
+  EXPECT_NEAR(r.bias.initialOffset.east, -3.0, 3e-6);
   EXPECT_NEAR(r.bias.headingBiasRad, th.headingBiasRad, 1e-6 * std::abs(th.headingBiasRad));
   EXPECT_NEAR(r.bias.speedScale, 0.03, 3e-8);
   EXPECT_NEAR(r.bias.speedOffsetMps, 0.05, 5e-8);
   ASSERT_EQ(r.bias.currentMps.size(), 1u);
-  EXPECT_NEAR(r.bias.currentMps[0].northM, 0.004, 1e-8);
-  EXPECT_NEAR(r.bias.currentMps[0].eastM, 0.011, 1e-8);
+  EXPECT_NEAR(r.bias.currentMps[0].north, 0.004, 1e-8);
+  EXPECT_NEAR(r.bias.currentMps[0].east, 0.011, 1e-8);
   EXPECT_LT(r.after.fixRmsM, 1e-5);
   EXPECT_GT(r.before.fixRmsM, 100.0);
   EXPECT_TRUE(std::isfinite(r.conditionNumber));
@@ -239,11 +239,11 @@ TEST(NavCorrection, NoiseFreeRecoversEveryParameter) {
   const auto track = correctedTrack(sc.log, r.bias);
   EXPECT_LT(trueRmsError(sc, *track), 1e-5);
   const double t = 12345.5;
-  const NorthEast nav = sc.log.navigated[12345];
-  const NorthEast s = track->shift(12345.0);
-  EXPECT_NEAR(nav.northM + s.northM, sc.truth[12345].northM, 1e-5);
-  EXPECT_NEAR(nav.eastM + s.eastM, sc.truth[12345].eastM, 1e-5);
-  EXPECT_NEAR(track->at(t).northM, sc.truthAt(t).northM, 1e-5);
+  const Point2 nav = sc.log.navigated[12345];
+  const Point2 s = track->shift(12345.0);
+  EXPECT_NEAR(nav.north + s.north, sc.truth[12345].north, 1e-5);
+  EXPECT_NEAR(nav.east + s.east, sc.truth[12345].east, 1e-5);
+  EXPECT_NEAR(track->at(t).north, sc.truthAt(t).north, 1e-5);
 }
 
 TEST(NavCorrection, NoiseFreePiecewiseCurrentBetweenFixes) {
@@ -264,8 +264,8 @@ TEST(NavCorrection, NoiseFreePiecewiseCurrentBetweenFixes) {
   EXPECT_NEAR(r.bias.headingBiasRad, th.headingBiasRad, 1e-6 * th.headingBiasRad);
   EXPECT_NEAR(r.bias.speedScale, -0.02, 2e-8);
   for (std::size_t j = 0; j < 4; ++j) {
-    EXPECT_NEAR(r.bias.currentMps[j].northM, th.currentMps[j].northM, 1e-8) << j;
-    EXPECT_NEAR(r.bias.currentMps[j].eastM, th.currentMps[j].eastM, 1e-8) << j;
+    EXPECT_NEAR(r.bias.currentMps[j].north, th.currentMps[j].north, 1e-8) << j;
+    EXPECT_NEAR(r.bias.currentMps[j].east, th.currentMps[j].east, 1e-8) << j;
   }
   EXPECT_EQ(param(r, "current east, segment 3").unit, "m/s");
 }
@@ -287,11 +287,11 @@ void expectWithinTolerances(const Truth& th, double speedMps, double fixInterval
     const auto r = estimateNavBias(sc.log, fixes, {});
     EXPECT_NEAR(r.bias.headingBiasRad, th.headingBiasRad, 0.1 * kDeg);
     EXPECT_NEAR(r.bias.speedScale, k, 0.005);
-    EXPECT_NEAR(r.bias.currentMps[0].northM, th.currentMps[0].northM, 0.005);
-    EXPECT_NEAR(r.bias.currentMps[0].eastM, th.currentMps[0].eastM, 0.005);
+    EXPECT_NEAR(r.bias.currentMps[0].north, th.currentMps[0].north, 0.005);
+    EXPECT_NEAR(r.bias.currentMps[0].east, th.currentMps[0].east, 0.005);
     EXPECT_LT(std::abs(r.bias.headingBiasRad - th.headingBiasRad), 3.5 * param(r, "heading bias").sigma);
     EXPECT_LT(std::abs(r.bias.speedScale - k), 3.5 * param(r, "speed scale").sigma);
-    EXPECT_LT(std::abs(r.bias.currentMps[0].eastM - th.currentMps[0].eastM), 3.5 * param(r, "current east").sigma);
+    EXPECT_LT(std::abs(r.bias.currentMps[0].east - th.currentMps[0].east), 3.5 * param(r, "current east").sigma);
     // With a constant speed log the offset cannot be told from the scale: it is held and named.
     EXPECT_EQ(r.undetermined, std::vector<std::string>{"speed offset"});
     EXPECT_EQ(r.rank, 6u);
@@ -323,8 +323,8 @@ TEST(NavCorrection, LaunchAndRecoveryOnlyNamesWhatIsUndetermined) {
   RandomStream rng(3);
   std::vector<AbsoluteFix> fixes;
   for (double t : {0.0, end}) {
-    const NorthEast p = sc.truthAt(t);
-    fixes.push_back({t, {p.northM + 3 * rng.normal(), p.eastM + 3 * rng.normal()}, 3.0, "gps"});
+    const Point2 p = sc.truthAt(t);
+    fixes.push_back({t, {p.north + 3 * rng.normal(), p.east + 3 * rng.normal()}, 3.0, "gps"});
   }
   const auto r = estimateNavBias(sc.log, fixes, {});
   EXPECT_TRUE(named(r, "heading bias"));
@@ -353,8 +353,8 @@ TEST(NavCorrection, ALaunchFixAloneGivesOnlyTheInitialOffset) {
   EXPECT_EQ(r.undetermined,
             (std::vector<std::string>{"current north", "current east", "heading bias", "speed scale", "speed offset"}));
   EXPECT_EQ(r.rank, 2u);
-  EXPECT_NEAR(r.bias.initialOffset.northM, 6, 1e-6);
-  EXPECT_NEAR(r.bias.initialOffset.eastM, -8, 1e-6);
+  EXPECT_NEAR(r.bias.initialOffset.north, 6, 1e-6);
+  EXPECT_NEAR(r.bias.initialOffset.east, -8, 1e-6);
   EXPECT_NEAR(param(r, "initial offset north").sigma, 3.0, 1e-6);
   EXPECT_NEAR(r.conditionNumber, 1.0, 1e-9);
 }
@@ -373,11 +373,11 @@ TEST(NavCorrection, TiesAloneGiveTheCurrentButNotHeadingOrScale) {
   EXPECT_TRUE(param(r, "current east").estimated);
   // Ties see the current in the dead-reckoned map's frame: R(−δψ)·c / (1 + k).
   const double c = std::cos(-th.headingBiasRad), s = std::sin(-th.headingBiasRad), f = 1.0 / 1.05;
-  const NorthEast expected{f * (c * 0.004 - s * 0.011), f * (s * 0.004 + c * 0.011)};
-  EXPECT_NEAR(r.bias.currentMps[0].northM, expected.northM, 1e-6);
-  EXPECT_NEAR(r.bias.currentMps[0].eastM, expected.eastM, 1e-6);
-  EXPECT_NEAR(r.bias.currentMps[0].northM, 0.004, 0.005);
-  EXPECT_NEAR(r.bias.currentMps[0].eastM, 0.011, 0.005);
+  const Point2 expected{f * (c * 0.004 - s * 0.011), f * (s * 0.004 + c * 0.011)};
+  EXPECT_NEAR(r.bias.currentMps[0].north, expected.north, 1e-6);
+  EXPECT_NEAR(r.bias.currentMps[0].east, expected.east, 1e-6);
+  EXPECT_NEAR(r.bias.currentMps[0].north, 0.004, 0.005);
+  EXPECT_NEAR(r.bias.currentMps[0].east, 0.011, 0.005);
   EXPECT_GT(r.before.tieRmsM, 10.0);
   EXPECT_LT(r.after.tieRmsM, 1e-4);
 }
@@ -391,13 +391,13 @@ TEST(NavCorrection, PointToLineTies) {
   for (const auto& t : ties) {
     const auto i = static_cast<std::size_t>(t.timeBS);
     const double hdg = sc.log.samples[i].headingRad;
-    lines.push_back(tie(t.timeAS, t.timeBS, 1.0, NorthEast{-std::sin(hdg), std::cos(hdg)}));
+    lines.push_back(tie(t.timeAS, t.timeBS, 1.0, Point2{-std::sin(hdg), std::cos(hdg)}));
   }
   const auto r = estimateNavBias(sc.log, {}, lines);
   EXPECT_TRUE(named(r, "heading bias"));
   EXPECT_TRUE(param(r, "current north").estimated);
-  EXPECT_NEAR(r.bias.currentMps[0].northM, 0.004, 0.005);
-  EXPECT_NEAR(r.bias.currentMps[0].eastM, 0.011, 0.005);
+  EXPECT_NEAR(r.bias.currentMps[0].north, 0.004, 0.005);
+  EXPECT_NEAR(r.bias.currentMps[0].east, 0.011, 0.005);
   EXPECT_LT(r.after.tieRmsM, 1e-3);
 }
 
@@ -433,9 +433,9 @@ TEST(NavCorrection, LinearMethodMeetsEveryFixAndIsComparedWithTheEstimate) {
   const auto st = residualStats(*linear, fixes, {});
   EXPECT_LT(st.fixRmsM, 1e-9);
   // Between fixes the jump is spread linearly: halfway between the first two fixes, half of each.
-  const NorthEast s0 = linear->shift(0), s1 = linear->shift(7200), sm = linear->shift(3600);
-  EXPECT_NEAR(sm.northM, 0.5 * (s0.northM + s1.northM), 1e-9);
-  EXPECT_NEAR(sm.eastM, 0.5 * (s0.eastM + s1.eastM), 1e-9);
+  const Point2 s0 = linear->shift(0), s1 = linear->shift(7200), sm = linear->shift(3600);
+  EXPECT_NEAR(sm.north, 0.5 * (s0.north + s1.north), 1e-9);
+  EXPECT_NEAR(sm.east, 0.5 * (s0.east + s1.east), 1e-9);
   const auto r = estimateNavBias(sc.log, fixes, {});
   const auto model = correctedTrack(sc.log, r.bias);
   const auto none = linearCorrection(sc.log, std::vector<AbsoluteFix>{fixes.front()});
@@ -448,12 +448,12 @@ TEST(NavCorrection, LinearMethodMeetsEveryFixAndIsComparedWithTheEstimate) {
 // A log whose true track runs through `waypoints` at about 1 m/s (the model inverted: the logged
 // heading and speed that, with the bias and a constant current, give each leg's ground velocity).
 // The first waypoint is the log's start; e0 must be zero.
-Scenario throughWaypoints(const std::vector<NorthEast>& wp, const Truth& th) {
+Scenario throughWaypoints(const std::vector<Point2>& wp, const Truth& th) {
   std::vector<Leg> legs;
   for (std::size_t i = 0; i + 1 < wp.size(); ++i) {
-    const double dn = wp[i + 1].northM - wp[i].northM, de = wp[i + 1].eastM - wp[i].eastM;
+    const double dn = wp[i + 1].north - wp[i].north, de = wp[i + 1].east - wp[i].east;
     const double n = std::max(1.0, std::round(std::hypot(dn, de)));
-    const double wn = dn / n - th.currentMps[0].northM, we = de / n - th.currentMps[0].eastM;
+    const double wn = dn / n - th.currentMps[0].north, we = de / n - th.currentMps[0].east;
     const double course = std::atan2(we, wn);
     legs.push_back(
         {(course - th.headingBiasRad) / kDeg, (std::hypot(wn, we) - th.speedOffsetMps) / (1 + th.speedScale), n});
@@ -465,34 +465,34 @@ Scenario throughWaypoints(const std::vector<NorthEast>& wp, const Truth& th) {
 TEST(NavCorrection, ContourPassesMatchedIntoTiesGiveTheCurrent) {
   const Truth th = combinedCase();
   // The contour: a circle of 300 m; each pass zigzags across it (±15 m, a crossing every 5°).
-  const NorthEast start{100, 200};
-  const NorthEast centre{start.northM - 285, start.eastM};
-  auto lap = [&](double phaseDeg, std::vector<NorthEast>& wp) {
+  const Point2 start{100, 200};
+  const Point2 centre{start.north - 285, start.east};
+  auto lap = [&](double phaseDeg, std::vector<Point2>& wp) {
     for (int k = 0; k <= 72; ++k) {
       const double phi = (phaseDeg + 5.0 * k) * kDeg, r = 300 + (k % 2 == 1 ? 15 : -15);
-      wp.push_back({centre.northM + r * std::cos(phi), centre.eastM + r * std::sin(phi)});
+      wp.push_back({centre.north + r * std::cos(phi), centre.east + r * std::sin(phi)});
     }
   };
-  std::vector<NorthEast> wp;
+  std::vector<Point2> wp;
   lap(0, wp);
   const std::size_t lap1Legs = wp.size() - 1;
   // Away for 6000 s between the passes, then the second pass, half a zigzag out of phase.
-  for (const NorthEast d : {NorthEast{1500, 0}, NorthEast{1500, 1500}, NorthEast{0, 1500}, NorthEast{0, 0}}) {
-    wp.push_back({start.northM + d.northM, start.eastM + d.eastM});
+  for (const Point2 d : {Point2{1500, 0}, Point2{1500, 1500}, Point2{0, 1500}, Point2{0, 0}}) {
+    wp.push_back({start.north + d.north, start.east + d.east});
   }
   const std::size_t lap2First = wp.size();
   lap(2.5, wp);
   const Scenario sc = throughWaypoints(wp, th);
-  ASSERT_NEAR(sc.truth[0].northM, start.northM, 1e-9);
+  ASSERT_NEAR(sc.truth[0].north, start.north, 1e-9);
   // Edgels: where each zigzag leg of the true track crosses the circle.
   auto edgels = [&](std::size_t firstLeg, std::size_t lastLeg) {
     ContourPass pass;
     for (std::size_t leg = firstLeg; leg < lastLeg; ++leg) {
       const std::size_t i0 = sc.legStart[leg],
                         i1 = leg + 1 < sc.legStart.size() ? sc.legStart[leg + 1] : sc.truth.size() - 1;
-      const NorthEast p = sc.truth[i0], q = sc.truth[i1];
-      const double dn = q.northM - p.northM, de = q.eastM - p.eastM;
-      const double fn = p.northM - centre.northM, fe = p.eastM - centre.eastM;
+      const Point2 p = sc.truth[i0], q = sc.truth[i1];
+      const double dn = q.north - p.north, de = q.east - p.east;
+      const double fn = p.north - centre.north, fe = p.east - centre.east;
       const double A = dn * dn + de * de, B = 2 * (fn * dn + fe * de), C = fn * fn + fe * fe - 300.0 * 300.0;
       const double disc = std::sqrt(B * B - 4 * A * C);
       for (const double u : {(-B - disc) / (2 * A), (-B + disc) / (2 * A)}) {
@@ -517,8 +517,8 @@ TEST(NavCorrection, ContourPassesMatchedIntoTiesGiveTheCurrent) {
   EXPECT_TRUE(named(r.estimate, "heading bias"));
   EXPECT_TRUE(named(r.estimate, "speed scale"));
   EXPECT_TRUE(param(r.estimate, "current north").estimated);
-  EXPECT_NEAR(r.estimate.bias.currentMps[0].northM, 0.004, 0.005);
-  EXPECT_NEAR(r.estimate.bias.currentMps[0].eastM, 0.011, 0.005);
+  EXPECT_NEAR(r.estimate.bias.currentMps[0].north, 0.004, 0.005);
+  EXPECT_NEAR(r.estimate.bias.currentMps[0].east, 0.011, 0.005);
   // The passes, tens of metres apart as navigated, lie on each other after the correction.
   EXPECT_GT(r.estimate.before.tieRmsM, 20.0);
   EXPECT_LT(r.estimate.after.tieRmsM, 0.5);
@@ -567,7 +567,7 @@ TEST(NavCorrection, OtherBadInputsAreErrors) {
   const std::vector<AbsoluteFix> badSigma{{1, {0, 0}, 0, "lbl"}};
   expectError<ParseError>([&] { (void)estimateNavBias(tinyLog(), badSigma, {}); },
                           "fix 1 (lbl) has sigma 0 m, but it should be a number greater than 0");
-  const std::vector<RelocationTie> zeroNormal{tie(1, 5, 1, NorthEast{0, 0})};
+  const std::vector<RelocationTie> zeroNormal{tie(1, 5, 1, Point2{0, 0})};
   expectError<ParseError>([&] { (void)estimateNavBias(tinyLog(), {}, zeroNormal); },
                           "tie 1 has a normal of zero length or not finite; give a direction");
   RelocationTie between = tie(1, 5, 1);

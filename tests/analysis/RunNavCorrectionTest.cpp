@@ -132,7 +132,7 @@ TEST(RunNavCorrection, AFixesFileIsReadWithItsSigmaAndRefusedNamingTheLine) {
   const auto f = readFixesCsv(dir / "f.csv");
   ASSERT_EQ(f.size(), 2U);
   EXPECT_EQ(f[1].timeS, 10);
-  EXPECT_EQ(f[1].position.eastM, 5);
+  EXPECT_EQ(f[1].position.east, 5);
   EXPECT_EQ(f[1].sigmaM, 0.5);
   EXPECT_EQ(f[1].source, "lbl");
   test::writeFile(dir / "g.csv", "t,north,east,sigma_m\n0,1,2,3\n10,4,5,-1\n");

@@ -12,9 +12,9 @@
 
 namespace {
 
+using afm::Point2;
 using afm::analysis::AbsoluteFix;
 using afm::analysis::NavigationLog;
-using afm::analysis::NorthEast;
 
 constexpr double kDt = 0.1;
 constexpr double kEnd = 30000;
@@ -37,7 +37,7 @@ const Data& data() {
     for (int i = 0; i < 6; ++i) legs.insert(legs.end(), {{0, 150}, {270, 1000}, {0, 150}, {90, 1000}});
     legs.push_back({180, 1e9});
     const double bias = -1.1 * std::numbers::pi / 180, offset = 0.05, cn = 0.004, ce = 0.011;
-    NorthEast truth;
+    Point2 truth;
     double next = 0;
     std::size_t leg = 0;
     double legEnd = legs[0].s;
@@ -52,8 +52,8 @@ const Data& data() {
         out.fixes.push_back({t, truth, 3.0, "gps"});
         next += 7200;
       }
-      truth.northM += ((1.0 + offset) * std::cos(psi + bias) + cn) * kDt;
-      truth.eastM += ((1.0 + offset) * std::sin(psi + bias) + ce) * kDt;
+      truth.north += ((1.0 + offset) * std::cos(psi + bias) + cn) * kDt;
+      truth.east += ((1.0 + offset) * std::sin(psi + bias) + ce) * kDt;
     }
     return out;
   }();

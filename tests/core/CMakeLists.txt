@@ -5,4 +5,5 @@ afm_test(afm_core_tests
     RandomTest.cpp
     ErrorTest.cpp
     UnitsTest.cpp
+    LocalFrameTest.cpp
   LIBS afm::core)

@@ -120,7 +120,7 @@ TEST(GeoTiff, WritesGeoreferencedFloatGridNorthUp) {
   }
   // The geotransform puts each pixel's centre on its grid cell's centre.
   const mapping::GridSpec g = smallGrid();
-  const mapping::MapPoint sw = g.centre({0, 0});
+  const Point2 sw = g.centre({0, 0});
   const double pixX = (500000 + sw.east - gt[0]) / gt[1];
   const double pixY = (4700000 + sw.north - gt[3]) / gt[5];
   EXPECT_DOUBLE_EQ(pixX, 0.5);

@@ -30,7 +30,7 @@ DetectParams contourAt7() {
 }
 
 TEST(PingMapper, MapsTheCrossingCellAndVisitsOnlyInsideTheZone) {
-  const PingMap m = mapPings(alongARow(), MapZone{0, 20, 0, 100}, 10, contourAt7());
+  const PingMap m = mapPings(alongARow(), Zone{0, 20, 0, 100}, 10, contourAt7());
   EXPECT_EQ(m.maps.spec().rows, 2);
   EXPECT_EQ(m.maps.spec().cols, 10);
   // The filtered depth crosses 7 m between the pings at east 39.5 and 40.5: cell (0, 4).
@@ -49,7 +49,7 @@ TEST(PingMapper, APingWithoutAReturnFeedsNothing) {
   for (auto& p : pings) {
     if (p.east > 35 && p.east < 45) p.rawDepthM = kNaN;  // the crossing falls in a dropout
   }
-  const PingMap m = mapPings(pings, MapZone{0, 20, 0, 100}, 10, contourAt7());
+  const PingMap m = mapPings(pings, Zone{0, 20, 0, 100}, 10, contourAt7());
   // The detector sees 6.775 m at east 34.5 and then 7.275 m at east 45.5: a crossing,
   // reported at the first ping past it, in cell (0, 4).
   ASSERT_EQ(m.maps.featureCellCount(), 1U);
@@ -62,7 +62,7 @@ TEST(PingMapper, RegionModeMarksEveryCellPastTheThreshold) {
   DetectParams p = contourAt7();
   p.type = DetectType::Depth;
   p.follow = FollowMode::Region;
-  const PingMap m = mapPings(alongARow(), MapZone{0, 20, 0, 100}, 10, p);
+  const PingMap m = mapPings(alongARow(), Zone{0, 20, 0, 100}, 10, p);
   EXPECT_EQ(m.maps.featureCellCount(), 6U);  // cells 4..9 (east 40-100) are deeper than 7 m
   EXPECT_FALSE(m.maps.isFeature({0, 3}));
   EXPECT_TRUE(m.maps.isFeature({0, 9}));

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "afm/core/Error.hpp"
+#include "afm/core/LocalFrame.hpp"
 #include "afm/core/Random.hpp"
 
 namespace afm::sim {
@@ -24,21 +25,16 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 const std::vector<Beacon> kThesisArray = {{500, 500, 10}, {350, 600, 10}, {200, 500, 10}, {350, 400, 10}};
 constexpr double kVehicleDepthM = 1.5;
 
-struct Point {
-  double north;
-  double east;
-};
-
 //! Positions inside the diamond (|n − 350|/150 + |e − 500|/100 ≤ 0.8), centre included.
-const std::vector<Point> kInside = {{350, 500}, {400, 530}, {300, 460}, {440, 500}, {260, 520}};
+const std::vector<Point2> kInside = {{350, 500}, {400, 530}, {300, 460}, {440, 500}, {260, 520}};
 
-std::vector<double> exactTimes(const Point& v, double depth, const std::vector<Beacon>& beacons, const LblParams& p) {
+std::vector<double> exactTimes(const Point2& v, double depth, const std::vector<Beacon>& beacons, const LblParams& p) {
   std::vector<double> t;
   for (const Beacon& b : beacons) t.push_back(twoWayTravelTime(v.north, v.east, depth, b, p));
   return t;
 }
 
-double distance(const LblFix& f, const Point& v) {
+double distance(const LblFix& f, const Point2& v) {
   return std::hypot(f.north - v.north, f.east - v.east);
 }
 
@@ -65,8 +61,8 @@ TEST(Lbl, StatusNamesAreDistinct) {
 TEST(Lbl, NoiseFreeFixIsExactFromAPrior20mOff) {
   LblParams p;
   p.gateM = 50;  // the default 15 m would gate a prior this far off
-  for (const Point& v : kInside) {
-    const Point prior{v.north + 12, v.east - 16};  // 20 m off
+  for (const Point2& v : kInside) {
+    const Point2 prior{v.north + 12, v.east - 16};  // 20 m off
     const LblFix f = solveLblFix(exactTimes(v, kVehicleDepthM, kThesisArray, p), kThesisArray, kVehicleDepthM,
                                  prior.north, prior.east, p);
     ASSERT_EQ(f.status, FixStatus::Ok) << toString(f.status) << " at " << v.north << ", " << v.east;
@@ -79,7 +75,7 @@ TEST(Lbl, NoiseFreeFixIsExactFromAPrior20mOff) {
 
 TEST(Lbl, ThreeRepliesAreEnoughAndNaNMeansNoReply) {
   LblParams p;
-  const Point v{380, 480};
+  const Point2 v{380, 480};
   for (std::size_t missing = 0; missing < kThesisArray.size(); ++missing) {
     std::vector<double> t = exactTimes(v, kVehicleDepthM, kThesisArray, p);
     t[missing] = kNaN;
@@ -95,7 +91,7 @@ TEST(Lbl, NoiseFreeFixRightOverABeaconIsExact) {
   // the other three fix the position.
   LblParams p;
   for (const Beacon& b : kThesisArray) {
-    const Point v{b.north, b.east};
+    const Point2 v{b.north, b.east};
     const LblFix f = solveLblFix(exactTimes(v, kVehicleDepthM, kThesisArray, p), kThesisArray, kVehicleDepthM,
                                  v.north + 5, v.east - 5, p);
     ASSERT_EQ(f.status, FixStatus::Ok) << toString(f.status) << " over " << b.north << ", " << b.east;
@@ -105,7 +101,7 @@ TEST(Lbl, NoiseFreeFixRightOverABeaconIsExact) {
 
 TEST(Lbl, TwoRepliesAreTooFew) {
   LblParams p;
-  const Point v{350, 500};
+  const Point2 v{350, 500};
   std::vector<double> t = exactTimes(v, kVehicleDepthM, kThesisArray, p);
   t[1] = kNaN;
   t[3] = kNaN;
@@ -125,7 +121,7 @@ TEST(Lbl, MismatchedTravelTimesAndBeaconsAreABug) {
 
 TEST(Lbl, AFixFarFromThePriorIsGatedButStillReturned) {
   LblParams p;  // gate 15 m
-  const Point v{350, 500};
+  const Point2 v{350, 500};
   const LblFix f = solveLblFix(exactTimes(v, kVehicleDepthM, kThesisArray, p), kThesisArray, kVehicleDepthM,
                                v.north + 60, v.east + 80, p);  // prior 100 m off
   EXPECT_EQ(f.status, FixStatus::Gated);
@@ -146,7 +142,7 @@ TEST(Lbl, AnOutlyingReplyIsDropped) {
   // so dropping it would keep the bad reply; the solver keeps the 3-beacon subset that fits
   // best, which is the 3 good ones, and gives the position back exactly.
   LblParams p;
-  for (const Point& v : kInside) {
+  for (const Point2& v : kInside) {
     for (std::size_t bad = 0; bad < kThesisArray.size(); ++bad) {
       std::vector<double> t = exactTimes(v, kVehicleDepthM, kThesisArray, p);
       t[bad] += 0.050;
@@ -167,7 +163,7 @@ TEST(Lbl, EachSpareBeaconAllowsOneDrop) {
   std::vector<Beacon> beacons = kThesisArray;
   beacons.push_back({420, 450, 10});
   LblParams p;
-  const Point v{330, 520};
+  const Point2 v{330, 520};
   std::vector<double> t = exactTimes(v, kVehicleDepthM, beacons, p);
   t[0] += 0.050;
   t[4] += 0.030;
@@ -189,7 +185,7 @@ TEST(Lbl, TooFewIterationsIsNoConvergence) {
   LblParams p;
   p.gateM = kInf;
   p.maxIterations = 1;
-  const Point v{350, 500};
+  const Point2 v{350, 500};
   const LblFix f = solveLblFix(exactTimes(v, kVehicleDepthM, kThesisArray, p), kThesisArray, kVehicleDepthM,
                                v.north + 12, v.east - 16, p);
   EXPECT_EQ(f.status, FixStatus::NoConvergence);
@@ -205,7 +201,7 @@ TEST(Lbl, BeaconsInLineWithTheVehicleAreBadGeometry) {
   const std::vector<Beacon> line = {{0, 0, 10}, {0, 100, 10}, {0, 300, 10}};
   LblParams p;
   p.gateM = kInf;
-  const Point v{0, 150};
+  const Point2 v{0, 150};
   const std::vector<double> t = exactTimes(v, kVehicleDepthM, line, p);
   EXPECT_EQ(solveLblFix(t, line, kVehicleDepthM, 0, 170, p).status, FixStatus::BadGeometry);
   EXPECT_EQ(solveLblFix(t, line, kVehicleDepthM, 20, 150, p).status, FixStatus::BadGeometry);
@@ -222,7 +218,7 @@ TEST(Lbl, BeaconsInLineLeaveAMirrorAmbiguityThePriorResolves) {
   const std::vector<Beacon> line = {{0, 0, 10}, {0, 100, 10}, {0, 300, 10}};
   LblParams p;
   p.gateM = kInf;
-  const Point v{50, 150};
+  const Point2 v{50, 150};
   const std::vector<double> t = exactTimes(v, kVehicleDepthM, line, p);
   const LblFix near = solveLblFix(t, line, kVehicleDepthM, 40, 160, p);
   ASSERT_EQ(near.status, FixStatus::Ok);
@@ -284,7 +280,7 @@ TEST(Lbl, NoisyFixesMatchThePredictedRms) {
   solver.maxResidualM = kInf;
   constexpr int kFixes = 2000;
   RandomStream rng = RandomStream::derive(20240611, "lbl");
-  for (const Point& v : kInside) {
+  for (const Point2& v : kInside) {
     const double predicted = predictedFixRmsM(v.north, v.east, kVehicleDepthM, kThesisArray, truth);
     double sumSq = 0;
     for (int k = 0; k < kFixes; ++k) {
@@ -311,7 +307,7 @@ TEST(Lbl, NoisyFixesWithDefaultChecksStayNearThePrediction) {
   LblParams p;
   constexpr int kFixes = 2000;
   RandomStream rng = RandomStream::derive(20240612, "lbl");
-  const Point v{380, 480};
+  const Point2 v{380, 480};
   const double predicted = predictedFixRmsM(v.north, v.east, kVehicleDepthM, kThesisArray, p);
   double sumSq = 0;
   int accepted = 0, dropped = 0;

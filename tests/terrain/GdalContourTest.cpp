@@ -22,7 +22,7 @@
 namespace afm::terrain {
 namespace {
 
-using Polyline = std::vector<PointNE>;
+using Polyline = std::vector<Point2>;
 
 //! Segments bucketed on a square grid, for nearest-distance queries.
 class SegmentIndex {
@@ -42,7 +42,7 @@ class SegmentIndex {
   }
   [[nodiscard]] bool empty() const { return segments_.empty(); }
   //! The distance from p to the nearest segment, if one lies within `limit` (else infinity).
-  [[nodiscard]] double distance(const PointNE& p, double limit) const {
+  [[nodiscard]] double distance(const Point2& p, double limit) const {
     double best = std::numeric_limits<double>::infinity();
     const long reach = static_cast<long>(std::ceil(limit / bucket_));
     const long r = key(p.north), c = key(p.east);
@@ -58,7 +58,7 @@ class SegmentIndex {
 
  private:
   [[nodiscard]] long key(double v) const { return static_cast<long>(std::floor(v / bucket_)); }
-  static double toSegment(const PointNE& p, const PointNE& a, const PointNE& b) {
+  static double toSegment(const Point2& p, const Point2& a, const Point2& b) {
     const double dn = b.north - a.north, de = b.east - a.east;
     const double len2 = dn * dn + de * de;
     double t = len2 > 0 ? ((p.north - a.north) * dn + (p.east - a.east) * de) / len2 : 0.0;
@@ -66,7 +66,7 @@ class SegmentIndex {
     return std::hypot(p.north - (a.north + t * dn), p.east - (a.east + t * de));
   }
   double bucket_;
-  std::vector<std::pair<PointNE, PointNE>> segments_;
+  std::vector<std::pair<Point2, Point2>> segments_;
   std::map<std::pair<long, long>, std::vector<std::size_t>> cells_;
 };
 

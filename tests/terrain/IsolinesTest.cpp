@@ -24,7 +24,7 @@ namespace {
 using test::jitteredGrid;
 using test::polarRings;
 
-double radius(const PointNE& p) {
+double radius(const Point2& p) {
   return std::hypot(p.north, p.east);
 }
 
@@ -54,7 +54,7 @@ double maxEdge(const Tin& tin) {
 }
 
 // Twice the signed area of a ring in the east-north plane (> 0: counter-clockwise from above).
-double signedArea2(const std::vector<PointNE>& pts) {
+double signedArea2(const std::vector<Point2>& pts) {
   double s = 0;
   for (std::size_t i = 1; i < pts.size(); ++i) {
     s += pts[i - 1].east * pts[i].north - pts[i].east * pts[i - 1].north;
@@ -62,7 +62,7 @@ double signedArea2(const std::vector<PointNE>& pts) {
   return s;
 }
 
-bool same(const PointNE& a, const PointNE& b) {
+bool same(const Point2& a, const Point2& b) {
   return a.north == b.north && a.east == b.east;
 }
 
@@ -363,13 +363,13 @@ TEST(Isolines, OpenLinesOfATiltedPlaneEndOnTheHull) {
     expectWellFormed(line, terrain);
     for (const auto& p : line.points) EXPECT_NEAR(plane(p.north, p.east), level, 1e-9);
     // Both ends on the border of the rectangle, the rest inside it.
-    auto border = [](const PointNE& p) { return std::min({p.north, 100 - p.north, p.east, 150 - p.east}); };
+    auto border = [](const Point2& p) { return std::min({p.north, 100 - p.north, p.east, 150 - p.east}); };
     EXPECT_NEAR(border(line.points.front()), 0.0, 1e-9);
     EXPECT_NEAR(border(line.points.back()), 0.0, 1e-9);
     for (std::size_t i = 1; i + 1 < line.points.size(); ++i) EXPECT_GT(border(line.points[i]), -1e-9);
     // A straight line: its length is the distance between its ends.
-    const PointNE& f = line.points.front();
-    const PointNE& l = line.points.back();
+    const Point2& f = line.points.front();
+    const Point2& l = line.points.back();
     EXPECT_NEAR(line.lengthM, std::hypot(l.north - f.north, l.east - f.east), 1e-6);
     // Deeper on the right: the depth gradient (c east, b north) points to the right of each step.
     for (std::size_t i = 1; i < line.points.size(); ++i) {

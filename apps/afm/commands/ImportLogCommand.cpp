@@ -59,7 +59,7 @@ int ImportLogCommand::run() {
   if (!zone_.empty()) {
     const auto z = analysis::parseZoneSpec(zone_);
     if (!z.runDir.empty()) throw UsageError("--zone is '" + zone_ + "', but should be N,S,E,W: four limits in metres");
-    o.zone = mapping::MapZone{z.south, z.north, z.west, z.east};
+    o.zone = z.zone;
   }
   emit(analysis::importVehicleLog(log_, output_, o));
   return 0;

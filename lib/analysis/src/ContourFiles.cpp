@@ -164,10 +164,7 @@ ZoneSpec parseZoneSpec(const std::string& text) {
       throw UsageError(option("zone") + " '" + text +
                        "' is not a zone: give N,S,E,W with north > south and east > west (m)");
     }
-    z.north = v[0];
-    z.south = v[1];
-    z.east = v[2];
-    z.west = v[3];
+    z.zone = Zone{v[1], v[0], v[3], v[2]};
     return z;
   }
   if (!std::filesystem::is_directory(text)) {
@@ -248,7 +245,7 @@ ContourCompareOutcome compareContourFiles(const ContourCompareOptions& o) {
 
   nlohmann::json zoneJson = nullptr;
   if (o.zone) {
-    double n = o.zone->north, sth = o.zone->south, e = o.zone->east, w = o.zone->west;
+    double n = o.zone->zone.north, sth = o.zone->zone.south, e = o.zone->zone.east, w = o.zone->zone.west;
     std::string source = option("zone") + " limits";
     geo::LocalFrame frame;
     if (!o.zone->runDir.empty()) {

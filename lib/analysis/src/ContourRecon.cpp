@@ -14,7 +14,7 @@
 
 namespace afm::analysis {
 
-double polylineLength(const std::vector<mapping::MapPoint>& points) {
+double polylineLength(const std::vector<Point2>& points) {
   double len = 0;
   for (std::size_t i = 1; i < points.size(); ++i) {
     len += std::hypot(points[i].north - points[i - 1].north, points[i].east - points[i - 1].east);
@@ -182,7 +182,7 @@ namespace {
 struct Segment {
   std::int64_t from = 0;  // edge ids
   std::int64_t to = 0;
-  mapping::MapPoint p, q;
+  Point2 p, q;
 };
 
 }  // namespace
@@ -202,7 +202,7 @@ std::vector<ReconLine> gridIsolines(const mapping::GridSpec& grid, const std::ve
     const double f = (levelM - da) / (db - da);
     const auto pa = grid.centre({ra, ca});
     const auto pb = grid.centre({rb, cb});
-    return mapping::MapPoint{pa.north + f * (pb.north - pa.north), pa.east + f * (pb.east - pa.east)};
+    return Point2{pa.north + f * (pb.north - pa.north), pa.east + f * (pb.east - pa.east)};
   };
 
   std::vector<Segment> segs;

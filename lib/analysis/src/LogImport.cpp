@@ -160,7 +160,7 @@ std::pair<double, double> positionAt(const std::vector<double>& time, const std:
   return {north[i] + w * (north[j] - north[i]), east[i] + w * (east[j] - east[i])};
 }
 
-std::string missionScript(const fs::path& logPath, double durationS, const mapping::MapZone& z, double cellM,
+std::string missionScript(const fs::path& logPath, double durationS, const Zone& z, double cellM,
                           const mapping::DetectParams& d) {
   auto num = [](double v) { return formatDouble(v); };
   std::string s;
@@ -283,7 +283,7 @@ nlohmann::json importVehicleLog(const fs::path& logPath, const fs::path& out, co
   }
 
   // The zone: given, or the track's bounding box in whole cells.
-  mapping::MapZone zone;
+  Zone zone;
   std::string zoneSource;
   if (o.zone) {
     zone = *o.zone;

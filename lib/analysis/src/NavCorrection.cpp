@@ -39,7 +39,7 @@ class DeadReckoning {
       throw ParseError("the navigation log has " + std::to_string(log.navigated.size()) + " navigated positions for " +
                        std::to_string(n) + " samples; give one per sample or none");
     }
-    if (!std::isfinite(log.start.northM) || !std::isfinite(log.start.eastM)) {
+    if (!std::isfinite(log.start.north) || !std::isfinite(log.start.east)) {
       throw ParseError("the navigation log's start position is not a finite number");
     }
     t_.resize(n);
@@ -66,7 +66,7 @@ class DeadReckoning {
         c.s[0] += cn;
         c.s[1] += ce;
       }
-      if (!navigated_.empty() && (!std::isfinite(navigated_[i].northM) || !std::isfinite(navigated_[i].eastM))) {
+      if (!navigated_.empty() && (!std::isfinite(navigated_[i].north) || !std::isfinite(navigated_[i].east))) {
         throw ParseError("navigated position " + std::to_string(i + 1) + " is not a finite number");
       }
       t_[i] = s.timeS;
@@ -94,20 +94,20 @@ class DeadReckoning {
   }
 
   //! The navigated position at `t`: the logged one interpolated, or the integrated dead reckoning.
-  [[nodiscard]] NorthEast navigated(double t) const {
+  [[nodiscard]] Point2 navigated(double t) const {
     if (navigated_.empty()) {
       const Integrals c = at(t);
-      return {start_.northM + c.u[0], start_.eastM + c.u[1]};
+      return {start_.north + c.u[0], start_.east + c.u[1]};
     }
     const std::size_t i = index(t);
     if (i + 1 >= t_.size()) return navigated_.back();
     const double f = (t - t_[i]) / (t_[i + 1] - t_[i]);
     const auto& a = navigated_[i];
     const auto& b = navigated_[i + 1];
-    return {a.northM + f * (b.northM - a.northM), a.eastM + f * (b.eastM - a.eastM)};
+    return {a.north + f * (b.north - a.north), a.east + f * (b.east - a.east)};
   }
 
-  [[nodiscard]] const NorthEast& start() const { return start_; }
+  [[nodiscard]] const Point2& start() const { return start_; }
 
   template <class What>
   void requireCovers(double t, What&& what) const {
@@ -125,8 +125,8 @@ class DeadReckoning {
     return static_cast<std::size_t>(it - t_.begin()) - 1;
   }
 
-  NorthEast start_;
-  std::vector<NorthEast> navigated_;
+  Point2 start_;
+  std::vector<Point2> navigated_;
   std::vector<double> t_;
   std::vector<Integrals> cum_;
 };
@@ -333,25 +333,25 @@ class ModelTrack final : public CorrectedTrack {
   ModelTrack(std::shared_ptr<const DeadReckoning> dr, NavBias bias)
       : drp_(std::move(dr)), dr_(*drp_), bias_(std::move(bias)) {}
   using CorrectedTrack::at;
-  [[nodiscard]] NorthEast at(double timeS) const override {
+  [[nodiscard]] Point2 at(double timeS) const override {
     dr_.requireCovers(timeS, [] { return "a corrected position"; });
     const Integrals c = dr_.at(timeS);
     const double cs = std::cos(bias_.headingBiasRad), sn = std::sin(bias_.headingBiasRad);
     const double k = bias_.speedScale, b = bias_.speedOffsetMps;
     const double v[2] = {(1 + k) * c.u[0] + b * c.s[0], (1 + k) * c.u[1] + b * c.s[1]};
-    NorthEast p{dr_.start().northM + bias_.initialOffset.northM + cs * v[0] - sn * v[1],
-                dr_.start().eastM + bias_.initialOffset.eastM + sn * v[0] + cs * v[1]};
+    Point2 p{dr_.start().north + bias_.initialOffset.north + cs * v[0] - sn * v[1],
+             dr_.start().east + bias_.initialOffset.east + sn * v[0] + cs * v[1]};
     for (std::size_t j = 0; j < bias_.currentMps.size(); ++j) {
       const double o = overlap(bias_.segmentStartS, dr_.endS(), j, timeS);
-      p.northM += o * bias_.currentMps[j].northM;
-      p.eastM += o * bias_.currentMps[j].eastM;
+      p.north += o * bias_.currentMps[j].north;
+      p.east += o * bias_.currentMps[j].east;
     }
     return p;
   }
-  [[nodiscard]] NorthEast shift(double timeS) const override {
-    const NorthEast p = at(timeS);
-    const NorthEast n = dr_.navigated(timeS);
-    return {p.northM - n.northM, p.eastM - n.eastM};
+  [[nodiscard]] Point2 shift(double timeS) const override {
+    const Point2 p = at(timeS);
+    const Point2 n = dr_.navigated(timeS);
+    return {p.north - n.north, p.east - n.east};
   }
 
  private:
@@ -364,61 +364,61 @@ class LinearTrack final : public CorrectedTrack {
  public:
   LinearTrack(const NavigationLog& log, std::span<const AbsoluteFix> fixes) : dr_(log) {
     if (fixes.empty()) throw GeometryError("the linear method needs at least one absolute fix");
-    std::vector<std::pair<double, NorthEast>> d;
+    std::vector<std::pair<double, Point2>> d;
     for (std::size_t i = 0; i < fixes.size(); ++i) {
       const auto& f = fixes[i];
-      if (!std::isfinite(f.position.northM) || !std::isfinite(f.position.eastM)) {
+      if (!std::isfinite(f.position.north) || !std::isfinite(f.position.east)) {
         throw ParseError("fix " + std::to_string(i + 1) + " has a position that is not a finite number");
       }
       dr_.requireCovers(
           f.timeS, [&] { return "fix " + std::to_string(i + 1) + (f.source.empty() ? "" : " (" + f.source + ")"); });
-      const NorthEast n = dr_.navigated(f.timeS);
-      d.push_back({f.timeS, {f.position.northM - n.northM, f.position.eastM - n.eastM}});
+      const Point2 n = dr_.navigated(f.timeS);
+      d.push_back({f.timeS, {f.position.north - n.north, f.position.east - n.east}});
     }
     std::stable_sort(d.begin(), d.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     // Fixes at one time: their mean misfit.
     for (std::size_t i = 0; i < d.size();) {
       std::size_t j = i;
-      NorthEast sum;
+      Point2 sum;
       while (j < d.size() && d[j].first == d[i].first) {
-        sum.northM += d[j].second.northM;
-        sum.eastM += d[j].second.eastM;
+        sum.north += d[j].second.north;
+        sum.east += d[j].second.east;
         ++j;
       }
       const double n = static_cast<double>(j - i);
       times_.push_back(d[i].first);
-      jumps_.push_back({sum.northM / n, sum.eastM / n});
+      jumps_.push_back({sum.north / n, sum.east / n});
       i = j;
     }
   }
   using CorrectedTrack::at;
-  [[nodiscard]] NorthEast at(double timeS) const override {
-    const NorthEast s = shift(timeS);
-    const NorthEast n = dr_.navigated(timeS);
-    return {n.northM + s.northM, n.eastM + s.eastM};
+  [[nodiscard]] Point2 at(double timeS) const override {
+    const Point2 s = shift(timeS);
+    const Point2 n = dr_.navigated(timeS);
+    return {n.north + s.north, n.east + s.east};
   }
-  [[nodiscard]] NorthEast shift(double timeS) const override {
+  [[nodiscard]] Point2 shift(double timeS) const override {
     dr_.requireCovers(timeS, [] { return "a corrected position"; });
     if (timeS <= times_.front()) return jumps_.front();
     if (timeS >= times_.back()) return jumps_.back();
     const auto it = std::upper_bound(times_.begin(), times_.end(), timeS);
     const std::size_t i = static_cast<std::size_t>(it - times_.begin()) - 1;
     const double f = (timeS - times_[i]) / (times_[i + 1] - times_[i]);
-    return {jumps_[i].northM + f * (jumps_[i + 1].northM - jumps_[i].northM),
-            jumps_[i].eastM + f * (jumps_[i + 1].eastM - jumps_[i].eastM)};
+    return {jumps_[i].north + f * (jumps_[i + 1].north - jumps_[i].north),
+            jumps_[i].east + f * (jumps_[i + 1].east - jumps_[i].east)};
   }
 
  private:
   DeadReckoning dr_;
   std::vector<double> times_;
-  std::vector<NorthEast> jumps_;
+  std::vector<Point2> jumps_;
 };
 
 void validateFixes(const DeadReckoning& dr, std::span<const AbsoluteFix> fixes) {
   for (std::size_t i = 0; i < fixes.size(); ++i) {
     const auto& f = fixes[i];
     const std::string what = "fix " + std::to_string(i + 1) + (f.source.empty() ? "" : " (" + f.source + ")");
-    if (!std::isfinite(f.position.northM) || !std::isfinite(f.position.eastM)) {
+    if (!std::isfinite(f.position.north) || !std::isfinite(f.position.east)) {
       throw ParseError(what + " has a position that is not a finite number");
     }
     if (!(f.sigmaM > 0) || !std::isfinite(f.sigmaM)) {
@@ -429,11 +429,11 @@ void validateFixes(const DeadReckoning& dr, std::span<const AbsoluteFix> fixes) 
 }
 
 std::array<double, 2> unitNormal(const RelocationTie& t, std::size_t i) {
-  const double n = std::hypot(t.normal->northM, t.normal->eastM);
+  const double n = std::hypot(t.normal->north, t.normal->east);
   if (!(n > 0) || !std::isfinite(n)) {
     throw ParseError("tie " + std::to_string(i + 1) + " has a normal of zero length or not finite; give a direction");
   }
-  return {t.normal->northM / n, t.normal->eastM / n};
+  return {t.normal->north / n, t.normal->east / n};
 }
 
 void validateTies(const DeadReckoning& dr, std::span<const RelocationTie> ties) {
@@ -483,8 +483,8 @@ void validateOptions(const NavCorrectionOptions& o) {
 
 }  // namespace
 
-std::vector<NorthEast> CorrectedTrack::at(std::span<const double> timesS) const {
-  std::vector<NorthEast> out;
+std::vector<Point2> CorrectedTrack::at(std::span<const double> timesS) const {
+  std::vector<Point2> out;
   out.reserve(timesS.size());
   for (double t : timesS) out.push_back(at(t));
   return out;
@@ -510,21 +510,21 @@ ResidualStats residualStats(const CorrectedTrack& track, std::span<const Absolut
   double fix2 = 0, tie2 = 0, w2 = 0;
   std::size_t rows = 0;
   for (const auto& f : fixes) {
-    const NorthEast p = track.at(f.timeS);
-    const double dn = p.northM - f.position.northM, de = p.eastM - f.position.eastM;
+    const Point2 p = track.at(f.timeS);
+    const double dn = p.north - f.position.north, de = p.east - f.position.east;
     fix2 += dn * dn + de * de;
     w2 += (dn * dn + de * de) / (f.sigmaM * f.sigmaM);
     rows += 2;
   }
   for (std::size_t i = 0; i < ties.size(); ++i) {
     const auto& t = ties[i];
-    const NorthEast a = track.at(t.timeAS);
-    NorthEast b = track.at(t.timeBS);
+    const Point2 a = track.at(t.timeAS);
+    Point2 b = track.at(t.timeBS);
     if (t.timeB2S) {
-      const NorthEast b2 = track.at(*t.timeB2S);
-      b = {b.northM + t.fractionB * (b2.northM - b.northM), b.eastM + t.fractionB * (b2.eastM - b.eastM)};
+      const Point2 b2 = track.at(*t.timeB2S);
+      b = {b.north + t.fractionB * (b2.north - b.north), b.east + t.fractionB * (b2.east - b.east)};
     }
-    const double dn = a.northM - b.northM, de = a.eastM - b.eastM;
+    const double dn = a.north - b.north, de = a.east - b.east;
     double m2 = dn * dn + de * de;
     if (t.normal) {
       const auto n = unitNormal(t, i);
@@ -597,8 +597,8 @@ NavCorrectionResult estimateNavBias(const NavigationLog& log, std::span<const Ab
     o.m[0][0] = o.m[1][1] = 1.0 / f.sigmaM;
     o.d = dr.at(f.timeS);
     o.e0Factor = 1;
-    o.z[0] = f.position.northM - log.start.northM;
-    o.z[1] = f.position.eastM - log.start.eastM;
+    o.z[0] = f.position.north - log.start.north;
+    o.z[1] = f.position.east - log.start.east;
     addOverlaps(o, f.timeS, std::nullopt, std::nullopt, 0);
     est.obs.push_back(std::move(o));
   }
@@ -829,15 +829,15 @@ struct Nearest {
   double distanceM = std::numeric_limits<double>::infinity();
 };
 
-Nearest nearestOnPolyline(const std::vector<NorthEast>& line, const NorthEast& p) {
+Nearest nearestOnPolyline(const std::vector<Point2>& line, const Point2& p) {
   Nearest best;
   bool atEnd = true;
   for (std::size_t i = 0; i + 1 < line.size(); ++i) {
-    const double dn = line[i + 1].northM - line[i].northM, de = line[i + 1].eastM - line[i].eastM;
+    const double dn = line[i + 1].north - line[i].north, de = line[i + 1].east - line[i].east;
     const double len2 = dn * dn + de * de;
     if (!(len2 > 0)) continue;
-    const double f = std::clamp(((p.northM - line[i].northM) * dn + (p.eastM - line[i].eastM) * de) / len2, 0.0, 1.0);
-    const double d = std::hypot(line[i].northM + f * dn - p.northM, line[i].eastM + f * de - p.eastM);
+    const double f = std::clamp(((p.north - line[i].north) * dn + (p.east - line[i].east) * de) / len2, 0.0, 1.0);
+    const double d = std::hypot(line[i].north + f * dn - p.north, line[i].east + f * de - p.east);
     if (d < best.distanceM) {
       best = {i, f, d};
       atEnd = (i == 0 && f == 0.0) || (i + 2 == line.size() && f == 1.0);
@@ -882,7 +882,7 @@ ContourTieResult estimateWithContourTies(const NavigationLog& log, std::span<con
   std::vector<std::array<std::size_t, 4>> previous;
   for (int round = 1; round <= match.maxIterations; ++round) {
     const auto track = correctedTrack(log, bias);
-    std::vector<std::vector<NorthEast>> lines(passes.size());
+    std::vector<std::vector<Point2>> lines(passes.size());
     for (std::size_t k = 0; k < passes.size(); ++k) lines[k] = track->at(passes[k].edgelTimesS);
     std::vector<RelocationTie> ties;
     std::vector<std::array<std::size_t, 4>> keys;
@@ -893,10 +893,10 @@ ContourTieResult estimateWithContourTies(const NavigationLog& log, std::span<con
           const Nearest n = nearestOnPolyline(lines[b], lines[a][e]);
           if (n.segment == static_cast<std::size_t>(-1) || n.distanceM > match.maxDistanceM) continue;
           const auto& tb = passes[b].edgelTimesS;
-          const NorthEast& p = lines[b][n.segment];
-          const NorthEast& q = lines[b][n.segment + 1];
+          const Point2& p = lines[b][n.segment];
+          const Point2& q = lines[b][n.segment + 1];
           ties.push_back({passes[a].edgelTimesS[e], tb[n.segment], match.sigmaM,
-                          NorthEast{-(q.eastM - p.eastM), q.northM - p.northM}, tb[n.segment + 1], n.fraction});
+                          Point2{-(q.east - p.east), q.north - p.north}, tb[n.segment + 1], n.fraction});
           keys.push_back({a, e, b, n.segment});
         }
       }

@@ -58,8 +58,8 @@ mapping::PingMap mapsFromPings(const io::RunDirectory& run, double levelM, const
     throw ParseError((run.dir / "mission.msn").string() +
                      " has no lawnmower or trench_finder, so no zone to map the pings over");
   }
-  const mapping::MapZone zone{zoned->number("south_lim"), zoned->number("north_lim"), zoned->number("west_lim"),
-                              zoned->number("east_lim")};
+  const Zone zone{zoned->number("south_lim"), zoned->number("north_lim"), zoned->number("west_lim"),
+                  zoned->number("east_lim")};
   mapping::DetectParams dp;
   dp.type = o.detectType;
   dp.follow = o.follow;

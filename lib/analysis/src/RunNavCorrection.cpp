@@ -141,7 +141,7 @@ double finiteOrMinusOne(double v) {
 //! The map a run keeps or is judged with: its first trench_finder, else a lawnmower with detect_thresh.
 struct RunMapSpec {
   std::string behavior;
-  mapping::MapZone zone;
+  Zone zone;
   double cellM = 10;
   mapping::DetectParams detect;
 };
@@ -329,16 +329,16 @@ nlohmann::json correctRunNavigation(const io::RunDirectory& run, const fs::path&
     report["down_weighted"] = r.downWeighted;
     report["iterations"] = r.iterations;
     const auto& b = r.bias;
-    nlohmann::json theta = {{"initial_offset_north_m", b.initialOffset.northM},
-                            {"initial_offset_east_m", b.initialOffset.eastM},
+    nlohmann::json theta = {{"initial_offset_north_m", b.initialOffset.north},
+                            {"initial_offset_east_m", b.initialOffset.east},
                             {"heading_bias_deg", radToDeg(b.headingBiasRad)},
                             {"speed_scale", b.speedScale},
                             {"speed_offset_mps", b.speedOffsetMps}};
     nlohmann::json cur = nlohmann::json::array();
     for (std::size_t j = 0; j < b.currentMps.size(); ++j) {
       cur.push_back({{"start_s", b.segmentStartS.at(j)},
-                     {"north_mps", b.currentMps[j].northM},
-                     {"east_mps", b.currentMps[j].eastM}});
+                     {"north_mps", b.currentMps[j].north},
+                     {"east_mps", b.currentMps[j].east}});
     }
     theta["current"] = cur;
     report["theta"] = theta;
@@ -355,12 +355,12 @@ nlohmann::json correctRunNavigation(const io::RunDirectory& run, const fs::path&
     std::size_t rows = 0;
     bool truth = false;
     for (io::TrackRecord r : run.trackRecords()) {
-      const NorthEast c = at(r.t);
+      const Point2 c = at(r.t);
       const double eb = std::hypot(r.north - r.navNorth, r.east - r.navEast);
-      r.navNorth = c.northM;
-      r.navEast = c.eastM;
+      r.navNorth = c.north;
+      r.navEast = c.east;
       r.navHeadingDeg = wrap360(r.navHeadingDeg + radToDeg(headingBiasRad));
-      r.navErrorM = std::hypot(r.north - c.northM, r.east - c.eastM);
+      r.navErrorM = std::hypot(r.north - c.north, r.east - c.east);
       w.track(r);
       before.rms += eb * eb;
       after.rms += r.navErrorM * r.navErrorM;
@@ -381,11 +381,11 @@ nlohmann::json correctRunNavigation(const io::RunDirectory& run, const fs::path&
   std::optional<RunMapSpec> spec = runMapSpec(run);
   if (spec) mapper.emplace(spec->zone, spec->cellM, spec->detect);
   for (io::PingRecord p : run.pingRecords()) {
-    const NorthEast c = at(p.t);
-    p.navNorth = c.northM;
-    p.navEast = c.eastM;
+    const Point2 c = at(p.t);
+    p.navNorth = c.north;
+    p.navEast = c.east;
     w.ping(p);
-    if (mapper) mapper->add({p.t, c.northM, c.eastM, p.bottomDepthM, p.filteredDepthM});
+    if (mapper) mapper->add({p.t, c.north, c.east, p.bottomDepthM, p.filteredDepthM});
   }
   for (const io::FixRecord& f : run.fixRecords()) w.fix(f);
   for (const io::EventRecord& e : run.events()) w.event(e);

@@ -104,7 +104,7 @@ void addRegion(std::vector<unsigned char>& flags, const terrain::TinTerrain& ter
     for (int k = 0; k < grid.cols; ++k) {
       const int c = r % 2 == 0 ? k : grid.cols - 1 - k;
       const mapping::Cell cell{r, c};
-      const mapping::MapPoint p = grid.centre(cell);
+      const Point2 p = grid.centre(cell);
       const std::optional<double> d = terrain.depthAt(p.north, p.east, hint);
       if (!d) continue;
       if (deeper ? *d > levelM : *d < levelM) flags[static_cast<std::size_t>(grid.index(cell))] = 1;

@@ -204,7 +204,7 @@ nlohmann::json zoneContourMetrics(const io::RunDirectory& run, const terrain::Ti
 nlohmann::json cellsBySource(const io::RunDirectory& run, const mapping::GridMaps& maps,
                              const std::vector<unsigned char>& truth, double levelM) {
   const auto& spec = maps.spec();
-  mapping::MapZone zone{spec.southM, spec.northM(), spec.westM, spec.eastM()};
+  Zone zone{spec.southM, spec.northM(), spec.westM, spec.eastM()};
   if (const auto z = runZone(run)) zone = {z->south, z->north, z->west, z->east};
   // The detector of the mission's mapper (mission.msn as afm simulate wrote it); without a
   // mission, the default contour detector at the level.

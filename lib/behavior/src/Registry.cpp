@@ -44,7 +44,7 @@ const std::map<std::string, BehaviorFactory, std::less<>>& behaviorRegistry() {
        }},
       {"waypoint",
        [](const mission::Behavior& b, const BuildContext& /*ctx*/) -> std::unique_ptr<Behavior> {
-         std::vector<behavior::Point2> pts;
+         std::vector<Point2> pts;
          for (const auto& p : b.points("point")) pts.push_back({p[0], p[1]});
          return std::make_unique<behavior::WaypointBehavior>(b.priority, std::move(pts), b.number("capture_radius"),
                                                              opt(b.number("speed")), opt(b.number("depth")),

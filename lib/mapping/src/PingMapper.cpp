@@ -4,7 +4,7 @@
 
 namespace afm::mapping {
 
-PingMapper::PingMapper(const MapZone& zone, double cellM, const DetectParams& detect)
+PingMapper::PingMapper(const Zone& zone, double cellM, const DetectParams& detect)
     : zone_(zone),
       out_{GridMaps(GridSpec::forZone(zone.south, zone.north, zone.west, zone.east, cellM)), {}},
       detector_(detect) {}
@@ -24,7 +24,7 @@ void PingMapper::add(const PingSample& p) {
   }
 }
 
-PingMap mapPings(const std::vector<PingSample>& pings, const MapZone& zone, double cellM, const DetectParams& detect) {
+PingMap mapPings(const std::vector<PingSample>& pings, const Zone& zone, double cellM, const DetectParams& detect) {
   PingMapper mapper(zone, cellM, detect);
   for (const PingSample& p : pings) mapper.add(p);
   return mapper.take();

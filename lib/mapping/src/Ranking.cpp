@@ -95,7 +95,7 @@ std::optional<Cell> chooseCandidate(const CandidateSet& candidates, const GridMa
     std::optional<Cell> best;
     double bestW = std::numeric_limits<double>::infinity();
     for (const Cell& c : candidates.cellSet()) {
-      const MapPoint p = spec.centre(c);
+      const Point2 p = spec.centre(c);
       const double dn = p.north - north, de = p.east - east;
       const double d2 = dn * dn + de * de;
       const double turn = d2 > 0 ? std::abs(wrapPi(std::atan2(de, dn) - headingRad)) : 0.0;

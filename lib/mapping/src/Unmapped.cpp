@@ -114,7 +114,7 @@ std::optional<Circle> largestUnmappedRegion(const GridMaps& maps, const std::vec
       const double radius = d2[i] < 0 ? edge : std::min(std::sqrt(static_cast<double>(d2[i])), edge);
       if (radius > bestR) {
         bestR = radius;
-        const MapPoint p = spec.centre({r, c});
+        const Point2 p = spec.centre({r, c});
         best = Circle{p.north, p.east, radius * spec.cellM, Cell{r, c}};
       }
     }

@@ -4,7 +4,7 @@
 
 namespace afm::sim {
 
-double zoneShareOverTerrain(const behavior::Zone& zone, const terrain::Terrain& terrain) {
+double zoneShareOverTerrain(const Zone& zone, const terrain::Terrain& terrain) {
   constexpr int kSide = 100;
   terrain::TerrainHint hint;
   int over = 0;
@@ -22,7 +22,7 @@ std::vector<ZoneCoverage> missionZoneCoverage(const mission::Mission& mission, c
   std::vector<ZoneCoverage> out;
   for (const auto& b : mission.behaviors) {
     if (!b.has("north_lim") || !b.has("south_lim") || !b.has("east_lim") || !b.has("west_lim")) continue;
-    const behavior::Zone zone{b.number("south_lim"), b.number("north_lim"), b.number("west_lim"), b.number("east_lim")};
+    const Zone zone{b.number("south_lim"), b.number("north_lim"), b.number("west_lim"), b.number("east_lim")};
     out.push_back({b.type, zone, zoneShareOverTerrain(zone, terrain)});
   }
   return out;

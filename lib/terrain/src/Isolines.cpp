@@ -79,7 +79,7 @@ struct Tracer {
 
   //! The crossing on edge `e` of triangle `t`, computed from the lower vertex index so that
   //! both triangles sharing the edge give bit-identical points.
-  [[nodiscard]] PointNE crossing(std::int32_t t, int e) const {
+  [[nodiscard]] Point2 crossing(std::int32_t t, int e) const {
     const auto& tri = tin.triangles[static_cast<std::size_t>(t)];
     std::int32_t a = tri[static_cast<std::size_t>((e + 1) % 3)];
     std::int32_t b = tri[static_cast<std::size_t>((e + 2) % 3)];
@@ -94,19 +94,19 @@ struct Tracer {
     return {va.north + f * (vb.north - va.north), va.east + f * (vb.east - va.east)};
   }
 
-  static bool same(const PointNE& a, const PointNE& b) { return a.north == b.north && a.east == b.east; }
+  static bool same(const Point2& a, const Point2& b) { return a.north == b.north && a.east == b.east; }
 
   //! Removes the spikes a line makes out along an edge whose two ends lie exactly at the level
   //! and back (A, B, A becomes A): such an edge bounds no deeper water, and the spike would
   //! repeat a point. A ring that is all spike (an isolated edge at the level) becomes empty.
-  static void removeSpikes(std::vector<PointNE>& pts, bool closed) {
+  static void removeSpikes(std::vector<Point2>& pts, bool closed) {
     // Most lines have no spike: check first, so that they are not copied.
     bool any = closed && (pts.size() < 4 || same(pts[pts.size() - 2], pts[1]));
     for (std::size_t i = 1; i < pts.size() && !any; ++i) {
       any = same(pts[i], pts[i - 1]) || (i >= 2 && same(pts[i], pts[i - 2]));
     }
     if (!any) return;
-    std::vector<PointNE> out;
+    std::vector<Point2> out;
     out.reserve(pts.size());
     for (const auto& p : pts) {
       if (!out.empty() && same(out.back(), p)) continue;
@@ -134,7 +134,7 @@ struct Tracer {
     pts = std::move(out);
   }
 
-  static void append(std::vector<PointNE>& pts, PointNE p) {
+  static void append(std::vector<Point2>& pts, Point2 p) {
     if (pts.empty() || pts.back().north != p.north || pts.back().east != p.east) pts.push_back(p);
   }
 
@@ -162,7 +162,7 @@ struct Tracer {
     }
     if (!closed) {
       // Extend backwards from the start through its entry edge.
-      std::vector<PointNE> back;
+      std::vector<Point2> back;
       std::int32_t n = tin.neighbors[static_cast<std::size_t>(start)][static_cast<std::size_t>(startEntry)];
       while (usable(n) && stamp[static_cast<std::size_t>(n)] != levelIndex) {
         stamp[static_cast<std::size_t>(n)] = levelIndex;
@@ -171,7 +171,7 @@ struct Tracer {
         n = tin.neighbors[static_cast<std::size_t>(n)][static_cast<std::size_t>(entry)];
       }
       if (!back.empty()) {
-        std::vector<PointNE> all;
+        std::vector<Point2> all;
         all.reserve(back.size() + line.points.size());
         for (auto it = back.rbegin(); it != back.rend(); ++it) append(all, *it);
         for (const auto& p : line.points) append(all, p);

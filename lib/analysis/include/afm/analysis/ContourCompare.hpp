@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "afm/core/LocalFrame.hpp"
 #include "afm/geo/Gdal.hpp"
 
 namespace afm::analysis {
@@ -132,7 +133,7 @@ struct ContourSource {
 //! a mission's north_lim, south_lim, east_lim and west_lim give it.
 struct ZoneSpec {
   std::string runDir;  //!< the zone of this run directory's mission (analysis::runZone); or
-  double north = 0, south = 0, east = 0, west = 0;  //!< explicit limits, when runDir is empty
+  Zone zone;           //!< explicit limits, when runDir is empty
 };
 
 //! Reads `--zone`: "N,S,E,W" (four numbers, north > south, east > west: limits in the local

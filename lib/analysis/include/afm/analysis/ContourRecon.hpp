@@ -57,7 +57,7 @@ struct Edgel {
 
 //! A reconstructed isobath.
 struct ReconLine {
-  std::vector<mapping::MapPoint> points;  //!< local frame (m); a closed line repeats its first point
+  std::vector<Point2> points;  //!< local frame (m); a closed line repeats its first point
   bool closed = false;
   double lengthM = 0;
   std::size_t edgels = 0;  //!< edgels (or grid-edge crossings) it joins
@@ -92,6 +92,6 @@ std::vector<ReconLine> gridIsolines(const mapping::GridSpec& grid, const std::ve
                                     double levelM);
 
 //! The length of a polyline (m).
-double polylineLength(const std::vector<mapping::MapPoint>& points);
+double polylineLength(const std::vector<Point2>& points);
 
 }  // namespace afm::analysis

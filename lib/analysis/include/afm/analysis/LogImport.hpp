@@ -33,10 +33,10 @@ struct LogImportOptions {
   std::optional<std::filesystem::path> fixesPath;
   double levelM = std::numeric_limits<double>::quiet_NaN();  //!< the feature's depth (m), required
   double cellM = 10;                                         //!< map cell size (m)
-  std::optional<mapping::MapZone> zone;  //!< local frame; default: the track's bounding box in whole cells
-  std::string detectType = "contour";    //!< trench_finder's detect_type
-  std::string followMode = "contour";    //!< trench_finder's follow_mode
-  double deadBandM = 0.02;               //!< trench_finder's dead_band (m)
+  std::optional<Zone> zone;            //!< local frame; default: the track's bounding box in whole cells
+  std::string detectType = "contour";  //!< trench_finder's detect_type
+  std::string followMode = "contour";  //!< trench_finder's follow_mode
+  double deadBandM = 0.02;             //!< trench_finder's dead_band (m)
   //! Pings in the moving-window filter of the bottom depth (afm simulate's sonar_filter_window),
   //! used when the log has no filtered_depth_m.
   int filterWindow = 5;

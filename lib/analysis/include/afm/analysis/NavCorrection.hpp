@@ -13,13 +13,9 @@
 #include <string>
 #include <vector>
 
-namespace afm::analysis {
+#include "afm/core/LocalFrame.hpp"
 
-//! A horizontal position or displacement in the local frame, metres.
-struct NorthEast {
-  double northM = 0;
-  double eastM = 0;
-};
+namespace afm::analysis {
 
 //! One dead-reckoning sample: the logged compass heading ψ_m and speed-log speed u_m, which the
 //! navigator held from `timeS` until the next sample's time.
@@ -33,17 +29,17 @@ struct DeadReckoningSample {
 //! p_nav(t) = start + ∫ u_m (cos ψ_m, sin ψ_m) dt from the first sample's time.
 struct NavigationLog {
   std::vector<DeadReckoningSample> samples;  //!< strictly increasing times, at least two
-  NorthEast start;                           //!< p0: the navigated position at the first sample
+  Point2 start;                              //!< p0: the navigated position at the first sample
   //! Optional: the navigated position the vehicle logged at each sample (empty, or one per
   //! sample). When given, corrections are shifts of these positions (an onboard filter's fix
   //! resets included); otherwise of the integrated dead reckoning.
-  std::vector<NorthEast> navigated;
+  std::vector<Point2> navigated;
 };
 
 //! An absolute position fix (GPS at launch, surfacing, recovery; LBL) with its 1σ per axis.
 struct AbsoluteFix {
   double timeS = 0;
-  NorthEast position;
+  Point2 position;
   double sigmaM = 3.0;
   std::string source;  //!< a label for reports ("gps_launch", "lbl", ...), may be empty
 };
@@ -55,7 +51,7 @@ struct RelocationTie {
   double timeAS = 0;
   double timeBS = 0;
   double sigmaM = 1.0;
-  std::optional<NorthEast> normal;  //!< need not be unit length; must not be zero
+  std::optional<Point2> normal;  //!< need not be unit length; must not be zero
   //! Optional: tie to the point `fractionB` (0–1) of the way from p(timeBS) to p(timeB2S), a point
   //! on the chord between two edgels of the other pass, instead of to p(timeBS).
   std::optional<double> timeB2S;
@@ -101,12 +97,12 @@ struct NavCorrectionOptions {
 //! θ = (e0, δψ, k, b, c): the true track is
 //! p(t) = p0 + e0 + R(δψ)·∫((1+k)·u_m + b)(cos ψ_m, sin ψ_m) dt + ∫ c dt.
 struct NavBias {
-  NorthEast initialOffset;  //!< e0, m
+  Point2 initialOffset;  //!< e0, m
   double headingBiasRad = 0;
   double speedScale = 0;      //!< k, fraction (0.05 = the log reads 5 % slow)
   double speedOffsetMps = 0;  //!< b
   //! The current of each segment (one for a constant current), m/s as (north, east).
-  std::vector<NorthEast> currentMps;
+  std::vector<Point2> currentMps;
   //! Segment j runs from segmentStartS[j] to segmentStartS[j + 1] (the last to the track's end).
   std::vector<double> segmentStartS;
 };
@@ -135,12 +131,12 @@ class CorrectedTrack {
  public:
   virtual ~CorrectedTrack() = default;
   //! The corrected position at `timeS`; throws GeometryError outside the log's time span.
-  [[nodiscard]] virtual NorthEast at(double timeS) const = 0;
+  [[nodiscard]] virtual Point2 at(double timeS) const = 0;
   //! The corrected minus the navigated position at `timeS`: add it to a ping or edgel
   //! logged at that time to move it onto the corrected track.
-  [[nodiscard]] virtual NorthEast shift(double timeS) const = 0;
+  [[nodiscard]] virtual Point2 shift(double timeS) const = 0;
   //! at() at each of `timesS`.
-  [[nodiscard]] std::vector<NorthEast> at(std::span<const double> timesS) const;
+  [[nodiscard]] std::vector<Point2> at(std::span<const double> timesS) const;
 };
 
 //! What estimateNavBias found.

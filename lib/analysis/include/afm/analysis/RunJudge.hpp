@@ -25,7 +25,7 @@ namespace afm::analysis {
 //! first lawnmower with a detect_thresh, and that detector.
 struct PassiveMapSpec {
   std::string behavior;  //!< "lawnmower"
-  mapping::MapZone zone;
+  Zone zone;
   double cellM = 10;
   mapping::DetectParams detect;
 };

@@ -3,8 +3,6 @@
 //! local frame (north, east, metres); the follower steers towards a carrot point a
 //! look-ahead distance along the path from the vehicle's navigated position.
 
-#include <algorithm>
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -12,29 +10,10 @@
 #include <vector>
 
 #include "afm/behavior/Behavior.hpp"
+#include "afm/core/LocalFrame.hpp"
 #include "afm/core/Random.hpp"
 
 namespace afm::behavior {
-
-struct Point2 {
-  double north = 0;
-  double east = 0;
-};
-
-//! A rectangular zone: south ≤ north ≤ north limit, west ≤ east ≤ east limit.
-struct Zone {
-  double south = 0, north = 0, west = 0, east = 0;
-  [[nodiscard]] bool contains(double n, double e) const { return n >= south && n <= north && e >= west && e <= east; }
-  [[nodiscard]] Point2 centre() const { return {(south + north) / 2, (west + east) / 2}; }
-  //! The distance from c to the zone's farthest corner: a search about c out to it covers the zone.
-  [[nodiscard]] double farthestCornerFrom(Point2 c) const {
-    double r = 0;
-    for (double n : {south, north}) {
-      for (double e : {west, east}) r = std::max(r, std::hypot(n - c.north, e - c.east));
-    }
-    return r;
-  }
-};
 
 //! A polyline path with arc-length parametrisation. Repeated points (zero-length
 //! segments) are allowed; an empty path has length 0 and `at` gives (0, 0).

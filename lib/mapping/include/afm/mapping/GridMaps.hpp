@@ -19,6 +19,8 @@
 #include <string_view>
 #include <vector>
 
+#include "afm/core/LocalFrame.hpp"
+
 namespace afm::mapping {
 
 //! A grid cell: row northward from the south edge, col eastward from the west edge.
@@ -28,12 +30,6 @@ struct Cell {
   int col = 0;
   friend bool operator==(const Cell&, const Cell&) = default;
   friend auto operator<=>(const Cell&, const Cell&) = default;
-};
-
-//! A point of the local frame (metres).
-struct MapPoint {
-  double north = 0;
-  double east = 0;
 };
 
 //! The geometry of a grid: its south-west corner, cell size and extent. Cell (r, c)
@@ -71,9 +67,7 @@ struct GridSpec {
   //! (floor((north − southM)/cellM), floor((east − westM)/cellM)); may lie outside.
   [[nodiscard]] Cell cellAtUnbounded(double north, double east) const;
   //! The centre of cell c (metres, local frame); c need not lie inside the grid.
-  [[nodiscard]] MapPoint centre(Cell c) const {
-    return {southM + (c.row + 0.5) * cellM, westM + (c.col + 0.5) * cellM};
-  }
+  [[nodiscard]] Point2 centre(Cell c) const { return {southM + (c.row + 0.5) * cellM, westM + (c.col + 0.5) * cellM}; }
   //! Row-major index row·cols + col (c must lie inside the grid).
   [[nodiscard]] int index(Cell c) const { return c.row * cols + c.col; }
   //! The cell of a row-major index.

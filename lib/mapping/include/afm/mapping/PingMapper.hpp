@@ -6,6 +6,7 @@
 #include <array>
 #include <vector>
 
+#include "afm/core/LocalFrame.hpp"
 #include "afm/mapping/Detector.hpp"
 #include "afm/mapping/GridMaps.hpp"
 
@@ -20,12 +21,6 @@ struct PingSample {
   double filteredDepthM = 0;  //!< filtered bottom depth after this ping; NaN before any
 };
 
-//! The zone the maps cover: south ≤ north ≤ north, west ≤ east ≤ east (m).
-struct MapZone {
-  double south = 0, north = 0, west = 0, east = 0;
-  [[nodiscard]] bool contains(double n, double e) const { return n >= south && n <= north && e >= west && e <= east; }
-};
-
 struct PingMap {
   GridMaps maps;
   //! (time, feature cells mapped so far), one point per new feature cell.
@@ -37,7 +32,7 @@ class PingMapper {
  public:
   //! Throws afm::UsageError for an empty zone or a bad cell size, and what the detector
   //! throws for bad parameters.
-  PingMapper(const MapZone& zone, double cellM, const DetectParams& detect);
+  PingMapper(const Zone& zone, double cellM, const DetectParams& detect);
   void add(const PingSample& ping);
   [[nodiscard]] const GridMaps& maps() const { return out_.maps; }
   [[nodiscard]] const std::vector<std::array<double, 2>>& hits() const { return out_.hits; }
@@ -45,7 +40,7 @@ class PingMapper {
   [[nodiscard]] PingMap take() { return std::move(out_); }
 
  private:
-  MapZone zone_;
+  Zone zone_;
   PingMap out_;
   FeatureDetector detector_;
 };
@@ -57,6 +52,6 @@ class PingMapper {
 //! cell when inside the zone; a ping without a return feeds nothing to the detector.
 //! Throws afm::UsageError for an empty zone or a bad cell size, and what the
 //! detector throws for bad parameters.
-PingMap mapPings(const std::vector<PingSample>& pings, const MapZone& zone, double cellM, const DetectParams& detect);
+PingMap mapPings(const std::vector<PingSample>& pings, const Zone& zone, double cellM, const DetectParams& detect);
 
 }  // namespace afm::mapping

@@ -13,7 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "afm/behavior/Patterns.hpp"
+#include "afm/core/LocalFrame.hpp"
 #include "afm/mapping/Detector.hpp"
 #include "afm/mapping/GridMaps.hpp"
 #include "afm/mission/Mission.hpp"
@@ -183,13 +183,13 @@ RunResult simulate(const mission::Mission& mission, const terrain::TinTerrain& t
 //! west_lim) and the share of its area over the terrain's data.
 struct ZoneCoverage {
   std::string behavior;
-  behavior::Zone zone;
+  Zone zone;
   double shareOverTerrain = 0;
 };
 
 //! The share (0-1) of the zone's area over data of the terrain (not off the surface, not in
 //! a masked triangle), sampled at the centres of a 100 x 100 grid over the zone.
-double zoneShareOverTerrain(const behavior::Zone& zone, const terrain::Terrain& terrain);
+double zoneShareOverTerrain(const Zone& zone, const terrain::Terrain& terrain);
 
 //! Every zone the mission's behaviors name, in script order, with its share over the terrain.
 std::vector<ZoneCoverage> missionZoneCoverage(const mission::Mission& mission, const terrain::Terrain& terrain);

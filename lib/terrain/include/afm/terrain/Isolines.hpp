@@ -6,21 +6,16 @@
 #include <optional>
 #include <vector>
 
+#include "afm/core/LocalFrame.hpp"
 #include "afm/terrain/Tin.hpp"
 
 namespace afm::terrain {
-
-//! A horizontal point in the local frame (m).
-struct PointNE {
-  double north = 0;
-  double east = 0;
-};
 
 struct Isoline {
   double level = 0;     //!< depth of the line, m
   bool closed = false;  //!< a ring (first point repeated at the end); otherwise open at the hull or a mask
   double lengthM = 0;
-  std::vector<PointNE> points;  //!< walked with the deeper side on the right
+  std::vector<Point2> points;  //!< walked with the deeper side on the right
 };
 
 //! Isolines of the unmasked triangles at each of `levels` (any order; duplicates ignored).
