@@ -3,6 +3,7 @@ afm_module(mapping
     src/Candidates.cpp
     src/Detector.cpp
     src/GridMaps.cpp
+    src/LevelCrossings.cpp
     src/PingMapper.cpp
     src/Ranking.cpp
     src/Unmapped.cpp

@@ -54,6 +54,7 @@ std::vector<PingSample> wallAcrossAGap(double gapEndEast) {
   };
   for (int i = 0; i <= 10; ++i) add(i, 4.0, false);
   for (int i = 0; i <= 8; ++i) add(gapEndEast + i, 14.0, i == 0);
+  p[11].gapM = gapEndEast - 1 - 10;  // the last ping without a return, at gapEndEast - 1
   return p;
 }
 
@@ -76,7 +77,8 @@ TEST(FindEdgels, AGapOfNoReturnsIsBridgedFromTheLastFilteredDepthToTheFirstRetur
 }
 
 TEST(FindEdgels, AGapLongerThanTwiceThePairLimitGivesNoCrossingNorTheWindowsLag) {
-  // 20 m: bridged at a pair limit of 10 m, not at 9 m; the lagging crossing is skipped either way.
+  // Pings without a return up to 19 m from the last return: bridged at a pair limit of 10 m,
+  // not at 9 m; the lagging crossing is skipped either way.
   EXPECT_EQ(findEdgels(wallAcrossAGap(30), 7.0, 10.0).size(), 1U);
   EXPECT_TRUE(findEdgels(wallAcrossAGap(30), 7.0, 9.0).empty());
 }
@@ -88,6 +90,21 @@ TEST(FindEdgels, AGapWithTheSameSideOnBothEndsChangesNothing) {
   const auto e = findEdgels(p, 7.0, 10.0);
   ASSERT_EQ(e.size(), 1U);
   EXPECT_NEAR(e[0].east, 5.6, 1e-9);
+}
+
+TEST(PingSamples, AGapKeepsHowFarItsFarthestPingLayFromTheSampleBefore) {
+  PingSamples s;
+  s.add(0, 0, 0, 5, 5, true);
+  s.add(1, 0, 4, kNaN, kNaN, false);        // no return, 4 m on
+  s.add(2, 3, 4, kNaN, kNaN, false);        // 5 m from the sample
+  s.add(3, kNaN, kNaN, kNaN, kNaN, false);  // no position: does not count
+  s.add(4, 0, 2, 6, 6, true);
+  s.add(5, 0, 3, 6, 6, true);
+  ASSERT_EQ(s.samples().size(), 3U);
+  EXPECT_TRUE(s.samples()[1].afterGap);
+  EXPECT_DOUBLE_EQ(s.samples()[1].gapM, 5.0);
+  EXPECT_FALSE(s.samples()[2].afterGap);
+  EXPECT_DOUBLE_EQ(s.samples()[2].gapM, 0.0);
 }
 
 std::vector<Edgel> ringEdgels(double r, int n, unsigned seed) {

@@ -56,6 +56,8 @@ TEST(RunProducts, ValidPingsAreTheValidOnesWithAFilteredDepthAtTheirNavigatedPos
   EXPECT_DOUBLE_EQ(p[1].rawDepthM, 6.5);
   EXPECT_FALSE(p[0].afterGap);
   EXPECT_TRUE(p[1].afterGap);
+  EXPECT_DOUBLE_EQ(p[1].gapM, 1.0);  // the dropout's navigated position, 1 m from the sample before
+  EXPECT_DOUBLE_EQ(p[0].gapM, 0.0);
   EXPECT_FALSE(p[2].afterGap);
   EXPECT_FALSE(p[3].afterGap);
 }

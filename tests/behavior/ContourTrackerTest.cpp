@@ -110,11 +110,17 @@ TEST(ContourTracker, AGapOfNoReturnsIsBridgedUpToItsLimit) {
   EXPECT_FALSE(tr.edgel());
 }
 
-TEST(ContourTracker, AGapLongerThanItsLimitIsNotBridged) {
+TEST(ContourTracker, AGapLongerThanItsLimitIsNotBridgedAndTheFiltersLateCrossingIsSteeredBy) {
   ContourTracker tr({.threshM = 7});
   const double beyond = 10 + ContourTracker::kMaxGapM + 10;
   EXPECT_EQ(afterGap(tr, beyond), ContourTracker::Ping::Depth);
   EXPECT_FALSE(tr.edgel());
+  // The chain starts afresh at the return: the filter's own crossing, late by its window,
+  // is the one the tracker gets.
+  tr.beginStep();
+  EXPECT_EQ(tr.ping(0, beyond + 1, beyond + 1, kPi / 2, 7.5, 7.2), ContourTracker::Ping::Depth);
+  ASSERT_TRUE(tr.edgel());
+  EXPECT_NEAR(tr.edgel()->east, beyond + 2.0 / 3.0, 1e-9);
 }
 
 //! A vehicle over a bottom whose 7 m contour is the line east = 50, deeper to the east.

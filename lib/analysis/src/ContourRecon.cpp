@@ -12,6 +12,8 @@
 #include <unordered_map>
 #include <utility>
 
+#include "afm/mapping/LevelCrossings.hpp"
+
 namespace afm::analysis {
 
 double polylineLength(const std::vector<mapping::MapPoint>& points) {
@@ -23,41 +25,16 @@ double polylineLength(const std::vector<mapping::MapPoint>& points) {
 }
 
 std::vector<Edgel> findEdgels(const std::vector<PingSample>& pings, double levelM, double maxPairGapM) {
+  mapping::CrossingParams params;
+  params.levelM = levelM;
+  params.maxPairM = maxPairGapM;
+  params.maxBridgeM = 2 * maxPairGapM;
+  mapping::LevelCrossings finder(params);
   std::vector<Edgel> out;
-  const double bridgeM = 2 * maxPairGapM;
-  std::optional<bool> settleDeep;  // after a crossing in a gap: the side the filter settles on
-  auto add = [&](const PingSample& a, const PingSample& b, double depthA, double depthB, std::size_t i) {
-    const double f = (levelM - depthA) / (depthB - depthA);
-    Edgel e;
-    e.t = a.t + f * (b.t - a.t);
-    e.north = a.north + f * (b.north - a.north);
-    e.east = a.east + f * (b.east - a.east);
-    e.ping = i - 1;
-    e.deepening = depthB >= levelM;
-    out.push_back(e);
-  };
-  for (std::size_t i = 1; i < pings.size(); ++i) {
-    const auto& a = pings[i - 1];
-    const auto& b = pings[i];
-    const double pairM = std::hypot(b.north - a.north, b.east - a.east);
-    const bool deepA = a.depthM >= levelM;
-    if (b.afterGap && std::isfinite(b.rawDepthM)) {
-      const bool rawDeep = b.rawDepthM >= levelM;
-      if (rawDeep != deepA) {
-        if (pairM <= bridgeM) add(a, b, a.depthM, b.rawDepthM, i);
-        settleDeep = rawDeep;
-        if ((b.depthM >= levelM) == rawDeep) settleDeep.reset();
-        continue;
-      }
-    }
-    const bool deepB = b.depthM >= levelM;
-    if (settleDeep) {
-      if (deepB == *settleDeep) settleDeep.reset();
-      continue;
-    }
-    if (deepA == deepB) continue;
-    if (pairM > maxPairGapM) continue;
-    add(a, b, a.depthM, b.depthM, i);
+  for (const auto& p : pings) {
+    if (p.afterGap) finder.noReturnAt(p.gapM);
+    finder.sample({p.t, p.north, p.east, p.rawDepthM, p.depthM});
+    if (const auto& c = finder.crossing()) out.push_back({c->t, c->north, c->east, c->sample, c->toDeep});
   }
   return out;
 }

@@ -19,70 +19,18 @@ std::string at(double n, double e) {
 bool ContourTracker::noReturn(double n, double e) {
   // A short gap (a steep wall's specular band, a few dropouts) is bridged: the crossing
   // lies between the last return before it and the first after it. A longer one ends
-  // the chain.
-  if (prevFiltered_ && std::hypot(n - prevN_, e - prevE_) > kMaxGapM) {
-    prevFiltered_.reset();
-    side_.reset();
-    lastCross_.reset();
-    firstCross_.reset();
-  }
-  const bool begins = !inGap_;
-  inGap_ = true;
-  return begins;
+  // the chain (mapping::LevelCrossings).
+  return crossings_.noReturn(n, e);
 }
 
 ContourTracker::Ping ContourTracker::ping(double n, double e, double t, double headingRad, double rawM,
                                           double filteredM) {
-  const double thr = p_.threshM, d = filteredM;
-  if (inGap_ && prevFiltered_ && (*prevFiltered_ - thr) * (rawM - thr) < 0) {
-    // The first return after a gap lies on the other side of the contour: it was crossed in
-    // the gap. The filtered depth lags behind this return, so the crossing is placed between
-    // the last depth before the gap and this return, and the filter is left to settle on
-    // this side before crossings are sought again.
-    const double raw = rawM, f = (thr - *prevFiltered_) / (raw - *prevFiltered_);
-    const Edgel edg{prevN_ + f * (n - prevN_), prevE_ + f * (e - prevE_), t, raw > thr, headingRad};
-    newEdgel_ = edg;
-    side_ = raw > thr;
-    lastCross_.reset();
-    firstCross_.reset();
-    trend_ = raw - *prevFiltered_;
-    settleDeep_ = raw > thr;
-    prevFiltered_.reset();
-    inGap_ = false;
-    return Ping::GapCrossing;
-  }
-  inGap_ = false;
-  if (settleDeep_) {
-    if ((d > thr) != *settleDeep_) return Ping::Settling;  // the filter still holds depths from before the gap
-    settleDeep_.reset();
-  }
-  if (prevFiltered_ && (*prevFiltered_ - thr) * (d - thr) < 0) {
-    const double f = (thr - *prevFiltered_) / (d - *prevFiltered_);
-    lastCross_ = Edgel{prevN_ + f * (n - prevN_), prevE_ + f * (e - prevE_), t, d > thr, headingRad};
-    if (!firstCross_) firstCross_ = lastCross_;
-  }
-  // A crossing counts once the depth is clear of the level on the new side: the noise of a
-  // gentle slope crosses the level back and forth within a few metres, and those chatters
-  // would turn the tracker about on the spot. The crossing is the last one of the level.
-  const std::optional<bool> firm = d > thr + p_.hysteresisM   ? std::optional<bool>(true)
-                                   : d < thr - p_.hysteresisM ? std::optional<bool>(false)
-                                                              : std::nullopt;
-  if (firm) {
-    if (side_ && *side_ != *firm && lastCross_ && lastCross_->toDeep == *firm) {
-      // The level lies among the crossings the noise made: halfway between the first and the last.
-      newEdgel_ = lastCross_;
-      newEdgel_->north = 0.5 * (firstCross_->north + lastCross_->north);
-      newEdgel_->east = 0.5 * (firstCross_->east + lastCross_->east);
-    }
-    side_ = firm;
-    lastCross_.reset();
-    firstCross_.reset();
-  }
-  if (prevFiltered_) trend_ = d - *prevFiltered_;
-  prevFiltered_ = d;
-  prevN_ = n;
-  prevE_ = e;
-  return Ping::Depth;
+  const std::optional<double> before = crossings_.previousDepth();
+  const auto r = crossings_.sample({t, n, e, rawM, filteredM, headingRad});
+  if (r == mapping::LevelCrossings::Result::Settling) return Ping::Settling;
+  if (before) trend_ = (r == mapping::LevelCrossings::Result::GapCrossing ? rawM : filteredM) - *before;
+  if (const auto& c = crossings_.crossing()) newEdgel_ = Edgel{c->north, c->east, c->sampleT, c->toDeep, c->headingRad};
+  return r == mapping::LevelCrossings::Result::GapCrossing ? Ping::GapCrossing : Ping::Depth;
 }
 
 void ContourTracker::moved(double n, double e) {
@@ -222,7 +170,7 @@ ContourTracker::Step ContourTracker::step(ContourMap& map, double t, double head
   // crossed at the tracking angle, which makes it long): there the contour is lost only
   // once the gap ends on the same side, grows too long to bridge, or the last crossing
   // lies kTrackOverdueM beyond kTrackLostM.
-  const bool bridging = inGap_ && prevFiltered_.has_value() && sinceEdgelM_ <= kTrackLostM + kTrackOverdueM;
+  const bool bridging = crossings_.bridging() && sinceEdgelM_ <= kTrackLostM + kTrackOverdueM;
   if (sinceEdgelM_ > kTrackLostM && !bridging) {
     r.end = End::Lost;
     return r;
@@ -231,7 +179,7 @@ ContourTracker::Step ContourTracker::step(ContourMap& map, double t, double head
   // crossings: at the tracking angle off it. Without one (the first crossing, or a
   // crossing overdue): turn steadily towards the other side, which meets the contour
   // again within a turning circle.
-  const bool deep = filteredM.value_or(p_.threshM) > p_.threshM;
+  const bool deep = filteredM && mapping::deepOf(*filteredM, p_.threshM);
   const double toward = orient_ * (deep ? -1.0 : 1.0);  // +1: turn right (clockwise)
   if (haveTangent_ && sinceEdgelM_ <= kTrackOverdueM) {
     r.headingRad = wrapTwoPi(std::atan2(tangent_.east, tangent_.north) + toward * p_.trackAngleRad);
@@ -239,7 +187,7 @@ ContourTracker::Step ContourTracker::step(ContourMap& map, double t, double head
   }
   // Inside a gap in the returns (a wall too steep to echo) the side is not known: hold the
   // heading, which carries the vehicle across the gap, instead of circling back out of it.
-  r.headingRad = inGap_ ? headingRad : wrapTwoPi(headingRad + toward * degToRad(40.0));
+  r.headingRad = crossings_.inGap() ? headingRad : wrapTwoPi(headingRad + toward * degToRad(40.0));
   return r;
 }
 

@@ -14,8 +14,9 @@
 namespace afm::analysis {
 
 //! One valid ping as the vehicle knew it: time (s), navigated position (m), filtered depth (m),
-//! the depth rebuilt from this ping alone (m; NaN when not known) and whether pings without a
-//! return came between it and the previous sample.
+//! the depth rebuilt from this ping alone (m; NaN when not known), whether pings without a
+//! return came between it and the previous sample, and then how far the farthest of them lay
+//! from that sample (m; 0 when not known).
 struct PingSample {
   double t = 0;
   double north = 0;
@@ -23,6 +24,7 @@ struct PingSample {
   double depthM = 0;
   double rawDepthM = std::numeric_limits<double>::quiet_NaN();
   bool afterGap = false;
+  double gapM = 0;
 };
 
 //! The judge's samples, made from a run's pings one at a time (pings.csv by validPings, the
@@ -33,17 +35,28 @@ class PingSamples {
  public:
   void reserve(std::size_t n) { samples_.reserve(n); }
   void add(double t, double north, double east, double filteredDepthM, double rawDepthM, bool valid) {
-    if (!std::isfinite(rawDepthM)) gap_ = true;
+    if (!std::isfinite(rawDepthM)) noReturn(north, east);
     if (!valid || !std::isfinite(filteredDepthM) || !std::isfinite(north) || !std::isfinite(east)) return;
-    samples_.push_back({t, north, east, filteredDepthM, rawDepthM, gap_ && !samples_.empty()});
+    const bool afterGap = gap_ && !samples_.empty();
+    samples_.push_back({t, north, east, filteredDepthM, rawDepthM, afterGap, afterGap ? gapM_ : 0.0});
     gap_ = false;
+    gapM_ = 0;
   }
   [[nodiscard]] const std::vector<PingSample>& samples() const { return samples_; }
   [[nodiscard]] std::vector<PingSample> take() { return std::move(samples_); }
 
  private:
+  // A ping without a return: how far the gap has reached from the last sample.
+  void noReturn(double north, double east) {
+    gap_ = true;
+    if (samples_.empty()) return;
+    const double d = std::hypot(north - samples_.back().north, east - samples_.back().east);
+    if (d > gapM_) gapM_ = d;  // false for a NaN position
+  }
+
   std::vector<PingSample> samples_;
   bool gap_ = false;  // a ping without a return since the last sample
+  double gapM_ = 0;   // the farthest such ping from the last sample
 };
 
 //! A crossing of the level between two consecutive valid pings, linearly interpolated.
@@ -64,15 +77,15 @@ struct ReconLine {
 };
 
 //! The crossings of `levelM` between consecutive samples (in input order; the caller gives
-//! them in time order). A depth equal to the level counts as deep, as in terrain isolines.
-//! A pair farther apart than `maxPairGapM` (a surfacing, a long dropout) gives no crossing.
-//! After a gap of pings without a return (`afterGap`) the filter's window still holds depths
-//! from before the gap, so the first sample's own depth (`rawDepthM`) stands for it: when it
-//! lies across the level from the last filtered depth before the gap, the level was crossed
-//! in the gap, and the crossing is placed between those two depths (as trench_finder places
-//! it) when they lie at most 2 × `maxPairGapM` apart (none otherwise: 60 m at the default
-//! 10 m cells, the gap trench_finder itself bridges). The filtered depths' crossings are then
-//! skipped until the filter has settled on the new side, as they only mark the window's lag.
+//! them in time order), found by mapping::LevelCrossings, the finder trench_finder's
+//! contour tracking uses, without its hysteresis: a depth at the level counts as deep; a pair
+//! farther apart than `maxPairGapM` (a surfacing, a long dropout) gives no crossing; a gap of
+//! pings without a return (`afterGap`) whose pings all lay within 2 × `maxPairGapM` of the
+//! sample before it (60 m at the default 10 m cells, the gap trench_finder itself bridges) is
+//! bridged: when the first sample's own depth (`rawDepthM`) lies across the level from the
+//! last filtered depth before the gap, the crossing lies between those two depths, and the
+//! filtered depths' crossings are then skipped until the filter has settled on the new side,
+//! as they only mark the window's lag.
 std::vector<Edgel> findEdgels(const std::vector<PingSample>& pings, double levelM, double maxPairGapM);
 
 //! Chains edgels spatially into polylines. From the earliest unused edgel a line grows at

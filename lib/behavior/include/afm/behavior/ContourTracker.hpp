@@ -2,15 +2,17 @@
 //! trench_finder's contour tracking (docs/models.md, "Follow by contour tracking"): the
 //! crossings of the contour found in each ping's filtered depth (with hysteresis, and
 //! bridged across a gap of no returns), and the run that follows the contour by crossing it
-//! back and forth at the tracking angle off its tangent. It sees the maps only through
-//! ContourMap.
+//! back and forth at the tracking angle off its tangent. The crossings are
+//! mapping::LevelCrossings', the judge's own. It sees the maps only through ContourMap.
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "afm/behavior/Patterns.hpp"
 #include "afm/mapping/GridMaps.hpp"
+#include "afm/mapping/LevelCrossings.hpp"
 
 namespace afm::behavior {
 
@@ -68,7 +70,10 @@ class ContourTracker {
     End end = End::None;
   };
 
-  explicit ContourTracker(ContourTrackerParams params) : p_(params) {}
+  explicit ContourTracker(ContourTrackerParams params)
+      : p_(params),
+        crossings_(mapping::CrossingParams{params.threshM, params.hysteresisM, std::numeric_limits<double>::infinity(),
+                                           kMaxGapM, false}) {}
 
   //! At the start of each step: no edgel found yet.
   void beginStep() { newEdgel_.reset(); }
@@ -80,7 +85,7 @@ class ContourTracker {
   void moved(double n, double e);
   //! The crossing found at this step, if any.
   [[nodiscard]] const std::optional<Edgel>& edgel() const { return newEdgel_; }
-  [[nodiscard]] bool inGap() const { return inGap_; }
+  [[nodiscard]] bool inGap() const { return crossings_.inGap(); }
 
   //! Starts a run here; `reversed`: back at the start of the last one, to follow it the
   //! other way. Returns the description of the run for the "track" event.
@@ -118,21 +123,15 @@ class ContourTracker {
   [[nodiscard]] std::string describe(const std::string& why, Point2 from) const;
 
   ContourTrackerParams p_;
-  std::optional<double> prevFiltered_;  // the previous ping's filtered depth and position
-  double prevN_ = 0, prevE_ = 0;
-  double trend_ = 0;                 // change of the filtered depth over the last ping
-  bool inGap_ = false;               // the latest pings had no return, since the last one that had
-  std::optional<bool> settleDeep_;   // after a crossing in a gap: the side the filter is to settle on
-  std::optional<bool> side_;         // the side the depth is clearly on (true: deep), if known
-  std::optional<Edgel> firstCross_;  // the first and the latest crossing of the level since the
-  std::optional<Edgel> lastCross_;   // depth was last clearly on one side
-  std::optional<Edgel> newEdgel_;    // an edgel found at this step
-  std::vector<Edgel> run_;           // edgels of the current tracking run
-  int orient_ = 1;                   // +1: the deep side is to the right of the tangent
-  Point2 tangent_{1, 0};             // unit vector along the contour, in the direction of progress
-  double sinceEdgelM_ = 0;           // distance run since the last edgel
-  double lastN_ = 0, lastE_ = 0;     // the position at the previous step
-  int knownStreak_ = 0;              // consecutive edgels in cells mapped some time ago
+  mapping::LevelCrossings crossings_;  // the crossings of the contour in the pings
+  double trend_ = 0;                   // change of the filtered depth over the last ping
+  std::optional<Edgel> newEdgel_;      // an edgel found at this step
+  std::vector<Edgel> run_;             // edgels of the current tracking run
+  int orient_ = 1;                     // +1: the deep side is to the right of the tangent
+  Point2 tangent_{1, 0};               // unit vector along the contour, in the direction of progress
+  double sinceEdgelM_ = 0;             // distance run since the last edgel
+  double lastN_ = 0, lastE_ = 0;       // the position at the previous step
+  int knownStreak_ = 0;                // consecutive edgels in cells mapped some time ago
   int runNewCells_ = 0;
   std::vector<mapping::Cell> runCells_;  // feature cells the current run found
   bool haveTangent_ = false;
