@@ -11,6 +11,9 @@
 #                        build-asan/, which holds the targets and the test suite), instead of
 #                        configuring build-fuzz/; the targets are built there when missing
 #   AFM_JOBS=N           targets fuzzed at once (default: the number of cores)
+#   AFM_FUZZ_TIMEOUT=S   an input running longer than S seconds of wall time is a finding
+#                        (default 10; raise it on a machine loaded by other work, where a
+#                        starved target can exceed it on an ordinary input)
 #
 # scripts/test.sh runs it (20 s per target) on its sanitizer build; standalone, it installs
 # clang and libFuzzer when they are missing.
@@ -69,7 +72,7 @@ fuzz_one() {
   local work="$build/corpus/$name"   # the grown corpus, kept between runs, never committed
   local findings="$build/findings/$name"
   mkdir -p "$work" "$findings"
-  local args=(-max_len="$maxlen" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048
+  local args=(-max_len="$maxlen" -max_total_time="$seconds" -timeout="${AFM_FUZZ_TIMEOUT:-10}" -rss_limit_mb=2048
               -print_final_stats=1 -artifact_prefix="$findings/")
   if [ "$dict" != "-" ]; then args+=(-dict="$dicts/$dict"); fi
   (cd "$build" && "$build/tests/fuzz/$name" "${args[@]}" "$work" "$corpus/$name" >"$build/$name.log" 2>&1)
