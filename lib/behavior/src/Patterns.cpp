@@ -192,14 +192,15 @@ Path lawnmowerPath(const Zone& zone, double spacingM, int axis, Point2 start) {
 Path expandingBoxPath(Point2 centre, double spacingM, double maxHalfWidthM) {
   if (!(spacingM > 0)) throw SimulationError("expanding box: the spacing must be positive");
   if (!(maxHalfWidthM >= 0)) throw SimulationError("expanding box: the half width must not be negative");
-  constexpr double dn[4] = {1, 0, -1, 0};  // north, east, south, west: clockwise
-  constexpr double de[4] = {0, 1, 0, -1};
+  constexpr double kDn[4] = {1, 0, -1, 0};  // north, east, south, west: clockwise
+  constexpr double kDe[4] = {0, 1, 0, -1};
   const double limit = maxHalfWidthM * (1 + 1e-12) + 1e-9;
   std::vector<Point2> pts{centre};
   double n = 0, e = 0;  // relative to the centre
   for (int leg = 0;; ++leg) {
-    const double len = static_cast<double>(leg / 2 + 1) * spacingM;
-    const double nn = n + dn[leg % 4] * len, ne = e + de[leg % 4] * len;
+    const int lap = leg / 2 + 1;  // legs come in pairs of one length
+    const double len = static_cast<double>(lap) * spacingM;
+    const double nn = n + kDn[leg % 4] * len, ne = e + kDe[leg % 4] * len;
     if (std::abs(nn) > limit || std::abs(ne) > limit) break;
     n = nn;
     e = ne;

@@ -80,14 +80,19 @@ class Layer {
   Layer(std::string name, const GridSpec& spec, double fill);
   [[nodiscard]] const std::string& name() const { return name_; }
   //! The value of cell c (c must lie inside the grid).
-  [[nodiscard]] double at(Cell c) const { return values_[static_cast<std::size_t>(c.row * cols_ + c.col)]; }
+  [[nodiscard]] double at(Cell c) const { return values_[index(c)]; }
   //! Sets the value of cell c (c must lie inside the grid).
-  void set(Cell c, double v) { values_[static_cast<std::size_t>(c.row * cols_ + c.col)] = v; }
+  void set(Cell c, double v) { values_[index(c)] = v; }
   //! The raw values, row-major, row 0 = south.
   [[nodiscard]] const std::vector<double>& values() const { return values_; }
   [[nodiscard]] std::vector<double>& values() { return values_; }
 
  private:
+  // Row-major, computed in size_t: rows × cols may exceed the range of int.
+  [[nodiscard]] std::size_t index(Cell c) const {
+    return static_cast<std::size_t>(c.row) * static_cast<std::size_t>(cols_) + static_cast<std::size_t>(c.col);
+  }
+
   std::string name_;
   int cols_;
   std::vector<double> values_;
