@@ -19,3 +19,6 @@ target_link_libraries(afm PRIVATE afm::sweep afm::sim afm::analysis afm::io afm:
 target_link_libraries(afm PRIVATE afm::plot)
 # --debug names the functions of its stack trace: they must be in the dynamic symbol table.
 set_target_properties(afm PROPERTIES ENABLE_EXPORTS ON)
+# The commands are compiled together, a few a translation unit: each includes CLI11 and the
+# library headers, whose parsing dominated their compile time (about 10 s of CPU each).
+set_target_properties(afm PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)

@@ -10,7 +10,7 @@
 namespace afm::terrain {
 
 //! The most cells rasterizeTin() fills by default (about 480 MB of memory while writing).
-constexpr std::size_t kMaxRasterCells = 40'000'000;
+inline constexpr std::size_t kMaxRasterizedCells = 40'000'000;
 
 //! Depths on a grid in the local frame. Cell (r, c) covers north ∈ [southM + r·cellM,
 //! southM + (r+1)·cellM), east likewise from westM; row 0 is the south row. Values are
@@ -35,6 +35,6 @@ struct DepthGrid {
 //! Throws UsageError unless 0 < cellM (finite) and the grid has at most `maxCells` cells
 //! (the message gives the smallest cell size that fits), GeometryError when every
 //! triangle is masked.
-DepthGrid rasterizeTin(const TinTerrain& terrain, double cellM, std::size_t maxCells = kMaxRasterCells);
+DepthGrid rasterizeTin(const TinTerrain& terrain, double cellM, std::size_t maxCells = kMaxRasterizedCells);
 
 }  // namespace afm::terrain
