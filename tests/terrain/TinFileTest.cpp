@@ -1,7 +1,9 @@
 #include "afm/terrain/TinFile.hpp"
 
 #include <gtest/gtest.h>
+
 #include <zlib.h>
+#include <cmath>
 
 #include <cstdint>
 #include <cstring>
@@ -320,6 +322,27 @@ TEST(TinFile, AFileThatIsNotATinIsAParseErrorNamingIt) {
   bytes.append(200, '\0');
   writeBytes(png, bytes);
   expectReadFails<ParseError>(png, "not an afm TIN");
+}
+
+}  // namespace
+}  // namespace afm::terrain
+
+namespace afm::terrain {
+namespace {
+
+TEST(TinBounds, AreTheExtentOfEveryVertexAndInfiniteWithoutAny) {
+  Tin tin;
+  const TinBounds none = tin.bounds();
+  EXPECT_TRUE(std::isinf(none.minNorth) && none.minNorth > 0);
+  EXPECT_TRUE(std::isinf(none.maxDepth) && none.maxDepth < 0);
+  tin.vertices = {{-5, 10, 3}, {20, -4, 12.5}, {7, 30, -1}};
+  const TinBounds b = tin.bounds();
+  EXPECT_DOUBLE_EQ(b.minNorth, -5);
+  EXPECT_DOUBLE_EQ(b.maxNorth, 20);
+  EXPECT_DOUBLE_EQ(b.minEast, -4);
+  EXPECT_DOUBLE_EQ(b.maxEast, 30);
+  EXPECT_DOUBLE_EQ(b.minDepth, -1);
+  EXPECT_DOUBLE_EQ(b.maxDepth, 12.5);
 }
 
 }  // namespace

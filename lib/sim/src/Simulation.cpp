@@ -17,23 +17,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-//! The horizontal extent of the terrain's unmasked data.
-struct Extent {
-  double minN = std::numeric_limits<double>::max(), maxN = -std::numeric_limits<double>::max();
-  double minE = std::numeric_limits<double>::max(), maxE = -std::numeric_limits<double>::max();
-};
-
-Extent extentOf(const terrain::Tin& tin) {
-  Extent x;
-  for (const auto& v : tin.vertices) {
-    x.minN = std::min(x.minN, v.north);
-    x.maxN = std::max(x.maxN, v.north);
-    x.minE = std::min(x.minE, v.east);
-    x.maxE = std::max(x.maxE, v.east);
-  }
-  return x;
-}
-
 //! The look-ahead of the pattern follower: about a turning diameter, so lane ends are flown smoothly.
 double lookaheadFor(const SimConfig& c) {
   return std::max(5.0, 1.0 * c.vehicle.turnRadiusM);
@@ -92,17 +75,18 @@ SimConfig configure(const mission::Mission& m, const terrain::TinTerrain& terrai
   v.kdp = m.sensor("uo_control_kdp");
   v.kip = m.sensor("uo_control_kip");
 
-  const Extent x = extentOf(terrain.tin());
-  const double startN = std::isnan(m.sensor("real_x")) ? (x.minN + x.maxN) / 2 : m.sensor("real_x");
-  const double startE = std::isnan(m.sensor("real_y")) ? (x.minE + x.maxE) / 2 : m.sensor("real_y");
+  // Without a start, the centre of the terrain's vertices (a TinTerrain has some).
+  const terrain::TinBounds x = terrain.tin().bounds();
+  const double startN = std::isnan(m.sensor("real_x")) ? (x.minNorth + x.maxNorth) / 2 : m.sensor("real_x");
+  const double startE = std::isnan(m.sensor("real_y")) ? (x.minEast + x.maxEast) / 2 : m.sensor("real_y");
   terrain::TerrainHint hint;
   const auto bottom = terrain.depthAt(startN, startE, hint);
   const std::string where = m.has("real_x") ? m.where("real_x") : m.source;
   if (!bottom) {
     throw SimulationError(where + ": the start position (north " + formatFixed(startN, 1) + " m, east " +
                           formatFixed(startE, 1) + " m) is off the terrain, whose data span north " +
-                          formatFixed(x.minN, 0) + " to " + formatFixed(x.maxN, 0) + " m and east " +
-                          formatFixed(x.minE, 0) + " to " + formatFixed(x.maxE, 0) +
+                          formatFixed(x.minNorth, 0) + " to " + formatFixed(x.maxNorth, 0) + " m and east " +
+                          formatFixed(x.minEast, 0) + " to " + formatFixed(x.maxEast, 0) +
                           " m; move real_x and real_y onto it");
   }
   c.start.north = startN;

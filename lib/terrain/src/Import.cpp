@@ -213,16 +213,7 @@ ImportResult importTin(const ImportOptions& options) {
                         option("max_edge_m") + ", " + option("clip") + " and " + option("exclude"));
   }
 
-  double minD = std::numeric_limits<double>::infinity(), maxD = -minD;
-  double minN = minD, maxN = -minD, minE = minD, maxE = -minD;
-  for (const auto& v : tin.vertices) {
-    minD = std::min(minD, v.depth);
-    maxD = std::max(maxD, v.depth);
-    minN = std::min(minN, v.north);
-    maxN = std::max(maxN, v.north);
-    minE = std::min(minE, v.east);
-    maxE = std::max(maxE, v.east);
-  }
+  const TinBounds b = tin.bounds();
   nlohmann::json report;
   report["afm_version"] = version();
   nlohmann::json ins = nlohmann::json::array();
@@ -243,10 +234,10 @@ ImportResult importTin(const ImportOptions& options) {
   if (options.maxEdgeM) report["max_edge_m"] = *options.maxEdgeM;
   if (!options.clip.empty()) report["clip"] = options.clip;
   if (!options.exclude.empty()) report["exclude"] = options.exclude;
-  report["bounds_local"] = {{"north", {mm(minN), mm(maxN)}}, {"east", {mm(minE), mm(maxE)}}};
-  report["bounds_map"] = {{"x", {mm(minE + tin.frame.originX), mm(maxE + tin.frame.originX)}},
-                          {"y", {mm(minN + tin.frame.originY), mm(maxN + tin.frame.originY)}}};
-  report["depth_range_m"] = {mm(minD), mm(maxD)};
+  report["bounds_local"] = {{"north", {mm(b.minNorth), mm(b.maxNorth)}}, {"east", {mm(b.minEast), mm(b.maxEast)}}};
+  report["bounds_map"] = {{"x", {mm(b.minEast + tin.frame.originX), mm(b.maxEast + tin.frame.originX)}},
+                          {"y", {mm(b.minNorth + tin.frame.originY), mm(b.maxNorth + tin.frame.originY)}}};
+  report["depth_range_m"] = {mm(b.minDepth), mm(b.maxDepth)};
   if (!warnings.empty()) report["warnings"] = warnings;
   nlohmann::json meta = report;
   meta.erase("crs");  // the file holds the CRS itself

@@ -10,6 +10,19 @@ std::size_t Tin::maskedCount() const {
   return static_cast<std::size_t>(std::count_if(mask.begin(), mask.end(), [](std::uint8_t m) { return m != 0; }));
 }
 
+TinBounds Tin::bounds() const {
+  TinBounds b;
+  for (const auto& v : vertices) {
+    b.minNorth = std::min(b.minNorth, v.north);
+    b.maxNorth = std::max(b.maxNorth, v.north);
+    b.minEast = std::min(b.minEast, v.east);
+    b.maxEast = std::max(b.maxEast, v.east);
+    b.minDepth = std::min(b.minDepth, v.depth);
+    b.maxDepth = std::max(b.maxDepth, v.depth);
+  }
+  return b;
+}
+
 void Tin::validate(const std::string& what) const {
   const auto nv = static_cast<std::int64_t>(vertices.size());
   const auto nt = static_cast<std::int64_t>(triangles.size());

@@ -16,16 +16,7 @@ double mm(double v) {
 }  // namespace
 
 nlohmann::json describeTin(const Tin& tin, const std::string& path) {
-  double minD = std::numeric_limits<double>::infinity(), maxD = -minD;
-  double minN = minD, maxN = -minD, minE = minD, maxE = -minD;
-  for (const auto& v : tin.vertices) {
-    minD = std::min(minD, v.depth);
-    maxD = std::max(maxD, v.depth);
-    minN = std::min(minN, v.north);
-    maxN = std::max(maxN, v.north);
-    minE = std::min(minE, v.east);
-    maxE = std::max(maxE, v.east);
-  }
+  const TinBounds b = tin.bounds();
   std::uint64_t counts[3] = {0, 0, 0};
   for (auto m : tin.mask) {
     if ((m & kMaskLongEdge) != 0) ++counts[0];
@@ -43,10 +34,10 @@ nlohmann::json describeTin(const Tin& tin, const std::string& path) {
   j["triangles"] = tin.triangles.size();
   j["masked_triangles"] = {
       {"total", tin.maskedCount()}, {"long_edge", counts[0]}, {"outside_clip", counts[1]}, {"excluded", counts[2]}};
-  j["bounds_local"] = {{"north", {mm(minN), mm(maxN)}}, {"east", {mm(minE), mm(maxE)}}};
-  j["bounds_map"] = {{"x", {mm(minE + tin.frame.originX), mm(maxE + tin.frame.originX)}},
-                     {"y", {mm(minN + tin.frame.originY), mm(maxN + tin.frame.originY)}}};
-  j["depth_range_m"] = {mm(minD), mm(maxD)};
+  j["bounds_local"] = {{"north", {mm(b.minNorth), mm(b.maxNorth)}}, {"east", {mm(b.minEast), mm(b.maxEast)}}};
+  j["bounds_map"] = {{"x", {mm(b.minEast + tin.frame.originX), mm(b.maxEast + tin.frame.originX)}},
+                     {"y", {mm(b.minNorth + tin.frame.originY), mm(b.maxNorth + tin.frame.originY)}}};
+  j["depth_range_m"] = {mm(b.minDepth), mm(b.maxDepth)};
   if (!tin.metadata.empty()) {
     auto meta = nlohmann::json::parse(tin.metadata, nullptr, false);
     if (!meta.is_discarded()) j["import"] = meta;

@@ -19,16 +19,10 @@ inline double orient(const Vertex& a, const Vertex& b, double north, double east
 
 TinTerrain::TinTerrain(Tin tin) : tin_(std::move(tin)) {
   if (tin_.triangles.empty()) throw GeometryError("the TIN has no triangles");
-  double maxNorth = -std::numeric_limits<double>::infinity();
-  double maxEast = maxNorth;
-  minNorth_ = std::numeric_limits<double>::infinity();
-  minEast_ = minNorth_;
-  for (const auto& v : tin_.vertices) {
-    minNorth_ = std::min(minNorth_, v.north);
-    minEast_ = std::min(minEast_, v.east);
-    maxNorth = std::max(maxNorth, v.north);
-    maxEast = std::max(maxEast, v.east);
-  }
+  const TinBounds extent = tin_.bounds();
+  minNorth_ = extent.minNorth;
+  minEast_ = extent.minEast;
+  const double maxNorth = extent.maxNorth, maxEast = extent.maxEast;
   // About one bucket per 16 triangles keeps walks from a bucket short.
   const double area = std::max((maxNorth - minNorth_) * (maxEast - minEast_), 1e-6);
   bucketM_ = std::max(std::sqrt(area * 16.0 / static_cast<double>(tin_.triangles.size())), 1e-3);

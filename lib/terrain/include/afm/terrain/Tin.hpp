@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,14 @@ enum MaskBits : std::uint8_t {
 
 constexpr std::int32_t kNoNeighbor = -1;
 
+//! The extent of a TIN's vertices: north and east (m from the origin) and depth (m). Without
+//! vertices every minimum is +∞ and every maximum −∞.
+struct TinBounds {
+  double minNorth = std::numeric_limits<double>::infinity(), maxNorth = -std::numeric_limits<double>::infinity();
+  double minEast = std::numeric_limits<double>::infinity(), maxEast = -std::numeric_limits<double>::infinity();
+  double minDepth = std::numeric_limits<double>::infinity(), maxDepth = -std::numeric_limits<double>::infinity();
+};
+
 struct Tin {
   geo::LocalFrame frame;  //!< projected CRS and origin
   std::vector<Vertex> vertices;
@@ -36,6 +45,8 @@ struct Tin {
   std::string metadata;                                //!< JSON text: provenance, import report
 
   [[nodiscard]] std::size_t maskedCount() const;
+  //! The extent of all vertices, masked triangles' included.
+  [[nodiscard]] TinBounds bounds() const;
   //! Throws GeometryError when the arrays are inconsistent (sizes, indices, neighbour symmetry).
   void validate(const std::string& what) const;
 };
