@@ -17,7 +17,8 @@ int cellsAcross(double span, double cellM) {
   const double q = span / cellM;
   const double nearest = std::round(q);
   const double n = std::abs(q - nearest) <= 1e-9 * std::max(1.0, q) ? nearest : std::ceil(q);
-  if (n > static_cast<double>(std::numeric_limits<int>::max() / 2)) {
+  constexpr int kMostAcross = std::numeric_limits<int>::max() / 2;  // rows + cols stay within int
+  if (n > static_cast<double>(kMostAcross)) {
     throw UsageError("the map grid would have too many cells (" + formatDouble(q) + " across)");
   }
   return std::max(1, static_cast<int>(n));
@@ -167,10 +168,10 @@ double GridMaps::meanDepth(Cell c) const {
 }
 
 const std::vector<std::string>& GridMaps::builtinLayerNames() {
-  static const std::vector<std::string> names{"visits",      "first_visit_s",        "last_visit_s",
-                                              "features",    "feature_mean_depth_m", "first_feature_s",
-                                              "depth_count", "mean_depth_m"};
-  return names;
+  static const std::vector<std::string> kNames{"visits",      "first_visit_s",        "last_visit_s",
+                                               "features",    "feature_mean_depth_m", "first_feature_s",
+                                               "depth_count", "mean_depth_m"};
+  return kNames;
 }
 
 Layer& GridMaps::layer(std::string_view name, double fill) {

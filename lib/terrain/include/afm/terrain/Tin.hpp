@@ -19,12 +19,10 @@ struct Vertex {
   double depth = 0;  //!< m, positive down
 };
 
-//! Why a triangle is masked (bit flags); 0 = water, part of the surface.
-enum MaskBits : std::uint8_t {
-  kMaskLongEdge = 1,     //!< an edge is longer than --max-edge-m
-  kMaskOutsideClip = 2,  //!< outside the --clip water polygons
-  kMaskExcluded = 4,     //!< inside an --exclude (land) polygon
-};
+//! Why a triangle is masked: bit flags of Tin::mask; 0 = water, part of the surface.
+inline constexpr std::uint8_t kMaskLongEdge = 1;     //!< an edge is longer than the import's max_edge_m
+inline constexpr std::uint8_t kMaskOutsideClip = 2;  //!< outside the import's clip (water) polygons
+inline constexpr std::uint8_t kMaskExcluded = 4;     //!< inside one of the import's exclude (land) polygons
 
 constexpr std::int32_t kNoNeighbor = -1;
 
@@ -41,7 +39,7 @@ struct Tin {
   std::vector<Vertex> vertices;
   std::vector<std::array<std::int32_t, 3>> triangles;  //!< vertex indices, counter-clockwise
   std::vector<std::array<std::int32_t, 3>> neighbors;  //!< neighbour opposite vertex i, or kNoNeighbor
-  std::vector<std::uint8_t> mask;                      //!< MaskBits per triangle
+  std::vector<std::uint8_t> mask;                      //!< the kMask* bits of each triangle
   std::string metadata;                                //!< JSON text: provenance, import report
 
   [[nodiscard]] std::size_t maskedCount() const;
