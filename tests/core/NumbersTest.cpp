@@ -2,12 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <charconv>
 #include <clocale>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <locale>
 #include <string>
+#include <system_error>
 
 #include "afm/core/Random.hpp"
 #include "afm/core/ReportRounding.hpp"
@@ -111,6 +114,71 @@ void expectLocaleIndependentResults() {
     ASSERT_TRUE(back.has_value()) << formatDouble(v);
     EXPECT_EQ(*back, v) << formatDouble(v);
   }
+}
+
+// What std::to_chars makes of `v`, as formatFixed promises it: the fast digits of
+// appendFixed must give the same text for every value.
+std::string toCharsFixed(double v, int decimals) {
+  std::array<char, 512> buf{};
+  if (v == 0.0) v = 0.0;
+  auto [ptr, ec] = std::to_chars(buf.data(), buf.data() + buf.size(), v, std::chars_format::fixed, decimals);
+  EXPECT_EQ(ec, std::errc());
+  std::string s(buf.data(), ptr);
+  if (s.front() == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
+  return s;
+}
+
+TEST(Numbers, AppendFixedWritesWhatToCharsWrites) {
+  // Ties, values just either side of a half, zeros of both signs, the limits of the fast
+  // path (|v| × 10^d about 2^53) and beyond it, more decimals than it does.
+  const double kTies[] = {0.125,
+                          2.5,
+                          -1.75,
+                          0.5,
+                          -0.5,
+                          1.5,
+                          1e-3,
+                          5e-4,
+                          -5e-4,
+                          2.675,
+                          1.005,
+                          0.0,
+                          -0.0,
+                          9007199254.740992,
+                          9007199254.740993,
+                          4503599627370495.5,
+                          1e15,
+                          -1e15,
+                          1e16,
+                          1e22,
+                          1e300,
+                          -1e300,
+                          4.9e-324,
+                          123456.789e3};
+  for (const double v : kTies) {
+    for (int d = 0; d <= 12; ++d) {
+      std::string out = "x";
+      appendFixed(out, v, d);
+      EXPECT_EQ(out, "x" + toCharsFixed(v, d)) << v << " with " << d << " decimals";
+    }
+  }
+  // Values of every magnitude, and ones next to a half in the last place kept.
+  RandomStream rng(11);
+  for (int i = 0; i < 200000; ++i) {
+    const int d = i % 10;
+    double v = (rng.uniform() - 0.5) * std::pow(10.0, rng.uniform(-8.0, 17.0));
+    const double half = (std::round(v * std::pow(10.0, d)) + 0.5) / std::pow(10.0, d);
+    if (i % 4 == 1) v = half;
+    if (i % 4 == 2) v = std::nextafter(half, 1e300);
+    if (i % 4 == 3) v = std::nextafter(half, -1e300);
+    std::string out;
+    appendFixed(out, v, d);
+    ASSERT_EQ(out, toCharsFixed(v, d)) << formatDouble(v) << " with " << d << " decimals";
+  }
+  // Not finite: as to_chars writes them.
+  EXPECT_EQ(formatFixed(std::numeric_limits<double>::infinity(), 3), "inf");
+  EXPECT_EQ(formatFixed(-std::numeric_limits<double>::infinity(), 3), "-inf");
+  EXPECT_EQ(formatFixed(std::numeric_limits<double>::quiet_NaN(), 3), "nan");
 }
 
 TEST(Numbers, ParsesFormatsAndTrimsInTheCLocale) {

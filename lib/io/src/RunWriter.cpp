@@ -1,7 +1,6 @@
 // The run directory's one writer (docs/formats.md, "Run directory").
 #include "afm/io/RunWriter.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <string_view>
 #include <system_error>
@@ -23,16 +22,7 @@ class Csv {
  public:
   Csv& num(double v, int decimals) {
     sep();
-    if (std::isfinite(v)) {
-      if (v == 0.0) v = 0.0;
-      char tmp[64];
-      auto [ptr, ec] = std::to_chars(tmp, tmp + sizeof tmp, v, std::chars_format::fixed, decimals);
-      if (ec == std::errc()) {
-        std::string_view s(tmp, static_cast<std::size_t>(ptr - tmp));
-        if (s.front() == '-' && s.find_first_not_of("-0.") == std::string_view::npos) s.remove_prefix(1);
-        buf_.append(s);
-      }
-    }
+    if (std::isfinite(v)) appendFixed(buf_, v, decimals);
     return *this;
   }
   Csv& integer(long long v) {

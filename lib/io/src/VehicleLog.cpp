@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
-#include <charconv>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -168,15 +167,9 @@ VehicleLog readVehicleLog(const fs::path& path) {
 
 namespace {
 
-void appendFixed(std::string& out, double v, int decimals) {
-  if (!std::isfinite(v)) return;
-  if (v == 0.0) v = 0.0;
-  char tmp[64];
-  auto [ptr, ec] = std::to_chars(tmp, tmp + sizeof tmp, v, std::chars_format::fixed, decimals);
-  if (ec != std::errc()) return;
-  std::string_view s(tmp, static_cast<std::size_t>(ptr - tmp));
-  if (s.front() == '-' && s.find_first_not_of("-0.") == std::string_view::npos) s.remove_prefix(1);
-  out.append(s);
+//! A field of the log: empty for a value that is not finite.
+void appendField(std::string& out, double v, int decimals) {
+  if (std::isfinite(v)) appendFixed(out, v, decimals);
 }
 
 }  // namespace
@@ -193,26 +186,26 @@ void writeVehicleLog(const fs::path& path, const VehicleLog& log) {
   out += '\n';
   const int posDecimals = geographic ? 9 : 3;
   for (const auto& r : log.rows) {
-    appendFixed(out, r.t, 3);
+    appendField(out, r.t, 3);
     out += ',';
-    appendFixed(out, yFirst ? r.y : r.x, posDecimals);
+    appendField(out, yFirst ? r.y : r.x, posDecimals);
     out += ',';
-    appendFixed(out, yFirst ? r.x : r.y, posDecimals);
+    appendField(out, yFirst ? r.x : r.y, posDecimals);
     out += ',';
-    appendFixed(out, r.headingDeg, 4);
+    appendField(out, r.headingDeg, 4);
     out += ',';
-    appendFixed(out, r.speedMps, 4);
+    appendField(out, r.speedMps, 4);
     out += ',';
-    appendFixed(out, r.depthM, 3);
+    appendField(out, r.depthM, 3);
     out += ',';
-    appendFixed(out, r.altitudeM, 3);
+    appendField(out, r.altitudeM, 3);
     if (log.hasFilteredDepth) {
       out += ',';
-      appendFixed(out, r.filteredDepthM, 3);
+      appendField(out, r.filteredDepthM, 3);
     }
     if (log.hasPitch) {
       out += ',';
-      appendFixed(out, r.pitchDeg, 2);
+      appendField(out, r.pitchDeg, 2);
     }
     out += '\n';
   }

@@ -19,8 +19,17 @@ std::optional<long long> parseInteger(std::string_view text);
 //! Shortest round-trip representation of `v` ("1.5", "0.1", "1e+20").
 std::string formatDouble(double v);
 
-//! `v` with exactly `decimals` digits after the point.
+//! `v` with exactly `decimals` digits after the point, correctly rounded from its exact
+//! binary value as std::to_chars rounds it, and never "-0.000". A value that is not finite
+//! reads "nan", "inf" or "-inf".
 std::string formatFixed(double v, int decimals);
+
+//! Appends formatFixed(v, decimals) to `out`. The writers of long tables call it for
+//! every number, so it does most values itself: when |v| × 10^decimals is below 2^53 and
+//! not within its rounding error of a half, the nearest integer is certain and its digits
+//! are written directly; the rest (ties, large values, more than 9 decimals) go to
+//! std::to_chars. The output is the same either way.
+void appendFixed(std::string& out, double v, int decimals);
 
 //! Trims blanks (space, tab, CR, LF) from both ends.
 std::string_view trim(std::string_view s);
