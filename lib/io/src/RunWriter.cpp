@@ -220,8 +220,8 @@ nlohmann::json RunWriter::finish(RunSummary& summary, const mapping::GridMaps* m
     writeText(tmp / "hits.csv", h.buffer());
     // One GeoTIFF per map layer, in the map CRS.
     fs::create_directories(tmp / "maps");
-    auto tif = [&](const char* name, std::vector<double> values, RasterType type, double nodata, const char* what,
-                   std::string description, const char* unit) {
+    auto tif = [&](const char* name, const std::vector<double>& values, RasterType type, double nodata,
+                   const char* what, std::string description, const char* unit) {
       RasterMeta meta;
       meta.layerName = name;
       meta.description = std::move(description);
