@@ -14,6 +14,7 @@ option(AFM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(AFM_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(AFM_SANITIZERS "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(AFM_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; see scripts/fuzz.sh)" OFF)
+option(AFM_UNITY_BUILD "Compile the afm command's sources a few a translation unit (off for clang-tidy, which needs each source's own command)" ON)
 option(AFM_WITH_MPI "Build afm sweep with MPI (Open MPI, libopenmpi-dev): mpirun -n N afm sweep …" OFF)
 
 # Third-party packages, each found once here.

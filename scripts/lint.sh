@@ -8,7 +8,9 @@
 #   scripts/lint.sh --fix        reformat the files in place (clang-tidy's findings are left to you)
 #   AFM_TIDY=0 scripts/lint.sh   formatting and flags only
 #   AFM_LINT_REPORT=FILE         also write clang-tidy's findings there, one a line
-#   AFM_BUILD_DIR=DIR            the build whose compile_commands.json clang-tidy reads (default build)
+#   AFM_BUILD_DIR=DIR            the build whose compile_commands.json clang-tidy reads (default
+#                                build-tidy, configured here when missing: clang-tidy needs each
+#                                source's own command, so a unity build of apps/ will not do)
 #   AFM_JOBS=N                   clang-tidy processes at once (default: the number of cores)
 #   AFM_TIDY_CHECKS=LIST         change the committed checks for this run, as clang-tidy's --checks
 #                                takes them: '-clang-analyzer-*' skips the static analyser, which
@@ -16,7 +18,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
-build=${AFM_BUILD_DIR:-build}
+build=${AFM_BUILD_DIR:-build-tidy}
 jobs=${AFM_JOBS:-$(nproc)}
 status=0
 
@@ -58,8 +60,22 @@ if [ -n "$flagged" ]; then
 fi
 
 if [ "${AFM_TIDY:-1}" != 0 ]; then
-  [ -f "$build/compile_commands.json" ] || cmake -S . -B "$build" -G Ninja >/dev/null
-  mapfile -t srcs < <(git ls-files 'lib/*.cpp' 'apps/*.cpp')
+  [ -f "$build/compile_commands.json" ] ||
+    cmake -S . -B "$build" -G Ninja -DAFM_UNITY_BUILD=OFF -DAFM_WITH_MPI=ON -DAFM_BUILD_TESTS=OFF -DAFM_BUILD_BENCHMARKS=OFF >/dev/null
+  # Every source with its own command; a source of the other configuration (SweepNoMpi.cpp
+  # beside SweepMpi.cpp) has none and is named. A command's source missing means a unity build.
+  mapfile -t all < <(git ls-files 'lib/*.cpp' 'apps/*.cpp')
+  srcs=()
+  for f in "${all[@]}"; do
+    if grep -qF "\"file\": \"$root/$f\"" "$build/compile_commands.json"; then
+      srcs+=("$f")
+    elif [[ $f == apps/* ]]; then
+      echo "lint: $build/compile_commands.json has no command for $f; configure $build with -DAFM_UNITY_BUILD=OFF, or remove it" >&2
+      exit 2
+    else
+      echo "lint: $f is not compiled in $build's configuration; clang-tidy skips it" >&2
+    fi
+  done
   checks=()
   [ -n "${AFM_TIDY_CHECKS:-}" ] && checks=(--checks="$AFM_TIDY_CHECKS")
   out=$(mktemp -d)

@@ -21,4 +21,4 @@ target_link_libraries(afm PRIVATE afm::plot)
 set_target_properties(afm PROPERTIES ENABLE_EXPORTS ON)
 # The commands are compiled together, a few a translation unit: each includes CLI11 and the
 # library headers, whose parsing dominated their compile time (about 10 s of CPU each).
-set_target_properties(afm PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+set_target_properties(afm PROPERTIES UNITY_BUILD ${AFM_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 8)
