@@ -56,7 +56,7 @@ std::vector<std::unique_ptr<afm::cli::Command>> makeCommands() {
 
 //! One example per command, shown at the end of `afm COMMAND --help`.
 const std::map<std::string, std::string>& examples() {
-  static const std::map<std::string, std::string> e = {
+  static const std::map<std::string, std::string> kExamples = {
       {"import", "afm import data/synthetic/charles_basin.xyz -o basin.afmtin"},
       {"info", "afm info basin.afmtin"},
       {"simulate", "afm simulate examples/thesis_appendix_a.msn --terrain basin.afmtin -o runs/appendix_a"},
@@ -72,12 +72,12 @@ const std::map<std::string, std::string>& examples() {
       {"synth", "afm synth -o soundings.xyz --seed 7"},
       {"sweep", "afm sweep examples/chapter4.sweep -o sweeps/chapter4 -j 2"},
   };
-  return e;
+  return kExamples;
 }
 
 // --debug: the command whose error is being traced, for the first line of the trace, and
 // the one that spells the options its message names.
-std::string debugWhere = "afm";
+std::string debugWhere = "afm";  // NOLINT(cert-err58-cpp): "afm" is in the small-string buffer, nothing is allocated
 const afm::cli::Command* debugCommand = nullptr;
 
 std::string demangle(const char* mangled) {

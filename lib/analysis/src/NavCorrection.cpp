@@ -417,7 +417,7 @@ class LinearTrack final : public CorrectedTrack {
 void validateFixes(const DeadReckoning& dr, std::span<const AbsoluteFix> fixes) {
   for (std::size_t i = 0; i < fixes.size(); ++i) {
     const auto& f = fixes[i];
-    const std::string what = "fix " + std::to_string(i + 1) + (f.source.empty() ? "" : " (" + f.source + ")");
+    std::string what = "fix " + std::to_string(i + 1) + (f.source.empty() ? "" : " (" + f.source + ")");
     if (!std::isfinite(f.position.north) || !std::isfinite(f.position.east)) {
       throw ParseError(what + " has a position that is not a finite number");
     }
@@ -583,7 +583,7 @@ NavCorrectionResult estimateNavBias(const NavigationLog& log, std::span<const Ab
         if (tb2) ob += f * (overlap(bias.segmentStartS, dr.endS(), j, *tb2) - ob);
         d -= ob;
       }
-      if (d != 0) o.overlaps.push_back({j, d});
+      if (d != 0) o.overlaps.emplace_back(j, d);
     }
     o.blocks = {kE0n, kE0e, kHeading, kScale, kOffset};
     for (const auto& [j, d] : o.overlaps) {
@@ -769,7 +769,7 @@ NavCorrectionResult estimateNavBias(const NavigationLog& log, std::span<const Ab
     std::vector<std::pair<const double*, const double*>> pairs;
     for (std::size_t a = 0; a < freeIdx.size(); ++a) {
       for (std::size_t b = a; b < freeIdx.size(); ++b)
-        pairs.push_back({&est.theta[freeIdx[a]], &est.theta[freeIdx[b]]});
+        pairs.emplace_back(&est.theta[freeIdx[a]], &est.theta[freeIdx[b]]);
     }
     if (!covariance.Compute(pairs, &problem)) {
       throw GeometryError("the covariance of the navigation bias could not be computed; the data do not determine it");

@@ -127,8 +127,8 @@ RunContour reconstructRunContour(const io::RunDirectory& run, const RunContourOp
   }
   rc.level = *level;
   rc.method = options.method;
-  const double L = rc.level.levelM;
-  if (!std::isfinite(L)) throw UsageError(option("level") + " must be a finite depth in metres");
+  const double levelDepth = rc.level.levelM;
+  if (!std::isfinite(levelDepth)) throw UsageError(option("level") + " must be a finite depth in metres");
   std::optional<mapping::GridSpec> grid;
   if (run.hasMaps()) grid = gridForContours(run);
   if (options.maxGapM) {
@@ -149,14 +149,14 @@ RunContour reconstructRunContour(const io::RunDirectory& run, const RunContourOp
       lo = std::min(lo, p.depthM);
       hi = std::max(hi, p.depthM);
     }
-    if (pings.empty() || L < lo || L > hi) {
+    if (pings.empty() || levelDepth < lo || levelDepth > hi) {
       throw GeometryError(
-          "contour level " + formatDouble(L) + " m lies outside the filtered depths of the " +
+          "contour level " + formatDouble(levelDepth) + " m lies outside the filtered depths of the " +
           std::to_string(pings.size()) + " valid pings of " + run.dir.string() +
           (pings.empty() ? std::string() : " (" + formatFixed(lo, 2) + " to " + formatFixed(hi, 2) + " m)") +
           "; give a level the vehicle crossed");
     }
-    const auto edgels = findEdgels(pings, L, rc.maxGapM);
+    const auto edgels = findEdgels(pings, levelDepth, rc.maxGapM);
     rc.edgels = edgels.size();
     rc.edgelLines = chainEdgels(edgels, rc.maxGapM, &rc.isolatedEdgels);
   }
@@ -169,12 +169,12 @@ RunContour reconstructRunContour(const io::RunDirectory& run, const RunContourOp
       lo = std::min(lo, d);
       hi = std::max(hi, d);
     }
-    if (!(L >= lo && L <= hi)) {
-      throw GeometryError("contour level " + formatDouble(L) +
+    if (!(levelDepth >= lo && levelDepth <= hi)) {
+      throw GeometryError("contour level " + formatDouble(levelDepth) +
                           " m lies outside the mean depths of the visited cells of " + run.dir.string() +
                           "; give a level the vehicle crossed");
     }
-    rc.gridLines = gridIsolines(*grid, depths, L);
+    rc.gridLines = gridIsolines(*grid, depths, levelDepth);
   }
   return rc;
 }

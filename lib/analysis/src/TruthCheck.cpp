@@ -86,7 +86,7 @@ std::optional<std::string> reconTruthMismatch(const std::string& reconSpec, cons
 std::string refuseOtherTruth(const std::optional<std::string>& mismatch, const std::string& truthPath,
                              const std::string& runName, bool allowOther) {
   if (!mismatch) return "";
-  const std::string what =
+  std::string what =
       option("truth") + " '" + truthPath + "' is not the TIN the run " + runName + " was simulated over: " + *mismatch;
   if (!allowOther)
     throw UsageError(what + "; give that TIN, or " + option("allow_other_truth") + " to use this one anyway");

@@ -30,7 +30,7 @@ Point2 centre(const mission::Behavior& b, const BuildContext& ctx, const char* n
 }  // namespace
 
 const std::map<std::string, BehaviorFactory, std::less<>>& behaviorRegistry() {
-  static const std::map<std::string, BehaviorFactory, std::less<>> registry = {
+  static const std::map<std::string, BehaviorFactory, std::less<>> kRegistry = {
       {"mission_timer",
        [](const mission::Behavior& b, const BuildContext& /*ctx*/) -> std::unique_ptr<Behavior> {
          return std::make_unique<behavior::MissionTimer>(b.priority, b.number("time"));
@@ -129,7 +129,7 @@ const std::map<std::string, BehaviorFactory, std::less<>>& behaviorRegistry() {
                                                          RandomStream::derive(ctx.seed, "trench_finder"));
        }},
   };
-  return registry;
+  return kRegistry;
 }
 
 std::vector<std::unique_ptr<Behavior>> makeBehaviors(const mission::Mission& m, const BuildContext& ctx) {

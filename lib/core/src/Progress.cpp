@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
@@ -40,11 +41,11 @@ void Progress::finish() {
 }
 
 void Progress::draw(std::uint64_t done) {
-  constexpr int width = 40;
+  constexpr int kWidth = 40;
   double frac = static_cast<double>(done > total_ ? total_ : done) / static_cast<double>(total_);
-  int filled = static_cast<int>(frac * width);
+  int filled = static_cast<int>(frac * kWidth);
   std::string bar(static_cast<size_t>(filled), '#');
-  bar.append(static_cast<size_t>(width - filled), '.');
+  bar.append(static_cast<size_t>(kWidth - filled), '.');
   std::fprintf(stderr, "\r%s [%s] %3d%%", label_.c_str(), bar.c_str(), static_cast<int>(frac * 100.0));
   if (countsAndEta_) {
     const auto shown = done > total_ ? total_ : done;
@@ -53,7 +54,7 @@ void Progress::draw(std::uint64_t done) {
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     if (shown > first_ && shown < total_) {
       const double left = elapsed / static_cast<double>(shown - first_) * static_cast<double>(total_ - shown);
-      const auto s = static_cast<unsigned long long>(left + 0.5);
+      const auto s = static_cast<unsigned long long>(std::llround(left));
       std::fprintf(stderr, " ETA %lluh%02llum%02llus  ", s / 3600, s / 60 % 60, s % 60);
     } else {
       std::fputs("                ", stderr);

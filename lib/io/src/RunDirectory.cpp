@@ -113,7 +113,7 @@ CsvTable readCsvTable(const fs::path& path, const std::set<std::string>& textCol
 }
 
 fs::path RunDirectory::file(const std::string& name) const {
-  const fs::path p = dir / name;
+  fs::path p = dir / name;
   std::error_code ec;
   if (!fs::is_regular_file(p, ec)) {
     throw IoError("the run directory " + dir.string() + " has no " + name +

@@ -60,33 +60,33 @@ std::vector<long long> squaredDistanceTransform(const std::vector<unsigned char>
   if (rows < 0 || cols < 0 || site.size() != static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols)) {
     throw Error("squaredDistanceTransform: the mask does not hold rows·cols cells");
   }
-  const auto R = static_cast<std::size_t>(rows), C = static_cast<std::size_t>(cols);
-  std::vector<long long> out(R * C, kNone);
-  if (R == 0 || C == 0) return out;
+  const auto nr = static_cast<std::size_t>(rows), nc = static_cast<std::size_t>(cols);
+  std::vector<long long> out(nr * nc, kNone);
+  if (nr == 0 || nc == 0) return out;
   std::vector<int> v;
   std::vector<double> z;
   // Pass 1, along the columns: the distance (in rows) to the nearest site of the same
   // column, by a sweep north and a sweep south over whole rows (cache-friendly); its
   // square is the 1-D transform of the column. kNone where the column has no site.
   constexpr int kFar = std::numeric_limits<int>::max() / 2;  // "no site": kFar + rows cannot overflow
-  std::vector<int> up(R * C);
-  for (std::size_t c = 0; c < C; ++c) up[c] = site[c] != 0 ? 0 : kFar;
-  for (std::size_t i = C; i < R * C; ++i) up[i] = site[i] != 0 ? 0 : up[i - C] + 1;
-  std::vector<int> down(C, kFar);
-  for (std::size_t r = R; r-- > 0;) {
-    for (std::size_t c = 0; c < C; ++c) {
-      const std::size_t i = r * C + c;
+  std::vector<int> up(nr * nc);
+  for (std::size_t c = 0; c < nc; ++c) up[c] = site[c] != 0 ? 0 : kFar;
+  for (std::size_t i = nc; i < nr * nc; ++i) up[i] = site[i] != 0 ? 0 : up[i - nc] + 1;
+  std::vector<int> down(nc, kFar);
+  for (std::size_t r = nr; r-- > 0;) {
+    for (std::size_t c = 0; c < nc; ++c) {
+      const std::size_t i = r * nc + c;
       down[c] = site[i] != 0 ? 0 : down[c] + 1;
       const long long d = std::min(up[i], down[c]);
       out[i] = d >= kFar ? kNone : d * d;
     }
   }
   // Pass 2, along each row (over columns), in place through a copy of the row.
-  std::vector<long long> g(C);
-  for (std::size_t r = 0; r < R; ++r) {
-    std::copy(out.begin() + static_cast<std::ptrdiff_t>(r * C), out.begin() + static_cast<std::ptrdiff_t>((r + 1) * C),
-              g.begin());
-    transform1d(g.data(), out.data() + r * C, cols, v, z);
+  std::vector<long long> g(nc);
+  for (std::size_t r = 0; r < nr; ++r) {
+    std::copy(out.begin() + static_cast<std::ptrdiff_t>(r * nc),
+              out.begin() + static_cast<std::ptrdiff_t>((r + 1) * nc), g.begin());
+    transform1d(g.data(), out.data() + r * nc, cols, v, z);
   }
   return out;
 }

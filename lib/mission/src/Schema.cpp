@@ -15,11 +15,14 @@ constexpr double kReq = std::numeric_limits<double>::quiet_NaN();  // required, 
 constexpr double kBig = 1e7;
 
 using K = KeySpec;
+// One letter a kind, so that each row of the table below stays on one line.
+// NOLINTBEGIN(readability-identifier-naming)
 constexpr ValueKind R = ValueKind::Real;
 constexpr ValueKind I = ValueKind::Integer;
 constexpr ValueKind B = ValueKind::Bool;
 constexpr ValueKind C = ValueKind::Choice;
 constexpr ValueKind P = ValueKind::Points;
+// NOLINTEND(readability-identifier-naming)
 
 constexpr std::array kNavModes = {
     ChoiceOption{"auto", 0, "LBL when the script gives beacons, dead reckoning otherwise"},

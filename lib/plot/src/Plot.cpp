@@ -641,9 +641,9 @@ struct Laid {
 //! frame is narrowed. Each change fits the frame again.
 Laid layoutPanel(cairo_t* cr, const Rect& panel, const PanelSpec& spec, double font) {
   Laid out;
-  PanelLayout& L = out.layout;
-  L.kind = spec.kind;
-  L.panel = panel;
+  PanelLayout& pl = out.layout;
+  pl.kind = spec.kind;
+  pl.panel = panel;
   const double areaX = panel.x + kLeftMargin * font;
   const double legendRight = panel.right() - kRightMargin * font;
   const LegendGeometry probe = legendGeometry(cr, areaX, 0, legendRight, spec.legend, font);
@@ -658,17 +658,17 @@ Laid layoutPanel(cairo_t* cr, const Rect& panel, const PanelSpec& spec, double f
     const double top = headerRows == 1 ? 2.4 * font : 3.8 * font;
     const Rect area{panel.x + left, panel.y + top, std::max(10.0, panel.w - left - right),
                     std::max(10.0, panel.h - top - bottom)};
-    L.frame = area;
+    pl.frame = area;
     if (spec.isMap) {
-      L.map = fitMap(area, spec.extent);
-      L.frame = mapBox(*L.map, spec.extent);
+      pl.map = fitMap(area, spec.extent);
+      pl.frame = mapBox(*pl.map, spec.extent);
     }
-    double rowBottom = L.frame.y - 0.15 * font;
+    double rowBottom = pl.frame.y - 0.15 * font;
     if (spec.note.empty()) {
-      const AxesGeometry g = axesGeometry(cr, L.frame, xAxis, yAxis, font);
-      L.xAxis = g.xBand;
-      L.yAxis = g.yBand;
-      rowBottom = std::min(L.frame.y, g.yBand.y) - 0.15 * font;
+      const AxesGeometry g = axesGeometry(cr, pl.frame, xAxis, yAxis, font);
+      pl.xAxis = g.xBand;
+      pl.yAxis = g.yBand;
+      rowBottom = std::min(pl.frame.y, g.yBand.y) - 0.15 * font;
     }
     // A text box put so that its bottom is at `y`.
     const auto above = [](Rect box, double y) {
@@ -677,24 +677,24 @@ Laid layoutPanel(cairo_t* cr, const Rect& panel, const PanelSpec& spec, double f
     };
     cairo_set_font_size(cr, font);
     const Rect title = place(cr, areaX, 0, spec.title, 0, 0).box;
-    L.title = above(title, rowBottom);
+    pl.title = above(title, rowBottom);
     if (spec.isMap) {
-      ScaleBar bar = scaleBar(cr, L.frame.right(), 0, *L.map, L.frame.w, font);
+      ScaleBar bar = scaleBar(cr, pl.frame.right(), 0, *pl.map, pl.frame.w, font);
       const double dy = rowBottom - bar.box.bottom();
       bar.y += dy;
       bar.box.y += dy;
       out.bar = bar;
-      L.scaleBar = bar.box;
-      const bool meet = bar.box.overlaps({L.title.x, L.title.y, L.title.w + font, L.title.h});
+      pl.scaleBar = bar.box;
+      const bool meet = bar.box.overlaps({pl.title.x, pl.title.y, pl.title.w + font, pl.title.h});
       if (headerRows == 1 && meet) {
         headerRows = 2;
         continue;
       }
-      if (headerRows == 2) L.title = above(title, bar.box.y - 0.2 * font);
+      if (headerRows == 2) pl.title = above(title, bar.box.y - 0.2 * font);
     }
     if (spec.note.empty()) {
-      const double overRight = L.xAxis.right() - (panel.right() - 0.2 * font);
-      const double overLeft = (panel.x + 0.2 * font) - std::min(L.yAxis.x, L.xAxis.x);
+      const double overRight = pl.xAxis.right() - (panel.right() - 0.2 * font);
+      const double overLeft = (panel.x + 0.2 * font) - std::min(pl.yAxis.x, pl.xAxis.x);
       if (overRight > 0.25 || overLeft > 0.25) {
         right += std::max(0.0, overRight) + 1;
         left += std::max(0.0, overLeft) + 1;
@@ -703,8 +703,8 @@ Laid layoutPanel(cairo_t* cr, const Rect& panel, const PanelSpec& spec, double f
     }
     break;
   }
-  out.legend = legendGeometry(cr, areaX, L.frame.bottom() + kLegendTop * font, legendRight, spec.legend, font);
-  L.legend = out.legend.box;
+  out.legend = legendGeometry(cr, areaX, pl.frame.bottom() + kLegendTop * font, legendRight, spec.legend, font);
+  pl.legend = out.legend.box;
   return out;
 }
 
@@ -745,12 +745,12 @@ Page layoutPage(cairo_t* cr, const io::RunDirectory& run, const Figure& fig, con
 
 // ---- drawing the panels ----
 
-void title(cairo_t* cr, const PanelLayout& L, const PanelSpec& s, double font) {
+void title(cairo_t* cr, const PanelLayout& pl, const PanelSpec& s, double font) {
   setColour(cr, kInk);
   cairo_set_font_size(cr, font);
   cairo_font_extents_t fe;
   cairo_font_extents(cr, &fe);
-  cairo_move_to(cr, L.title.x, L.title.y + fe.ascent);
+  cairo_move_to(cr, pl.title.x, pl.title.y + fe.ascent);
   cairo_show_text(cr, s.title.c_str());
 }
 
@@ -838,8 +838,8 @@ void drawMaps(cairo_t* cr, const Laid& laid, const Figure& fig, double font) {
   cairo_restore(cr);
 }
 
-void drawCurves(cairo_t* cr, const PanelLayout& L, const PanelSpec& s) {
-  const Rect& b = L.frame;
+void drawCurves(cairo_t* cr, const PanelLayout& pl, const PanelSpec& s) {
+  const Rect& b = pl.frame;
   const auto px = [&](double x) { return b.x + (x - s.x.lo) / (s.x.hi - s.x.lo) * b.w; };
   const auto py = [&](double y) { return b.bottom() - (y - s.y.lo) / (s.y.hi - s.y.lo) * b.h; };
   clipTo(cr, b);
@@ -870,12 +870,12 @@ void drawCurves(cairo_t* cr, const PanelLayout& L, const PanelSpec& s) {
 }
 
 void drawPanel(cairo_t* cr, const Laid& laid, const PanelSpec& s, const Figure& fig, double font) {
-  const PanelLayout& L = laid.layout;
-  title(cr, L, s, font);
+  const PanelLayout& pl = laid.layout;
+  title(cr, pl, s, font);
   if (!s.note.empty()) {
     setColour(cr, kInk);
     cairo_set_font_size(cr, font);
-    text(cr, L.frame.x + L.frame.w / 2, L.frame.y + L.frame.h / 2, s.note, 0.5, 0.5);
+    text(cr, pl.frame.x + pl.frame.w / 2, pl.frame.y + pl.frame.h / 2, s.note, 0.5, 0.5);
     return;
   }
   switch (s.kind) {
@@ -887,14 +887,14 @@ void drawPanel(cairo_t* cr, const Laid& laid, const PanelSpec& s, const Figure& 
       drawMaps(cr, laid, fig, font);
       break;
     default:
-      drawCurves(cr, L, s);
+      drawCurves(cr, pl, s);
       break;
   }
   if (s.isMap) {
-    drawAxes(cr, L.frame, {s.extent.x0, s.extent.x1, "east (m)"}, {s.extent.y0, s.extent.y1, "north (m)"}, font);
+    drawAxes(cr, pl.frame, {s.extent.x0, s.extent.x1, "east (m)"}, {s.extent.y0, s.extent.y1, "north (m)"}, font);
     drawScaleBar(cr, *laid.bar, font);
   } else {
-    drawAxes(cr, L.frame, s.x, s.y, font);
+    drawAxes(cr, pl.frame, s.x, s.y, font);
   }
   drawLegend(cr, laid.legend, s.legend, font);
 }

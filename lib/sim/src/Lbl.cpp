@@ -202,6 +202,7 @@ LblFix solveLblFix(const std::vector<double>& travelTimesS, const std::vector<Be
     std::vector<std::size_t> bestSubset;
     for (const std::vector<std::size_t>& subset : smallerSubsets(ranges.size(), used)) {
       std::vector<Range> rest;
+      rest.reserve(subset.size());
       for (std::size_t i : subset) rest.push_back(ranges[i]);
       Solution candidate = gaussNewton(rest, priorNorth, priorEast, p.maxIterations);
       if (candidate.status != FixStatus::Ok) continue;

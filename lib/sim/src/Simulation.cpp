@@ -236,7 +236,8 @@ class Flight {
     surfaceForFix(d);
     depthCommand_ = d.depthM;
     for (auto& e : events_) rec_.event({e.timeS, e.behavior, e.kind, e.detail});
-    headingSteps_[static_cast<std::size_t>(d.headingOwner + 1)]++;
+    const int headingSlot = d.headingOwner + 1;  // -1, no owner, counts in slot 0
+    headingSteps_[static_cast<std::size_t>(headingSlot)]++;
     clock.lap(tm.behaviors);
 
     record(s, d, compass, speedLog, depthMeas, bottomHere);

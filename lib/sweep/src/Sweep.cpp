@@ -314,7 +314,7 @@ Session::~Session() = default;
 
 fs::path Session::keepDir(const SweepRun& run) const {
   if (!file_.keep.contains(run.index)) return {};
-  const fs::path dir = options_.outDir / "runs" / std::to_string(run.index);
+  fs::path dir = options_.outDir / "runs" / std::to_string(run.index);
   std::error_code ec;
   fs::create_directories(dir.parent_path(), ec);
   return dir;
@@ -324,8 +324,8 @@ bool Session::stopRequested() const {
   return options_.stop != nullptr && options_.stop->load();
 }
 
-void Session::record(RunRow row) {
-  journal_->add(std::move(row));
+void Session::record(const RunRow& row) {
+  journal_->add(row);
   ++done_;
   ++out_.computed;
   if (options_.progress) options_.progress(done_, runs_.size());
@@ -378,7 +378,7 @@ SweepOutcome runSweep(const SweepFile& file, const SweepOptions& o) {
       RunRow row = runOne(file, run, session.terrain(run), session.keepDir(run));
       std::lock_guard lock(mutex);
       try {
-        session.record(std::move(row));
+        session.record(row);
       } catch (...) {
         if (!error) error = std::current_exception();
         failedHard = true;

@@ -96,7 +96,7 @@ class Journal {
 
   [[nodiscard]] const std::map<std::size_t, RunRow>& rows() const { return rows_; }
 
-  void add(RunRow row) {
+  void add(const RunRow& row) {
     const std::string line = rowLine(row);
     append(line + "\n");
     // Kept as read back, so that a row is the same whether this process or a resumed one
@@ -141,7 +141,7 @@ class Session {
   //! Where the run directory of `run` goes (its parent created), or empty when it is not kept.
   [[nodiscard]] std::filesystem::path keepDir(const SweepRun& run) const;
   [[nodiscard]] bool stopRequested() const;
-  void record(RunRow row);
+  void record(const RunRow& row);
   //! The tables when every run is done, else an interrupted outcome.
   SweepOutcome finish();
 

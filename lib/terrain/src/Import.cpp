@@ -34,7 +34,7 @@ geo::Crs workingCrs(const ImportOptions& options, const std::vector<RawPoints>& 
     }
     return t;
   }
-  const geo::Crs first = inputs.front().crs.horizontal();
+  geo::Crs first = inputs.front().crs.horizontal();
   if (first.isProjected()) return first;
   if (!first.isGeographic()) {
     throw CrsError("the CRS of " + inputs.front().info.value("path", std::string("the first input")) +

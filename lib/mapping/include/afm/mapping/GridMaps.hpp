@@ -29,6 +29,7 @@ struct Cell {
   int row = 0;
   int col = 0;
   friend bool operator==(const Cell&, const Cell&) = default;
+  // NOLINTNEXTLINE(modernize-use-nullptr): the literal 0 is in the defaulted comparison
   friend auto operator<=>(const Cell&, const Cell&) = default;
 };
 
