@@ -458,6 +458,16 @@ TEST(ContourLevels, DecimalIntervalsGiveTheDecimalLevels) {
   EXPECT_EQ(contourLevels(tin, {0.4}, 0.2), (std::vector<double>{0.4, 0.6}));
 }
 
+TEST(ContourLevels, AnIntervalFarBelowTheDepthsEndsOnAFlatTin) {
+  // Depth 10 everywhere and an interval of 1e-15: the first multiple is 10^16, past 2^53,
+  // where adding one to it gives it again. The levels were once counted so, and never ended.
+  const Tin flat =
+      triangulate({{0, 0, 10}, {0, 100, 10}, {100, 0, 10}, {100, 100, 10}, {50, 50, 10}}, DuplicateRule::Shoalest);
+  EXPECT_EQ(contourLevels(flat, {}, 1e-15, false), (std::vector<double>{}));
+  // Where the depths differ, so many levels are refused.
+  EXPECT_THROW((void)contourLevels(smallTin(), {}, 1e-15, false), UsageError);
+}
+
 TEST(ContourLevels, LevelsOutsideTheDataAreRejectedUnlessAllowed) {
   const Tin tin = smallTin();
   EXPECT_THROW((void)contourLevels(tin, {0.8}, std::nullopt), GeometryError);

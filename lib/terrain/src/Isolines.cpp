@@ -273,7 +273,11 @@ std::vector<double> contourLevels(const Tin& tin, const std::vector<double>& exp
                          " gives more than 100000 levels; use a larger interval");
       }
       const int decimals = decimalPlaces(step);
-      for (double k = first; k <= last; k += 1.0) {
+      // An integer count of the multiples: where first is past 2^53, k + 1.0 is k again, and a
+      // loop stepping k would never end.
+      const auto count = static_cast<long long>(last - first);
+      for (long long i = 0; i <= count; ++i) {
+        const double k = first + static_cast<double>(i);
         // k * 0.1 is 0.30000000000000004 for k = 3: snap to the decimal multiple, 0.3.
         double level = k * step;
         if (decimals <= 15 && std::abs(level) * std::pow(10.0, decimals) < 0x1p52) {

@@ -215,16 +215,20 @@ std::vector<Vertex> synthSoundings(const SynthOptions& options) {
     out.push_back({std::round(n * 100.0) / 100.0, std::round(e * 100.0) / 100.0, std::round(d * 100.0) / 100.0});
   };
   // East-west survey lines at irregular spacing, each with its own gentle wander.
+  // NOLINTNEXTLINE(clang-analyzer-security.FloatLoopCounter): a position walked in random steps
   for (double n0 = 5.0; n0 < northExtent; n0 += options.trackSpacingM * rng.uniform(0.75, 1.25)) {
     const double phase = rng.uniform(0.0, 2.0 * kPi);
     const double amp = rng.uniform(1.0, 6.0);
+    // NOLINTNEXTLINE(clang-analyzer-security.FloatLoopCounter): a position walked in random steps
     for (double e = 0.0; e <= eastExtent; e += options.pingSpacingM * rng.uniform(0.6, 1.4)) {
       sample(n0 + amp * std::sin(e / 140.0 + phase) + rng.normal(0.0, 0.4), e);
     }
   }
   // North-south tie lines every ~200 m.
+  // NOLINTNEXTLINE(clang-analyzer-security.FloatLoopCounter): a position walked in random steps
   for (double e0 = 100.0; e0 < eastExtent; e0 += 200.0 * rng.uniform(0.85, 1.15)) {
     const double phase = rng.uniform(0.0, 2.0 * kPi);
+    // NOLINTNEXTLINE(clang-analyzer-security.FloatLoopCounter): a position walked in random steps
     for (double n = 0.0; n <= northExtent; n += options.pingSpacingM * rng.uniform(0.6, 1.4)) {
       sample(n, e0 + 4.0 * std::sin(n / 120.0 + phase) + rng.normal(0.0, 0.4));
     }
