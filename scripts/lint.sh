@@ -4,7 +4,7 @@
 # over the library and the command (their headers through the sources that include them).
 # Exits 1 when a file needs formatting, a library string names a flag or clang-tidy has a
 # finding, and prints how many of each.
-#   scripts/lint.sh              check everything (clang-tidy takes several minutes on 2 cores)
+#   scripts/lint.sh              check everything (clang-tidy takes about 10 minutes on 2 cores)
 #   scripts/lint.sh --fix        reformat the files in place (clang-tidy's findings are left to you)
 #   AFM_TIDY=0 scripts/lint.sh   formatting and flags only
 #   AFM_LINT_REPORT=FILE         also write clang-tidy's findings there, one a line
@@ -14,7 +14,7 @@
 #   AFM_JOBS=N                   clang-tidy processes at once (default: the number of cores)
 #   AFM_TIDY_CHECKS=LIST         change the committed checks for this run, as clang-tidy's --checks
 #                                takes them: '-clang-analyzer-*' skips the static analyser, which
-#                                takes two thirds of the time
+#                                takes a third of the time
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
