@@ -170,6 +170,23 @@ TEST(ContourTracker, TwoCrossingsGiveTheTangentAndTheDeepSide) {
   EXPECT_FALSE(v.map.featureAt(10, 70));
 }
 
+TEST(ContourTracker, ACrossingNearlyAlongTheTangentLeavesTheDeepSideAsItWas) {
+  // A heading 10° off the tangent, a little towards the shoal side, at a crossing into the
+  // deep: the compass's noise or the contour's bend, not a change of side. Taken at its
+  // word, it would turn the vehicle deeper, away from the contour.
+  Track v;
+  v.cross(0, true, true);
+  v.cross(20, false);
+  ASSERT_EQ(v.tr.orient(), 1);
+  const double h = degToRad(350.0);
+  v.at(40, 49, h);
+  const auto s = v.at(41, 51, h);
+  ASSERT_EQ(v.tr.run().size(), 3U);
+  EXPECT_EQ(v.tr.orient(), 1);
+  ASSERT_TRUE(s.headingRad);
+  EXPECT_NEAR(*s.headingRad, 7 * kPi / 4, 1e-12);  // on the deep side: back across, west of north
+}
+
 TEST(ContourTracker, ARunIsLostAfterTheNoCrossingDistance) {
   Track v;
   v.cross(0, true, true);

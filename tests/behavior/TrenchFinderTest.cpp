@@ -201,9 +201,11 @@ TEST(TrenchFinder, KeepsTrackingWhileInsideAWideBlindBand) {
 
 TEST(TrenchFinder, HysteresisKeepsTrackingAGentleNoisyContour) {
   // A slope of 1 % with 3 cm of bottom roughness a metre across: within 3 m of the 7 m
-  // line the depth crosses the level back and forth. Counted at once, each of those
-  // crossings turns the tracker about; counted once the depth is 5 cm clear of the level,
-  // the crossings are the line's.
+  // line the depth crosses the level back and forth. Counted once the depth is 5 cm clear
+  // of the level, the crossings are the line's. Counted at once, the chatter's crossings
+  // are made nearly along the line, so they do not turn the deep side about either
+  // (ContourTracker.ACrossingNearlyAlongTheTangentLeavesTheDeepSideAsItWas): the line is
+  // held both ways.
   int rows[2] = {0, 0};
   for (const int k : {0, 1}) {
     TrenchFinderParams params = contourParams();
@@ -216,7 +218,7 @@ TEST(TrenchFinder, HysteresisKeepsTrackingAGentleNoisyContour) {
     for (int r = 0; r < run.tf.maps().spec().rows; ++r) rows[k] += run.tf.maps().isFeature({r, 20}) ? 1 : 0;
   }
   EXPECT_GE(rows[1], 38) << "of 40 rows, with the hysteresis";
-  EXPECT_LT(rows[0], rows[1] - 8) << "without it the chatter should cost rows: " << rows[0] << " of 40";
+  EXPECT_GE(rows[0], 38) << "of 40 rows, without it";
 }
 
 TEST(TrenchFinder, StopsTrackingAClosedContourOnceAroundAndSeeksElsewhere) {

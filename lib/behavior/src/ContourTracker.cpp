@@ -155,8 +155,12 @@ ContourTracker::Step ContourTracker::step(ContourMap& map, double t, double head
         // The tangent's sense is the way the crossings progress; the crossing's heading
         // tells on which side of it the deep water lies (this crossing went into it, or
         // out of it). Both measured, so the steering agrees with the vehicle's motion.
+        // A crossing made nearly along the tangent (the vehicle still turning onto the
+        // tracking angle, or the contour bending) says nothing of the side: the deep side
+        // only changes when a crossing well across the tangent says so.
         const double right = std::atan2(tangent_.east, tangent_.north) + kPi / 2;
-        orient_ = std::cos(e.headingRad - right) * (e.toDeep ? 1 : -1) >= 0 ? 1 : -1;
+        const double across = std::cos(e.headingRad - right) * (e.toDeep ? 1 : -1);
+        if (std::abs(across) >= kOrientMinCos) orient_ = across > 0 ? 1 : -1;
         haveTangent_ = true;
         break;
       }

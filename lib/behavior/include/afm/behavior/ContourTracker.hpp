@@ -56,6 +56,9 @@ class ContourTracker {
   static constexpr double kTrackOverdueM = 30;
   static constexpr double kTrackLostM = 60;
   static constexpr double kMaxGapM = kTrackLostM;
+  // A crossing tells which side is deep only when made at least 20° across the tangent
+  // (sin 20°): nearer along it, the heading's noise and the contour's bend decide the sign.
+  static constexpr double kOrientMinCos = 0.3420201433256687;
 
   //! What a ping with a return did.
   enum class Ping {
