@@ -209,8 +209,6 @@ double SegmentIndex::distance(double x, double y) const {
   return best;
 }
 
-namespace {
-
 double totalLength(const std::vector<Polyline>& lines) {
   double len = 0;
   for (const auto& l : lines) {
@@ -218,6 +216,8 @@ double totalLength(const std::vector<Polyline>& lines) {
   }
   return len;
 }
+
+namespace {
 
 //! The smallest value whose cumulative weight reaches q of the total (values sorted by value).
 double weightedQuantile(const std::vector<std::pair<double, double>>& sorted, double total, double q) {
@@ -337,29 +337,26 @@ CompareResult compareContours(const std::vector<Polyline>& recon, const std::vec
 
 namespace {
 
-double m3(double v) {
-  return roundDecimals(v, 3);
-}
 double s6(double v) {
   return roundDecimals(v, 6);
 }
 
 nlohmann::json toJson(const DistanceStats& s) {
   return {{"samples", s.samples},
-          {"length_m", m3(s.lengthM)},
-          {"mean_m", m3(s.meanM)},
-          {"median_m", m3(s.medianM)},
-          {"p95_m", m3(s.p95M)},
-          {"max_m", m3(s.maxM)},
+          {"length_m", roundMm(s.lengthM)},
+          {"mean_m", roundMm(s.meanM)},
+          {"median_m", roundMm(s.medianM)},
+          {"p95_m", roundMm(s.p95M)},
+          {"max_m", roundMm(s.maxM)},
           {"within_tolerance_share", s6(s.withinShare)}};
 }
 
 nlohmann::json toJson(const SideStats& s) {
   return {{"samples", s.samples},
-          {"length_m", m3(s.lengthM)},
+          {"length_m", roundMm(s.lengthM)},
           {"share", s6(s.share)},
-          {"mean_m", m3(s.meanM)},
-          {"p95_m", m3(s.p95M)}};
+          {"mean_m", roundMm(s.meanM)},
+          {"p95_m", roundMm(s.p95M)}};
 }
 
 }  // namespace
@@ -368,7 +365,7 @@ nlohmann::json toJson(const CompareResult& r) {
   nlohmann::json j;
   j["recon_to_truth"] = toJson(r.reconToTruth);
   j["truth_to_recon"] = toJson(r.truthToRecon);
-  j["hausdorff_m"] = m3(r.hausdorffM);
+  j["hausdorff_m"] = roundMm(r.hausdorffM);
   j["completeness"] = s6(r.truthToRecon.withinShare);
   j["correctness"] = s6(r.reconToTruth.withinShare);
   j["length_ratio"] = s6(r.lengthRatio);
@@ -378,7 +375,7 @@ nlohmann::json toJson(const CompareResult& r) {
                    {"deep", toJson(r.deep)},
                    {"off_truth_samples", r.offData},
                    {"shoal_violations", r.shoalViolations},
-                   {"shoal_violation_length_m", m3(r.shoalViolationLengthM)}};
+                   {"shoal_violation_length_m", roundMm(r.shoalViolationLengthM)}};
   } else {
     j["signed"] = nullptr;
     j["signed_unavailable"] =

@@ -39,18 +39,6 @@ std::string listLevels(const std::vector<double>& levels) {
   return s;
 }
 
-double m3(double v) {
-  return roundDecimals(v, 3);
-}
-
-double totalLineLength(const std::vector<Polyline>& lines) {
-  double len = 0;
-  for (const auto& l : lines) {
-    for (std::size_t i = 1; i < l.size(); ++i) len += std::hypot(l[i].x - l[i - 1].x, l[i].y - l[i - 1].y);
-  }
-  return len;
-}
-
 }  // namespace
 
 std::vector<double> vectorLevels(const std::string& path) {
@@ -273,7 +261,7 @@ ContourCompareOutcome compareContourFiles(const ContourCompareOptions& o) {
       frame = *truth.frame;
     }
     const Rect rect{frame.toX(w), frame.toY(sth), frame.toX(e), frame.toY(n)};
-    const double truthBefore = totalLineLength(truth.lines), reconBefore = totalLineLength(recon.lines);
+    const double truthBefore = totalLength(truth.lines), reconBefore = totalLength(recon.lines);
     truth.lines = clipToRect(truth.lines, rect);
     recon.lines = clipToRect(recon.lines, rect);
     if (truth.lines.empty()) {
@@ -282,18 +270,20 @@ ContourCompareOutcome compareContourFiles(const ContourCompareOptions& o) {
                           formatDouble(e) + ", W " + formatDouble(w) + " m; give a zone or level where it does");
     }
     co.allowEmptyRecon = true;
-    zoneJson = {
-        {"north_m", n},
-        {"south_m", sth},
-        {"east_m", e},
-        {"west_m", w},
-        {"source", source},
-        {"map_bounds",
-         {{"min_x", m3(rect.minX)}, {"min_y", m3(rect.minY)}, {"max_x", m3(rect.maxX)}, {"max_y", m3(rect.maxY)}}},
-        {"truth_length_m", m3(truthBefore)},
-        {"truth_length_in_zone_m", m3(totalLineLength(truth.lines))},
-        {"recon_length_m", m3(reconBefore)},
-        {"recon_length_in_zone_m", m3(totalLineLength(recon.lines))}};
+    zoneJson = {{"north_m", n},
+                {"south_m", sth},
+                {"east_m", e},
+                {"west_m", w},
+                {"source", source},
+                {"map_bounds",
+                 {{"min_x", roundMm(rect.minX)},
+                  {"min_y", roundMm(rect.minY)},
+                  {"max_x", roundMm(rect.maxX)},
+                  {"max_y", roundMm(rect.maxY)}}},
+                {"truth_length_m", roundMm(truthBefore)},
+                {"truth_length_in_zone_m", roundMm(totalLength(truth.lines))},
+                {"recon_length_m", roundMm(reconBefore)},
+                {"recon_length_in_zone_m", roundMm(totalLength(recon.lines))}};
   }
   const auto r = compareContours(recon.lines, truth.lines, co);
 
@@ -310,7 +300,7 @@ ContourCompareOutcome compareContourFiles(const ContourCompareOptions& o) {
   j["truth"] = side(truth);
   j["level_m"] = level;
   j["level_source"] = levelSource;
-  j["tolerance_m"] = m3(co.toleranceM);
+  j["tolerance_m"] = roundMm(co.toleranceM);
   j["tolerance_source"] = tolSource;
   j["densify_m"] = co.densifyM;
   j["zone"] = zoneJson;
@@ -320,7 +310,7 @@ ContourCompareOutcome compareContourFiles(const ContourCompareOptions& o) {
   const double p95 = std::max(r.reconToTruth.p95M, r.truthToRecon.p95M);
   if (o.maxP95M) {
     const bool ok = p95 <= *o.maxP95M;
-    thresholds["max_p95_m"] = {{"limit", *o.maxP95M}, {"value", m3(p95)}, {"pass", ok}};
+    thresholds["max_p95_m"] = {{"limit", *o.maxP95M}, {"value", roundMm(p95)}, {"pass", ok}};
     if (!ok) {
       out.failures.push_back("the p95 distance " + formatFixed(p95, 3) + " m exceeds " + option("max_p95_m") + " " +
                              formatDouble(*o.maxP95M));

@@ -28,10 +28,6 @@ std::optional<io::RunBehavior> runBehavior(const io::RunDirectory& run, std::str
   return std::nullopt;
 }
 
-double m3(double v) {
-  return roundDecimals(v, 3);
-}
-
 }  // namespace
 
 std::optional<LevelChoice> runLevel(const io::RunDirectory& run, std::optional<double> given) {
@@ -193,7 +189,7 @@ void writeRunContour(const fs::path& path, const io::RunDirectory& run, const Ru
       for (const auto& p : l.points) f.points.push_back({frame.toX(p.east), frame.toY(p.north)});
       f.values = {{contour.level.levelM, {}},
                   {0, method},
-                  {m3(l.lengthM), {}},
+                  {roundMm(l.lengthM), {}},
                   {static_cast<double>(l.edgels), {}},
                   {l.closed ? 1.0 : 0.0, {}}};
       features.push_back(std::move(f));
@@ -222,7 +218,7 @@ nlohmann::json describeRunContour(const RunContour& c) {
       closed += l.closed ? 1 : 0;
       len += l.lengthM;
     }
-    return nlohmann::json{{"lines", lines.size()}, {"closed", closed}, {"length_m", m3(len)}};
+    return nlohmann::json{{"lines", lines.size()}, {"closed", closed}, {"length_m", roundMm(len)}};
   };
   nlohmann::json methods = nlohmann::json::object();
   if (c.method != ReconMethod::Grid) {

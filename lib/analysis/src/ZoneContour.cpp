@@ -63,22 +63,6 @@ std::vector<Polyline> pingContour(const std::vector<PingSample>& pings, double l
   return out;
 }
 
-namespace {
-
-double m3(double v) {
-  return roundDecimals(v, 3);
-}
-
-double lineLength(const std::vector<Polyline>& lines) {
-  double len = 0;
-  for (const auto& l : lines) {
-    for (std::size_t i = 1; i < l.size(); ++i) len += std::hypot(l[i].x - l[i - 1].x, l[i].y - l[i - 1].y);
-  }
-  return len;
-}
-
-}  // namespace
-
 std::vector<Polyline> truthIsobathInZone(const terrain::Tin& truth, double levelM, const Rect& zone) {
   std::vector<Polyline> lines;
   for (const auto& iso : terrain::isolines(truth, {levelM})) {
@@ -99,7 +83,7 @@ ZoneComparison compareInZone(const std::vector<PingSample>& pings, const std::ve
   auto recon = clipToRect(pingContour(pings, levelM, o.from, maxGapM), zone);
   ZoneComparison z;
   z.result = compareContours(recon, truthLines, co);
-  z.reconLengthM = lineLength(recon);
+  z.reconLengthM = totalLength(recon);
   return z;
 }
 
@@ -149,7 +133,7 @@ nlohmann::json zoneContourMetrics(const io::RunDirectory& run, const terrain::Ti
   nlohmann::json j;
   j["method"] = contourFromName(o.from);
   j["level_m"] = levelM;
-  j["tolerance_m"] = m3(toleranceM);
+  j["tolerance_m"] = roundMm(toleranceM);
   j["tolerance_source"] =
       "IHO S-44 (6th edition) order " + s44OrderName(o.order) + " THU at " + formatDouble(levelM) + " m";
   j["zone"] = {{"north_m", zone->north},
@@ -157,13 +141,13 @@ nlohmann::json zoneContourMetrics(const io::RunDirectory& run, const terrain::Ti
                {"east_m", zone->east},
                {"west_m", zone->west},
                {"source", zone->source}};
-  j["truth_length_in_zone_m"] = m3(lineLength(truthLines));
-  j["recon_length_in_zone_m"] = m3(reconLen);
+  j["truth_length_in_zone_m"] = roundMm(totalLength(truthLines));
+  j["recon_length_in_zone_m"] = roundMm(reconLen);
   j["completeness"] = roundDecimals(full.truthToRecon.withinShare, 6);
   j["correctness"] = full.reconToTruth.samples > 0 ? nlohmann::json(roundDecimals(full.reconToTruth.withinShare, 6))
                                                    : nlohmann::json();
   const double p95 = std::max(full.truthToRecon.p95M, full.reconToTruth.p95M);
-  auto finite = [](double v) { return std::isfinite(v) ? nlohmann::json(m3(v)) : nlohmann::json(); };
+  auto finite = [](double v) { return std::isfinite(v) ? nlohmann::json(roundMm(v)) : nlohmann::json(); };
   j["p95_m"] = finite(p95);
   j["truth_to_recon_p95_m"] = finite(full.truthToRecon.p95M);
   j["recon_to_truth_p95_m"] = full.reconToTruth.samples > 0 ? finite(full.reconToTruth.p95M) : nlohmann::json();

@@ -37,13 +37,17 @@ WaypointBehavior::WaypointBehavior(int priority, std::vector<Point2> points, dou
       depth_(depthM),
       repeat_(repeat) {}
 
+std::string positionText(double north, double east) {
+  return "(" + formatFixed(north, 1) + ", " + formatFixed(east, 1) + ")";
+}
+
 Request WaypointBehavior::step(const Perception& p, std::vector<Event>& events) {
   if (next_ >= points_.size()) return {};
   const Point2& w = points_[next_];
   if (std::hypot(w.north - p.north, w.east - p.east) <= capture_) {
     events.push_back({p.timeS, name(), "waypoint_reached",
-                      "waypoint " + std::to_string(next_ + 1) + " of " + std::to_string(points_.size()) + " at (" +
-                          formatFixed(w.north, 1) + ", " + formatFixed(w.east, 1) + ") reached"});
+                      "waypoint " + std::to_string(next_ + 1) + " of " + std::to_string(points_.size()) + " at " +
+                          positionText(w.north, w.east) + " reached"});
     ++next_;
     if (next_ >= points_.size()) {
       if (!repeat_) {
@@ -74,8 +78,7 @@ Request BoundaryBehavior::step(const Perception& p, std::vector<Event>& events) 
   if (!returning_ && !inside) {
     returning_ = true;
     events.push_back({p.timeS, name(), "boundary",
-                      "left the zone at (" + formatFixed(p.north, 1) + ", " + formatFixed(p.east, 1) +
-                          "); heading back to its centre"});
+                      "left the zone at " + positionText(p.north, p.east) + "; heading back to its centre"});
   } else if (returning_) {
     Zone inner{zone_.south + margin_, zone_.north - margin_, zone_.west + margin_, zone_.east - margin_};
     if (inner.north < inner.south || inner.east < inner.west)

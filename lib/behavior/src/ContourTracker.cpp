@@ -8,13 +8,6 @@
 #include "afm/core/Units.hpp"
 
 namespace afm::behavior {
-namespace {
-
-std::string at(double n, double e) {
-  return "(" + formatFixed(n, 1) + ", " + formatFixed(e, 1) + ")";
-}
-
-}  // namespace
 
 bool ContourTracker::noReturn(double n, double e) {
   // A short gap (a steep wall's specular band, a few dropouts) is bridged: the crossing
@@ -40,7 +33,7 @@ void ContourTracker::moved(double n, double e) {
 }
 
 std::string ContourTracker::describe(const std::string& why, Point2 from) const {
-  return why + "; tracking the contour from " + at(from.north, from.east) + " towards bearing " +
+  return why + "; tracking the contour from " + positionText(from.north, from.east) + " towards bearing " +
          formatFixed(radToDeg(wrapTwoPi(std::atan2(tangent_.east, tangent_.north))), 0) + "°, the deep side on the " +
          (orient_ > 0 ? "right" : "left");
 }

@@ -11,10 +11,6 @@
 namespace afm::behavior {
 namespace {
 
-std::string at(double n, double e) {
-  return "(" + formatFixed(n, 1) + ", " + formatFixed(e, 1) + ")";
-}
-
 //! Drops the vertices outside the zone. The zone is convex, so the chords that join the
 //! remaining runs stay inside it: a spiral larger than the zone is flown inside it.
 Path clipToZone(const Path& path, const Zone& z) {
@@ -178,7 +174,8 @@ bool TrenchFinder::resumeSweep(const Perception& p, std::vector<Event>& events, 
       const double spacing = across / std::max(1.0, std::round(across / sweepSpacing0_)) / std::pow(2.0, sweepLevel_);
       enter(TfState::Transit, p.timeS,
             why + "; zone sweep, lanes " + formatFixed(spacing, 0) + " m apart: to the unvisited lane from " +
-                at(bestSpan[0].north, bestSpan[0].east) + " to " + at(bestSpan[1].north, bestSpan[1].east),
+                positionText(bestSpan[0].north, bestSpan[0].east) + " to " +
+                positionText(bestSpan[1].north, bestSpan[1].east),
             events);
       return true;
     }
@@ -268,7 +265,7 @@ void TrenchFinder::startSearch(Point2 centre, double radiusM, double t, std::vec
   searchRadius_ = radiusM;
   enter(TfState::Search, t,
         why + "; " + m + " search at " + formatFixed(m == "spiral" ? 2 * kPi * interval : interval, 1) +
-            " m spacing about " + at(centre.north, centre.east) + " out to " + formatFixed(radiusM, 0) + " m",
+            " m spacing about " + positionText(centre.north, centre.east) + " out to " + formatFixed(radiusM, 0) + " m",
         events);
 }
 
@@ -292,8 +289,8 @@ void TrenchFinder::seekNewFeatures(const Perception& p, std::vector<Event>& even
   searchRadius_ = circle->radiusM;
   target_.reset();
   enter(TfState::Transit, p.timeS,
-        "no candidate left; to the largest unmapped region at " + at(circle->north, circle->east) + ", radius " +
-            formatFixed(circle->radiusM, 0) + " m",
+        "no candidate left; to the largest unmapped region at " + positionText(circle->north, circle->east) +
+            ", radius " + formatFixed(circle->radiusM, 0) + " m",
         events);
 }
 
@@ -382,7 +379,7 @@ Request TrenchFinder::inDelay(const Perception& p, std::vector<Event>& events) {
   if (p_.zoneSweep && resumeSweep(p, events, "mission parameters read")) return r;
   transitTarget_ = p_.searchStart.value_or(defaultSearchStart(p_.zone));
   searchRadius_ = p_.zone.farthestCornerFrom(transitTarget_);
-  enter(TfState::Transit, t, "to the search start " + at(transitTarget_.north, transitTarget_.east), events);
+  enter(TfState::Transit, t, "to the search start " + positionText(transitTarget_.north, transitTarget_.east), events);
   return r;
 }
 
@@ -393,7 +390,7 @@ Request TrenchFinder::inTransit(const Perception& p, std::vector<Event>& events,
   if (tracks() ? (s.newFeatureCell && inside) : (s.featureSample && inside)) {
     followHeading_ = p.headingRad;
     followMisses_ = 0;
-    enter(TfState::Follow, t, "feature detected in transit at " + at(p.north, p.east), events);
+    enter(TfState::Follow, t, "feature detected in transit at " + positionText(p.north, p.east), events);
     if (tracks()) {
       tracker_.clearReverse();
       startTrack(p, events, "feature detected in transit");
@@ -444,7 +441,7 @@ Request TrenchFinder::inSearch(const Perception& p, std::vector<Event>& events, 
   if (tracks() ? s.newFeatureCell : s.featureSample) {
     followHeading_ = p.headingRad;
     followMisses_ = 0;
-    enter(TfState::Follow, t, "feature detected at " + at(p.north, p.east), events);
+    enter(TfState::Follow, t, "feature detected at " + positionText(p.north, p.east), events);
     if (tracks()) {
       startTrack(p, events, "feature detected in the search");
       r = trackStep(p, events, s.newFeatureCell);
@@ -502,7 +499,7 @@ Request TrenchFinder::inWaypoint(const Perception& p, std::vector<Event>& events
   if (s.newFeatureCell) {
     followHeading_ = p.headingRad;
     followMisses_ = 0;
-    enter(TfState::Follow, t, "new feature cell at " + at(p.north, p.east), events);
+    enter(TfState::Follow, t, "new feature cell at " + positionText(p.north, p.east), events);
     r.headingRad = followHeading_;
     if (tracks()) {
       startTrack(p, events, "new feature cell");
@@ -523,8 +520,8 @@ Request TrenchFinder::inWaypoint(const Perception& p, std::vector<Event>& events
     bestTime_ = t;
   } else if (t - bestTime_ > p_.trapTimeS) {
     events.push_back({t, name(), "trapped",
-                      "no progress towards cell " + at(c.north, c.east) + " for " + formatFixed(p_.trapTimeS, 0) +
-                          " s; waypoint dropped"});
+                      "no progress towards cell " + positionText(c.north, c.east) + " for " +
+                          formatFixed(p_.trapTimeS, 0) + " s; waypoint dropped"});
     candidates_.exclude(*target_);
     target_.reset();
     return r;
@@ -542,7 +539,7 @@ Request TrenchFinder::inBoundary(const Perception& p, std::vector<Event>& events
     if (const auto& back = tracker_.reverseTo()) {
       transitTarget_ = *back;
       enter(TfState::Transit, t,
-            "back inside the zone; to " + at(back->north, back->east) +
+            "back inside the zone; to " + positionText(back->north, back->east) +
                 ", where the last run began, to follow the contour the other way",
             events);
       return r;
@@ -572,7 +569,7 @@ Request TrenchFinder::step(const Perception& p, std::vector<Event>& events) {
   if ((state_ == TfState::Follow || state_ == TfState::Waypoint || state_ == TfState::Search) && !inside) {
     if (state_ == TfState::Follow && tracks()) tracker_.leftZone(p.north, p.east);
     beforeBoundary_ = state_;
-    enter(TfState::Boundary, t, "left the zone at " + at(p.north, p.east), events);
+    enter(TfState::Boundary, t, "left the zone at " + positionText(p.north, p.east), events);
   }
 
   // The states of figure 3-20.

@@ -16,12 +16,6 @@
 
 namespace afm::terrain {
 namespace {
-double mm(double v) {
-  return roundDecimals(v, 3);
-}
-}  // namespace
-
-namespace {
 
 //! The working CRS: --t-srs, else the first input's projected CRS, else the UTM zone of the
 //! data when the input is geographic.
@@ -234,10 +228,11 @@ ImportResult importTin(const ImportOptions& options) {
   if (options.maxEdgeM) report["max_edge_m"] = *options.maxEdgeM;
   if (!options.clip.empty()) report["clip"] = options.clip;
   if (!options.exclude.empty()) report["exclude"] = options.exclude;
-  report["bounds_local"] = {{"north", {mm(b.minNorth), mm(b.maxNorth)}}, {"east", {mm(b.minEast), mm(b.maxEast)}}};
-  report["bounds_map"] = {{"x", {mm(b.minEast + tin.frame.originX), mm(b.maxEast + tin.frame.originX)}},
-                          {"y", {mm(b.minNorth + tin.frame.originY), mm(b.maxNorth + tin.frame.originY)}}};
-  report["depth_range_m"] = {mm(b.minDepth), mm(b.maxDepth)};
+  report["bounds_local"] = {{"north", {roundMm(b.minNorth), roundMm(b.maxNorth)}},
+                            {"east", {roundMm(b.minEast), roundMm(b.maxEast)}}};
+  report["bounds_map"] = {{"x", {roundMm(b.minEast + tin.frame.originX), roundMm(b.maxEast + tin.frame.originX)}},
+                          {"y", {roundMm(b.minNorth + tin.frame.originY), roundMm(b.maxNorth + tin.frame.originY)}}};
+  report["depth_range_m"] = {roundMm(b.minDepth), roundMm(b.maxDepth)};
   if (!warnings.empty()) report["warnings"] = warnings;
   nlohmann::json meta = report;
   meta.erase("crs");  // the file holds the CRS itself

@@ -9,12 +9,6 @@
 #include "afm/terrain/TinFile.hpp"
 
 namespace afm::terrain {
-namespace {
-double mm(double v) {
-  return roundDecimals(v, 3);
-}
-}  // namespace
-
 nlohmann::json describeTin(const Tin& tin, const std::string& path) {
   const TinBounds b = tin.bounds();
   std::uint64_t counts[3] = {0, 0, 0};
@@ -34,10 +28,11 @@ nlohmann::json describeTin(const Tin& tin, const std::string& path) {
   j["triangles"] = tin.triangles.size();
   j["masked_triangles"] = {
       {"total", tin.maskedCount()}, {"long_edge", counts[0]}, {"outside_clip", counts[1]}, {"excluded", counts[2]}};
-  j["bounds_local"] = {{"north", {mm(b.minNorth), mm(b.maxNorth)}}, {"east", {mm(b.minEast), mm(b.maxEast)}}};
-  j["bounds_map"] = {{"x", {mm(b.minEast + tin.frame.originX), mm(b.maxEast + tin.frame.originX)}},
-                     {"y", {mm(b.minNorth + tin.frame.originY), mm(b.maxNorth + tin.frame.originY)}}};
-  j["depth_range_m"] = {mm(b.minDepth), mm(b.maxDepth)};
+  j["bounds_local"] = {{"north", {roundMm(b.minNorth), roundMm(b.maxNorth)}},
+                       {"east", {roundMm(b.minEast), roundMm(b.maxEast)}}};
+  j["bounds_map"] = {{"x", {roundMm(b.minEast + tin.frame.originX), roundMm(b.maxEast + tin.frame.originX)}},
+                     {"y", {roundMm(b.minNorth + tin.frame.originY), roundMm(b.maxNorth + tin.frame.originY)}}};
+  j["depth_range_m"] = {roundMm(b.minDepth), roundMm(b.maxDepth)};
   if (!tin.metadata.empty()) {
     auto meta = nlohmann::json::parse(tin.metadata, nullptr, false);
     if (!meta.is_discarded()) j["import"] = meta;

@@ -19,6 +19,9 @@ namespace afm::analysis {
 
 using Polyline = std::vector<geo::XY>;
 
+//! The summed length of the polylines (m).
+double totalLength(const std::vector<Polyline>& lines);
+
 //! IHO S-44 (6th edition) survey orders.
 enum class S44Order { Exclusive, Special, Order1a, Order1b, Order2 };
 

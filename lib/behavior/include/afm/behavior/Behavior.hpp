@@ -44,6 +44,9 @@ struct Event {
   std::string detail;  //!< one line: what and why
 };
 
+//! A position as an event's detail names it: "(north, east)", to the decimetre.
+std::string positionText(double north, double east);
+
 class MapKeeper;
 
 class Behavior {

@@ -42,4 +42,9 @@ inline double roundDecimals(double v, int decimals) {
   return std::round(v * scale) / scale;
 }
 
+//! A length in metres as a report writes it: to the millimetre.
+inline double roundMm(double v) {
+  return roundDecimals(v, 3);
+}
+
 }  // namespace afm
