@@ -4,7 +4,7 @@
 # over the library and the command (their headers through the sources that include them).
 # Exits 1 when a file needs formatting, a library string names a flag or clang-tidy has a
 # finding, and prints how many of each.
-#   scripts/lint.sh              check everything (clang-tidy takes about 10 minutes on 2 cores)
+#   scripts/lint.sh              check everything (clang-tidy takes about 6 minutes on 2 cores)
 #   scripts/lint.sh --fix        reformat the files in place (clang-tidy's findings are left to you)
 #   AFM_TIDY=0 scripts/lint.sh   formatting and flags only
 #   AFM_LINT_REPORT=FILE         also write clang-tidy's findings there, one a line
@@ -12,6 +12,12 @@
 #                                build-tidy, configured here when missing: clang-tidy needs each
 #                                source's own command, so a unity build of apps/ will not do)
 #   AFM_JOBS=N                   clang-tidy processes at once (default: the number of cores)
+#   AFM_TIDY_BATCH=N             sources a clang-tidy run (default 8): one library's sources are
+#                                joined into one file (scripts/tidy-batches.py), so CGAL's, GDAL's
+#                                and json's headers are parsed once a batch, not once a source;
+#                                findings still name the source and line. 1: each source alone
+#                                (10 minutes), which alone finds a using-declaration that only a
+#                                later source of the same batch uses
 #   AFM_TIDY_CHECKS=LIST         change the committed checks for this run, as clang-tidy's --checks
 #                                takes them: '-clang-analyzer-*' skips the static analyser, which
 #                                takes a third of the time
@@ -80,14 +86,23 @@ if [ "${AFM_TIDY:-1}" != 0 ]; then
   [ -n "${AFM_TIDY_CHECKS:-}" ] && checks=(--checks="$AFM_TIDY_CHECKS")
   out=$(mktemp -d)
   trap 'rm -rf "$out"' EXIT
-  # One clang-tidy process per source, each writing its own file, so parallel output never interleaves.
-  printf '%s\n' "${srcs[@]}" |
+  batch=${AFM_TIDY_BATCH:-8}
+  db=$build
+  units=("${srcs[@]}")
+  if [ "$batch" -gt 1 ]; then
+    db=$build/tidy-batches
+    mapfile -t units < <(python3 scripts/tidy-batches.py "$build" "$db" "$batch" "${srcs[@]}")
+  fi
+  # One clang-tidy process per unit, each writing its own file, so parallel output never interleaves.
+  printf '%s\n' "${units[@]}" |
     xargs -P "$jobs" -I{} sh -c \
-      'f=$1; d=$2; b=$3; shift 3; clang-tidy -p "$b" --quiet --extra-arg=-Wno-unknown-warning-option "$@" "$f" \
-         > "$d/$(echo "$f" | tr / _).txt" 2>/dev/null || true' \
-      sh {} "$out" "$build" "${checks[@]}"
+      'f=$1; d=$2; b=$3; c=$4; shift 4; clang-tidy -p "$b" --config-file="$c" --quiet \
+         --extra-arg=-Wno-unknown-warning-option "$@" "$f" > "$d/$(echo "$f" | tr / _).txt" 2>/dev/null || true' \
+      sh {} "$out" "$db" "$root/.clang-tidy" "${checks[@]}"
   # A header's finding is reported once per source that includes it: keep one of each.
-  findings=$(cat "$out"/*.txt | grep -E '^[^ ].*:[0-9]+:[0-9]+: (warning|error):' | sed "s|^$root/||" | sort -u || true)
+  findings=$(cat "$out"/*.txt | grep -E '^[^ ].*:[0-9]+:[0-9]+: (warning|error):' |
+    { if [ "$batch" -gt 1 ]; then python3 scripts/tidy-batches.py --map "$db"; else cat; fi; } |
+    sed "s|^$root/||" | sort -u || true)
   if [ -n "${AFM_LINT_REPORT:-}" ]; then printf '%s\n' "$findings" | sed '/^$/d' > "$AFM_LINT_REPORT"; fi
   if [ -n "$findings" ]; then
     echo "$findings"

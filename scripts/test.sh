@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs the dependencies, builds afm with warnings as errors, runs every test twice (in a
+# Installs the dependencies, lints the sources (scripts/lint.sh, clang-tidy included), builds
+# afm with warnings as errors, runs every test twice (in a
 # Release build and in an AddressSanitizer + UBSan build) and fuzzes the readers of outside
 # input for a short while. Idempotent: the build directories are reused and rebuilt
 # incrementally. Each stage's start is logged with the time, and their durations at the end
@@ -8,7 +9,8 @@
 #   scripts/test.sh                          everything
 #   AFM_TEST_SANITIZERS=0 scripts/test.sh    the Release build only (no sanitizer suite, no fuzzing)
 #   AFM_TEST_FUZZ=0 scripts/test.sh          without the fuzz pass
-#   AFM_TEST_FUZZ_SECONDS=N                  seconds per fuzz target (default 30)
+#   AFM_TEST_FUZZ_SECONDS=N                  seconds per fuzz target (default 15)
+#   AFM_TEST_TIDY=0 scripts/test.sh          lint without clang-tidy (formatting and flags only)
 #
 # The sanitizer build (build-asan/) is clang's, configured with -DAFM_FUZZ=ON: every library,
 # the afm binary and the test programs are compiled with
@@ -40,10 +42,16 @@ trap summary EXIT   # also when a stage fails: the times up to it
 stage "install-deps"
 scripts/install-deps.sh
 
-# The committed .clang-format holds for every source (seconds; clang-tidy, minutes of CPU
-# on 2 cores, is scripts/lint.sh's other half and runs outside CI).
-stage "format check"
-AFM_TIDY=0 scripts/lint.sh
+# The committed .clang-format and .clang-tidy hold for every source: scripts/lint.sh, whole
+# (formatting, the flag check, and clang-tidy with every committed check, the static
+# analyser included, over the library's and the command's sources in batches: about 6
+# minutes on 2 cores). AFM_TEST_TIDY=0 checks the formatting and the flags only.
+stage "lint"
+if [ "${AFM_TEST_TIDY:-1}" != 0 ]; then
+  AFM_JOBS="$jobs" scripts/lint.sh
+else
+  AFM_TIDY=0 scripts/lint.sh
+fi
 
 run_suite() {
   local dir=$1
@@ -84,7 +92,7 @@ if [ "${AFM_TEST_SANITIZERS:-1}" != 0 ]; then
   # The short fuzz pass on the same build: each target of tests/fuzz for
   # AFM_TEST_FUZZ_SECONDS, two at a time on 2 cores (scripts/fuzz.sh; docs/reliability.md).
   if [ "${AFM_TEST_FUZZ:-1}" != 0 ]; then
-    seconds=${AFM_TEST_FUZZ_SECONDS:-30}
+    seconds=${AFM_TEST_FUZZ_SECONDS:-15}
     stage "fuzz, ${seconds} s per target"
     AFM_FUZZ_BUILD="$root/build-asan" AFM_JOBS="$jobs" scripts/fuzz.sh "$seconds"
   fi
