@@ -153,7 +153,7 @@ ContourTracker::Step ContourTracker::step(ContourMap& map, double t, double head
         // only changes when a crossing well across the tangent says so.
         const double right = std::atan2(tangent_.east, tangent_.north) + kPi / 2;
         const double across = std::cos(e.headingRad - right) * (e.toDeep ? 1 : -1);
-        if (std::abs(across) >= kOrientMinCos) orient_ = across > 0 ? 1 : -1;
+        if (std::abs(across) >= kOrientMinAcross) orient_ = across > 0 ? 1 : -1;
         haveTangent_ = true;
         break;
       }

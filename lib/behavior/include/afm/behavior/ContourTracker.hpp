@@ -56,9 +56,10 @@ class ContourTracker {
   static constexpr double kTrackOverdueM = 30;
   static constexpr double kTrackLostM = 60;
   static constexpr double kMaxGapM = kTrackLostM;
-  // A crossing tells which side is deep only when made at least 20° across the tangent
-  // (sin 20°): nearer along it, the heading's noise and the contour's bend decide the sign.
-  static constexpr double kOrientMinCos = 0.3420201433256687;
+  // A crossing tells which side is deep only when made at least 20° across the tangent:
+  // |cos(heading − the tangent's right normal)| = |sin(heading − tangent)| ≥ sin 20°. Nearer
+  // along it, the heading's noise and the contour's bend decide the sign.
+  static constexpr double kOrientMinAcross = 0.3420201433256687;
 
   //! What a ping with a return did.
   enum class Ping {
