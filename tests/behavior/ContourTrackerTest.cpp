@@ -187,6 +187,35 @@ TEST(ContourTracker, ACrossingNearlyAlongTheTangentLeavesTheDeepSideAsItWas) {
   EXPECT_NEAR(*s.headingRad, 7 * kPi / 4, 1e-12);  // on the deep side: back across, west of north
 }
 
+TEST(ContourTracker, InAGapOfNoReturnsTheVehicleHeadsStraightAcrossTheContour) {
+  // After two crossings the vehicle is on the shoal (west) side, steered back across at
+  // 45° off the tangent. Then the returns stop (a wall too steep to echo): the contour
+  // lies somewhere in the blind band, and the shortest way across it is straight across,
+  // towards the side the vehicle has not yet reached.
+  Track v;
+  v.cross(0, true, true);
+  const auto before = v.cross(20, false);
+  ASSERT_TRUE(before.headingRad);
+  EXPECT_NEAR(*before.headingRad, kPi / 4, 1e-12);
+  v.t += 1;
+  v.tr.beginStep();
+  v.tr.noReturn(22, 49.5);
+  v.tr.moved(22, 49.5);
+  ASSERT_TRUE(v.tr.inGap());
+  const auto s = v.tr.step(v.map, v.t, kPi / 4, Track::depth(49));  // the filter holds the shoal depth
+  EXPECT_EQ(s.end, ContourTracker::End::None);
+  ASSERT_TRUE(s.headingRad);
+  EXPECT_NEAR(*s.headingRad, kPi / 2, 1e-12);  // east, into the deep
+  // The gap ends on the deep side: the crossing is placed in it.
+  v.t += 1;
+  v.tr.beginStep();
+  EXPECT_EQ(v.tr.ping(23, 52, v.t, kPi / 2, Track::depth(52), Track::depth(49)), ContourTracker::Ping::GapCrossing);
+  v.tr.moved(23, 52);
+  v.tr.step(v.map, v.t, kPi / 2, Track::depth(49));
+  EXPECT_EQ(v.tr.run().size(), 3U);
+  EXPECT_FALSE(v.tr.inGap());
+}
+
 TEST(ContourTracker, ARunIsLostAfterTheNoCrossingDistance) {
   Track v;
   v.cross(0, true, true);

@@ -199,6 +199,26 @@ TEST(TrenchFinder, KeepsTrackingWhileInsideAWideBlindBand) {
   EXPECT_GE(cells, 10);
 }
 
+TEST(TrenchFinder, AContourAlongTheZonesEdgeIsTrackedOnWhenATurnCarriesTheVehicleOut) {
+  // The 7 m line runs north-south at east 698, 2 m inside the zone's eastern edge. Each
+  // turn back from the deep (east) side carries the vehicle across the edge; the line
+  // itself goes on inside the zone, so the run goes on along it instead of ending there
+  // and going back to where it began.
+  TrenchFinderParams params = contourParams();
+  params.zoneSweep = false;
+  params.searchStart = Point2{200, 640};
+  Sortie run(params, 200, 600);
+  run.maxTurnRadPerStep = degToRad(1.4);
+  run.depthAt = [](double, double e) { return 7.0 + (e - 698.0) * 0.05; };
+  run.fly(5000);  // 1000 s
+  const auto& maps = run.tf.maps();
+  int rowsFound = 0;
+  for (int r = 0; r < maps.spec().rows; ++r) rowsFound += maps.isFeature({r, 39}) ? 1 : 0;
+  EXPECT_TRUE(run.saw("tracking the contour from"));
+  EXPECT_GE(rowsFound, 30) << "of 40 rows";
+  EXPECT_TRUE(run.saw("left the zone"));  // the turns did carry it out
+}
+
 TEST(TrenchFinder, HysteresisKeepsTrackingAGentleNoisyContour) {
   // A slope of 1 % with 3 cm of bottom roughness a metre across: within 3 m of the 7 m
   // line the depth crosses the level back and forth. Counted once the depth is 5 cm clear

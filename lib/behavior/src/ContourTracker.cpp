@@ -65,6 +65,7 @@ std::string ContourTracker::start(ContourMap& map, double n, double e, double t,
   sinceEdgelM_ = 0;
   haveTangent_ = false;
   runReversed_ = reversed;
+  anchor_ = {n, e};
   if (reversed) {
     // Resume along the known contour, the other way: no crossing yet, the sense known.
     tangent_ = reverseTangent_;
@@ -135,6 +136,7 @@ ContourTracker::Step ContourTracker::step(ContourMap& map, double t, double head
     const Edgel e = *newEdgel_;
     if (!run_.empty()) markBetween(map, run_.back(), e, t);
     run_.push_back(e);
+    anchor_ = {e.north, e.east};
     sinceEdgelM_ = 0;
     const bool old = map.mappedBefore(e.north, e.east, t - 120.0);
     knownStreak_ = old ? knownStreak_ + 1 : 0;
@@ -179,13 +181,18 @@ ContourTracker::Step ContourTracker::step(ContourMap& map, double t, double head
   const bool deep = filteredM && mapping::deepOf(*filteredM, p_.threshM);
   const double toward = orient_ * (deep ? -1.0 : 1.0);  // +1: turn right (clockwise)
   if (haveTangent_ && sinceEdgelM_ <= kTrackOverdueM) {
-    r.headingRad = wrapTwoPi(std::atan2(tangent_.east, tangent_.north) + toward * p_.trackAngleRad);
+    const double angle = crossings_.bridging() ? std::max(p_.trackAngleRad, kGapAngleRad) : p_.trackAngleRad;
+    r.headingRad = wrapTwoPi(std::atan2(tangent_.east, tangent_.north) + toward * angle);
     return r;
   }
   // Inside a gap in the returns (a wall too steep to echo) the side is not known: hold the
   // heading, which carries the vehicle across the gap, instead of circling back out of it.
   r.headingRad = crossings_.inGap() ? headingRad : wrapTwoPi(headingRad + toward * degToRad(40.0));
   return r;
+}
+
+Point2 ContourTracker::ahead(double distanceM) const {
+  return Point2{anchor_.north + distanceM * tangent_.north, anchor_.east + distanceM * tangent_.east};
 }
 
 ContourTracker::Ended ContourTracker::end(bool closed, const std::string& why) {

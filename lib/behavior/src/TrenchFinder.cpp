@@ -566,6 +566,18 @@ Request TrenchFinder::step(const Perception& p, std::vector<Event>& events) {
   const bool inside = p_.zone.contains(p.north, p.east);
   const double t = p.timeS;
 
+  if (state_ == TfState::Follow && tracks() && !inside) {
+    // Out of the zone while the contour runs on inside it (along the edge, and the turn
+    // carried the vehicle out): back towards the contour a little ahead, and the run goes on.
+    const Point2 ahead = tracker_.ahead(ContourTracker::kTrackOverdueM);
+    if (p_.zone.contains(ahead.north, ahead.east)) {
+      Request r = trackStep(p, events, s.newFeatureCell);
+      if (state_ == TfState::Follow) {
+        r.headingRad = bearing(p.north, p.east, ahead.north, ahead.east);
+        return r;
+      }
+    }
+  }
   if ((state_ == TfState::Follow || state_ == TfState::Waypoint || state_ == TfState::Search) && !inside) {
     if (state_ == TfState::Follow && tracks()) tracker_.leftZone(p.north, p.east);
     beforeBoundary_ = state_;

@@ -60,6 +60,9 @@ class ContourTracker {
   // |cos(heading − the tangent's right normal)| = |sin(heading − tangent)| ≥ sin 20°. Nearer
   // along it, the heading's noise and the contour's bend decide the sign.
   static constexpr double kOrientMinAcross = 0.3420201433256687;
+  // Inside a gap of no returns that may still be bridged, the heading off the tangent: the
+  // contour lies somewhere in the blind band, and straight across is the shortest way out.
+  static constexpr double kGapAngleRad = 1.5707963267948966;
 
   //! What a ping with a return did.
   enum class Ping {
@@ -118,6 +121,9 @@ class ContourTracker {
   [[nodiscard]] double sinceEdgelM() const { return sinceEdgelM_; }
   [[nodiscard]] const std::vector<Edgel>& run() const { return run_; }
   [[nodiscard]] Point2 tangent() const { return tangent_; }
+  //! The point `distanceM` on along the run's latest tangent from its latest crossing (from
+  //! where it began, before its first).
+  [[nodiscard]] Point2 ahead(double distanceM) const;
   [[nodiscard]] int orient() const { return orient_; }  //!< +1: the deep side is to the right
   [[nodiscard]] bool haveTangent() const { return haveTangent_; }
 
@@ -135,6 +141,7 @@ class ContourTracker {
   Point2 tangent_{1, 0};               // unit vector along the contour, in the direction of progress
   double sinceEdgelM_ = 0;             // distance run since the last edgel
   double lastN_ = 0, lastE_ = 0;       // the position at the previous step
+  Point2 anchor_{};                    // the run's latest crossing, or where it began
   int knownStreak_ = 0;                // consecutive edgels in cells mapped some time ago
   int runNewCells_ = 0;
   std::vector<mapping::Cell> runCells_;  // feature cells the current run found
