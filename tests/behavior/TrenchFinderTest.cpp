@@ -27,6 +27,14 @@ TEST(TrenchFinder, DefaultSearchStartIsThatOfFigure3_21) {
   EXPECT_DOUBLE_EQ(ns.east, 200);
 }
 
+TEST(TrenchFinder, ALargeUnmappedRegionIsSampledInTwoLapsBeforeItIsCombed) {
+  // A search out to 150 m (a quarter of a region 600 m in radius) laps at 75 m, not at the
+  // 50 m seek spacing; a small one keeps the seek spacing.
+  EXPECT_DOUBLE_EQ(seekSpacing(50, 150), 75);
+  EXPECT_DOUBLE_EQ(seekSpacing(50, 60), 50);
+  EXPECT_DOUBLE_EQ(seekSpacing(50, 0), 50);
+}
+
 //! Drives the behavior with a kinematic vehicle over an analytic bottom whose 7 m contour
 //! is the line east = 505 (deeper to the east), through the middle of column 20, pinging at every step.
 //! With maxTurnRadPerStep set, the heading turns at most that much a step (a vehicle with

@@ -75,6 +75,10 @@ double sweepFirstSpacing(const Zone& zone, double share, double missionTimeS, do
   return std::min(height * width / path, across);
 }
 
+double seekSpacing(double seekSpacingM, double radiusM) {
+  return std::max(seekSpacingM, radiusM / 2);
+}
+
 Point2 defaultSearchStart(const Zone& z) {
   const double height = z.north - z.south, width = z.east - z.west;
   if (width >= height) return {z.south + height / 2, z.west + height / 2};  // east-west zone
@@ -240,9 +244,12 @@ void TrenchFinder::startSearch(Point2 centre, double radiusM, double t, std::vec
   laneSpan_.reset();
   const std::string& m = p_.searchMode;
   // The first search uses the mission's interval; the searches of unmapped regions for new
-  // features use the (coarser) seek spacing, as lane or lap spacing.
+  // features use the (coarser) seek spacing, or half their radius, as lane or lap spacing.
   double interval = p_.searchIntervalM;
-  if (seeking_) interval = m == "spiral" ? p_.seekSpacingM / (2 * kPi) : p_.seekSpacingM;
+  if (seeking_) {
+    const double lap = seekSpacing(p_.seekSpacingM, radiusM);
+    interval = m == "spiral" ? lap / (2 * kPi) : lap;
+  }
   Path path;
   if (m == "spiral") {
     path = spiralPath(centre, interval, radiusM);

@@ -265,7 +265,9 @@ constexpr std::array kTrenchFinderArgs = {
       "contour tracking: cells within this distance of the chord between two crossings are marked too"},
     K{"track_hysteresis", "m", R, 0.05, 0, 10, true,
       "contour tracking: a crossing counts once the filtered depth is this far past the level on the new side"},
-    K{"seek_spacing", "m", R, 50, 0.1, 1e5, true, "searches of unmapped regions for new features: lane or lap spacing"},
+    K{"seek_spacing", "m", R, 50, 0.1, 1e5, true,
+      "searches of unmapped regions for new features: the least lane or lap spacing (half the radius searched when "
+      "coarser)"},
     K{"seek_radius", "0-1", R, 0.25, 0.01, 1, true,
       "searches of unmapped regions: the share of the region's radius searched before the next region"},
     K{"search_sweep", "bool", B, 1, 0, 1, true,

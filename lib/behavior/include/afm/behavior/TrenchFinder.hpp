@@ -54,9 +54,10 @@ struct TrenchFinderParams {
   //! new side (the latest crossing of the level is the one taken): the noise of a gentle
   //! slope crosses the level back and forth within metres. 0: every crossing counts.
   double hysteresisM = 0.05;
-  //! The searches of unmapped regions for new features: their lane or lap spacing, and
-  //! the share of the region's radius they cover before the next largest region is
-  //! tried (coarse to fine: a large region is crossed and sampled before it is combed).
+  //! The searches of unmapped regions for new features: their least lane or lap spacing
+  //! (seekSpacing()), and the share of the region's radius they cover before the next
+  //! largest region is tried (coarse to fine: a large region is crossed and sampled before
+  //! it is combed).
   double seekSpacingM = 50;
   double seekRadiusFraction = 0.25;
   //! The zone sweep (coarse to fine), the first search: lanes across the whole zone, the
@@ -81,6 +82,11 @@ std::vector<double> sweepLaneOffsets(double acrossM, double spacing0M, int level
 //! The first spacing of the zone sweep: the zone's area over the share of the mission's
 //! path (time × speed) its first lanes may take, at most the zone's width across the lanes.
 double sweepFirstSpacing(const Zone& zone, double share, double missionTimeS, double speedMps);
+
+//! The lane or lap spacing of a search of an unmapped region out to `radiusM`: the seek
+//! spacing, or half that radius when coarser. A large region is sampled in two laps before
+//! the next is tried, not combed at the seek spacing (coarse to fine).
+double seekSpacing(double seekSpacingM, double radiusM);
 
 //! The internal states of figure 3-20.
 enum class TfState { Initialize, Delay, Transit, Survey, Search, Follow, Waypoint, Boundary };
