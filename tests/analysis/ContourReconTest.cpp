@@ -153,6 +153,25 @@ TEST(ChainEdgels, AGapLongerThanTheLinkDistanceBreaksTheLine) {
   EXPECT_EQ(chainEdgels(e, 25.0).size(), 1U);  // now the 22 m gap is bridged
 }
 
+TEST(ChainEdgels, CrossingsUpToTheTrackersChordApartAreOneLineAtTheDefaultLink) {
+  // Contour tracking across a wall too steep for returns crosses it straight and loops back:
+  // its crossings lie 30 to 40 m apart along the contour. At the default link of 10 m cells
+  // (40 m, the tracker's chord) they make one line; at three cells (30 m) none is joined.
+  EXPECT_DOUBLE_EQ(defaultEdgelLinkM(10.0), 40.0);
+  EXPECT_DOUBLE_EQ(defaultEdgelLinkM(5.0), 40.0);
+  EXPECT_DOUBLE_EQ(defaultEdgelLinkM(20.0), 60.0);  // three cells when they are larger
+  EXPECT_DOUBLE_EQ(defaultEdgelLinkM(std::nullopt), 40.0);
+  std::vector<Edgel> e;
+  for (int i = 0; i < 8; ++i) e.push_back({static_cast<double>(i), (i % 2) * 3.0, 37.0 * i, 0, i % 2 == 0});
+  std::size_t isolated = 99;
+  const auto lines = chainEdgels(e, defaultEdgelLinkM(10.0), &isolated);
+  ASSERT_EQ(lines.size(), 1U);
+  EXPECT_EQ(lines[0].edgels, 8U);
+  EXPECT_EQ(isolated, 0U);
+  EXPECT_TRUE(chainEdgels(e, 30.0, &isolated).empty());
+  EXPECT_EQ(isolated, 8U);
+}
+
 mapping::GridSpec grid(int rows, int cols) {
   mapping::GridSpec g;
   g.southM = 100;

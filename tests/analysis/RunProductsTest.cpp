@@ -91,7 +91,7 @@ TEST(RunProducts, ReconstructsBothMethodsAtKnownPlaces) {
   RunContourOptions o;
   o.method = ReconMethod::Both;
   const auto c = reconstructRunContour(run, o);
-  EXPECT_DOUBLE_EQ(c.maxGapM, 30.0);
+  EXPECT_DOUBLE_EQ(c.maxGapM, 40.0);
   EXPECT_EQ(c.validPings, 4U);
   // Only one crossing of 7 m (6.5 at east 3 → 7.5 at east 5): no line, one isolated edgel.
   EXPECT_EQ(c.edgels, 1U);

@@ -144,7 +144,7 @@ TEST_F(CliVector, ContourOfARunWritesBothMethodsInMapCoordinates) {
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["level_m"], 7.0);
   EXPECT_EQ(j["level_source"], "summary.json metrics.feature.level_m");
-  EXPECT_EQ(j["max_gap_m"], 30.0);  // 3 cells of 10 m
+  EXPECT_EQ(j["max_gap_m"], 40.0);  // the tracker's chord, 4 cells of 10 m
   const auto ds = openVector(dir_ / "c.gpkg");
   ASSERT_NE(ds, nullptr);
   OGRLayer* layer = ds->GetLayerByName("isobaths");
@@ -194,7 +194,7 @@ TEST_F(CliVector, ContourOfARunWithoutMapsNeedsALevelAndTheEdgelMethod) {
   const auto r = runAfm(dir_, "lm", "contour run_lm --level 8 -o lm.geojson", dir_);
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  EXPECT_EQ(j["max_gap_m"], 30.0);
+  EXPECT_EQ(j["max_gap_m"], 40.0);
   EXPECT_EQ(j["level_source"], "--level");
   EXPECT_GT(j["methods"]["edgels"]["edgels"].get<int>(), 0);
 }

@@ -7,6 +7,8 @@
 #include <cmath>
 
 #include "TestSupport.hpp"
+#include "afm/analysis/ContourRecon.hpp"
+#include "afm/behavior/TrenchFinder.hpp"
 #include "afm/core/AtomicFile.hpp"
 #include "afm/core/Error.hpp"
 #include "afm/core/Units.hpp"
@@ -224,6 +226,13 @@ TEST(ZoneCoverage, MeasuresTheShareOfAZoneOverTheTerrain) {
   EXPECT_DOUBLE_EQ(zones[0].zone.east, 9000.0);
   EXPECT_NEAR(zones[0].shareOverTerrain, 0.25, 1e-9);
   EXPECT_LT(zones[0].shareOverTerrain, kZoneMinShareOverTerrain);
+}
+
+TEST(Defaults, TheIsobathOfEdgelsLinksAsFarAsTrenchFindersTrackingChord) {
+  // analysis knows nothing of behavior: its default link names the tracker's chord itself.
+  EXPECT_DOUBLE_EQ(analysis::defaultEdgelLinkM(std::nullopt), behavior::TrenchFinderParams{}.maxChordM);
+  EXPECT_DOUBLE_EQ(analysis::defaultEdgelLinkM(behavior::TrenchFinderParams{}.cellM),
+                   behavior::TrenchFinderParams{}.maxChordM);
 }
 
 TEST(MissionChecks, WarnsOfCellsSmallerThanTwiceTheTurningRadius) {

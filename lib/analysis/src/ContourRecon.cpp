@@ -24,6 +24,15 @@ double polylineLength(const std::vector<Point2>& points) {
   return len;
 }
 
+double defaultEdgelLinkM(std::optional<double> cellM) {
+  constexpr double kTrackChordM = 40;  // TrenchFinderParams::maxChordM's default (a test checks it)
+  return std::max(kTrackChordM, defaultEdgelPairM(cellM));
+}
+
+double defaultEdgelPairM(std::optional<double> cellM) {
+  return cellM ? 3 * *cellM : 30.0;
+}
+
 std::vector<Edgel> findEdgels(const std::vector<PingSample>& pings, double levelM, double maxPairGapM) {
   mapping::CrossingParams params;
   params.levelM = levelM;

@@ -132,9 +132,11 @@ RunContour reconstructRunContour(const io::RunDirectory& run, const RunContourOp
       throw UsageError(option("max_gap_m") + " is " + formatDouble(*options.maxGapM) +
                        ", but should be greater than 0 m");
     }
-    rc.maxGapM = *options.maxGapM;
+    rc.maxGapM = rc.maxPairGapM = *options.maxGapM;
   } else {
-    rc.maxGapM = grid ? 3 * grid->cellM : 30.0;
+    const auto cellM = grid ? std::optional<double>(grid->cellM) : std::nullopt;
+    rc.maxGapM = defaultEdgelLinkM(cellM);
+    rc.maxPairGapM = defaultEdgelPairM(cellM);
   }
 
   if (options.method != ReconMethod::Grid) {
@@ -152,7 +154,7 @@ RunContour reconstructRunContour(const io::RunDirectory& run, const RunContourOp
           (pings.empty() ? std::string() : " (" + formatFixed(lo, 2) + " to " + formatFixed(hi, 2) + " m)") +
           "; give a level the vehicle crossed");
     }
-    const auto edgels = findEdgels(pings, levelDepth, rc.maxGapM);
+    const auto edgels = findEdgels(pings, levelDepth, rc.maxPairGapM);
     rc.edgels = edgels.size();
     rc.edgelLines = chainEdgels(edgels, rc.maxGapM, &rc.isolatedEdgels);
   }
@@ -211,6 +213,7 @@ nlohmann::json describeRunContour(const RunContour& c) {
   j["level_m"] = c.level.levelM;
   j["level_source"] = c.level.source;
   j["max_gap_m"] = c.maxGapM;
+  j["max_pair_gap_m"] = c.maxPairGapM;
   auto per = [](const std::vector<ReconLine>& lines) {
     std::size_t closed = 0;
     double len = 0;
@@ -342,7 +345,8 @@ std::vector<geo::VectorLayer> runVectorLayers(const io::RunDirectory& run, const
     l.geometry = Geometry::Point;
     l.fields = {{"t", FieldDef::Type::Real}, {"level", FieldDef::Type::Real}, {"deepening", FieldDef::Type::Integer}};
     l.style = pointStyle("#FF00FFFF", 0.5);
-    const double gap = run.hasMaps() ? 3 * gridForContours(run).cellM : 30.0;
+    const double gap =
+        defaultEdgelPairM(run.hasMaps() ? std::optional<double>(gridForContours(run).cellM) : std::nullopt);
     for (const auto& ed : findEdgels(validPings(run), level->levelM, gap)) {
       geo::Feature f;
       f.points = {{fr.toX(ed.east), fr.toY(ed.north)}};

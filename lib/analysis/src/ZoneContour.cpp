@@ -26,10 +26,11 @@ std::string contourFromName(ContourFrom from) {
 }
 
 std::vector<Polyline> pingContour(const std::vector<PingSample>& pings, double levelM, ContourFrom from, double maxGapM,
-                                  double tinSpacingM) {
+                                  double tinSpacingM, double maxPairGapM) {
   std::vector<Polyline> out;
   if (from == ContourFrom::Edgels) {
-    for (const auto& line : chainEdgels(findEdgels(pings, levelM, maxGapM), maxGapM)) {
+    for (const auto& line :
+         chainEdgels(findEdgels(pings, levelM, std::isnan(maxPairGapM) ? maxGapM : maxPairGapM), maxGapM)) {
       Polyline p;
       p.reserve(line.points.size());
       for (const auto& q : line.points) p.push_back({q.east, q.north});
@@ -80,7 +81,7 @@ ZoneComparison compareInZone(const std::vector<PingSample>& pings, const std::ve
   co.toleranceM = s44HorizontalUncertaintyM(o.order, levelM);
   co.densifyM = o.densifyM;
   co.allowEmptyRecon = true;
-  auto recon = clipToRect(pingContour(pings, levelM, o.from, maxGapM), zone);
+  auto recon = clipToRect(pingContour(pings, levelM, o.from, maxGapM, 1.0, o.maxPairGapM.value_or(maxGapM)), zone);
   ZoneComparison z;
   z.result = compareContours(recon, truthLines, co);
   z.reconLengthM = totalLength(recon);
@@ -102,7 +103,10 @@ nlohmann::json zoneContourMetrics(const io::RunDirectory& run, const terrain::Ti
                         ", E " + formatDouble(zone->east) + ", W " + formatDouble(zone->west) +
                         " m); give a level or zone where it does");
   }
-  const double maxGapM = run.hasMaps() ? 3 * io::runGrid(run).cellM : 30.0;
+  const auto cellM = run.hasMaps() ? std::optional<double>(io::runGrid(run).cellM) : std::nullopt;
+  const double maxGapM = defaultEdgelLinkM(cellM);
+  ZoneContourOptions edgelOptions = o;
+  if (!edgelOptions.maxPairGapM) edgelOptions.maxPairGapM = defaultEdgelPairM(cellM);
   const auto pings = validPings(run);
   const double toleranceM = s44HorizontalUncertaintyM(o.order, levelM);
 
@@ -110,7 +114,7 @@ nlohmann::json zoneContourMetrics(const io::RunDirectory& run, const terrain::Ti
     const auto end =
         std::upper_bound(pings.begin(), pings.end(), tEnd, [](double t, const PingSample& p) { return t < p.t; });
     const std::vector<PingSample> prefix(pings.begin(), end);
-    auto z = compareInZone(prefix, truthLines, rect, levelM, maxGapM, o);
+    auto z = compareInZone(prefix, truthLines, rect, levelM, maxGapM, edgelOptions);
     return std::pair{z.result, z.reconLengthM};
   };
 

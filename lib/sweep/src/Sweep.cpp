@@ -99,8 +99,10 @@ std::optional<double> zoneCompleteness(const mission::Mission& m, const terrain:
     const analysis::Rect zone{b.number("west_lim"), b.number("south_lim"), b.number("east_lim"), b.number("north_lim")};
     const auto truth = analysis::truthIsobathInZone(terrain.tin(), level, zone);
     if (truth.empty()) return std::nullopt;
-    const double maxGapM = rec.cellM() ? 3 * *rec.cellM() : 30.0;
-    const auto z = analysis::compareInZone(rec.pings(), truth, zone, level, maxGapM, {});
+    analysis::ZoneContourOptions o;
+    o.maxPairGapM = analysis::defaultEdgelPairM(rec.cellM());
+    const auto z =
+        analysis::compareInZone(rec.pings(), truth, zone, level, analysis::defaultEdgelLinkM(rec.cellM()), o);
     return roundDecimals(z.result.truthToRecon.withinShare, 6);
   }
   return std::nullopt;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -103,6 +104,19 @@ std::vector<ReconLine> chainEdgels(const std::vector<Edgel>& edgels, double maxG
 //! right, walking from first point to last; `edgels` counts their crossing points.
 std::vector<ReconLine> gridIsolines(const mapping::GridSpec& grid, const std::vector<double>& meanDepths,
                                     double levelM);
+
+//! The default longest link between two edgels of a line (m), for a run whose maps have cells
+//! of `cellM` (nullopt: a run without maps): trench_finder's default tracking chord, 40 m, or
+//! three cells when they are larger. The tracker joins crossings up to that far apart into
+//! the contour it maps (and fills the cells between them), so the isobath rebuilt from its
+//! edgels joins the same crossings: where a wall too steep for returns makes it cross
+//! straight and loop back, its crossings lie 30 to 40 m apart along the contour.
+double defaultEdgelLinkM(std::optional<double> cellM);
+
+//! The default longest pair of pings an edgel lies between (m; findEdgels' `maxPairGapM`,
+//! which bridges gaps of no returns up to twice that, as trench_finder does): three cells,
+//! or 30 m for a run without maps.
+double defaultEdgelPairM(std::optional<double> cellM);
 
 //! The length of a polyline (m).
 double polylineLength(const std::vector<Point2>& points);

@@ -58,13 +58,16 @@ ReconMethod parseReconMethod(const std::string& name);
 struct RunContourOptions {
   std::optional<double> levelM;  //!< required when runLevel() finds none
   ReconMethod method = ReconMethod::Edgels;
-  std::optional<double> maxGapM;  //!< default: 3 × the cell size when the run has maps, else 30 m
+  //! The longest link between edgels and pair of pings of one (both, when given); default:
+  //! defaultEdgelLinkM() and defaultEdgelPairM() of the run's cells.
+  std::optional<double> maxGapM;
 };
 
 struct RunContour {
   LevelChoice level;
   ReconMethod method = ReconMethod::Edgels;
-  double maxGapM = 0;
+  double maxGapM = 0;      //!< the longest link between two edgels of a line
+  double maxPairGapM = 0;  //!< the longest pair of pings an edgel lies between
   std::size_t validPings = 0;
   std::size_t edgels = 0;          //!< found (edgel method)
   std::size_t isolatedEdgels = 0;  //!< left out: no other edgel within maxGapM

@@ -3,6 +3,7 @@
 //! chart of that zone: the reconstructed contour and the truth's isobath both clipped to the
 //! zone, compared at an IHO S-44 tolerance, and the completeness against the path flown.
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,11 +28,13 @@ ContourFrom parseContourFrom(const std::string& name);
 std::string contourFromName(ContourFrom from);
 
 //! The isobath at `levelM` from `pings` (time order, navigated positions, local frame) as
-//! polylines with x = east, y = north. Edgels: findEdgels + chainEdgels with `maxGapM`.
+//! polylines with x = east, y = north. Edgels: findEdgels with pairs up to `maxPairGapM` apart
+//! (NaN: `maxGapM`), chained by chainEdgels with links up to `maxGapM`.
 //! Tin: the pings thinned to one per `tinSpacingM` along the track, triangulated (shoalest of
 //! duplicates), contoured. Fewer than three pings, or all on a line, give no line.
 std::vector<Polyline> pingContour(const std::vector<PingSample>& pings, double levelM, ContourFrom from, double maxGapM,
-                                  double tinSpacingM = 1.0);
+                                  double tinSpacingM = 1.0,
+                                  double maxPairGapM = std::numeric_limits<double>::quiet_NaN());
 
 struct ZoneContourOptions {
   ContourFrom from = ContourFrom::Edgels;
@@ -39,6 +42,8 @@ struct ZoneContourOptions {
   double densifyM = 1;
   std::size_t curvePoints = 20;  //!< checkpoints of the completeness-against-path curve, ≥ 1
   double target = 0.9;           //!< the completeness whose path is reported
+  //! Edgels: the longest pair of pings an edgel lies between; default: the link (`maxGapM`).
+  std::optional<double> maxPairGapM;
 };
 
 //! The truth TIN's isobath at `levelM` in the local frame (x = east, y = north), clipped to `zone`.
@@ -57,7 +62,7 @@ ZoneComparison compareInZone(const std::vector<PingSample>& pings, const std::ve
                              const Rect& zone, double levelM, double maxGapM, const ZoneContourOptions& options);
 
 //! The run's isobath at `levelM` (from its valid pings, as `options.from` says; edgels chained
-//! with a gap of 3 map cells, or 30 m without maps) and the truth TIN's isobath, both in the
+//! with links up to defaultEdgelLinkM() from pairs up to defaultEdgelPairM()) and the truth TIN's isobath, both in the
 //! local frame and clipped to the run's zone (runZone), compared with compareContours.
 //! Returns JSON: method, level_m, tolerance_m, tolerance_source, zone (north_m … west_m,
 //! source), truth_length_in_zone_m, recon_length_in_zone_m, completeness, correctness,
