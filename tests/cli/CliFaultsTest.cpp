@@ -74,9 +74,13 @@ class CliFaults : public ::testing::Test {
     }
     int status = 0;
     ::waitpid(pid, &status, 0);
+    // The command can rename its temporary and end between the look that saw it and the
+    // signal (a loaded machine deschedules this process there): that is a try that missed.
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return -1;
     return status;
   }
-  //! signalWhileWriting, tried up to five times (a command can finish between two looks).
+  //! signalWhileWriting, tried up to five times (a command can finish between two looks, or
+  //! between a look and the signal); a command that never dies of the signal fails.
   void expectDiesOfSignalLeavingNothing(const std::vector<std::string>& words, int sig, const std::string& output) {
     const std::string before = read(output);
     int status = -1;
