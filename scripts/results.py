@@ -376,8 +376,9 @@ def correct_nav_section(w):
         w("fixes, and all %s parameters are determined (rank %d of %d: heading %s, speed offset" % (
             words(lrt["parameters_asked"]), lrt["rank"], lrt["parameters_asked"], minus("%.2f°" % th["heading_bias_deg"])))
     else:
-        w("fixes, and the estimator determines rank %d of %d (%s held at zero: heading %s, speed offset" % (
-            lrt["rank"], lrt["parameters_asked"], join_names(lrt["undetermined"]), minus("%.2f°" % th["heading_bias_deg"])))
+        w("fixes, but the estimator names %s undetermined and holds %s at zero (numerical rank %d of %d; heading %s, speed offset" % (
+            join_names(lrt["undetermined"]), "it" if len(lrt["undetermined"]) == 1 else "them", lrt["rank"],
+            lrt["parameters_asked"], minus("%.2f°" % th["heading_bias_deg"])))
     w("%s cm/s, current %s cm/s N and %s cm/s E). The navigation error falls from %.0f m" % (
         minus("%.1f" % (100 * th["speed_offset_mps"])), minus("%.2f" % (100 * th["current"][0]["north_mps"])),
         minus("%.2f" % (100 * th["current"][0]["east_mps"])), lrt["navigation_error_m"]["before"]["rms"]))

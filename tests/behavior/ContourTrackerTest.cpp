@@ -170,6 +170,23 @@ TEST(ContourTracker, TwoCrossingsGiveTheTangentAndTheDeepSide) {
   EXPECT_FALSE(v.map.featureAt(10, 70));
 }
 
+TEST(ContourTracker, CrossingsFartherApartThanTheChordLeaveAHoleThatIsRemembered) {
+  Track v;
+  v.cross(0, true, true);
+  v.cross(30, false);  // 30 m: the chord is marked, no hole
+  EXPECT_TRUE(v.tr.holes().empty());
+  v.cross(85, true);  // 55 m on: nothing between is marked, a hole
+  ASSERT_EQ(v.tr.holes().size(), 1U);
+  const ContourHole& h = v.tr.holes()[0];
+  EXPECT_NEAR(h.a.north, 30, 1e-9);
+  EXPECT_NEAR(h.b.north, 85, 1e-9);
+  EXPECT_FALSE(v.map.featureAt(60, 50));
+  v.cross(85 + ContourTracker::kHoleMaxM + 5, false);  // too far to be one stretch with a hole
+  EXPECT_EQ(v.tr.holes().size(), 1U);
+  v.tr.end(false, "test");
+  EXPECT_EQ(v.tr.holes().size(), 1U);  // kept after the run
+}
+
 TEST(ContourTracker, ACrossingNearlyAlongTheTangentLeavesTheDeepSideAsItWas) {
   // A heading 10° off the tangent, a little towards the shoal side, at a crossing into the
   // deep: the compass's noise or the contour's bend, not a change of side. Taken at its

@@ -287,6 +287,31 @@ TEST(TrenchFinder, StopsTrackingAClosedContourOnceAroundAndSeeksElsewhere) {
   EXPECT_TRUE(run.saw("to the largest unmapped region"));
 }
 
+TEST(TrenchFinder, AHoleLeftInATrackedContourIsSoughtBeforeNewRegions) {
+  // The straight contour of the wall above, with a blind band 28 m wide: crossed straight
+  // and looped back, two of its crossings lie more than the chord (40 m) apart, and the
+  // cells between them are not marked. Once no candidate is left the hole is sought before
+  // the next unmapped region, and the contour is mapped through it.
+  TrenchFinderParams params = contourParams();
+  params.zoneSweep = false;
+  Sortie run(params, 200, 350);
+  run.maxTurnRadPerStep = degToRad(1.4);
+  run.depthAt = [](double, double e) { return std::clamp(7.0 + (e - 505.0) * 0.2, 4.0, 10.0); };
+  run.returns = [](double, double e) { return std::abs(e - 505.0) > 14.0; };
+  const auto column = [&](double n0, double n1) {
+    int k = 0;
+    for (double n = n0 + 5; n < n1; n += 10) k += run.tf.maps().isFeature(*run.tf.maps().spec().cellAt(n, 505)) ? 1 : 0;
+    return k;
+  };
+  run.fly(12500);  // 2500 s: the hole is left
+  const int before = column(200, 240);
+  EXPECT_LE(before, 2);
+  EXPECT_FALSE(run.saw("to the hole of"));
+  run.fly(7500);  // to 4000 s
+  EXPECT_TRUE(run.saw("to the hole of 43 m in the contour tracked between"));
+  EXPECT_EQ(column(200, 240), 4);  // every cell of the hole (without the seek: 3 by now)
+}
+
 TEST(TrenchFinder, RegionModeVisitsTheCellsOfTheDeepSideOneByOne) {
   // Region mode: the feature is the water deeper than 7 m, east of the line east = 505.
   // Candidates are visited cell by cell (no contour tracking), and every mapped cell holds

@@ -108,7 +108,10 @@ void ContourTracker::markBetween(ContourMap& map, const Edgel& a, const Edgel& b
   // so are the cells the chord passes within chordBufferM of (the contour bends off the
   // chord). Only for crossings close together, where the chord stays near the contour.
   const double len = std::hypot(b.north - a.north, b.east - a.east);
-  if (len > p_.maxChordM) return;
+  if (len > p_.maxChordM) {
+    if (len <= kHoleMaxM) holes_.push_back({{a.north, a.east}, {b.north, b.east}, t});
+    return;
+  }
   const double buf = p_.chordBufferM;
   const int steps = std::max(1, static_cast<int>(std::ceil(4 * len / p_.cellM)));
   auto mark = [&](double n, double e) {

@@ -169,6 +169,7 @@ bool TrenchFinder::resumeSweep(const Perception& p, std::vector<Event>& events, 
       lane_ = best;
       laneSpan_ = bestSpan;
       seeking_ = false;
+      holeSeek_ = false;
       pattern_.reset();
       reactive_.reset();
       target_.reset();
@@ -281,6 +282,11 @@ void TrenchFinder::seekNewFeatures(const Perception& p, std::vector<Event>& even
   // regions are sought.
   if (p_.zoneSweep && maps_.featureCellCount() == 0 && resumeSweep(p, events, "no candidate left")) return;
   const auto circle = mapping::largestUnmappedRegion(maps_, searched_);
+  // The rest of a contour tracked before, its holes, when one is nearer than that region.
+  const double regionM = circle && circle->radiusM >= p_.cellM
+                             ? std::hypot(circle->north - p.north, circle->east - p.east)
+                             : std::numeric_limits<double>::infinity();
+  if (tracks() && seekHole(p, events, regionM)) return;
   if (!circle || circle->radiusM < p_.cellM) {
     // Nothing large is left unvisited: wander the zone until a feature turns up.
     pattern_.reset();
@@ -292,6 +298,7 @@ void TrenchFinder::seekNewFeatures(const Perception& p, std::vector<Event>& even
   lane_.reset();  // no sweep lane is flown on arrival: the region's own search is
   laneSpan_.reset();
   seeking_ = true;
+  holeSeek_ = false;
   transitTarget_ = {circle->north, circle->east};
   searchRadius_ = circle->radiusM;
   target_.reset();
@@ -299,6 +306,52 @@ void TrenchFinder::seekNewFeatures(const Perception& p, std::vector<Event>& even
         "no candidate left; to the largest unmapped region at " + positionText(circle->north, circle->east) +
             ", radius " + formatFixed(circle->radiusM, 0) + " m",
         events);
+}
+
+bool TrenchFinder::seekHole(const Perception& p, std::vector<Event>& events, double withinM) {
+  const std::vector<ContourHole>& holes = tracker_.holes();
+  holeSought_.resize(holes.size(), 0);
+  std::optional<std::size_t> best;
+  double bestD = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < holes.size(); ++i) {
+    if (holeSought_[i] != 0) continue;
+    const ContourHole& h = holes[i];
+    const Point2 mid{(h.a.north + h.b.north) / 2, (h.a.east + h.b.east) / 2};
+    // Closed since (a later run marked the cells between its ends), or outside the zone.
+    const auto ca = maps_.spec().cellAt(h.a.north, h.a.east), cb = maps_.spec().cellAt(h.b.north, h.b.east);
+    bool closed = !p_.zone.contains(mid.north, mid.east);
+    for (const double f : {0.35, 0.5, 0.65}) {
+      const auto c = maps_.spec().cellAt(h.a.north + f * (h.b.north - h.a.north), h.a.east + f * (h.b.east - h.a.east));
+      if (c && !(ca && *c == *ca) && !(cb && *c == *cb) && maps_.isFeature(*c)) closed = true;
+    }
+    if (closed) {
+      holeSought_[i] = 1;
+      continue;
+    }
+    const double d = std::hypot(mid.north - p.north, mid.east - p.east);
+    if (d < bestD && d < withinM) {
+      bestD = d;
+      best = i;
+    }
+  }
+  if (!best) return false;
+  holeSought_[*best] = 1;
+  const ContourHole& h = holes[*best];
+  const double len = std::hypot(h.b.north - h.a.north, h.b.east - h.a.east);
+  pattern_.reset();
+  reactive_.reset();
+  lane_.reset();
+  laneSpan_.reset();
+  target_.reset();
+  seeking_ = true;
+  holeSeek_ = true;
+  transitTarget_ = {(h.a.north + h.b.north) / 2, (h.a.east + h.b.east) / 2};
+  searchRadius_ = std::max(p_.cellM, len / 2);
+  enter(TfState::Transit, p.timeS,
+        "no candidate left; to the hole of " + formatFixed(len, 0) + " m in the contour tracked between " +
+            positionText(h.a.north, h.a.east) + " and " + positionText(h.b.north, h.b.east),
+        events);
+  return true;
 }
 
 bool TrenchFinder::chooseWaypoint(const Perception& p, std::vector<Event>& events) {
@@ -420,7 +473,8 @@ Request TrenchFinder::inTransit(const Perception& p, std::vector<Event>& events,
       r.headingRad = pattern_->heading(p.north, p.east);
       return r;
     }
-    startSearch(transitTarget_, seeking_ ? searchRadius_ * p_.seekRadiusFraction : searchRadius_, t, events, "arrived");
+    const double radius = seeking_ && !holeSeek_ ? searchRadius_ * p_.seekRadiusFraction : searchRadius_;
+    startSearch(transitTarget_, radius, t, events, "arrived");
     return r;
   }
   r.headingRad = bearing(p.north, p.east, transitTarget_.north, transitTarget_.east);

@@ -46,6 +46,14 @@ struct Edgel {
   double headingRad = 0;  //!< the compass heading at the crossing
 };
 
+//! Two successive crossings of a run farther apart than the chord (and at most
+//! ContourTracker::kHoleMaxM): the cells between them are not marked, and the isobath drawn
+//! from the crossings has a hole there.
+struct ContourHole {
+  Point2 a, b;
+  double t = 0;  //!< when the later crossing was made
+};
+
 class ContourTracker {
  public:
   // In metres of track (a few turning circles of an AUV like Odyssey II): the tangent is
@@ -56,6 +64,9 @@ class ContourTracker {
   static constexpr double kTrackOverdueM = 30;
   static constexpr double kTrackLostM = 60;
   static constexpr double kMaxGapM = kTrackLostM;
+  // Successive crossings farther apart than this are not one stretch of contour with a hole
+  // (the run went round a bend, or came back to the contour elsewhere).
+  static constexpr double kHoleMaxM = 2 * kTrackLostM;
   // A crossing tells which side is deep only when made at least 20° across the tangent:
   // |cos(heading − the tangent's right normal)| = |sin(heading − tangent)| ≥ sin 20°. Nearer
   // along it, the heading's noise and the contour's bend decide the sign.
@@ -120,6 +131,8 @@ class ContourTracker {
 
   [[nodiscard]] double sinceEdgelM() const { return sinceEdgelM_; }
   [[nodiscard]] const std::vector<Edgel>& run() const { return run_; }
+  //! The holes of every run so far, in the order they were made.
+  [[nodiscard]] const std::vector<ContourHole>& holes() const { return holes_; }
   [[nodiscard]] Point2 tangent() const { return tangent_; }
   //! The point `distanceM` on along the run's latest tangent from its latest crossing (from
   //! where it began, before its first).
@@ -137,6 +150,7 @@ class ContourTracker {
   double trend_ = 0;                   // change of the filtered depth over the last ping
   std::optional<Edgel> newEdgel_;      // an edgel found at this step
   std::vector<Edgel> run_;             // edgels of the current tracking run
+  std::vector<ContourHole> holes_;     // successive crossings too far apart to be joined
   int orient_ = 1;                     // +1: the deep side is to the right of the tangent
   Point2 tangent_{1, 0};               // unit vector along the contour, in the direction of progress
   double sinceEdgelM_ = 0;             // distance run since the last edgel

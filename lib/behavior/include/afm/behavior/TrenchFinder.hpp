@@ -2,8 +2,8 @@
 //! trench_finder, the adaptive feature mapper of thesis §3.7–3.8: a feature map and a
 //! visitation map over the search zone, candidate cells next to known feature cells,
 //! ranked and visited in turn; a coarse-to-fine sweep of the whole zone until a feature
-//! is found, then search patterns at the centre of the largest unmapped region whenever
-//! no candidate is left. It asks for
+//! is found; then, whenever no candidate is left, the nearest hole in a contour tracked
+//! before, or search patterns at the centre of the largest unmapped region. It asks for
 //! heading only (depth and speed are left to other behaviors, as in appendix A). It sees
 //! only the navigated position and the filtered bottom depth.
 
@@ -130,6 +130,9 @@ class TrenchFinder final : public Behavior, public MapKeeper, private ContourMap
   void enter(TfState s, double t, const std::string& why, std::vector<Event>& events);
   void startSearch(Point2 centre, double radiusM, double t, std::vector<Event>& events, const std::string& why);
   void seekNewFeatures(const Perception& p, std::vector<Event>& events);
+  //! To the nearest hole in a contour tracked before (ContourTracker::holes()) that is still
+  //! open, was not sought yet and lies within `withinM`; false when there is none.
+  bool seekHole(const Perception& p, std::vector<Event>& events, double withinM);
   //! The zone sweep: to the nearest unvisited part of a lane of the current set (a finer
   //! set when it is flown); false when no lane is left.
   bool resumeSweep(const Perception& p, std::vector<Event>& events, const std::string& why);
@@ -158,7 +161,9 @@ class TrenchFinder final : public Behavior, public MapKeeper, private ContourMap
   std::unique_ptr<Behavior> reactive_;
   Point2 transitTarget_{};
   double searchRadius_ = 0;
-  bool seeking_ = false;  // the coming search is one of an unmapped region
+  bool seeking_ = false;          // the coming search is one of an unmapped region
+  bool holeSeek_ = false;         // ... of a hole in a tracked contour: out to searchRadius_ itself
+  std::vector<char> holeSought_;  // per tracker_.holes(): sought, or found closed or outside the zone
   std::optional<mapping::Cell> target_;
   double bestDistance_ = 0, bestTime_ = 0;
   double followHeading_ = 0;
