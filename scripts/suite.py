@@ -142,7 +142,8 @@ def run_one(afm, job):
     if c is None:
         res["error"] = m.get("contour_unavailable", "no contour")
         return res
-    res.update({"completeness": c["completeness"], "p95_m": c["p95_m"], "truth_length_m": c["truth_length_in_zone_m"],
+    res.update({"completeness": c["completeness"], "p95_m": c["p95_m"], "recon_p95_m": c["recon_to_truth_p95_m"],
+                "truth_length_m": c["truth_length_in_zone_m"],
                 "path_to_target_m": c["reached"]["path_m"] if c["reached"] else None,
                 "curve": c["curve"]})
     return res
@@ -262,6 +263,7 @@ def main():
             "runs": len(tf), "errors": len(results.get((name, "tf"), [])) - len(tf),
             "tf_median": median(comp), "tf_worst": min(comp) if comp else None,
             "tf_p95": median_path([x["p95_m"] for x in tf]),  # a run that mapped nothing: infinite
+            "tf_recon_p95": median_path([x["recon_p95_m"] for x in tf]),
             "tf_path": median_path([x["path_to_target_m"] for x in tf]),
             "tf_reached": sum(1 for x in tf if x["path_to_target_m"] is not None),
             "tf_recall_sensed": median([x["recall_sensed"] for x in tf]),
@@ -301,8 +303,8 @@ def main():
     w("2-core machine with two runs at a time):\n")
     w("    scripts/suite.py --seeds %d --lawnmower-seeds %d\n" % (a.seeds, a.lawnmower_seeds))
     w("Columns: the true isobath's length inside the zone; trench_finder's zone-clipped")
-    w("completeness (median and worst over the seeds) and the median p95 distance of both")
-    w("directions (\"—\" when most runs mapped no line in the zone); the median true path flown when its completeness first reached 0.9 (\"never\"")
+    w("completeness (median and worst over the seeds), the median p95 distance of both")
+    w("directions (\"—\" when most runs mapped no line in the zone) and of the recon to the truth alone; the median true path flown when its completeness first reached 0.9 (\"never\"")
     w("when most seeds did not; how many did in brackets); the same for the surveyor's lawnmower,")
     w("whose lanes are spaced so that it combs the whole zone in the mission time (spacing in")
     w("metres; median over %d seeds), its soundings contoured through their TIN, and the shortest" % a.lawnmower_seeds)
@@ -310,14 +312,15 @@ def main():
     w("lawnmower tried (%s of that spacing, seed 1); and the median completeness of the" %
       ", ".join(["1×"] + ["%g×" % f for f in OTHER_SPACINGS]))
     w("thesis-faithful cell-by-cell follow (`contour_tracking 0`). Path in km.\n")
-    w("| terrain | level (m) | contour in zone (m) | tf median | tf worst | tf p95 (m) | tf path to 0.9 | "
+    w("| terrain | level (m) | contour in zone (m) | tf median | tf worst | tf p95 (m) | tf recon p95 (m) | tf path to 0.9 | "
       "lawnmower spacing (m) | lawnmower median | lawnmower path to 0.9 | best lawnmower path to 0.9 | "
       "cell-by-cell median |")
-    w("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    w("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for t in table:
-        w("| %s (%s) | %s | %s | %s | %s | %s | %s (%d/%d) | %.0f | %s | %s | %s | %s |" % (
+        w("| %s (%s) | %s | %s | %s | %s | %s | %s | %s (%d/%d) | %.0f | %s | %s | %s | %s |" % (
             t["name"], t["what"], t["level"], "—" if t["length"] is None else "%.0f" % t["length"],
-            fmt_share(t["tf_median"]), fmt_share(t["tf_worst"]), fmt_m(t["tf_p95"]), fmt_km(t["tf_path"]),
+            fmt_share(t["tf_median"]), fmt_share(t["tf_worst"]), fmt_m(t["tf_p95"]), fmt_m(t["tf_recon_p95"]),
+            fmt_km(t["tf_path"]),
             t["tf_reached"], t["runs"], t["lm_spacing"], fmt_share(t["lm_median"]), fmt_km(t["lm_path"]),
             fmt_km(t["lm_best_path"]), fmt_share(t["cbc_median"])))
     passing = [t for t in table if t["tf_median"] is not None and t["tf_median"] >= 0.9 and t["tf_worst"] >= 0.8
@@ -326,7 +329,14 @@ def main():
     w("The acceptance the mapper is to meet on every terrain (median ≥ 0.90, worst ≥ 0.80, p95 ≤")
     w("5.35 m, path to 0.9 at most half the best lawnmower's): today %d of %d terrains meet the" %
       (len(passing), len(table)))
-    w("completeness and p95 part%s.\n" % ((": " + ", ".join(t["name"] for t in passing)) if passing else ""))
+    w("completeness and p95 part%s." % ((": " + ", ".join(t["name"] for t in passing)) if passing else ""))
+    literal = [t for t in table if t["tf_median"] is not None and t["tf_median"] >= 0.9 and t["tf_worst"] >= 0.8
+               and t["tf_recon_p95"] is not None and t["tf_recon_p95"] <= 5.35]
+    w("The p95 of both directions is the stricter reading: the truth's distances to the recon")
+    w("count too, so below a completeness of about 0.95 the unmapped rest decides it. Read as")
+    w("the acceptance words it (the recon lies within 5.35 m of the truth: the recon's distances")
+    w("alone), %d of %d meet it%s.\n" % (len(literal), len(table),
+                                     (": " + ", ".join(t["name"] for t in literal)) if literal else ""))
     w("What the mission time allows: the path the mission flies (time × speed) against the path")
     w("a tracker needs only to follow 90 % of the contour in the zone, crossing it at the")
     w("tracking angle of 45° (0.9 × length / cos 45°), before any search for it. Where that")
