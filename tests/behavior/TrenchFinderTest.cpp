@@ -91,6 +91,15 @@ TrenchFinderParams contourParams() {
   return p;
 }
 
+//! A wall from 4 m to 10 m whose 7 m contour is the line east = 505 (column 20), rising
+//! `slopePerM` a metre east, too steep to echo within `blindHalfWidthM` of the contour; the
+//! vehicle turns at most 1.4° a step.
+void overAWall(Sortie& run, double slopePerM, double blindHalfWidthM) {
+  run.maxTurnRadPerStep = degToRad(1.4);
+  run.depthAt = [slopePerM](double, double e) { return std::clamp(7.0 + (e - 505.0) * slopePerM, 4.0, 10.0); };
+  run.returns = [blindHalfWidthM](double, double e) { return std::abs(e - 505.0) > blindHalfWidthM; };
+}
+
 TEST(TrenchFinder, FindsAndFollowsAStraightContourCellByCell) {
   TrenchFinderParams params = contourParams();
   params.contourTracking = false;  // the thesis' follow: candidate cells one by one
@@ -161,9 +170,7 @@ TEST(TrenchFinder, TracksAContourInsideTheBlindBandOfASteepWall) {
   TrenchFinderParams params = contourParams();
   params.zoneSweep = false;
   Sortie run(params, 200, 350);
-  run.maxTurnRadPerStep = degToRad(1.4);
-  run.depthAt = [](double, double e) { return std::clamp(7.0 + (e - 505.0) * 0.3, 4.0, 10.0); };
-  run.returns = [](double, double e) { return std::abs(e - 505.0) > 10.0; };
+  overAWall(run, 0.3, 10.0);
   run.fly(10000);  // 2000 s
   const auto& maps = run.tf.maps();
   int rowsFound = 0;
@@ -189,9 +196,7 @@ TEST(TrenchFinder, KeepsTrackingWhileInsideAWideBlindBand) {
   TrenchFinderParams params = contourParams();
   params.zoneSweep = false;
   Sortie run(params, 200, 350);
-  run.maxTurnRadPerStep = degToRad(1.4);
-  run.depthAt = [](double, double e) { return std::clamp(7.0 + (e - 505.0) * 0.2, 4.0, 10.0); };
-  run.returns = [](double, double e) { return std::abs(e - 505.0) > 18.0; };
+  overAWall(run, 0.2, 18.0);
   run.fly(10000);  // 2000 s
   EXPECT_TRUE(run.saw("tracking the contour from"));
   EXPECT_TRUE(run.saw("to follow the contour the other way"));
@@ -295,9 +300,7 @@ TEST(TrenchFinder, AHoleLeftInATrackedContourIsSoughtBeforeNewRegions) {
   TrenchFinderParams params = contourParams();
   params.zoneSweep = false;
   Sortie run(params, 200, 350);
-  run.maxTurnRadPerStep = degToRad(1.4);
-  run.depthAt = [](double, double e) { return std::clamp(7.0 + (e - 505.0) * 0.2, 4.0, 10.0); };
-  run.returns = [](double, double e) { return std::abs(e - 505.0) > 14.0; };
+  overAWall(run, 0.2, 14.0);
   const auto column = [&](double n0, double n1) {
     int k = 0;
     for (double n = n0 + 5; n < n1; n += 10) k += run.tf.maps().isFeature(*run.tf.maps().spec().cellAt(n, 505)) ? 1 : 0;

@@ -178,8 +178,7 @@ std::optional<RunMapSpec> runMapSpec(const io::RunDirectory& run) {
 std::vector<ContourPass> contourPasses(const io::RunDirectory& run, double passGapS) {
   const auto level = runLevel(run, std::nullopt);
   if (!level) return {};
-  const double gap =
-      defaultEdgelPairM(run.hasMaps() ? std::optional<double>(gridForContours(run).cellM) : std::nullopt);
+  const double gap = defaultEdgelPairM(runCellM(run));
   std::vector<ContourPass> passes;
   double last = -1e300;
   for (const auto& e : findEdgels(validPings(run), level->levelM, gap)) {

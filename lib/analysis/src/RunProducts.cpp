@@ -90,6 +90,10 @@ mapping::GridSpec gridForContours(const io::RunDirectory& run) {
   return io::runGrid(run);
 }
 
+std::optional<double> runCellM(const io::RunDirectory& run) {
+  return run.hasMaps() ? std::optional<double>(io::runGrid(run).cellM) : std::nullopt;
+}
+
 std::vector<double> runCellDepths(const io::RunDirectory& run, const mapping::GridSpec& grid) {
   const std::vector<io::CellRecord> cells = run.cells();
   std::vector<double> out(grid.cellCount(), std::numeric_limits<double>::quiet_NaN());
@@ -345,8 +349,7 @@ std::vector<geo::VectorLayer> runVectorLayers(const io::RunDirectory& run, const
     l.geometry = Geometry::Point;
     l.fields = {{"t", FieldDef::Type::Real}, {"level", FieldDef::Type::Real}, {"deepening", FieldDef::Type::Integer}};
     l.style = pointStyle("#FF00FFFF", 0.5);
-    const double gap =
-        defaultEdgelPairM(run.hasMaps() ? std::optional<double>(gridForContours(run).cellM) : std::nullopt);
+    const double gap = defaultEdgelPairM(runCellM(run));
     for (const auto& ed : findEdgels(validPings(run), level->levelM, gap)) {
       geo::Feature f;
       f.points = {{fr.toX(ed.east), fr.toY(ed.north)}};

@@ -26,11 +26,10 @@ std::string contourFromName(ContourFrom from) {
 }
 
 std::vector<Polyline> pingContour(const std::vector<PingSample>& pings, double levelM, ContourFrom from, double maxGapM,
-                                  double tinSpacingM, double maxPairGapM) {
+                                  double tinSpacingM, std::optional<double> maxPairGapM) {
   std::vector<Polyline> out;
   if (from == ContourFrom::Edgels) {
-    for (const auto& line :
-         chainEdgels(findEdgels(pings, levelM, std::isnan(maxPairGapM) ? maxGapM : maxPairGapM), maxGapM)) {
+    for (const auto& line : chainEdgels(findEdgels(pings, levelM, maxPairGapM.value_or(maxGapM)), maxGapM)) {
       Polyline p;
       p.reserve(line.points.size());
       for (const auto& q : line.points) p.push_back({q.east, q.north});
@@ -81,7 +80,7 @@ ZoneComparison compareInZone(const std::vector<PingSample>& pings, const std::ve
   co.toleranceM = s44HorizontalUncertaintyM(o.order, levelM);
   co.densifyM = o.densifyM;
   co.allowEmptyRecon = true;
-  auto recon = clipToRect(pingContour(pings, levelM, o.from, maxGapM, 1.0, o.maxPairGapM.value_or(maxGapM)), zone);
+  auto recon = clipToRect(pingContour(pings, levelM, o.from, maxGapM, 1.0, o.maxPairGapM), zone);
   ZoneComparison z;
   z.result = compareContours(recon, truthLines, co);
   z.reconLengthM = totalLength(recon);
@@ -103,7 +102,7 @@ nlohmann::json zoneContourMetrics(const io::RunDirectory& run, const terrain::Ti
                         ", E " + formatDouble(zone->east) + ", W " + formatDouble(zone->west) +
                         " m); give a level or zone where it does");
   }
-  const auto cellM = run.hasMaps() ? std::optional<double>(io::runGrid(run).cellM) : std::nullopt;
+  const auto cellM = runCellM(run);
   const double maxGapM = defaultEdgelLinkM(cellM);
   ZoneContourOptions edgelOptions = o;
   if (!edgelOptions.maxPairGapM) edgelOptions.maxPairGapM = defaultEdgelPairM(cellM);

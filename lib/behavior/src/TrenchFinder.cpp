@@ -295,28 +295,35 @@ void TrenchFinder::seekNewFeatures(const Perception& p, std::vector<Event>& even
     return;
   }
   searched_.push_back(circle->cell);
-  lane_.reset();  // no sweep lane is flown on arrival: the region's own search is
+  transitToSeek(p, events, {circle->north, circle->east}, circle->radiusM, false,
+                "no candidate left; to the largest unmapped region at " + positionText(circle->north, circle->east) +
+                    ", radius " + formatFixed(circle->radiusM, 0) + " m");
+}
+
+void TrenchFinder::transitToSeek(const Perception& p, std::vector<Event>& events, Point2 at, double radiusM, bool hole,
+                                 const std::string& why) {
+  lane_.reset();  // no sweep lane is flown on arrival: the seek's own search is
   laneSpan_.reset();
-  seeking_ = true;
-  holeSeek_ = false;
-  transitTarget_ = {circle->north, circle->east};
-  searchRadius_ = circle->radiusM;
   target_.reset();
-  enter(TfState::Transit, p.timeS,
-        "no candidate left; to the largest unmapped region at " + positionText(circle->north, circle->east) +
-            ", radius " + formatFixed(circle->radiusM, 0) + " m",
-        events);
+  seeking_ = true;
+  holeSeek_ = hole;
+  transitTarget_ = at;
+  searchRadius_ = radiusM;
+  enter(TfState::Transit, p.timeS, why, events);
 }
 
 bool TrenchFinder::seekHole(const Perception& p, std::vector<Event>& events, double withinM) {
   const std::vector<ContourHole>& holes = tracker_.holes();
+  const auto middle = [](const ContourHole& h) {
+    return Point2{(h.a.north + h.b.north) / 2, (h.a.east + h.b.east) / 2};
+  };
   holeSought_.resize(holes.size(), 0);
   std::optional<std::size_t> best;
   double bestD = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < holes.size(); ++i) {
     if (holeSought_[i] != 0) continue;
     const ContourHole& h = holes[i];
-    const Point2 mid{(h.a.north + h.b.north) / 2, (h.a.east + h.b.east) / 2};
+    const Point2 mid = middle(h);
     // Closed since (a later run marked the cells between its ends), or outside the zone.
     const auto ca = maps_.spec().cellAt(h.a.north, h.a.east), cb = maps_.spec().cellAt(h.b.north, h.b.east);
     bool closed = !p_.zone.contains(mid.north, mid.east);
@@ -340,17 +347,9 @@ bool TrenchFinder::seekHole(const Perception& p, std::vector<Event>& events, dou
   const double len = std::hypot(h.b.north - h.a.north, h.b.east - h.a.east);
   pattern_.reset();
   reactive_.reset();
-  lane_.reset();
-  laneSpan_.reset();
-  target_.reset();
-  seeking_ = true;
-  holeSeek_ = true;
-  transitTarget_ = {(h.a.north + h.b.north) / 2, (h.a.east + h.b.east) / 2};
-  searchRadius_ = std::max(p_.cellM, len / 2);
-  enter(TfState::Transit, p.timeS,
-        "no candidate left; to the hole of " + formatFixed(len, 0) + " m in the contour tracked between " +
-            positionText(h.a.north, h.a.east) + " and " + positionText(h.b.north, h.b.east),
-        events);
+  transitToSeek(p, events, middle(h), std::max(p_.cellM, len / 2), true,
+                "no candidate left; to the hole of " + formatFixed(len, 0) + " m in the contour tracked between " +
+                    positionText(h.a.north, h.a.east) + " and " + positionText(h.b.north, h.b.east));
   return true;
 }
 

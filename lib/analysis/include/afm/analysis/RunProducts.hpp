@@ -47,6 +47,10 @@ mapping::DetectParams runDetector(const io::RunBehavior* behavior, double levelM
 //! for a bad key.
 mapping::GridSpec gridForContours(const io::RunDirectory& run);
 
+//! The cell size of the run's maps (m), nullopt for a run without maps: what
+//! defaultEdgelLinkM() and defaultEdgelPairM() take.
+std::optional<double> runCellM(const io::RunDirectory& run);
+
 //! Mean depths of cells.csv on `grid`, row-major, NaN for unvisited cells. Throws ParseError
 //! naming the line for a row or column outside the grid.
 std::vector<double> runCellDepths(const io::RunDirectory& run, const mapping::GridSpec& grid);

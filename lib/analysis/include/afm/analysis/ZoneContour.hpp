@@ -3,7 +3,6 @@
 //! chart of that zone: the reconstructed contour and the truth's isobath both clipped to the
 //! zone, compared at an IHO S-44 tolerance, and the completeness against the path flown.
 
-#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -29,12 +28,11 @@ std::string contourFromName(ContourFrom from);
 
 //! The isobath at `levelM` from `pings` (time order, navigated positions, local frame) as
 //! polylines with x = east, y = north. Edgels: findEdgels with pairs up to `maxPairGapM` apart
-//! (NaN: `maxGapM`), chained by chainEdgels with links up to `maxGapM`.
+//! (default: `maxGapM`), chained by chainEdgels with links up to `maxGapM`.
 //! Tin: the pings thinned to one per `tinSpacingM` along the track, triangulated (shoalest of
 //! duplicates), contoured. Fewer than three pings, or all on a line, give no line.
 std::vector<Polyline> pingContour(const std::vector<PingSample>& pings, double levelM, ContourFrom from, double maxGapM,
-                                  double tinSpacingM = 1.0,
-                                  double maxPairGapM = std::numeric_limits<double>::quiet_NaN());
+                                  double tinSpacingM = 1.0, std::optional<double> maxPairGapM = std::nullopt);
 
 struct ZoneContourOptions {
   ContourFrom from = ContourFrom::Edgels;

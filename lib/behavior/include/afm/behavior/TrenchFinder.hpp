@@ -133,6 +133,10 @@ class TrenchFinder final : public Behavior, public MapKeeper, private ContourMap
   //! To the nearest hole in a contour tracked before (ContourTracker::holes()) that is still
   //! open, was not sought yet and lies within `withinM`; false when there is none.
   bool seekHole(const Perception& p, std::vector<Event>& events, double withinM);
+  //! To a seek's target `at`, there to search out to `radiusM` (a hole's search) or the
+  //! seek_radius share of it (an unmapped region's).
+  void transitToSeek(const Perception& p, std::vector<Event>& events, Point2 at, double radiusM, bool hole,
+                     const std::string& why);
   //! The zone sweep: to the nearest unvisited part of a lane of the current set (a finer
   //! set when it is flown); false when no lane is left.
   bool resumeSweep(const Perception& p, std::vector<Event>& events, const std::string& why);
