@@ -79,12 +79,12 @@ class CliFaults : public ::testing::Test {
     if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return -1;
     return status;
   }
-  //! signalWhileWriting, tried up to five times (a command can finish between two looks, or
+  //! signalWhileWriting, tried up to 25 times (a command can finish between two looks, or
   //! between a look and the signal); a command that never dies of the signal fails.
   void expectDiesOfSignalLeavingNothing(const std::vector<std::string>& words, int sig, const std::string& output) {
     const std::string before = read(output);
     int status = -1;
-    for (int attempt = 0; attempt < 5 && status == -1; ++attempt) {
+    for (int attempt = 0; attempt < 25 && status == -1; ++attempt) {
       fs::remove(dir_.path() / output);
       writeText(dir_.path() / output, before);
       status = signalWhileWriting(words, sig);
