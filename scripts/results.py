@@ -331,8 +331,10 @@ def correct_nav_section(w):
     w("does not see moves the vehicle sideways by about 1 m at most (twice its slip per unit of")
     w("curvature, 4° × 8 m, whatever the turns: ∫ψ̇·n(ψ) dt is the change of the heading's unit")
     w("vector), so the two runs differ by their tracks and by the fixes' noise, not by a slip.")
-    w("%s fixes of σ %s give δψ only to ±%.2f–%.2f° (1σ), so how close one run comes" % (
-        words(fixes).capitalize(), " to ".join("%g m" % s for s in sigmas), h_sig[0], h_sig[1]))
+    h_span = ("%.2f" % h_sig[0] if "%.2f" % h_sig[0] == "%.2f" % h_sig[1]
+              else "%.2f–%.2f" % (h_sig[0], h_sig[1]))
+    w("%s fixes of σ %s give δψ only to ±%s° (1σ), so how close one run comes" % (
+        words(fixes).capitalize(), " to ".join("%g m" % s for s in sigmas), h_span))
     w("is not what such fixes guarantee; the test `CliCorrectNav.TheThesisCombinedErrorCaseIsEstimatedAndTheMapCorrected`")
     w("(tests/cli) checks the side-slip-free case: δψ within two of its σ of the truth (σ under")
     w("0.5°), the scale within 0.5 %, the current within 0.5 cm/s, and p95 ≤ 10 m.\n")
