@@ -344,6 +344,30 @@ TEST(NavCorrection, LaunchAndRecoveryOnlyNamesWhatIsUndetermined) {
   EXPECT_LT(trueRmsError(sc, *after), 0.5 * trueRmsError(sc, *before));
 }
 
+// Fixes of a large stated σ (and no noise) leave the speed scale's 1σ above its typical 1 %,
+// but a scale of −6 % lies several σ from zero: the data determine it, and holding it at zero
+// would turn the heading bias to make up for it.
+TEST(NavCorrection, AScaleManySigmaFromZeroIsEstimatedThoughItsSigmaExceedsTheTypical) {
+  Truth th = combinedCase();
+  th.speedOffsetMps = 0;
+  th.speedScale = -0.06;
+  const Scenario sc = makeScenario(surveyLegs(1.0, false), th);
+  NavCorrectionOptions opt;
+  opt.estimateSpeedOffset = false;
+  // σ 20 m: the scale to ±1.6 %, −6 % of it 3.8 σ from zero.
+  const auto r = estimateNavBias(sc.log, fixesEvery(sc, 7200, 20.0, 0.0), {}, opt);
+  EXPECT_TRUE(r.undetermined.empty());
+  EXPECT_GT(param(r, "speed scale").sigma, 0.01);
+  EXPECT_NEAR(r.bias.speedScale, -0.06, 1e-6);
+  EXPECT_NEAR(r.bias.headingBiasRad, th.headingBiasRad, 1e-6);
+  // σ 40 m: ±3.1 %, under two of its σ: held at zero and named, and so is the heading bias
+  // (±1.9°, −1.1° of it).
+  const auto weak = estimateNavBias(sc.log, fixesEvery(sc, 7200, 40.0, 0.0), {}, opt);
+  EXPECT_TRUE(named(weak, "speed scale"));
+  EXPECT_TRUE(named(weak, "heading bias"));
+  EXPECT_EQ(weak.bias.speedScale, 0.0);
+}
+
 TEST(NavCorrection, ALaunchFixAloneGivesOnlyTheInitialOffset) {
   Truth th = combinedCase();
   th.e0 = {6, -8};

@@ -716,8 +716,15 @@ NavCorrectionResult estimateNavBias(const NavigationLog& log, std::span<const Ab
       const Eigen::VectorXd s = Eigen::JacobiSVD<Eigen::MatrixXd>(jc).singularValues();
       bool ok = smax > 0 && s(s.size() - 1) > options.rankTolerance * smax;
       if (ok) {
+        // Determined: its 1σ within its typical magnitude, or its estimate (all asked free)
+        // that many σ from zero: holding a parameter the data put far from zero at zero
+        // would bend the others to make up for it.
         const Eigen::MatrixXd cov = (jc.transpose() * jc).inverse();
-        for (Eigen::Index q = 0; q < cov.rows(); ++q) ok = ok && std::sqrt(cov(q, q)) <= 1.0;
+        for (Eigen::Index q = 0; q < cov.rows(); ++q) {
+          const double sigma = std::sqrt(cov(q, q));
+          const std::size_t iq = cand[static_cast<std::size_t>(q)];
+          ok = ok && (sigma <= 1.0 || std::abs(est.theta[iq] / scale[iq]) >= options.significantSigmas * sigma);
+        }
       }
       if (ok) {
         chosen.push_back(p);

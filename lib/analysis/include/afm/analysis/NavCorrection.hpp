@@ -79,7 +79,8 @@ struct NavCorrectionOptions {
   RobustLoss loss = RobustLoss::Cauchy;
   double robustScale = 3.0;  //!< in units of the observation's σ: residuals beyond it are down-weighted
   //! Observability: a parameter is undetermined when its direction's singular value, relative
-  //! to the largest, is below this, or when its 1σ exceeds its typical magnitude (below).
+  //! to the largest, is below this, or when its 1σ exceeds its typical magnitude (below) and
+  //! its estimate lies within significantSigmas of its σ of zero.
   double rankTolerance = 1e-8;
   //! Typical magnitudes that scale the Jacobian's columns, and the largest 1σ of a parameter
   //! the data are said to determine.
@@ -92,6 +93,9 @@ struct NavCorrectionOptions {
   double maxSpeedScale = 0.25;
   double typicalSpeedOffsetMps = 0.01;
   double typicalCurrentMps = 0.01;
+  //! A parameter whose 1σ exceeds its typical magnitude still counts as determined when its
+  //! estimate lies at least this many of its σ from zero.
+  double significantSigmas = 3.0;
 };
 
 //! θ = (e0, δψ, k, b, c): the true track is
