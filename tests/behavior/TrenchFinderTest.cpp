@@ -443,6 +443,36 @@ TEST(TrenchFinder, TheZoneSweepFindsAFeatureFarFromTheStart) {
   }
 }
 
+// A plain 4 m deep with one Gaussian pit: its 7 m ring has a radius of σ·√(2 ln(A/3)).
+double gaussianPit(Point2 c, double sigmaM, double amplitudeM, double n, double e) {
+  const double r2 = (n - c.north) * (n - c.north) + (e - c.east) * (e - c.east);
+  return 4.0 + amplitudeM * std::exp(-r2 / (2 * sigmaM * sigmaM));
+}
+
+TEST(TrenchFinder, ANearMissOfASmallPitBesideASweepLaneIsSearchedAndThePitFound) {
+  // σ 30 m, 6 m deep: a 7 m ring 35 m in radius, centred 55 m east of the sweep's lane at
+  // east 500. The lane never reaches 7 m, but its depth comes to 5.1 m and goes back: a near
+  // miss, and the spiral about it finds and tracks the ring within the first set of lanes.
+  const Point2 pit{300, 555};
+  Sortie run(wideZoneParams(), 60, 60);
+  run.maxTurnRadPerStep = degToRad(1.4);
+  run.depthAt = [&](double n, double e) { return gaussianPit(pit, 30, 6, n, e); };
+  run.fly(15000);  // 3000 s
+  EXPECT_TRUE(run.saw("the depth came to within 1.9 m of the level"));
+  EXPECT_GE(featureCellsNear(run.tf.maps(), pit, 50), 16) << "of the about 22 cells of its ring";
+}
+
+TEST(TrenchFinder, ABroadRiseOfTheBottomIsNoNearMiss) {
+  // The same geometry with σ 150 m and 2.5 m: the depth comes as far towards the level
+  // along the lane, but over 300 m of it; a feature that broad is the lanes' to find.
+  const Point2 pit{500, 700};
+  Sortie run(wideZoneParams(), 60, 60);
+  run.maxTurnRadPerStep = degToRad(1.4);
+  run.depthAt = [&](double n, double e) { return gaussianPit(pit, 150, 2.5, n, e); };
+  run.fly(15000);
+  EXPECT_FALSE(run.saw("the depth came to within"));
+}
+
 TEST(TrenchFinder, AfterTheSweepsFirstFeatureIsClosedASecondOneIsFound) {
   // Two pits far apart; the sweep's first lane crosses the first. Once its contour is
   // closed, the seeks of the largest unmapped regions find and close the second one.

@@ -192,6 +192,10 @@ bool TrenchFinder::resumeSweep(const Perception& p, std::vector<Event>& events, 
 }
 
 void TrenchFinder::enter(TfState s, double t, const std::string& why, std::vector<Event>& events) {
+  if (s != TfState::Search) {
+    cueSearch_ = false;
+    interrupted_.reset();
+  }
   if (s != state_)
     events.push_back({t, name(), "state", std::string(toString(state_)) + " -> " + toString(s) + ": " + why});
   state_ = s;
@@ -243,6 +247,7 @@ void TrenchFinder::startSearch(Point2 centre, double radiusM, double t, std::vec
   reactive_.reset();
   lane_.reset();
   laneSpan_.reset();
+  cueSearch_ = false;
   const std::string& m = p_.searchMode;
   // The first search uses the mission's interval; the searches of unmapped regions for new
   // features use the (coarser) seek spacing, or half their radius, as lane or lap spacing.
@@ -350,6 +355,100 @@ bool TrenchFinder::seekHole(const Perception& p, std::vector<Event>& events, dou
   transitToSeek(p, events, middle(h), std::max(p_.cellM, len / 2), true,
                 "no candidate left; to the hole of " + formatFixed(len, 0) + " m in the contour tracked between " +
                     positionText(h.a.north, h.a.east) + " and " + positionText(h.b.north, h.b.east));
+  return true;
+}
+
+bool TrenchFinder::nearMiss(const Perception& p, std::vector<Event>& events) {
+  const bool searching =
+      (state_ == TfState::Search && pattern_ && !cueSearch_) || (state_ == TfState::Transit && !tracker_.reverseTo());
+  if (!tracks() || !searching || !p.bottomDepthM || !p_.zone.contains(p.north, p.east)) {
+    cue_.have = false;
+    return false;
+  }
+  const double a = std::abs(*p.bottomDepthM - p_.detect.threshM);
+  const double ds = cue_.have ? std::hypot(p.north - cue_.lastN, p.east - cue_.lastE) : 0;
+  cue_.lastN = p.north;
+  cue_.lastE = p.east;
+  const auto restart = [&] {
+    cue_.minM = a;
+    cue_.minAt = {p.north, p.east};
+    cue_.sinceMinM = 0;
+    cue_.base0M = cue_.baseM;
+    cue_.dev0M = cue_.devM;
+    cue_.runM = 0;
+    cue_.profile.assign(1, {0.0, a});
+  };
+  if (!cue_.have) {
+    cue_.have = true;
+    if (cue_.baseM < 0) cue_.baseM = a;
+    restart();
+    return false;
+  }
+  constexpr double kBaseM = 200;     // the running means' length of track
+  constexpr double kFraction = 0.3;  // a near miss came at least this share of the way
+  constexpr double kLeastM = 0.5;    // ... and at least this far (m)
+  constexpr double kStandsOut = 10;  // ... and this many times the terrain's usual deviation
+  cue_.runM += ds;
+  cue_.profile.push_back({cue_.runM, a});
+  const double w = std::min(1.0, ds / kBaseM);
+  cue_.devM += (std::abs(a - cue_.baseM) - cue_.devM) * w;
+  cue_.baseM += (a - cue_.baseM) * w;
+  if (a < cue_.minM) {
+    cue_.minM = a;
+    cue_.minAt = {p.north, p.east};
+    cue_.sinceMinM = 0;
+    return false;
+  }
+  cue_.sinceMinM += ds;
+  if (cue_.sinceMinM < 2 * p_.cellM) return false;
+  // Past the closest approach by two cells.
+  const Point2 at = cue_.minAt;
+  const double minM = cue_.minM, base = cue_.base0M, dev = cue_.dev0M;
+  // The anomaly's width along the track, at half its depth: a near miss of a feature
+  // narrower than a few searches' laps; a broad one is the lanes' and seeks' to find.
+  const double half = base - (base - minM) / 2;
+  double from = cue_.runM, to = 0;
+  for (const auto& [runM, aM] : cue_.profile) {
+    if (aM <= half) {
+      from = std::min(from, runM);
+      to = std::max(to, runM);
+    }
+  }
+  const double widthM = to - from;
+  restart();
+  if (!(base - minM >= std::max(kLeastM, kStandsOut * dev) && minM <= (1 - kFraction) * base)) return false;
+  const double radius = 4 * p_.cellM;
+  if (widthM > 2 * radius) return false;
+  for (const Point2& q : cuesSearched_) {
+    if (std::hypot(q.north - at.north, q.east - at.east) < radius) return false;
+  }
+  // Not beside a feature already mapped.
+  for (int dr = -3; dr <= 3; ++dr) {
+    for (int dc = -3; dc <= 3; ++dc) {
+      const auto c = maps_.spec().cellAt(at.north + dr * p_.cellM, at.east + dc * p_.cellM);
+      if (c && maps_.isFeature(*c)) return false;
+    }
+  }
+  cuesSearched_.push_back(at);
+  // What it interrupts goes on after it, unless it finds a feature.
+  interrupted_ =
+      Interrupted{state_, transitTarget_, searchRadius_, seeking_, holeSeek_, lane_, laneSpan_, std::move(pattern_)};
+  lane_.reset();
+  laneSpan_.reset();
+  target_.reset();
+  reactive_.reset();
+  seeking_ = false;
+  holeSeek_ = false;
+  pattern_ = std::make_unique<PathFollower>(clipToZone(spiralPath(at, 2 * p_.cellM / (2 * kPi), radius), p_.zone),
+                                            p_.lookaheadM);
+  cueSearch_ = true;
+  searchRadius_ = radius;
+  const std::string why = "the depth came to within " + formatFixed(minM, 1) + " m of the level at " +
+                          positionText(at.north, at.east) + " (" + formatFixed(base, 1) +
+                          " m along the track before); spiral search at " + formatFixed(2 * p_.cellM, 0) +
+                          " m spacing out to " + formatFixed(radius, 0) + " m";
+  events.push_back({p.timeS, name(), "near_miss", why});
+  enter(TfState::Search, p.timeS, "near miss: " + why, events);
   return true;
 }
 
@@ -518,6 +617,21 @@ Request TrenchFinder::inSearch(const Perception& p, std::vector<Event>& events, 
     r.speedMps.reset();
     return r;
   }
+  if (cueSearch_ && interrupted_ && (!pattern_ || pattern_->done())) {
+    Interrupted back = std::move(*interrupted_);
+    interrupted_.reset();
+    transitTarget_ = back.transitTarget;
+    searchRadius_ = back.searchRadius;
+    seeking_ = back.seeking;
+    holeSeek_ = back.holeSeek;
+    lane_ = back.lane;
+    laneSpan_ = back.laneSpan;
+    pattern_ = std::move(back.pattern);
+    cueSearch_ = false;
+    events.push_back({t, name(), "near_miss_done", "no feature about the near miss; back to what it interrupted"});
+    enter(back.state, t, "no feature about the near miss; back to what it interrupted", events);
+    return r;
+  }
   if (!pattern_ || pattern_->done()) {
     if (lane_) {
       lanes_[*lane_].done = true;
@@ -625,6 +739,7 @@ Request TrenchFinder::step(const Perception& p, std::vector<Event>& events) {
   tracker_.moved(p.north, p.east);
   const bool inside = p_.zone.contains(p.north, p.east);
   const double t = p.timeS;
+  if (p.newPing && !s.featureSample && !s.newFeatureCell && nearMiss(p, events)) return {};
 
   if (state_ == TfState::Follow && tracks() && !inside) {
     // Out of the zone while the contour runs on inside it (along the edge, and the turn

@@ -188,6 +188,35 @@ class TrenchFinder final : public Behavior, public MapKeeper, private ContourMap
   double sweepSpacing0_ = 0;                       // the first set's spacing
   std::optional<std::size_t> lane_;                // the lane being flown or transited to
   std::optional<std::array<Point2, 2>> laneSpan_;  // its stretch to fly
+  // Near misses: the depth came most of the way to the level along a search or a transit
+  // and went back, so a small feature may lie beside the track.
+  struct Cue {
+    double baseM = -1;             // slow running mean of |depth - level| (m); < 0 before the first
+    double devM = 0;               // slow running mean of its absolute deviation from baseM (m)
+    double base0M = 0, dev0M = 0;  // both when the current stretch began
+    double minM = 0;               // the least |depth - level| since the last reset, and where
+    Point2 minAt{};
+    double sinceMinM = 0;  // track run since that least value
+    double lastN = 0, lastE = 0;
+    double runM = 0;                             // track run since the stretch began
+    std::vector<std::array<double, 2>> profile;  // (track run, |depth - level|) since then
+    bool have = false;
+  } cue_;
+  bool cueSearch_ = false;  // the current search is one of a near miss
+  struct Interrupted {      // what the near miss's search interrupted
+    TfState state = TfState::Search;
+    Point2 transitTarget{};
+    double searchRadius = 0;
+    bool seeking = false, holeSeek = false;
+    std::optional<std::size_t> lane;
+    std::optional<std::array<Point2, 2>> laneSpan;
+    std::unique_ptr<PathFollower> pattern;
+  };
+  std::optional<Interrupted> interrupted_;
+  std::vector<Point2> cuesSearched_;  // where near misses were searched
+  //! Follows the depth's distance to the level along a search pattern or a transit; at a
+  //! near miss (docs/models.md, "Near misses") starts the spiral about it and returns true.
+  bool nearMiss(const Perception& p, std::vector<Event>& events);
 };
 
 }  // namespace afm::behavior
