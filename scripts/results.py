@@ -339,6 +339,50 @@ def correct_nav_section(w):
     w("(tests/cli) checks the side-slip-free case: δψ within two of its σ of the truth (σ under")
     w("0.5°), the scale within 0.5 %, the current within 0.5 cm/s, and p95 ≤ 10 m.\n")
 
+    # The same estimate over many seeds: how often six fixes put each parameter within the
+    # issue's tolerances (δψ 0.1°, k 0.5 %, c 0.5 cm/s).
+    seeds = 20
+    spread_rows = []
+    for label, extra in (("default side-slip", ()), ("`vehicle_sideslip=0`", ("vehicle_sideslip=0",))):
+        hs, ks, cs, sig = [], [], [], []
+        for seed in range(1, seeds + 1):
+            name = "comb_seed%d%s" % (seed, "_noslip" if extra else "")
+            args = ["simulate", mission, "--terrain", BASIN, "-o", run_dir(name), "--seed", str(seed), "--set", gps]
+            for x in extra:
+                args += ["--set", x]
+            afm(*args)
+            r = correct_nav(name, name + "_lsq", "--no-ties", *asked)
+            hs.append(r["theta"]["heading_bias_deg"])
+            ks.append(r["theta"]["speed_scale"])
+            cs.append(max(abs(param(r, "current north")["value"] - cur_n), abs(param(r, "current east")["value"] - cur_e)))
+            sig.append(math.degrees(param(r, "heading bias")["sigma"]))
+
+        def sd(xs):
+            m = sum(xs) / len(xs)
+            return math.sqrt(sum((x - m) ** 2 for x in xs) / (len(xs) - 1))
+        within = lambda xs, truth, tol: sum(1 for x in xs if abs(x - truth) <= tol)
+        spread_rows.append([label,  # r[1] is "mean ± sd", r[3] "N of M"
+                            "%.2f° ± %.2f°" % (sum(hs) / seeds, sd(hs)),
+                            "%.2f°" % sorted(sig)[seeds // 2],
+                            "%d of %d" % (within(hs, true_heading, 0.1), seeds),
+                            "%s %% ± %.2f %%" % (minus("%.2f" % (100 * sum(ks) / seeds)), 100 * sd(ks)),
+                            "%d of %d" % (within(ks, true_k, 0.005), seeds),
+                            "%d of %d" % (sum(1 for c in cs if c <= 0.005), seeds)])
+    best = max(int(r[3].split()[0]) for r in spread_rows)
+    w("Over %d seeds (each changes the fixes' noise, the altimeter's and the track that follows" % seeds)
+    w("from them), `--method lsq --no-ties --params heading,scale,current` on the same mission:")
+    w("the estimates scatter about the truth (δψ %.1f°, k %s %%), δψ with a standard deviation of" % (
+        true_heading, minus("%.2f" % (100 * true_k))))
+    w("%s, somewhat more than the 1σ the solver reports." % " and ".join(r[1].split("± ")[1] for r in spread_rows))
+    w("δψ within 0.1° is what at most %s runs of %s reach: six fixes of σ 3 m while the" % (words(best), words(seeds)))
+    w("vehicle stays in its zone do not pin the heading bias down that far.\n")
+    w(table(["runs", "δψ mean ± sd", "δψ median 1σ", "δψ within 0.1°", "k mean ± sd", "k within 0.5 %",
+             "c within 0.5 cm/s"], spread_rows))
+    w("")
+    w("    afm simulate examples/tf_combined.msn --terrain basin.afmtin -o runs/comb_seedS --seed S --set gps_surface_every=7200")
+    w("    afm correct-nav runs/comb_seedS -o runs/comb_seedS_lsq --no-ties --params heading,scale,current --json lsq_S.json")
+    w("    (S = 1 to %d; and the same with --set vehicle_sideslip=0)\n" % seeds)
+
     lr, lrt = rep["lr_lsq"], rep["lr_ties"]
     lr_fixes = lr["fixes"]
     w("With the fixes at launch and recovery alone (the mission as printed, no surfacings), %s" % words(lr_fixes))
