@@ -379,8 +379,12 @@ bool TrenchFinder::nearMiss(const Perception& p, std::vector<Event>& events) {
     cue_.profile.assign(1, {0.0, a});
   };
   if (!cue_.have) {
+    // A fresh start on every search or transit: the means settle over the first half of
+    // their length before a near miss is judged.
     cue_.have = true;
-    if (cue_.baseM < 0) cue_.baseM = a;
+    cue_.baseM = a;
+    cue_.devM = 0;
+    cue_.sinceEntryM = 0;
     restart();
     return false;
   }
@@ -389,6 +393,7 @@ bool TrenchFinder::nearMiss(const Perception& p, std::vector<Event>& events) {
   constexpr double kLeastM = 0.5;    // ... and at least this far (m)
   constexpr double kStandsOut = 10;  // ... and this many times the terrain's usual deviation
   cue_.runM += ds;
+  cue_.sinceEntryM += ds;
   cue_.profile.push_back({cue_.runM, a});
   const double w = std::min(1.0, ds / kBaseM);
   cue_.devM += (std::abs(a - cue_.baseM) - cue_.devM) * w;
@@ -415,7 +420,9 @@ bool TrenchFinder::nearMiss(const Perception& p, std::vector<Event>& events) {
     }
   }
   const double widthM = to - from;
+  const bool settled = cue_.sinceEntryM - (cue_.runM - from) >= kBaseM / 2;  // before the stretch's dip
   restart();
+  if (!settled) return false;
   if (!(base - minM >= std::max(kLeastM, kStandsOut * dev) && minM <= (1 - kFraction) * base)) return false;
   const double radius = 4 * p_.cellM;
   if (widthM > 2 * radius) return false;

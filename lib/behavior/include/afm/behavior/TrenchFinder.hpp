@@ -191,7 +191,7 @@ class TrenchFinder final : public Behavior, public MapKeeper, private ContourMap
   // Near misses: the depth came most of the way to the level along a search or a transit
   // and went back, so a small feature may lie beside the track.
   struct Cue {
-    double baseM = -1;             // slow running mean of |depth - level| (m); < 0 before the first
+    double baseM = 0;              // slow running mean of |depth - level| (m)
     double devM = 0;               // slow running mean of its absolute deviation from baseM (m)
     double base0M = 0, dev0M = 0;  // both when the current stretch began
     double minM = 0;               // the least |depth - level| since the last reset, and where
@@ -199,6 +199,7 @@ class TrenchFinder final : public Behavior, public MapKeeper, private ContourMap
     double sinceMinM = 0;  // track run since that least value
     double lastN = 0, lastE = 0;
     double runM = 0;                             // track run since the stretch began
+    double sinceEntryM = 0;                      // track run since the search or transit began
     std::vector<std::array<double, 2>> profile;  // (track run, |depth - level|) since then
     bool have = false;
   } cue_;
