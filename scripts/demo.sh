@@ -51,9 +51,7 @@ python3 - "$out/lawnmower_surveyor.msn" <<'PY'
 import sys
 sys.path.insert(0, "scripts")
 import suite
-v = suite.mission_values("examples/thesis_appendix_a.msn")
-area = (v["north_lim"] - v["south_lim"]) * (v["east_lim"] - v["west_lim"])
-spacing = area / (v["speed"] * v["time"] * suite.TURN_MARGIN)
+spacing = suite.surveyor_spacing(suite.mission_values("examples/thesis_appendix_a.msn"))
 with open(sys.argv[1], "w") as f:
     f.write(suite.lawnmower_mission("examples/thesis_appendix_a.msn", spacing))
 PY

@@ -15,6 +15,7 @@ import json
 import math
 import os
 import shutil
+import statistics
 import subprocess
 import sys
 
@@ -342,7 +343,7 @@ def correct_nav_section(w):
     # The same estimate over many seeds: how often six fixes put each parameter within the
     # issue's tolerances (δψ 0.1°, k 0.5 %, c 0.5 cm/s).
     seeds = 20
-    spread_rows = []
+    spread = []  # (label, δψ list, k list, current misfit list, δψ 1σ list)
     for label, extra in (("default side-slip", ()), ("`vehicle_sideslip=0`", ("vehicle_sideslip=0",))):
         hs, ks, cs, sig = [], [], [], []
         for seed in range(1, seeds + 1):
@@ -356,24 +357,24 @@ def correct_nav_section(w):
             ks.append(r["theta"]["speed_scale"])
             cs.append(max(abs(param(r, "current north")["value"] - cur_n), abs(param(r, "current east")["value"] - cur_e)))
             sig.append(math.degrees(param(r, "heading bias")["sigma"]))
+        spread.append((label, hs, ks, cs, sig))
 
-        def sd(xs):
-            m = sum(xs) / len(xs)
-            return math.sqrt(sum((x - m) ** 2 for x in xs) / (len(xs) - 1))
-        within = lambda xs, truth, tol: sum(1 for x in xs if abs(x - truth) <= tol)
-        spread_rows.append([label,  # r[1] is "mean ± sd", r[3] "N of M"
-                            "%.2f° ± %.2f°" % (sum(hs) / seeds, sd(hs)),
-                            "%.2f°" % sorted(sig)[seeds // 2],
-                            "%d of %d" % (within(hs, true_heading, 0.1), seeds),
-                            "%s %% ± %.2f %%" % (minus("%.2f" % (100 * sum(ks) / seeds)), 100 * sd(ks)),
-                            "%d of %d" % (within(ks, true_k, 0.005), seeds),
-                            "%d of %d" % (sum(1 for c in cs if c <= 0.005), seeds)])
-    best = max(int(r[3].split()[0]) for r in spread_rows)
+    def within(xs, truth, tol):
+        return sum(1 for x in xs if abs(x - truth) <= tol)
+    spread_rows = [[label,
+                    "%.2f° ± %.2f°" % (statistics.mean(hs), statistics.stdev(hs)),
+                    "%.2f°" % statistics.median(sig),
+                    "%d of %d" % (within(hs, true_heading, 0.1), seeds),
+                    "%s %% ± %.2f %%" % (minus("%.2f" % (100 * statistics.mean(ks))), 100 * statistics.stdev(ks)),
+                    "%d of %d" % (within(ks, true_k, 0.005), seeds),
+                    "%d of %d" % (within(cs, 0, 0.005), seeds)] for label, hs, ks, cs, sig in spread]
+    best = max(within(hs, true_heading, 0.1) for _, hs, _, _, _ in spread)
     w("Over %d seeds (each changes the fixes' noise, the altimeter's and the track that follows" % seeds)
     w("from them), `--method lsq --no-ties --params heading,scale,current` on the same mission:")
     w("the estimates scatter about the truth (δψ %.1f°, k %s %%), δψ with a standard deviation of" % (
         true_heading, minus("%.2f" % (100 * true_k))))
-    w("%s, somewhat more than the 1σ the solver reports." % " and ".join(r[1].split("± ")[1] for r in spread_rows))
+    w("%s, somewhat more than the 1σ the solver reports." % " and ".join(
+        "%.2f°" % statistics.stdev(hs) for _, hs, _, _, _ in spread))
     w("δψ within 0.1° is what at most %s runs of %s reach: six fixes of σ 3 m while the" % (words(best), words(seeds)))
     w("vehicle stays in its zone do not pin the heading bias down that far.\n")
     w(table(["runs", "δψ mean ± sd", "δψ median 1σ", "δψ within 0.1°", "k mean ± sd", "k within 0.5 %",

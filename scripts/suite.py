@@ -77,6 +77,12 @@ def mission_values(path):
     return v
 
 
+def surveyor_spacing(v):
+    """The lane spacing that combs the mission's zone in its time at its speed (mission_values)."""
+    area = (v["north_lim"] - v["south_lim"]) * (v["east_lim"] - v["west_lim"])
+    return area / (v["speed"] * v["time"] * TURN_MARGIN)
+
+
 def lawnmower_mission(tf_path, spacing):
     """The trench_finder mission with a lawnmower over the same zone instead."""
     out = []
@@ -204,9 +210,7 @@ def main():
     for r in rows:
         name = r["name"]
         msn = os.path.join(SUITE, r["mission"])
-        v = mission_values(msn)
-        area = (v["north_lim"] - v["south_lim"]) * (v["east_lim"] - v["west_lim"])
-        s0 = area / (v["speed"] * v["time"] * TURN_MARGIN)
+        s0 = surveyor_spacing(mission_values(msn))
         spacing[name] = s0
         base = os.path.join(a.out, "runs", name)
         os.makedirs(base, exist_ok=True)

@@ -192,10 +192,7 @@ bool TrenchFinder::resumeSweep(const Perception& p, std::vector<Event>& events, 
 }
 
 void TrenchFinder::enter(TfState s, double t, const std::string& why, std::vector<Event>& events) {
-  if (s != TfState::Search) {
-    cueSearch_ = false;
-    interrupted_.reset();
-  }
+  if (s != TfState::Search) interrupted_.reset();
   if (s != state_)
     events.push_back({t, name(), "state", std::string(toString(state_)) + " -> " + toString(s) + ": " + why});
   state_ = s;
@@ -247,7 +244,7 @@ void TrenchFinder::startSearch(Point2 centre, double radiusM, double t, std::vec
   reactive_.reset();
   lane_.reset();
   laneSpan_.reset();
-  cueSearch_ = false;
+  interrupted_.reset();
   const std::string& m = p_.searchMode;
   // The first search uses the mission's interval; the searches of unmapped regions for new
   // features use the (coarser) seek spacing, or half their radius, as lane or lap spacing.
@@ -360,7 +357,7 @@ bool TrenchFinder::seekHole(const Perception& p, std::vector<Event>& events, dou
 
 bool TrenchFinder::nearMiss(const Perception& p, std::vector<Event>& events) {
   const bool searching =
-      (state_ == TfState::Search && pattern_ && !cueSearch_) || (state_ == TfState::Transit && !tracker_.reverseTo());
+      (state_ == TfState::Search && pattern_ && !interrupted_) || (state_ == TfState::Transit && !tracker_.reverseTo());
   if (!tracks() || !searching || !p.bottomDepthM || !p_.zone.contains(p.north, p.east)) {
     cue_.have = false;
     return false;
@@ -448,7 +445,6 @@ bool TrenchFinder::nearMiss(const Perception& p, std::vector<Event>& events) {
   holeSeek_ = false;
   pattern_ = std::make_unique<PathFollower>(clipToZone(spiralPath(at, 2 * p_.cellM / (2 * kPi), radius), p_.zone),
                                             p_.lookaheadM);
-  cueSearch_ = true;
   searchRadius_ = radius;
   const std::string why = "the depth came to within " + formatFixed(minM, 1) + " m of the level at " +
                           positionText(at.north, at.east) + " (" + formatFixed(base, 1) +
@@ -624,7 +620,7 @@ Request TrenchFinder::inSearch(const Perception& p, std::vector<Event>& events, 
     r.speedMps.reset();
     return r;
   }
-  if (cueSearch_ && interrupted_ && (!pattern_ || pattern_->done())) {
+  if (interrupted_ && (!pattern_ || pattern_->done())) {
     Interrupted back = std::move(*interrupted_);
     interrupted_.reset();
     transitTarget_ = back.transitTarget;
@@ -634,7 +630,6 @@ Request TrenchFinder::inSearch(const Perception& p, std::vector<Event>& events, 
     lane_ = back.lane;
     laneSpan_ = back.laneSpan;
     pattern_ = std::move(back.pattern);
-    cueSearch_ = false;
     events.push_back({t, name(), "near_miss_done", "no feature about the near miss; back to what it interrupted"});
     enter(back.state, t, "no feature about the near miss; back to what it interrupted", events);
     return r;

@@ -203,8 +203,7 @@ class TrenchFinder final : public Behavior, public MapKeeper, private ContourMap
     std::vector<std::array<double, 2>> profile;  // (track run, |depth - level|) since then
     bool have = false;
   } cue_;
-  bool cueSearch_ = false;  // the current search is one of a near miss
-  struct Interrupted {      // what the near miss's search interrupted
+  struct Interrupted {  // what the near miss's search interrupted (set while that search runs)
     TfState state = TfState::Search;
     Point2 transitTarget{};
     double searchRadius = 0;
