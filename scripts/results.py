@@ -384,6 +384,62 @@ def correct_nav_section(w):
     w("    afm correct-nav runs/comb_seedS -o runs/comb_seedS_lsq --no-ties --params heading,scale,current --json lsq_S.json")
     w("    (S = 1 to %d; and the same with --set vehicle_sideslip=0)\n" % seeds)
 
+    # What it takes: the fixes' σ, and the speed error modelled as what it is. The thesis'
+    # speed error is an offset (+5 cm/s); a scale stands in for it only at one speed.
+    noises = (3, 1, 0.5)
+    models = (("scale", "heading,scale,current"), ("offset", "heading,offset,current"),
+              ("scale and offset", "heading,scale,offset,current"))
+    study = {}  # (model, σ) -> (δψ list, speed error list, current misfit list)
+    for noise in noises:
+        for seed in range(1, seeds + 1):
+            name = "comb_fix%g_seed%d" % (noise, seed)
+            afm("simulate", mission, "--terrain", BASIN, "-o", run_dir(name), "--seed", str(seed), "--set", gps,
+                "--set", "gps_noise=%g" % noise)
+            with open(os.path.join(run_dir(name), "track.csv")) as f:
+                u = statistics.mean(float(r["speed_log_mps"]) for r in csv.DictReader(f) if float(r["speed_log_mps"]) > 0.1)
+            for label, params in models:
+                r = correct_nav(name, name + "_c", "--no-ties", "--params", params)
+                shutil.rmtree(run_dir(name + "_c"))
+                th = r["theta"]
+                hs, es, cs = study.setdefault((label, noise), ([], [], []))
+                hs.append(th["heading_bias_deg"])
+                # The speed error at the mission's mean logged speed, as a share of it.
+                es.append((th["speed_scale"] * u + th["speed_offset_mps"] + speed_bias) / u)
+                cs.append(max(abs(param(r, "current north")["value"] - cur_n),
+                              abs(param(r, "current east")["value"] - cur_e)))
+            shutil.rmtree(run_dir(name))
+    study_rows = [["`%s`" % params, "%g m" % noise,
+                   "%.2f°" % statistics.stdev(study[(label, noise)][0]),
+                   "%d of %d" % (within(study[(label, noise)][0], true_heading, 0.1), seeds),
+                   "%d of %d" % (within(study[(label, noise)][1], 0, 0.005), seeds),
+                   "%d of %d" % (within(study[(label, noise)][2], 0, 0.005), seeds)]
+                  for label, params in models for noise in noises]
+    sd = {(label, noise): statistics.stdev(study[(label, noise)][0]) for label, _ in models for noise in noises}
+    w("What δψ within 0.1° takes: better fixes, and the speed error modelled as what it is.")
+    w("The same %d seeds, with the fixes' σ (`gps_noise`) at 3, 1 and 0.5 m, each run corrected" % seeds)
+    w("three ways. The thesis' speed error is an offset (+5 cm/s); a scale reproduces it only at")
+    w("one speed, and the vehicle's speed through the water varies along the mission, so with")
+    w("the scale alone δψ keeps a spread of %.2f° however good the fixes (%.2f° at 3 m)." % (
+        sd[("scale", 0.5)], sd[("scale", 3)]))
+    w("With the offset its spread falls with the fixes' σ: %.2f° at 3 m, %.2f° at 1 m, %.2f° at" % (
+        sd[("offset", 3)], sd[("offset", 1)], sd[("offset", 0.5)]))
+    w("0.5 m. Fixes of σ 1 m, a differential or SBAS receiver's, put δψ within 0.1° in %s" % (
+        words(within(study[("offset", 1)][0], true_heading, 0.1))))
+    w("runs of %s, and the speed within 0.5 %% in %s; afm's default `gps_noise` of 3 m, a plain" % (
+        words(seeds), words(within(study[("offset", 1)][1], 0, 0.005))))
+    w("receiver's, in %s. Asked for both, the scale and the offset are told apart only by the" % (
+        words(within(study[("offset", 3)][0], true_heading, 0.1))))
+    w("best fixes: δψ within 0.1° in %s runs at 1 m and %s at 0.5 m. The speed column is the" % (
+        words(within(study[("scale and offset", 1)][0], true_heading, 0.1)),
+        words(within(study[("scale and offset", 0.5)][0], true_heading, 0.1))))
+    w("speed error at the mission's mean logged speed, within 0.5 % of that speed.\n")
+    w(table(["`--params`", "fixes' σ", "δψ sd", "δψ within 0.1°", "speed within 0.5 %", "c within 0.5 cm/s"],
+            study_rows))
+    w("")
+    w("    afm simulate examples/tf_combined.msn --terrain basin.afmtin -o runs/fixS --seed S --set gps_surface_every=7200 --set gps_noise=0.5")
+    w("    afm correct-nav runs/fixS -o runs/fixS_c --no-ties --params heading,offset,current")
+    w("    (S = 1 to %d; and the same with gps_noise 3 and 1, and --params heading,scale,current and heading,scale,offset,current)\n" % seeds)
+
     lr, lrt = rep["lr_lsq"], rep["lr_ties"]
     lr_fixes = lr["fixes"]
     w("With the fixes at launch and recovery alone (the mission as printed, no surfacings), %s" % words(lr_fixes))

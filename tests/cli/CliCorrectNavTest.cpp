@@ -38,6 +38,13 @@ class CliCorrectNav : public ::testing::Test {
                    " --terrain basin.afmtin -o combined --set gps_surface_every=7200 --set vehicle_sideslip=0",
                dir_);
     ASSERT_EQ(r.code, 0) << r.err;
+    // The combined case as flown, default side-slip and all, with fixes of σ 1 m (a
+    // differential or SBAS receiver's) instead of the default 3 m.
+    r = runAfm(dir_, "sim_1m",
+               "simulate " + example("tf_combined") +
+                   " --terrain basin.afmtin -o combined_1m --set gps_surface_every=7200 --set gps_noise=1",
+               dir_);
+    ASSERT_EQ(r.code, 0) << r.err;
     r = runAfm(dir_, "sim_lr", "simulate " + example("tf_combined") + " --terrain basin.afmtin -o two_fixes", dir_);
     ASSERT_EQ(r.code, 0) << r.err;
     // The stronger case: the compass 2.5° high, the speed log 3 % low, a current of
@@ -153,6 +160,24 @@ TEST_F(CliCorrectNav, TheThesisCombinedErrorCaseIsEstimatedAndTheMapCorrected) {
   EXPECT_EQ(lin.at("method"), "linear");
   EXPECT_LT(lin.at("residuals").at("after").at("fix_rms_m").get<double>(), 1e-3);
   EXPECT_LT(contourP95("corrected_linear"), before);
+}
+
+TEST_F(CliCorrectNav, WithMetreFixesAndTheSpeedErrorAsAnOffsetTheHeadingBiasIsWithinATenthOfADegree) {
+  // The speed log's error is an offset (+5 cm/s): estimated as one, nothing is left for the
+  // heading bias to absorb where the speed varies, and six fixes of σ 1 m put it within
+  // 0.1° (17 of 20 seeds in docs/results.md; this is seed 1).
+  const auto r = correct("offset_1m", "combined_1m -o corrected_1m --no-ties --params heading,offset,current");
+  EXPECT_EQ(r.at("fixes"), 6);
+  EXPECT_TRUE(r.at("undetermined").empty()) << r.dump(1);
+  EXPECT_NEAR(param(r, "heading bias") * 180 / 3.14159265358979323846, 1.1, 0.1);
+  EXPECT_LT(paramSigma(r, "heading bias") * 180 / 3.14159265358979323846, 0.1);
+  EXPECT_NEAR(param(r, "speed offset"), -0.05, 0.005);
+  EXPECT_NEAR(param(r, "current north"), 0.004, 0.005);
+  EXPECT_NEAR(param(r, "current east"), 0.011, 0.005);
+  const double before = contourP95("combined_1m");
+  const double after = contourP95("corrected_1m");
+  EXPECT_LE(after, 10.0);
+  EXPECT_GT(before, 3 * after);
 }
 
 TEST_F(CliCorrectNav, LaunchAndRecoveryFixesAloneNameTheUndeterminedAndStillImproveTheMap) {
