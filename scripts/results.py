@@ -628,7 +628,7 @@ def main():
     w("# Results\n")
     w("What afm's examples produce on the bundled synthetic basin")
     w("(`afm import data/synthetic/charles_basin.xyz -o basin.afmtin`), seed 1. This page is")
-    w("written by `scripts/results.sh`, which runs every experiment below (about two minutes)")
+    w("written by `scripts/results.sh`, which runs every experiment below (about two and a half minutes)")
     w("and takes each figure from the runs' `summary.json`, `hits.csv` and `track.csv` or from")
     w("`afm metrics`, `afm correct-nav` and `afm contour-compare`; the command under each")
     w("table reruns its rows. Recall is the share of the")

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Regenerates docs/results.md: builds afm if needed, runs every experiment of the page on
-# the bundled synthetic basin into out/results/ (about two minutes on two cores), and
+# the bundled synthetic basin into out/results/ (about two and a half minutes on two cores), and
 # writes the tables from the runs. Deterministic: rerunning gives the same page.
 set -euo pipefail
 cd "$(dirname "$0")/.."
