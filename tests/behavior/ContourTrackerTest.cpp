@@ -112,7 +112,7 @@ TEST(ContourTracker, AGapOfNoReturnsIsBridgedUpToItsLimit) {
 
 TEST(ContourTracker, AGapLongerThanItsLimitIsNotBridgedAndTheFiltersLateCrossingIsSteeredBy) {
   ContourTracker tr({.threshM = 7});
-  const double beyond = 10 + ContourTracker::kMaxGapM + 10;
+  const double beyond = 10 + tr.lostM() + 10;
   EXPECT_EQ(afterGap(tr, beyond), ContourTracker::Ping::Depth);
   EXPECT_FALSE(tr.edgel());
   // The chain starts afresh at the return: the filter's own crossing, late by its window,
@@ -125,8 +125,9 @@ TEST(ContourTracker, AGapLongerThanItsLimitIsNotBridgedAndTheFiltersLateCrossing
 
 //! A vehicle over a bottom whose 7 m contour is the line east = 50, deeper to the east.
 struct Track {
+  explicit Track(double turnRadiusM = 8) : tr{ContourTrackerParams{.threshM = 7, .turnRadiusM = turnRadiusM}} {}
   GridContourMap map;
-  ContourTracker tr{ContourTrackerParams{.threshM = 7}};
+  ContourTracker tr;
   double t = 0;
   bool running = false;
   static double depth(double e) { return 7 + 0.1 * (e - 50); }
@@ -181,7 +182,7 @@ TEST(ContourTracker, CrossingsFartherApartThanTheChordLeaveAHoleThatIsRemembered
   EXPECT_NEAR(h.a.north, 30, 1e-9);
   EXPECT_NEAR(h.b.north, 85, 1e-9);
   EXPECT_FALSE(v.map.featureAt(60, 50));
-  v.cross(85 + ContourTracker::kHoleMaxM + 5, false);  // too far to be one stretch with a hole
+  v.cross(85 + v.tr.holeMaxM() + 5, false);  // too far to be one stretch with a hole
   EXPECT_EQ(v.tr.holes().size(), 1U);
   v.tr.end(false, "test");
   EXPECT_EQ(v.tr.holes().size(), 1U);  // kept after the run
@@ -238,12 +239,46 @@ TEST(ContourTracker, ARunIsLostAfterTheNoCrossingDistance) {
   v.cross(0, true, true);
   // On along the deep side without crossing again, a metre a step.
   double n = 0;
-  while (v.tr.sinceEdgelM() + 1 <= ContourTracker::kTrackLostM) {
+  while (v.tr.sinceEdgelM() + 1 <= v.tr.lostM()) {
     n += 1;
     EXPECT_EQ(v.at(n, 51, 0).end, ContourTracker::End::None) << n;
   }
   EXPECT_EQ(v.at(n + 1, 51, 0).end, ContourTracker::End::Lost);
-  EXPECT_GT(v.tr.sinceEdgelM(), ContourTracker::kTrackLostM);
+  EXPECT_GT(v.tr.sinceEdgelM(), v.tr.lostM());
+}
+
+TEST(ContourTracker, TheOverdueAndLostDistancesGrowWithAWiderTurn) {
+  // Odyssey II's 8 m turn: overdue after 30 m, lost after 60 m (and gaps bridged as far,
+  // holes up to twice that). A vehicle turning twice as wide gets twice the track.
+  EXPECT_DOUBLE_EQ(Track().tr.overdueM(), 30);
+  EXPECT_DOUBLE_EQ(Track().tr.lostM(), 60);
+  EXPECT_DOUBLE_EQ(Track().tr.holeMaxM(), 120);
+  Track wide(16);
+  EXPECT_DOUBLE_EQ(wide.tr.overdueM(), 60);
+  EXPECT_DOUBLE_EQ(wide.tr.lostM(), 120);
+  // A tighter turn does not shorten them: a steep wall's blind band and the depth filter's
+  // lag take that track whatever the vehicle.
+  EXPECT_DOUBLE_EQ(Track(4).tr.overdueM(), 30);
+  EXPECT_DOUBLE_EQ(Track(4).tr.lostM(), 60);
+  wide.cross(0, true, true);
+  double n = 0;
+  while (n < 100) {
+    n += 1;
+    EXPECT_EQ(wide.at(n, 51, 0).end, ContourTracker::End::None) << n;  // lost at 60 m with an 8 m turn
+  }
+  // Until a crossing is overdue the vehicle holds the tracking angle; then it turns steadily.
+  for (const double radius : {8.0, 16.0}) {
+    Track v(radius);
+    v.cross(0, true, true);
+    v.cross(20, false);
+    const auto s = v.at(60, 49, 0);  // 40 m on, on the shoal side
+    ASSERT_TRUE(s.headingRad);
+    if (radius == 16) {
+      EXPECT_NEAR(*s.headingRad, kPi / 4, 1e-12);  // not overdue: 45° off the tangent, back across
+    } else {
+      EXPECT_NEAR(*s.headingRad, degToRad(40.0), 1e-12);  // overdue: 40° off the heading held
+    }
+  }
 }
 
 TEST(ContourTracker, ALostRunEndsWithCandidatesAroundItsLastCellsAClosedOneWithout) {

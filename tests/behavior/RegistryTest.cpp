@@ -17,7 +17,7 @@ TEST(Registry, HoldsEveryBehaviorTypeAfmFlies) {
 
 TEST(Registry, MakesTheMissionsBehaviorsInScriptOrderAndOnlyTrenchFinderKeepsMaps) {
   const auto m = mission::loadMission(test::dataDir().parent_path() / "examples" / "thesis_appendix_a.msn");
-  const auto bs = makeBehaviors(m, {{600, 1000}, 10, 1});
+  const auto bs = makeBehaviors(m, {.start = {600, 1000}, .lookaheadM = 10, .seed = 1});
   ASSERT_EQ(bs.size(), 3U);
   EXPECT_EQ(bs[0]->name(), "mission_timer");
   EXPECT_EQ(bs[1]->name(), "trench_finder");

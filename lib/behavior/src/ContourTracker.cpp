@@ -39,13 +39,13 @@ std::string ContourTracker::describe(const std::string& why, Point2 from) const 
 }
 
 void ContourTracker::rememberReverse() {
-  // The way the run left its start: from its first crossing to the first one kTrackOverdueM
+  // The way the run left its start: from its first crossing to the first one overdueM_
   // on (the first few crossings may loop while the vehicle turns onto the contour).
   if (run_.empty()) return;
   const Edgel& e0 = run_.front();
   const Edgel* far = &run_.back();
   for (const Edgel& e : run_) {
-    if (std::hypot(e.north - e0.north, e.east - e0.east) >= kTrackOverdueM) {
+    if (std::hypot(e.north - e0.north, e.east - e0.east) >= overdueM_) {
       far = &e;
       break;
     }
@@ -109,7 +109,7 @@ void ContourTracker::markBetween(ContourMap& map, const Edgel& a, const Edgel& b
   // chord). Only for crossings close together, where the chord stays near the contour.
   const double len = std::hypot(b.north - a.north, b.east - a.east);
   if (len > p_.maxChordM) {
-    if (len <= kHoleMaxM) holes_.push_back({{a.north, a.east}, {b.north, b.east}, t});
+    if (len <= holeMaxM()) holes_.push_back({{a.north, a.east}, {b.north, b.east}, t});
     return;
   }
   const double buf = p_.chordBufferM;
@@ -143,7 +143,7 @@ ContourTracker::Step ContourTracker::step(ContourMap& map, double t, double head
     sinceEdgelM_ = 0;
     const bool old = map.mappedBefore(e.north, e.east, t - 120.0);
     knownStreak_ = old ? knownStreak_ + 1 : 0;
-    // The tangent: from the latest earlier edgel at least half a cell away to this one.
+    // The tangent: from the latest earlier edgel at least kTangentBaseM away to this one.
     haveTangent_ = false;
     for (auto it = run_.rbegin() + 1; it != run_.rend(); ++it) {
       const double dn = e.north - it->north, de = e.east - it->east;
@@ -171,9 +171,9 @@ ContourTracker::Step ContourTracker::step(ContourMap& map, double t, double head
   // Inside a gap the bridge may still find the crossing (a steep wall's blind band is
   // crossed at the tracking angle, which makes it long): there the contour is lost only
   // once the gap ends on the same side, grows too long to bridge, or the last crossing
-  // lies kTrackOverdueM beyond kTrackLostM.
-  const bool bridging = crossings_.bridging() && sinceEdgelM_ <= kTrackLostM + kTrackOverdueM;
-  if (sinceEdgelM_ > kTrackLostM && !bridging) {
+  // lies overdueM_ beyond lostM_.
+  const bool bridging = crossings_.bridging() && sinceEdgelM_ <= lostM_ + overdueM_;
+  if (sinceEdgelM_ > lostM_ && !bridging) {
     r.end = End::Lost;
     return r;
   }
@@ -183,7 +183,7 @@ ContourTracker::Step ContourTracker::step(ContourMap& map, double t, double head
   // again within a turning circle.
   const bool deep = filteredM && mapping::deepOf(*filteredM, p_.threshM);
   const double toward = orient_ * (deep ? -1.0 : 1.0);  // +1: turn right (clockwise)
-  if (haveTangent_ && sinceEdgelM_ <= kTrackOverdueM) {
+  if (haveTangent_ && sinceEdgelM_ <= overdueM_) {
     const double angle = crossings_.bridging() ? std::max(p_.trackAngleRad, kGapAngleRad) : p_.trackAngleRad;
     r.headingRad = wrapTwoPi(std::atan2(tangent_.east, tangent_.north) + toward * angle);
     return r;
@@ -217,7 +217,7 @@ void ContourTracker::leftZone(double n, double e) {
   if (run_.empty() || runReversed_) return;
   // The contour runs out of the zone: follow it the other way from where this run began.
   const Edgel& first = run_.front();
-  if (std::hypot(first.north - n, first.east - e) > kTrackOverdueM) {
+  if (std::hypot(first.north - n, first.east - e) > overdueM_) {
     reverseTo_ = Point2{first.north, first.east};
     rememberReverse();
   }

@@ -114,6 +114,7 @@ const std::map<std::string, BehaviorFactory, std::less<>>& behaviorRegistry() {
          tp.trapTimeS = b.number("trap_time");
          tp.delayS = b.number("delay");
          tp.lookaheadM = ctx.lookaheadM;
+         tp.turnRadiusM = ctx.turnRadiusM;
          tp.contourTracking = b.number("contour_tracking") != 0;
          tp.trackAngleRad = degToRad(b.number("track_angle"));
          tp.maxChordM = b.number("track_chord");

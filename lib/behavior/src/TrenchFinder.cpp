@@ -92,7 +92,8 @@ TrenchFinder::TrenchFinder(int priority, TrenchFinderParams params, RandomStream
       maps_(mapping::GridSpec::forZone(p_.zone.south, p_.zone.north, p_.zone.west, p_.zone.east, p_.cellM)),
       detector_(p_.detect),
       candidates_(maps_, p_.adjacencyRadius),
-      tracker_({p_.detect.threshM, p_.hysteresisM, p_.cellM, p_.trackAngleRad, p_.maxChordM, p_.chordBufferM}),
+      tracker_({p_.detect.threshM, p_.hysteresisM, p_.cellM, p_.trackAngleRad, p_.maxChordM, p_.chordBufferM,
+                p_.turnRadiusM}),
       sweepSpacing0_(sweepFirstSpacing(p_.zone, p_.sweepShare, p_.missionTimeS, p_.cruiseSpeedMps)) {}
 
 bool TrenchFinder::nextSweepLevel() {
@@ -746,7 +747,7 @@ Request TrenchFinder::step(const Perception& p, std::vector<Event>& events) {
   if (state_ == TfState::Follow && tracks() && !inside) {
     // Out of the zone while the contour runs on inside it (along the edge, and the turn
     // carried the vehicle out): back towards the contour a little ahead, and the run goes on.
-    const Point2 ahead = tracker_.ahead(ContourTracker::kTrackOverdueM);
+    const Point2 ahead = tracker_.ahead(tracker_.overdueM());
     if (p_.zone.contains(ahead.north, ahead.east)) {
       Request r = trackStep(p, events, s.newFeatureCell);
       if (state_ == TfState::Follow) {

@@ -27,7 +27,12 @@ std::vector<std::unique_ptr<behavior::Behavior>> makeBehaviors(const mission::Mi
   double speed = c.startSpeedCmd;
   if (const auto* sp = m.behavior("setpoint"); sp && sp->has("speed") && !std::isnan(sp->number("speed")))
     speed = sp->number("speed");
-  return behavior::makeBehaviors(m, {{c.navNorth, c.navEast}, lookaheadFor(c), seed, c.durationS, speed});
+  return behavior::makeBehaviors(m, {.start = {c.navNorth, c.navEast},
+                                     .lookaheadM = lookaheadFor(c),
+                                     .turnRadiusM = c.vehicle.turnRadiusM,
+                                     .seed = seed,
+                                     .missionTimeS = c.durationS,
+                                     .cruiseSpeedMps = speed});
 }
 
 const char* fixStatusName(FixStatus s) {

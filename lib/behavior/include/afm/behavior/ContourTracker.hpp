@@ -5,6 +5,7 @@
 //! back and forth at the tracking angle off its tangent. The crossings are
 //! mapping::LevelCrossings', the judge's own. It sees the maps only through ContourMap.
 
+#include <algorithm>
 #include <limits>
 #include <optional>
 #include <string>
@@ -37,6 +38,7 @@ struct ContourTrackerParams {
   double trackAngleRad = 0.7853981633974483;  //!< TrenchFinderParams::trackAngleRad
   double maxChordM = 40;                      //!< TrenchFinderParams::maxChordM
   double chordBufferM = 1;                    //!< TrenchFinderParams::chordBufferM
+  double turnRadiusM = 8;                     //!< the vehicle's tightest turn (vehicle_turn_radius)
 };
 
 //! A crossing of the contour, at the navigated position interpolated between pings.
@@ -56,17 +58,19 @@ struct ContourHole {
 
 class ContourTracker {
  public:
-  // In metres of track (a few turning circles of an AUV like Odyssey II): the tangent is
-  // taken over crossings at least kTangentBaseM apart; a crossing is overdue after
-  // kTrackOverdueM (steer by turning instead), and the contour lost after kTrackLostM. A
-  // run reverses at the zone edge only when it began more than kTrackOverdueM away.
+  // The tangent is taken over crossings at least kTangentBaseM apart (metres of contour,
+  // above the crossings' scatter of about a metre). The track's distances: a crossing is
+  // overdue (the vehicle then steers by turning instead) after kOverduePerTurnRadius turning
+  // radii of track, and the contour lost after kLostPerTurnRadius, since each crossing at
+  // the tracking angle is followed by a turn of that radius before the next; but never
+  // sooner than kOverdueM and kLostM, which a steep wall's blind band and the depth filter's
+  // lag take whatever the vehicle (Odyssey II's 8 m turn gives just these). A run reverses
+  // at the zone edge only when it began more than the overdue distance away.
   static constexpr double kTangentBaseM = 5;
-  static constexpr double kTrackOverdueM = 30;
-  static constexpr double kTrackLostM = 60;
-  static constexpr double kMaxGapM = kTrackLostM;
-  // Successive crossings farther apart than this are not one stretch of contour with a hole
-  // (the run went round a bend, or came back to the contour elsewhere).
-  static constexpr double kHoleMaxM = 2 * kTrackLostM;
+  static constexpr double kOverduePerTurnRadius = 3.75;
+  static constexpr double kLostPerTurnRadius = 7.5;
+  static constexpr double kOverdueM = 30;
+  static constexpr double kLostM = 60;
   // A crossing tells which side is deep only when made at least 20° across the tangent:
   // |cos(heading − the tangent's right normal)| = |sin(heading − tangent)| ≥ sin 20°. Nearer
   // along it, the heading's noise and the contour's bend decide the sign.
@@ -90,8 +94,18 @@ class ContourTracker {
 
   explicit ContourTracker(ContourTrackerParams params)
       : p_(params),
+        overdueM_(std::max(kOverdueM, kOverduePerTurnRadius * params.turnRadiusM)),
+        lostM_(std::max(kLostM, kLostPerTurnRadius * params.turnRadiusM)),
         crossings_(mapping::CrossingParams{params.threshM, params.hysteresisM, std::numeric_limits<double>::infinity(),
-                                           kMaxGapM, false}) {}
+                                           lostM_, false}) {}
+
+  //! Track run after the last crossing beyond which a crossing is overdue (m).
+  [[nodiscard]] double overdueM() const { return overdueM_; }
+  //! ... and the contour lost (m); also the longest gap of no returns bridged.
+  [[nodiscard]] double lostM() const { return lostM_; }
+  //! Successive crossings farther apart than this are not one stretch of contour with a
+  //! hole (the run went round a bend, or came back to the contour elsewhere).
+  [[nodiscard]] double holeMaxM() const { return 2 * lostM_; }
 
   //! At the start of each step: no edgel found yet.
   void beginStep() { newEdgel_.reset(); }
@@ -146,6 +160,8 @@ class ContourTracker {
   [[nodiscard]] std::string describe(const std::string& why, Point2 from) const;
 
   ContourTrackerParams p_;
+  double overdueM_;                    // overdueM()
+  double lostM_;                       // lostM()
   mapping::LevelCrossings crossings_;  // the crossings of the contour in the pings
   double trend_ = 0;                   // change of the filtered depth over the last ping
   std::optional<Edgel> newEdgel_;      // an edgel found at this step

@@ -19,6 +19,7 @@ namespace afm::behavior {
 struct BuildContext {
   Point2 start;                 //!< where the vehicle is told it starts (the default centre of a pattern)
   double lookaheadM = 5;        //!< the pattern follower's look-ahead
+  double turnRadiusM = 8;       //!< the vehicle's tightest turn (vehicle_turn_radius)
   std::uint64_t seed = 0;       //!< the run's seed; a behavior derives its own stream from it
   double missionTimeS = 14400;  //!< the mission's time (mission_timer)
   double cruiseSpeedMps = 1;    //!< the speed the mission commands (setpoint), else the launch speed

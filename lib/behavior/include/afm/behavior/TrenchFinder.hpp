@@ -38,6 +38,9 @@ struct TrenchFinderParams {
   double trapTimeS = 60;                  //!< no progress towards a waypoint for this long drops it
   double delayS = 0;                      //!< wait this long after launch
   double lookaheadM = 8;                  //!< carrot distance of the pattern follower
+  //! The vehicle's tightest turn (vehicle_turn_radius): contour tracking scales its overdue
+  //! and lost distances with it.
+  double turnRadiusM = 8;
   //! Contour modes: follow a found contour by crossing it back and forth (contour
   //! tracking) instead of visiting candidate cells one by one; candidates are still used
   //! to pick the contour up again. False gives the thesis' cell-by-cell follow.
