@@ -21,6 +21,8 @@ std::string example(const std::string& name) {
   return shellQuote((dataDir().parent_path() / "examples" / (name + ".msn")).string());
 }
 
+constexpr double kPi = 3.14159265358979323846;
+
 const std::string kStrong =
     " --set compass_bias_noise=2.5 --set speed_scale_noise=-0.03 --set speed_bias_noise=0"
     " --set real_current_north=0.015 --set real_current_east=0.026";
@@ -85,6 +87,23 @@ class CliCorrectNav : public ::testing::Test {
     ADD_FAILURE() << "no parameter " << name;
     return std::nan("");
   }
+  //! The heading bias and its 1σ, in degrees.
+  static double headingDeg(const nlohmann::json& report) { return param(report, "heading bias") * 180 / kPi; }
+  static double headingSigmaDeg(const nlohmann::json& report) { return paramSigma(report, "heading bias") * 180 / kPi; }
+  //! The current the report estimates is within 0.5 cm/s of (north, east).
+  static void expectCurrent(const nlohmann::json& report, double north, double east) {
+    EXPECT_NEAR(param(report, "current north"), north, 0.005);
+    EXPECT_NEAR(param(report, "current east"), east, 0.005);
+  }
+  //! The corrected run's contour lies within p95 ≤ 10 m of the truth, and the flown one's
+  //! more than three times as far; returns the flown one's p95.
+  static double expectMapCorrected(const std::string& flown, const std::string& corrected) {
+    const double before = contourP95(flown);
+    const double after = contourP95(corrected);
+    EXPECT_LE(after, 10.0);
+    EXPECT_GT(before, 3 * after);
+    return before;
+  }
   static double paramSigma(const nlohmann::json& report, const std::string& name) {
     for (const auto& p : report.at("parameters")) {
       if (p.at("name") == name) return p.at("sigma").get<double>();
@@ -135,20 +154,15 @@ TEST_F(CliCorrectNav, TheThesisCombinedErrorCaseIsEstimatedAndTheMapCorrected) {
   // runs go back and forth along the contours, and the solver's 1σ is 0.2–0.3° on this
   // track. The estimate lies within two of its σ of the truth (and within 0.1° whenever the
   // track determines it to better than 0.05°).
-  const double headingSigmaDeg = paramSigma(r, "heading bias") * 180 / 3.14159265358979323846;
-  EXPECT_LT(headingSigmaDeg, 0.5);
-  EXPECT_NEAR(param(r, "heading bias") * 180 / 3.14159265358979323846, 1.1, std::max(0.1, 2 * headingSigmaDeg));
+  EXPECT_LT(headingSigmaDeg(r), 0.5);
+  EXPECT_NEAR(headingDeg(r), 1.1, std::max(0.1, 2 * headingSigmaDeg(r)));
   // The log reads 5 cm/s high at about 1.05 m/s: a scale of 1/1.05 − 1.
   EXPECT_NEAR(param(r, "speed scale"), 1 / 1.05 - 1, 0.005);
-  EXPECT_NEAR(param(r, "current north"), 0.004, 0.005);
-  EXPECT_NEAR(param(r, "current east"), 0.011, 0.005);
+  expectCurrent(r, 0.004, 0.011);
   EXPECT_LT(r.at("residuals").at("after").at("fix_rms_m").get<double>(),
             0.1 * r.at("residuals").at("before").at("fix_rms_m").get<double>());
   EXPECT_LT(r.at("navigation_error_m").at("after").at("rms").get<double>(), 10.0);
-  const double before = contourP95("combined");
-  const double after = contourP95("corrected");
-  EXPECT_LE(after, 10.0);
-  EXPECT_GT(before, 3 * after);
+  const double before = expectMapCorrected("combined", "corrected");
   // With the relocation ties between the passes over the contour as well.
   const auto ties = correct("ties", "combined -o corrected_ties --params heading,scale,current");
   EXPECT_GT(ties.at("ties").get<int>(), 100);
@@ -169,15 +183,11 @@ TEST_F(CliCorrectNav, WithMetreFixesAndTheSpeedErrorAsAnOffsetTheHeadingBiasIsWi
   const auto r = correct("offset_1m", "combined_1m -o corrected_1m --no-ties --params heading,offset,current");
   EXPECT_EQ(r.at("fixes"), 6);
   EXPECT_TRUE(r.at("undetermined").empty()) << r.dump(1);
-  EXPECT_NEAR(param(r, "heading bias") * 180 / 3.14159265358979323846, 1.1, 0.1);
-  EXPECT_LT(paramSigma(r, "heading bias") * 180 / 3.14159265358979323846, 0.1);
+  EXPECT_NEAR(headingDeg(r), 1.1, 0.1);
+  EXPECT_LT(headingSigmaDeg(r), 0.1);
   EXPECT_NEAR(param(r, "speed offset"), -0.05, 0.005);
-  EXPECT_NEAR(param(r, "current north"), 0.004, 0.005);
-  EXPECT_NEAR(param(r, "current east"), 0.011, 0.005);
-  const double before = contourP95("combined_1m");
-  const double after = contourP95("corrected_1m");
-  EXPECT_LE(after, 10.0);
-  EXPECT_GT(before, 3 * after);
+  expectCurrent(r, 0.004, 0.011);
+  expectMapCorrected("combined_1m", "corrected_1m");
 }
 
 TEST_F(CliCorrectNav, LaunchAndRecoveryFixesAloneNameTheUndeterminedAndStillImproveTheMap) {
@@ -206,19 +216,13 @@ TEST_F(CliCorrectNav, AStrongerCaseWithHourlyFixesIsCorrectedToWithinTenMetres) 
   const auto r = correct("strong_lsq", "strong -o strong_lsq --no-ties --params heading,scale,current");
   EXPECT_EQ(r.at("fixes"), 10);  // launch, eight surfacings an hour apart, recovery
   EXPECT_TRUE(r.at("undetermined").empty()) << r.dump(1);
-  constexpr double kPi = 3.14159265358979323846;
-  const double headingSigmaDeg = paramSigma(r, "heading bias") * 180 / kPi;
-  EXPECT_LT(headingSigmaDeg, 0.5);
+  EXPECT_LT(headingSigmaDeg(r), 0.5);
   // The compass reads 2.5° high: the true heading is the reading − 2.5°.
-  EXPECT_NEAR(param(r, "heading bias") * 180 / kPi, -2.5, std::max(0.1, 2 * headingSigmaDeg));
+  EXPECT_NEAR(headingDeg(r), -2.5, std::max(0.1, 2 * headingSigmaDeg(r)));
   // The log reads 3 % low: the true speed is the reading × 1/0.97.
   EXPECT_NEAR(param(r, "speed scale"), 1 / 0.97 - 1, 0.005);
-  EXPECT_NEAR(param(r, "current north"), 0.015, 0.005);
-  EXPECT_NEAR(param(r, "current east"), 0.026, 0.005);
-  const double flown = contourP95("strong");
-  const double corrected = contourP95("strong_lsq");
-  EXPECT_LE(corrected, 10.0);
-  EXPECT_GT(flown, 3 * corrected);
+  expectCurrent(r, 0.015, 0.026);
+  const double flown = expectMapCorrected("strong", "strong_lsq");
   // With the ties, and the linear method beside: it meets the fixes but leaves the drift
   // between them in the map.
   const auto ties = correct("strong_ties", "strong -o strong_ties --params heading,scale,current");
