@@ -41,6 +41,10 @@ TEST(CsvTable, ErrorsNameFileLineAndColumn) {
             (dir / "b.csv").string() + ":2: 3 fields, but the header names 2");
   EXPECT_EQ(test::messageOf([&] { (void)readCsvTable(dir / "a.csv", {}, {"east"}); }),
             (dir / "a.csv").string() + ":1: the header has no column 'east'");
+  // A column named twice (found by fuzz_fixes: "t,t,north,east,sigma_m").
+  test::writeFile(dir / "c.csv", "t,t,north\n0,,60\n");
+  EXPECT_EQ(test::messageOf([&] { (void)readCsvTable(dir / "c.csv"); }),
+            (dir / "c.csv").string() + ":1: the header names the column 't' twice; give each column once");
   EXPECT_THROW((void)readCsvTable(dir / "missing.csv"), IoError);
   EXPECT_THROW((void)readCsvTable(dir / "a.csv").text("t"), ParseError);
 }

@@ -59,8 +59,12 @@ struct CsvReader {
     split(line, fields);
     for (std::size_t i = 0; i < fields.size(); ++i) {
       const std::string name(trim(fields[i]));
+      // Two columns of one name would fill one list with both, and which is meant is
+      // not known: refused, as the vehicle log's reader refuses it.
+      if (!t.index_.emplace(name, i).second) {
+        throw ParseError(path.string() + ":1: the header names the column '" + name + "' twice; give each column once");
+      }
       t.header_.push_back(name);
-      t.index_[name] = i;
     }
     for (const auto& r : required) {
       if (t.index_.count(r) == 0) {
