@@ -327,8 +327,8 @@ TEST_F(LogImportErrors, Fixes) {
   o.fixesPath = dir_ / "fixes.csv";
   writeFile(dir_ / "fixes.csv", "t,north,east,sigma_m\n1000,15,0,2\n1030,15,30,2\n");
   EXPECT_EQ(error(o),
-            "fixes.csv:3: the fix at 1030 s lies outside the log's time span 1000–1020 s; give fixes "
-            "within it, on the log's clock");
+            "fixes.csv:3: the fix at 1030 s lies outside the log's time span 1000–1020 s by more than its "
+            "logging interval of 0.2 s; give fixes within it, on the log's clock");
   writeFile(dir_ / "fixes.csv", "t,north,east,sigma_m\n1000,15,0,2\n1010,15\n");
   EXPECT_EQ(error(o), "fixes.csv:3: 2 fields, but the header names 4");
   writeFile(dir_ / "fixes.csv", "t,north,east,sigma_m\n1000,15,0,0\n");
@@ -347,6 +347,37 @@ TEST_F(LogImportErrors, Fixes) {
   EXPECT_DOUBLE_EQ(f.numbers("north")[1], 16);
   EXPECT_DOUBLE_EQ(f.numbers("prior_east")[1], 10.1);
   EXPECT_DOUBLE_EQ(f.numbers("sigma_m")[1], 3);
+}
+
+TEST_F(LogImportErrors, AFixWithinOneLoggingIntervalOfTheEndIsTakenThereWithItsSigmaGrown) {
+  // The log runs 1000–1020 s every 0.2 s at 1 m/s: a recovery fix 0.15 s after its last row
+  // is taken at that row, 0.15 m of travel added to its 1σ; 0.25 s after it is refused.
+  auto o = level7();
+  o.fixesPath = dir_ / "fixes.csv";
+  writeFile(dir_ / "fixes.csv", "t,north,east,sigma_m\n1000,15,0,2\n1020.15,15,20.15,0.2\n");
+  importVehicleLog(dir_ / "plane.csv", dir_ / "run", o);
+  const auto f = io::openRunDirectory(dir_ / "run").fixes();
+  ASSERT_EQ(f.rows(), 2u);
+  EXPECT_NEAR(f.numbers("t")[1], 20, 1e-9);
+  EXPECT_NEAR(f.numbers("sigma_m")[1], 0.25, 1e-3);
+  fs::remove_all(dir_ / "run");
+  writeFile(dir_ / "fixes.csv", "t,north,east,sigma_m\n1000,15,0,2\n1020.25,15,20.25,0.2\n");
+  EXPECT_EQ(error(o),
+            "fixes.csv:3: the fix at 1020.25 s lies outside the log's time span 1000–1020 s by more than its "
+            "logging interval of 0.2 s; give fixes within it, on the log's clock");
+}
+
+TEST_F(LogImportErrors, ARunsOwnFixesFileIsReadItsTextColumnsIgnoredAndRowsNotOkLeftOut) {
+  auto o = level7();
+  o.fixesPath = dir_ / "fixes.csv";
+  writeFile(dir_ / "fixes.csv",
+            "t,kind,status,north,east,note,sigma_m\n1000,gps_launch,ok,15,0,at the pier,3\n1005,lbl,rejected,15,"
+            "5,,4\n1010,gps_surface,ok,15,10,,3\n");
+  importVehicleLog(dir_ / "plane.csv", dir_ / "run", o);
+  const auto f = io::openRunDirectory(dir_ / "run").fixes();
+  ASSERT_EQ(f.rows(), 2u);
+  EXPECT_EQ(f.text("kind")[1], "gps_surface");
+  EXPECT_DOUBLE_EQ(f.numbers("t")[1], 10);
 }
 
 }  // namespace

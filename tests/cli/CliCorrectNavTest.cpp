@@ -283,6 +283,10 @@ TEST_F(CliCorrectNav, TheCorrectedRunIsACompleteRunDirectory) {
   for (const char* f : {"track.csv", "pings.csv", "cells.csv", "summary.json"}) {
     EXPECT_EQ(slurp(dir_ / "short_corrected" / f), slurp(dir_ / "short_corrected2" / f)) << f;
   }
+  // The run's own fixes.csv, given as --fixes, is read as the run's fixes are: its text
+  // columns (kind, status) ignored, the same correction.
+  correct("own_fixes", "short -o short_own --no-ties --params current --fixes short/fixes.csv");
+  EXPECT_EQ(slurp(dir_ / "short_corrected" / "track.csv"), slurp(dir_ / "short_own" / "track.csv"));
 }
 
 TEST_F(CliCorrectNav, BadInputsAreRefusedInOneLineAndLeaveNoOutput) {

@@ -210,6 +210,22 @@ TEST_F(CliImportLog, LogWithoutCrsIsMappedInItsOwnFrame) {
   EXPECT_EQ(r.errLines()[0],
             "afm contour-compare: error: 'plain_7m.gpkg' carries no CRS but 'basin.afmtin' is in EPSG:32619; write "
             "both files with their CRS");
+  // Its zone cannot be placed on a truth in a CRS, and its local metres are not KML's
+  // longitude and latitude.
+  r = run("lm_contour", "contour lm -o lm_7m.gpkg");
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = run("plain_zone", "contour-compare lm_7m.gpkg --truth basin.afmtin --level 7 --zone plain");
+  EXPECT_EQ(r.code, 5) << r.err;
+  ASSERT_EQ(r.errLines().size(), 1u) << r.err;
+  EXPECT_NE(r.errLines()[0].find("the run 'plain' has no CRS"), std::string::npos) << r.err;
+  r = run("plain_kml", "export-vector plain -o plain.kml");
+  EXPECT_EQ(r.code, 5) << r.err;
+  ASSERT_EQ(r.errLines().size(), 1u) << r.err;
+  EXPECT_EQ(r.errLines()[0],
+            "afm export-vector: error: the run plain has no CRS (a vehicle log imported without its CRS), so its "
+            "positions cannot be written to KML, which is longitude and latitude; write a .gpkg or .geojson in the "
+            "run's local metres, or import the log again with its CRS");
+  EXPECT_FALSE(fs::exists(dir_ / "plain.kml"));
 }
 
 TEST_F(CliImportLog, BadLogsAreRefusedInOneLineLeavingNothing) {
@@ -237,10 +253,10 @@ TEST_F(CliImportLog, BadLogsAreRefusedInOneLineLeavingNothing) {
       {"crs", "t,lon,lat,heading_deg,speed_mps,depth_m,altitude_m\n0,-93,49,0,1,0,2\n", "--level 7 --crs EPSG:999999",
        5, ""},
       {"fix", header + "0,0,0,0,1,0,1\n20,0,20,0,1,0,1\n", "--level 7 --fixes bad_fixes.csv", 6,
-       "afm import-log: error: bad_fixes.csv:3: the fix at 30 s lies outside the log's time span 0–20 s; give fixes "
-       "within it, on the log's clock"},
+       "afm import-log: error: bad_fixes.csv:3: the fix at 45 s lies outside the log's time span 0–20 s by more "
+       "than its logging interval of 20 s; give fixes within it, on the log's clock"},
   };
-  writeText(dir_ / "bad_fixes.csv", "t,north,east,sigma_m\n0,0,0,3\n30,0,30,3\n");
+  writeText(dir_ / "bad_fixes.csv", "t,north,east,sigma_m\n0,0,0,3\n45,0,45,3\n");
   for (const auto& c : cases) {
     const std::string log = "bad_" + c.tag + ".csv";
     writeText(dir_ / log, c.log);

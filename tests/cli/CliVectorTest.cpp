@@ -182,6 +182,13 @@ TEST_F(CliVector, ContourOfARunIsByteIdenticalWhenRepeated) {
   ASSERT_EQ(runAfm(dir_, "r1", "contour run_tf --method both -o r1.geojson", dir_).code, 0);
   ASSERT_EQ(runAfm(dir_, "r2", "contour run_tf --method both -o r2.geojson", dir_).code, 0);
   EXPECT_EQ(slurp(dir_ / "r1.geojson"), slurp(dir_ / "r2.geojson"));
+  // GeoPackage stamps its tables with the time of writing unless OGR_CURRENT_DATE pins it;
+  // afm pins it, so a user's two runs give the same bytes too.
+  ASSERT_EQ(runAfm(dir_, "g1", "contour run_tf -o g1.gpkg", dir_, "env -u OGR_CURRENT_DATE").code, 0);
+  ASSERT_EQ(runAfm(dir_, "g2", "contour run_tf -o g2.gpkg", dir_, "env -u OGR_CURRENT_DATE").code, 0);
+  const std::string g1 = slurp(dir_ / "g1.gpkg");
+  EXPECT_EQ(g1, slurp(dir_ / "g2.gpkg"));
+  EXPECT_NE(g1.find("2000-01-01T00:00:00.000Z"), std::string::npos);
 }
 
 TEST_F(CliVector, ContourOfARunWithoutMapsNeedsALevelAndTheEdgelMethod) {

@@ -210,6 +210,12 @@ TEST(ReadTextFile, ReadsWhatReadFileReadsAcrossItsBlocks) {
   EXPECT_EQ(readTextFile(dir / "empty.txt"), "");
 }
 
+TEST(ReadTextFile, DropsAUtf8ByteOrderMarkAtTheStartOnly) {
+  ScratchDir dir;
+  writeText(dir / "bom.txt", "\xEF\xBB\xBFt,north\n\xEF\xBB\xBF\n");
+  EXPECT_EQ(readTextFile(dir / "bom.txt"), "t,north\n\xEF\xBB\xBF\n");
+}
+
 TEST(ReadTextFile, ALineOfTheLimitReadsAndOneByteMoreIsAParseErrorNamingTheLine) {
   ScratchDir dir;
   const std::string longest(kMaxLineBytes, 'x');

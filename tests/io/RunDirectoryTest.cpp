@@ -31,6 +31,43 @@ TEST(CsvTable, ReadsNumbersTextAndEmptyFields) {
   EXPECT_FALSE(t.has("east"));
 }
 
+TEST(CsvTable, OnlyTheNumericColumnsAskedForAreNumbersAndAByteOrderMarkIsNotPartOfTheHeader) {
+  test::ScratchDir dir;
+  test::writeFile(dir / "t.csv", "\xEF\xBB\xBFt,note,north\n0.0,at the pier,1.5\n1.0,x,2\n");
+  const CsvTable t = readCsvNumbers(dir / "t.csv", {"t", "north"}, {"t", "north"});
+  ASSERT_EQ(t.rows(), 2U);
+  EXPECT_EQ(t.columns(), (std::vector<std::string>{"t", "note", "north"}));
+  EXPECT_DOUBLE_EQ(t.numbers("north")[1], 2);
+  EXPECT_EQ(t.text("note")[0], "at the pier");
+  EXPECT_THROW((void)readCsvTable(dir / "t.csv", {}, {"t"}), ParseError);  // 'at the pier' is not a number
+}
+
+TEST(FixRows, ARunsOwnFixesFileGivesItsRowsWithStatusOk) {
+  test::ScratchDir dir;
+  test::writeFile(dir / "fixes.csv",
+                  "t,kind,status,north,east,true_north,true_east,error_m,sigma_m\n"
+                  "0.0,gps_launch,ok,600,1000,600,1000,0,3\n"
+                  "10.0,lbl,outlier,601,1001,,,,5\n"
+                  "20.0,,ok,602,1002,,,,1.5\n");
+  const std::vector<FixRow> rows = readFixRows(dir / "fixes.csv", "north", "east");
+  ASSERT_EQ(rows.size(), 2U);
+  EXPECT_EQ(rows[0].kind, "gps_launch");
+  EXPECT_DOUBLE_EQ(rows[1].t, 20);
+  EXPECT_DOUBLE_EQ(rows[1].a, 602);
+  EXPECT_DOUBLE_EQ(rows[1].b, 1002);
+  EXPECT_DOUBLE_EQ(rows[1].sigmaM, 1.5);
+  EXPECT_EQ(rows[1].kind, "fix");
+  EXPECT_EQ(rows[1].line, 4U);
+  test::writeFile(dir / "bad.csv", "t,north,east,sigma_m\n0,1,2,0\n");
+  try {
+    (void)readFixRows(dir / "bad.csv", "north", "east");
+    FAIL() << "a σ of 0 was accepted";
+  } catch (const ParseError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              (dir / "bad.csv").string() + ":2: sigma_m is 0, but should be greater than 0 (the fix's 1σ, m)");
+  }
+}
+
 TEST(CsvTable, ErrorsNameFileLineAndColumn) {
   test::ScratchDir dir;
   test::writeFile(dir / "a.csv", "t,north\n0,1\n1,x\n");

@@ -22,7 +22,7 @@ void ContourCommand::setup(CLI::App& app) {
       "Run directory: the depth of the isobath (m); default: the run's feature level. TIN: added to --levels");
   app.add_option("--method", method_, "Run directory: edgels (default), grid or both");
   app.add_option("--max-gap-m", maxGapM_,
-                 "Run directory: the longest link between edgels (m); default 3 cells, or 30 m without maps");
+                 "Run directory: the longest link between edgels (m); default 40 m, or 3 cells when larger");
   addJsonOption(app);
 }
 

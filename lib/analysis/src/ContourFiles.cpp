@@ -243,6 +243,13 @@ ContourCompareOutcome compareContourFiles(const ContourCompareOptions& o) {
         throw UsageError(option("zone") + " '" + o.zone->runDir +
                          "': the run's mission.msn gives no zone limits and the run has no map grid; give N,S,E,W");
       }
+      if (!truth.crs.empty() && run.frame.crs.empty()) {
+        throw CrsError(
+            "the run '" + o.zone->runDir +
+            "' has no CRS (a vehicle log imported without its CRS), so its zone cannot be placed on the truth '" +
+            truth.path + "' in " + truth.crs.name() +
+            "; give the zone as N,S,E,W, or import the log again with its CRS");
+      }
       if (!truth.crs.empty() && !run.frame.crs.empty() && !run.frame.crs.equivalentTo(truth.crs)) {
         throw CrsError("the zone of the run '" + o.zone->runDir + "' is in " + run.frame.crs.name() +
                        " but the truth '" + truth.path + "' is in " + truth.crs.name() + "; compare in the run's CRS");

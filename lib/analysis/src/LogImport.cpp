@@ -114,35 +114,21 @@ struct ImportFix {
   std::size_t line = 0;  //!< of the fixes file, for messages
 };
 
-//! The fixes CSV of an import: t, the position as the log gives it, sigma_m, optional kind.
+//! The fixes CSV of an import: t, the position as the log gives it, sigma_m, optional kind;
+//! a run's own fixes.csv is such a file (io::readFixRows).
 std::vector<ImportFix> readImportFixes(const fs::path& path, io::LogPosition position) {
   const std::string cols = io::logPositionColumns(position);
   const std::string a = cols.substr(0, cols.find(',')), b = cols.substr(cols.find(',') + 1);
-  // A run's own fixes.csv is such a file: its text columns kind and status are read as text, and
-  // a row whose status is not ok is left out.
-  const io::CsvTable t = io::readCsvTable(path, {"kind", "status"}, {"t", a, b, "sigma_m"});
-  const auto& tt = t.numbers("t");
-  const auto& va = t.numbers(a);
-  const auto& vb = t.numbers(b);
-  const auto& s = t.numbers("sigma_m");
   std::vector<ImportFix> out;
-  for (std::size_t i = 0; i < t.rows(); ++i) {
-    if (t.has("status") && trim(t.text("status")[i]) != "ok") continue;
-    const std::string where = path.string() + ":" + std::to_string(i + 2) + ": ";
-    for (const auto& [name, v] : {std::pair{"t", tt[i]}, {a.c_str(), va[i]}, {b.c_str(), vb[i]}, {"sigma_m", s[i]}}) {
-      if (!std::isfinite(v)) throw ParseError(where + name + " is empty or not a finite number");
-    }
-    if (!(s[i] > 0)) {
-      throw ParseError(where + "sigma_m is " + formatDouble(s[i]) + ", but should be greater than 0 (the fix's 1σ, m)");
-    }
+  for (const io::FixRow& r : io::readFixRows(path, a, b)) {
     ImportFix f;
-    f.t = tt[i];
+    f.t = r.t;
     // north,east logs give (north, east): x is east.
-    f.x = position == io::LogPosition::Local ? vb[i] : va[i];
-    f.y = position == io::LogPosition::Local ? va[i] : vb[i];
-    f.sigmaM = s[i];
-    f.line = i + 2;
-    f.kind = t.has("kind") && !t.text("kind")[i].empty() ? std::string(trim(t.text("kind")[i])) : std::string("fix");
+    f.x = position == io::LogPosition::Local ? r.b : r.a;
+    f.y = position == io::LogPosition::Local ? r.a : r.b;
+    f.sigmaM = r.sigmaM;
+    f.line = r.line;
+    f.kind = r.kind;
     out.push_back(f);
   }
   return out;
@@ -269,14 +255,31 @@ nlohmann::json importVehicleLog(const fs::path& logPath, const fs::path& out, co
       fy.push_back(f.y);
     }
     toLocal(lf, fx, fy, o.fixesPath->string());
+    // A fix up to one logging interval beyond either end is taken at that end, its σ grown by
+    // how far the vehicle moved in between (the log's speed there): a vehicle's log ends with
+    // its last row, and the recovery fix comes as the mission ends, a row later.
+    std::vector<double> steps;
+    for (std::size_t i = 1; i < log.rows.size(); ++i) {
+      if (log.rows[i].t > log.rows[i - 1].t) steps.push_back(log.rows[i].t - log.rows[i - 1].t);
+    }
+    double step = 0;
+    if (!steps.empty()) {
+      std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2), steps.end());
+      step = steps[steps.size() / 2];
+    }
+    const double t1 = log.rows.back().t;
     for (std::size_t i = 0; i < fixes.size(); ++i) {
       auto& f = fixes[i];
-      if (f.t < t0 || f.t > log.rows.back().t) {
+      if (f.t < t0 - step || f.t > t1 + step) {
         throw GeometryError(o.fixesPath->string() + ":" + std::to_string(f.line) + ": the fix at " + formatDouble(f.t) +
-                            " s lies outside the log's time span " + formatDouble(t0) + "–" +
-                            formatDouble(log.rows.back().t) + " s; give fixes within it, on the log's clock");
+                            " s lies outside the log's time span " + formatDouble(t0) + "–" + formatDouble(t1) +
+                            " s by more than its logging interval of " + formatDouble(roundDecimals(step, 3)) +
+                            " s; give fixes within it, on the log's clock");
       }
-      f.t -= t0;
+      const double at = std::clamp(f.t, t0, t1);
+      const double speed = std::abs(f.t < t0 ? log.rows.front().speedMps : log.rows.back().speedMps);
+      if (at != f.t) f.sigmaM = std::hypot(f.sigmaM, std::isfinite(speed) ? speed * (f.t - at) : 0.0);
+      f.t = at - t0;
       f.x = lf.toWorking ? lf.frame.toEast(fx[i]) : fx[i];
       f.y = lf.toWorking ? lf.frame.toNorth(fy[i]) : fy[i];
     }

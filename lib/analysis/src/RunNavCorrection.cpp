@@ -85,22 +85,8 @@ std::vector<AbsoluteFix> runFixes(const io::RunDirectory& run) {
 }
 
 std::vector<AbsoluteFix> readFixesCsv(const fs::path& path) {
-  const io::CsvTable f = io::readCsvTable(path, {"kind"}, {"t", "north", "east", "sigma_m"});
-  const auto& t = f.numbers("t");
-  const auto& n = f.numbers("north");
-  const auto& e = f.numbers("east");
-  const auto& s = f.numbers("sigma_m");
   std::vector<AbsoluteFix> out;
-  for (std::size_t i = 0; i < f.rows(); ++i) {
-    const std::string where = path.string() + ":" + std::to_string(i + 2) + ": ";
-    for (const auto& [name, v] : {std::pair{"t", t[i]}, {"north", n[i]}, {"east", e[i]}, {"sigma_m", s[i]}}) {
-      if (!std::isfinite(v)) throw ParseError(where + name + " is empty or not a finite number");
-    }
-    if (!(s[i] > 0)) {
-      throw ParseError(where + "sigma_m is " + formatDouble(s[i]) + ", but should be greater than 0 (the fix's 1σ, m)");
-    }
-    out.push_back({t[i], {n[i], e[i]}, s[i], f.has("kind") ? f.text("kind")[i] : std::string("fix")});
-  }
+  for (const io::FixRow& r : io::readFixRows(path, "north", "east")) out.push_back({r.t, {r.a, r.b}, r.sigmaM, r.kind});
   return out;
 }
 

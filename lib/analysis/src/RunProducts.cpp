@@ -270,7 +270,16 @@ std::string pointStyle(const char* colour, double scale) {
 std::vector<geo::VectorLayer> runVectorLayers(const io::RunDirectory& run, const fs::path& output,
                                               const RunVectorOptions& options, nlohmann::json& report) {
   const std::optional<double>& levelM = options.levelM;
-  const bool withPings = options.pings.value_or(geo::multiLayerDriverFor(output).find("KML") == std::string::npos);
+  const bool kml = geo::multiLayerDriverFor(output).find("KML") != std::string::npos;
+  // KML is longitude and latitude on WGS 84: a run without a CRS (a log imported without
+  // --crs) has only its local metres, which written there would be places on the globe.
+  if (kml && run.frame.crs.empty()) {
+    throw CrsError("the run " + run.dir.string() +
+                   " has no CRS (a vehicle log imported without its CRS), so its positions cannot be written to KML, "
+                   "which is longitude and latitude; write a .gpkg or .geojson in the run's local metres, or import "
+                   "the log again with its CRS");
+  }
+  const bool withPings = options.pings.value_or(!kml);
   using geo::FieldDef;
   using Geometry = geo::VectorLayer::Geometry;
   const auto& fr = run.frame;
@@ -310,8 +319,9 @@ std::vector<geo::VectorLayer> runVectorLayers(const io::RunDirectory& run, const
   }
 
   if (!withPings) {
-    omitted["pings"] =
-        "a KML file leaves the pings out (a placemark each); give " + option("pings") + " to include them";
+    omitted["pings"] = options.pings ? option("no_pings") + " leaves the pings out"
+                                     : "a KML file leaves the pings out (a placemark each); give " + option("pings") +
+                                           " to include them";
   } else {
     const auto pings = run.pings();
     geo::VectorLayer l;

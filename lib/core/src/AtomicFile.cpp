@@ -214,6 +214,9 @@ std::string readTextFile(const fs::path& path, std::size_t maxLineBytes) {
     }
   }
   if (f.bad()) throw IoError("cannot read '" + path.string() + "'");
+  // A UTF-8 byte-order mark, as spreadsheets and some editors write, is not part of the
+  // text: left in, it would be read into the first column's name or the first statement.
+  if (s.size() >= 3 && s.compare(0, 3, "\xEF\xBB\xBF") == 0) s.erase(0, 3);
   return s;
 }
 

@@ -1,5 +1,6 @@
 #include "afm/geo/Gdal.hpp"
 
+#include <cpl_conv.h>
 #include <cpl_vsi.h>
 #include <gdal.h>
 #include <gdal_priv.h>
@@ -53,6 +54,11 @@ void ensureGdal() {
   static std::once_flag once;
   std::call_once(once, [] {
     CPLSetErrorHandler(afmErrorHandler);
+    // The same inputs give the same bytes: GeoPackage stamps each table's last change with
+    // the time of writing, so afm pins it (docs/formats.md) unless the user sets it.
+    if (CPLGetConfigOption("OGR_CURRENT_DATE", nullptr) == nullptr) {
+      CPLSetConfigOption("OGR_CURRENT_DATE", "2000-01-01T00:00:00.000Z");
+    }
     GDALAllRegister();
   });
 }

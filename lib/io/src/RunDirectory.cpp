@@ -30,8 +30,10 @@ const std::vector<std::string>& CsvTable::text(const std::string& column) const 
 }
 
 struct CsvReader {
+  // With `numericOnly`, the columns it names are numbers and every other one is text;
+  // without, the columns of `textColumns` are text and every other one a number.
   static CsvTable read(const fs::path& path, const std::set<std::string>& textColumns,
-                       const std::vector<std::string>& required) {
+                       const std::vector<std::string>& required, const std::set<std::string>* numericOnly = nullptr) {
     // A missing or unreadable file, and a line over 1 MiB, are refused by readTextFile.
     const std::string all = readTextFile(path);
 
@@ -75,7 +77,9 @@ struct CsvReader {
     std::vector<std::vector<double>*> num(n, nullptr);
     std::vector<std::vector<std::string>*> txt(n, nullptr);
     for (std::size_t i = 0; i < n; ++i) {
-      if (textColumns.count(t.header_[i]) != 0) {
+      const bool text =
+          numericOnly != nullptr ? numericOnly->count(t.header_[i]) == 0 : textColumns.count(t.header_[i]) != 0;
+      if (text) {
         txt[i] = &t.text_[t.header_[i]];
       } else {
         num[i] = &t.numbers_[t.header_[i]];
@@ -114,6 +118,33 @@ struct CsvReader {
 CsvTable readCsvTable(const fs::path& path, const std::set<std::string>& textColumns,
                       const std::vector<std::string>& required) {
   return CsvReader::read(path, textColumns, required);
+}
+
+CsvTable readCsvNumbers(const fs::path& path, const std::set<std::string>& numericColumns,
+                        const std::vector<std::string>& required) {
+  return CsvReader::read(path, {}, required, &numericColumns);
+}
+
+std::vector<FixRow> readFixRows(const fs::path& path, const std::string& a, const std::string& b) {
+  const CsvTable f = readCsvNumbers(path, {"t", a, b, "sigma_m"}, {"t", a, b, "sigma_m"});
+  const auto& t = f.numbers("t");
+  const auto& va = f.numbers(a);
+  const auto& vb = f.numbers(b);
+  const auto& s = f.numbers("sigma_m");
+  std::vector<FixRow> out;
+  for (std::size_t i = 0; i < f.rows(); ++i) {
+    if (f.has("status") && trim(f.text("status")[i]) != "ok") continue;
+    const std::string where = path.string() + ":" + std::to_string(i + 2) + ": ";
+    for (const auto& [name, v] : {std::pair{"t", t[i]}, {a.c_str(), va[i]}, {b.c_str(), vb[i]}, {"sigma_m", s[i]}}) {
+      if (!std::isfinite(v)) throw ParseError(where + name + " is empty or not a finite number");
+    }
+    if (!(s[i] > 0)) {
+      throw ParseError(where + "sigma_m is " + formatDouble(s[i]) + ", but should be greater than 0 (the fix's 1σ, m)");
+    }
+    const std::string kind = f.has("kind") ? std::string(trim(f.text("kind")[i])) : std::string();
+    out.push_back({t[i], va[i], vb[i], s[i], kind.empty() ? std::string("fix") : kind, i + 2});
+  }
+  return out;
 }
 
 fs::path RunDirectory::file(const std::string& name) const {

@@ -46,7 +46,7 @@ inline constexpr std::size_t kMaxLineBytes = std::size_t{1} << 20;
 //! Reads a whole text file (or a pipe) in blocks, and stops with afm::ParseError naming the
 //! file and the line as soon as a line grows longer than `maxLineBytes`, so that a file
 //! without line breaks is refused after reading about that many bytes rather than read
-//! whole. Throws IoError as readFile does.
+//! whole. A UTF-8 byte-order mark at the start is dropped. Throws IoError as readFile does.
 std::string readTextFile(const std::filesystem::path& path, std::size_t maxLineBytes = kMaxLineBytes);
 
 }  // namespace afm

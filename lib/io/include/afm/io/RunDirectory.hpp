@@ -53,6 +53,28 @@ class CsvTable {
 CsvTable readCsvTable(const std::filesystem::path& path, const std::set<std::string>& textColumns = {},
                       const std::vector<std::string>& required = {});
 
+//! As readCsvTable, but only the columns of `numericColumns` are read as numbers; every
+//! other column is kept as text, so a file may carry labels or notes beside them.
+CsvTable readCsvNumbers(const std::filesystem::path& path, const std::set<std::string>& numericColumns,
+                        const std::vector<std::string>& required = {});
+
+//! One row of a fixes file: its time, the two position columns asked for, its 1σ and kind.
+struct FixRow {
+  double t = 0;
+  double a = 0;  //!< the first position column (north, lon or x)
+  double b = 0;  //!< the second (east, lat or y)
+  double sigmaM = 0;
+  std::string kind;      //!< the `kind` column, or "fix"
+  std::size_t line = 0;  //!< the file's line, for messages
+};
+
+//! A fixes CSV (docs/formats.md): `t`, the position columns `a` and `b`, `sigma_m` and an
+//! optional `kind`. Every other column is text and ignored, so a run's own fixes.csv is
+//! such a file; with a `status` column, a row whose status is not `ok` is left out. Throws
+//! afm::ParseError naming the file and line for a value that is empty, not finite, or a
+//! σ that is not above 0.
+std::vector<FixRow> readFixRows(const std::filesystem::path& path, const std::string& a, const std::string& b);
+
 //! A run directory opened for reading: summary.json parsed, the frame rebuilt from it.
 struct RunDirectory {
   std::filesystem::path dir;
