@@ -145,6 +145,17 @@ TEST_F(CliSweep, BadSweepFilesGiveOneLineAndLeaveNoOutput) {
            {"case: basin a.msn basin.afmtin mission_timer.time(s)=300\naxis: mission_timer.time 100\n", 4,
             "bad.sweep:1: case 'basin' sets mission_timer.time, which is the axis on line 2; give the key as a "
             "case's setting or as an axis, not both"},
+           // Two axes of one key in different units: every run would fly the second's value.
+           {c + "axis: real_current_east 0 1\naxis: real_current_east(cm/s) 2\n", 4,
+            "bad.sweep:3: axis 'real_current_east(cm/s)' is a second axis of real_current_east (the first is on "
+            "line 2); give each key one axis"},
+           // Keys the mission cannot take, refused as a case's setting is rather than failing every run.
+           {c + "axis: real_bogus 0 1\n", 4,
+            "bad.sweep:2: axis 'real_bogus' on case 'basin': 'real_bogus' is not a sensor key; for a behavior "
+            "argument write BEHAVIOR.ARG"},
+           {c + "axis: lawnmower.lane_spacing 5 10\n", 4,
+            "bad.sweep:2: axis 'lawnmower.lane_spacing' on case 'basin': the mission has no behavior 'lawnmower'; "
+            "it has mission_timer, trench_finder, setpoint"},
        }) {
     writeText(dir_.path() / "bad.sweep", k.text);
     const auto r = afm("sweep bad.sweep -o sub/out");

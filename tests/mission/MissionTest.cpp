@@ -201,6 +201,39 @@ TEST(Mission, OverridesReplaceValuesAndCheckThem) {
   EXPECT_THROW(applyOverride(m, "real_u"), UsageError);
 }
 
+TEST(Mission, AnOverrideKeyIsCheckedWithoutAValueAsAnOverrideChecksIt) {
+  const Mission m = parseMission(kMinimal, "m.msn");
+  for (const char* key : {"real_current_east", "real_current_east(cm/s)", "setpoint.depth(cm)", "mission_timer.time"}) {
+    EXPECT_NO_THROW(checkOverrideKey(m, key)) << key;
+  }
+  auto messageOf = [&](const std::string& key) {
+    try {
+      checkOverrideKey(m, key);
+    } catch (const UsageError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  // applyOverride's messages, without the override that prefixes them there.
+  EXPECT_EQ(messageOf("real_curent_east"), "'real_curent_east' is not a sensor key; did you mean 'real_current_east'?");
+  EXPECT_EQ(messageOf("zzzzzzzzzzzz"),
+            "'zzzzzzzzzzzz' is not a sensor key; for a behavior argument write BEHAVIOR.ARG");
+  EXPECT_EQ(messageOf("lawnmower.lane_spacing"),
+            "the mission has no behavior 'lawnmower'; it has mission_timer, setpoint");
+  EXPECT_EQ(messageOf("setpoint.dept"), "'dept' is not an argument of setpoint; did you mean 'depth'?");
+  EXPECT_EQ(messageOf("real_current_east(furlong)"),
+            "real_current_east(furlong) has the unit 'furlong', which afm does not know; write it in m/s");
+  EXPECT_EQ(messageOf("setpoint.depth(s)"), "depth is a length in m, but '(s)' is a time; write depth(m)");
+  // As the override of that key and any value says it.
+  Mission changed = m;
+  try {
+    applyOverride(changed, "setpoint.dept=2");
+    FAIL() << "no error";
+  } catch (const UsageError& e) {
+    EXPECT_STREQ(e.what(), ("override 'setpoint.dept=2': " + messageOf("setpoint.dept")).c_str());
+  }
+}
+
 TEST(Mission, AnErrorCausedByAnOverrideNamesTheOverrideNotTheLine) {
   Mission m = parseMission(kMinimal +
                                "behavior: lawnmower 3\nb_arg: north_lim(m) 500\nb_arg: south_lim(m) 0\n"

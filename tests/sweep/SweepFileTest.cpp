@@ -69,11 +69,11 @@ TEST(SweepFile, ExpandsCasesThenAxesLastFastestThenSeeds) {
   fs::copy_file(f.dir.path() / "a.msn", f.dir.path() / "b.msn");
   const auto s = f.parse(
       "case: one a.msn basin.afmtin\ncase: two b.msn basin.afmtin\n"
-      "axis: x.y 1 2\naxis: real_u 3 4 5\nseeds: 2\n");
+      "axis: trench_finder.cell_size 1 2\naxis: real_u 3 4 5\nseeds: 2\n");
   const auto runs = expandSweep(s);
   ASSERT_EQ(runs.size(), 2U * 2 * 3 * 2);
   for (std::size_t i = 0; i < runs.size(); ++i) EXPECT_EQ(runs[i].index, i);
-  EXPECT_EQ(runs[0].overrides, (std::vector<std::string>{"x.y=1", "real_u=3"}));
+  EXPECT_EQ(runs[0].overrides, (std::vector<std::string>{"trench_finder.cell_size=1", "real_u=3"}));
   EXPECT_EQ(runs[0].seed, 1U);
   EXPECT_EQ(runs[1].seed, 2U);
   EXPECT_EQ(runs[1].combination, 0U);
@@ -160,6 +160,73 @@ TEST(SweepFile, BadCaseSettingsAreRefusedInOneSentenceNamingTheLine) {
   }
 }
 
+TEST(SweepFile, TwoAxesOfOneKeyAreRefusedWhateverTheirUnits) {
+  // Both would be overrides of one key, so every run would fly the last axis's value while
+  // the tables showed the first's.
+  Folder f;
+  const std::string c = "case: b a.msn basin.afmtin\n";
+  for (const auto& [text, expected] : std::vector<std::pair<std::string, std::string>>{
+           {c + "axis: real_current_east 0 1\naxis: real_current_east(cm/s) 2\n",
+            "s.sweep:3: axis 'real_current_east(cm/s)' is a second axis of real_current_east (the first is on line "
+            "2); give each key one axis"},
+           {c + "range: mission_timer.time(s) 100 300 100\n\naxis: mission_timer.time(min) 5\n",
+            "s.sweep:4: axis 'mission_timer.time(min)' is a second axis of mission_timer.time (the first is on line "
+            "2); give each key one axis"},
+           {c + "axis: trench_finder.cell_size 5\nrange: trench_finder.cell_size(m) 5 10 5\n",
+            "s.sweep:3: range 'trench_finder.cell_size(m)' is a second axis of trench_finder.cell_size (the first is "
+            "on line 2); give each key one axis"},
+       }) {
+    EXPECT_EQ(f.error(text), expected) << text;
+    EXPECT_THROW(f.parse(text), ParseError) << text;
+  }
+  // A case's setting and an axis of one key, in different units.
+  EXPECT_EQ(f.error("case: b a.msn basin.afmtin real_current_east(cm/s)=5\naxis: real_current_east 0 0.1\n"),
+            "s.sweep:1: case 'b' sets real_current_east, which is the axis on line 2; give the key as a case's setting "
+            "or as an axis, not both");
+  // Keys that differ are axes of their own.
+  EXPECT_EQ(f.parse(c + "axis: real_current_east 0 1\naxis: real_current_north(cm/s) 2\n").axes.size(), 2U);
+}
+
+TEST(SweepFile, AnAxisKeyIsCheckedOnEveryCaseAsACaseSettingIs) {
+  Folder f;
+  fs::copy_file(afm::test::dataDir().parent_path() / "examples" / "lawnmower_baseline.msn", f.dir.path() / "l.msn");
+  const std::string c = "case: b a.msn basin.afmtin\n";
+  for (const auto& [text, expected] : std::vector<std::pair<std::string, std::string>>{
+           {c + "axis: real_bogus 0 1\n",
+            "s.sweep:2: axis 'real_bogus' on case 'b': 'real_bogus' is not a sensor key; for a behavior argument "
+            "write BEHAVIOR.ARG"},
+           {c + "axis: real_curent_east 0 1\n",
+            "s.sweep:2: axis 'real_curent_east' on case 'b': 'real_curent_east' is not a sensor key; did you mean "
+            "'real_current_east'?"},
+           {c + "axis: lawnmower.lane_spacing 5 10\n",
+            "s.sweep:2: axis 'lawnmower.lane_spacing' on case 'b': the mission has no behavior 'lawnmower'; it has "
+            "mission_timer, trench_finder, setpoint"},
+           {c + "range: trench_finder.cellsize 5 10 5\n",
+            "s.sweep:2: range 'trench_finder.cellsize' on case 'b': 'cellsize' is not an argument of trench_finder; "
+            "did you mean 'cell_size'?"},
+           {c + "axis: real_current_east(m) 0 1\n",
+            "s.sweep:2: axis 'real_current_east(m)' on case 'b': real_current_east is a speed in m/s, but '(m)' "
+            "is a length; write real_current_east(m/s)"},
+           // Each case: the lawnmower mission has no trench_finder, and the axis comes first.
+           {"axis: trench_finder.cell_size 5 10\n" + c + "case: mow l.msn basin.afmtin\n",
+            "s.sweep:1: axis 'trench_finder.cell_size' on case 'mow': the mission has no behavior 'trench_finder'; "
+            "it has mission_timer, lawnmower, setpoint"},
+       }) {
+    const std::string m = f.error(text);
+    EXPECT_EQ(m, expected) << text;
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+    EXPECT_THROW(f.parse(text), ParseError) << text;
+  }
+  // The same key as a case's setting is refused the same way.
+  EXPECT_EQ(f.error("case: b a.msn basin.afmtin lawnmower.lane_spacing=5\n"),
+            "s.sweep:1: case 'b': setting 'lawnmower.lane_spacing=5': the mission has no behavior 'lawnmower'; it "
+            "has mission_timer, trench_finder, setpoint");
+  // An axis's values are not the file's to check: a value the mission cannot take is a failed run.
+  EXPECT_EQ(f.parse(c + "axis: mission_timer.time(s) 300 -5\n").runs(), 2U);
+  // A key every case has.
+  EXPECT_EQ(f.parse(c + "case: mow l.msn basin.afmtin\naxis: mission_timer.time(min) 5 10\n").runs(), 4U);
+}
+
 TEST(SweepFile, TheExampleSweepsReadAndHoldTheRunsTheirHeadersCount) {
   // examples/*.sweep over a stand-in for the TIN the walkthrough imports at the top of the tree.
   afm::test::ScratchDir dir;
@@ -236,7 +303,8 @@ TEST(SweepFile, OtherFaultsAreRefusedInOneSentence) {
            {c + "range: real_u 0 1\n", "s.sweep:2: range 'real_u' needs FROM TO STEP after the key"},
            {c + "range: real_u 0 x 1\n", "s.sweep:2: range 'real_u': TO 'x' is not a finite number"},
            {c + "range: real_u 0 1 -1\n", "s.sweep:2: range 'real_u' never reaches 1 from 0 in steps of -1"},
-           {c + "axis: real_u 1\naxis: real_u 2\n", "s.sweep:3: axis 'real_u' is an axis on line 2 already"},
+           {c + "axis: real_u 1\naxis: real_u 2\n",
+            "s.sweep:3: axis 'real_u' is a second axis of real_u (the first is on line 2); give each key one axis"},
            {c + "keep: 1\n", "s.sweep:2: keep: run 1 does not exist; the sweep's runs are 0 to 0"},
            {c + "keep: x\n", "s.sweep:2: keep: 'x' is not a run number"},
            {c + "just words\n", "s.sweep:2: 'just words' is not a statement"},

@@ -78,10 +78,10 @@ std::pair<std::string_view, std::optional<std::string_view>> splitKey(std::strin
   return {token.substr(0, open), token.substr(open + 1, close - open - 1)};
 }
 
-//! Parses the value words of one key; `where` prefixes messages ("mission.msn:12: ").
-Value parseValue(const KeySpec& k, std::optional<std::string_view> unitText, const std::vector<std::string_view>& vals,
-                 const std::string& where, const std::string& keyText, auto&& fail) {
-  Value v;
+//! The factor from the unit written with a key to the key's own; `where` prefixes messages
+//! ("mission.msn:12: ").
+double unitScale(const KeySpec& k, std::optional<std::string_view> unitText, const std::string& where,
+                 const std::string& keyText, auto&& fail) {
   // Units: none given means the key's own; a given unit must convert unambiguously.
   double scale = 1.0;
   if (unitText && !unitText->empty() && k.kind != ValueKind::Choice) {
@@ -108,6 +108,14 @@ Value parseValue(const KeySpec& k, std::optional<std::string_view> unitText, con
       fail(where + k.name + " takes a name or an integer code, not '(" + std::string(*unitText) + ")'");
     }
   }
+  return scale;
+}
+
+//! Parses the value words of one key; `where` prefixes messages ("mission.msn:12: ").
+Value parseValue(const KeySpec& k, std::optional<std::string_view> unitText, const std::vector<std::string_view>& vals,
+                 const std::string& where, const std::string& keyText, auto&& fail) {
+  Value v;
+  const double scale = unitScale(k, unitText, where, keyText, fail);
   if (vals.empty()) {
     fail(where + keyText + " has no value; write '" + k.name + unitSuffix(k) + " VALUE'");
   }
@@ -589,28 +597,35 @@ void checkMission(const Mission& mission) {
   checkSensors(mission);
 }
 
-void applyOverride(Mission& mission, std::string_view assignment) {
-  const std::string what = option("override") + " '" + std::string(assignment) + "'";
+namespace {
+
+//! What the key of an override names: a sensor key, or an argument of a behavior of the mission.
+struct OverrideTarget {
+  static constexpr std::size_t kSensor = std::numeric_limits<std::size_t>::max();
+  std::size_t behavior = kSensor;  //!< the index of the behavior in the mission, or kSensor
+  const KeySpec* key = nullptr;
+  std::optional<std::string_view> unit;
+  std::string_view keyText;  //!< the key as written, without the behavior ("time(s)")
+};
+
+//! Finds the target of the key `lhs` ("KEY[(UNIT)]" or "BEHAVIOR.ARG[(UNIT)]") in `mission`
+//! and checks its unit, as an override and a sweep's axis take it; `prefix` starts messages and
+//! `form` is how the override is written ("=VALUE" after the key, or nothing).
+OverrideTarget overrideTarget(const Mission& mission, std::string_view lhs, const std::string& prefix,
+                              std::string_view form) {
   auto fail = [&](const std::string& msg) { throw UsageError(msg); };
-  const auto eq = assignment.find('=');
-  if (eq == std::string_view::npos)
-    fail(what + " should read KEY=VALUE, e.g. " + option("override") + " real_current_east=0.15");
-  const std::string_view lhs = trim(assignment.substr(0, eq));
-  const auto vals = words(assignment.substr(eq + 1));
+  OverrideTarget t;
   const auto dot = lhs.find('.');
-  const std::string prefix = what + ": ";
-  // Every check comes before the one change, so a rejected override leaves the mission as it was.
   if (dot == std::string_view::npos || lhs.find('(') < dot) {
     const auto [key, unit] = splitKey(lhs);
-    const KeySpec* k = findSensorKey(key);
-    if (k == nullptr) {
+    t.key = findSensorKey(key);
+    if (t.key == nullptr) {
       std::string hint = didYouMean(key, sensorNames());
       fail(prefix + "'" + std::string(key) + "' is not a sensor key" +
-           (hint.empty() ? "; for a behavior argument write BEHAVIOR.ARG=VALUE" : hint));
+           (hint.empty() ? "; for a behavior argument write BEHAVIOR.ARG" + std::string(form) : hint));
     }
-    Value v = parseValue(*k, unit, vals, prefix, std::string(lhs), fail);
-    v.asWritten = what;
-    mission.sensors.insert_or_assign(k->name, std::move(v));
+    t.unit = unit;
+    t.keyText = lhs;
   } else {
     const std::string_view type = lhs.substr(0, dot);
     auto it = std::find_if(mission.behaviors.begin(), mission.behaviors.end(),
@@ -621,15 +636,39 @@ void applyOverride(Mission& mission, std::string_view assignment) {
       fail(prefix + "the mission has no behavior '" + std::string(type) + "'; it has " + names);
     }
     const auto [key, unit] = splitKey(lhs.substr(dot + 1));
-    const KeySpec* k = findArg(*it->spec, key);
-    if (k == nullptr) {
+    t.key = findArg(*it->spec, key);
+    if (t.key == nullptr) {
       std::string hint = didYouMean(key, argNames(*it->spec));
       fail(prefix + "'" + std::string(key) + "' is not an argument of " + it->type + hint);
     }
-    Value v = parseValue(*k, unit, vals, prefix, std::string(lhs.substr(dot + 1)), fail);
-    v.asWritten = what;
-    it->args.insert_or_assign(k->name, std::move(v));
+    t.behavior = static_cast<std::size_t>(it - mission.behaviors.begin());
+    t.unit = unit;
+    t.keyText = lhs.substr(dot + 1);
   }
+  unitScale(*t.key, t.unit, prefix, std::string(t.keyText), fail);
+  return t;
+}
+
+}  // namespace
+
+void applyOverride(Mission& mission, std::string_view assignment) {
+  const std::string what = option("override") + " '" + std::string(assignment) + "'";
+  const auto eq = assignment.find('=');
+  if (eq == std::string_view::npos)
+    throw UsageError(what + " should read KEY=VALUE, e.g. " + option("override") + " real_current_east=0.15");
+  const auto vals = words(assignment.substr(eq + 1));
+  const std::string prefix = what + ": ";
+  // Every check comes before the one change, so a rejected override leaves the mission as it was.
+  const auto t = overrideTarget(mission, trim(assignment.substr(0, eq)), prefix, "=VALUE");
+  Value v = parseValue(*t.key, t.unit, vals, prefix, std::string(t.keyText),
+                       [](const std::string& msg) { throw UsageError(msg); });
+  v.asWritten = what;
+  auto& values = t.behavior == OverrideTarget::kSensor ? mission.sensors : mission.behaviors[t.behavior].args;
+  values.insert_or_assign(t.key->name, std::move(v));
+}
+
+void checkOverrideKey(const Mission& mission, std::string_view key) {
+  (void)overrideTarget(mission, trim(key), "", "");
 }
 
 void applyOverrides(Mission& mission, const std::vector<std::string>& assignments) {

@@ -138,10 +138,13 @@ SweepFile parseSweepFile(const std::string& text, const std::string& source, con
         throw ParseError(at + key + " '" + a.key +
                          "': the key holds '='; write the key, then its values separated by blanks");
       }
+      a.statement = key;
+      // One key, whatever unit each axis writes it in: the runs would fly the last one's
+      // values only.
       for (const auto& b : f.axes) {
-        if (b.key == a.key) {
-          throw ParseError(at + key + " '" + a.key + "' is an axis on line " + std::to_string(b.line) +
-                           " already; give each key one axis");
+        if (settingKey(b.key) == settingKey(a.key)) {
+          throw ParseError(at + key + " '" + a.key + "' is a second axis of " + settingKey(a.key) +
+                           " (the first is on line " + std::to_string(b.line) + "); give each key one axis");
         }
       }
       if (key == "axis") {
@@ -227,6 +230,18 @@ SweepFile parseSweepFile(const std::string& text, const std::string& source, con
   if (runs > static_cast<double>(kMaxRuns)) {
     throw ParseError(source + " asks for " + formatDouble(runs) + " runs, more than " + std::to_string(kMaxRuns) +
                      "; give fewer values or seeds");
+  }
+  // An axis's key is checked on each case's mission as a case's setting is, its unit too;
+  // its values are checked when each run starts.
+  for (const auto& a : f.axes) {
+    for (const auto& c : f.cases) {
+      try {
+        mission::checkOverrideKey(c.mission, a.key);
+      } catch (const UsageError& e) {
+        throw ParseError(source + ":" + std::to_string(a.line) + ": " + a.statement + " '" + a.key + "' on case '" +
+                         c.name + "': " + renderOptions(markedMessage(e), sweepSpelling));
+      }
+    }
   }
   for (const auto& c : f.cases) {
     for (const auto& set : c.settings) {

@@ -99,4 +99,11 @@ void applyOverrides(Mission& mission, const std::vector<std::string>& assignment
 //! keys: call checkMission() after the last one, or use applyOverrides(), which does both.
 void applyOverride(Mission& mission, std::string_view assignment);
 
+//! Checks the key of an override, "KEY[(UNIT)]" or "BEHAVIOR.ARG[(UNIT)]", as applyOverride
+//! checks it before it reads a value: a sensor key, or an argument of a behavior the mission
+//! has, in a unit that converts to the key's own. A sweep's axis is checked so when its file is
+//! read, its values when each run starts. Throws afm::UsageError with applyOverride's message,
+//! without its "override '…': " prefix.
+void checkOverrideKey(const Mission& mission, std::string_view key);
+
 }  // namespace afm::mission

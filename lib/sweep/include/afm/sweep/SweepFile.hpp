@@ -30,11 +30,13 @@ struct SweepCase {
   int line = 0;
 };
 
-//! One axis: a mission key (as mission::applyOverrides takes it) and its values, as text.
+//! One axis: a mission key (as mission::applyOverrides takes it) and its values, as text. The
+//! key is checked on every case's mission when the file is read, the values when a run starts.
 struct SweepAxis {
   std::string key;
   std::vector<std::string> values;
   int line = 0;
+  std::string statement = "axis";  //!< "axis" or "range", as written
 };
 
 struct SweepFile {
