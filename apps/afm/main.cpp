@@ -255,10 +255,12 @@ int main(int argc, char** argv) {
       debugCommand = cmd;
       std::set_terminate(debugTerminate);
       cmd->createOutputParents();
+      cmd->checkOutputs();
       return cmd->run();
     }
     try {
       cmd->createOutputParents();
+      cmd->checkOutputs();
       return cmd->run();
     } catch (const afm::Error& e) {
       // The library names options by their keys; the command spells them as its flags.

@@ -129,6 +129,42 @@ TEST_F(CliConventions, OutputsOtherThanRunDirectoriesAreReplaced) {
   EXPECT_NE(seven.find("\"level\": 7"), std::string::npos) << seven.substr(0, 400);
 }
 
+TEST_F(CliConventions, AnOutputThatWouldReplaceAnInputOrCannotBeWrittenIsRefusedBeforeAnyWork) {
+  ASSERT_EQ(run("log", "export-log runs/short/tf -o guard/log.csv").code, 0);
+  const std::string log = slurp(dir_ / "guard" / "log.csv");
+  struct Case {
+    std::string tag, args;
+    int code;
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {"json-is-input", "import-log guard/log.csv --level 7 -o guard/run --json guard/log.csv", 2,
+       "afm import-log: error: the output 'guard/log.csv' is the input 'guard/log.csv' itself, which writing it would "
+       "replace; give the output a new path"},
+      {"run-file", "export-log runs/short/tf -o runs/short/tf/pings.csv", 2,
+       "afm export-log: error: the output 'runs/short/tf/pings.csv' is the file pings.csv of the run directory "
+       "'runs/short/tf', the input, which writing it would replace; give the output a new path"},
+      {"twice", "contour runs/short/tf -o guard/c.gpkg --json guard/c.gpkg", 2,
+       "afm contour: error: the output 'guard/c.gpkg' is given twice, and the second would replace the first; give "
+       "each output its own path"},
+      {"json-dir", "contour runs/short/tf -o guard/d.gpkg --json guard", 3,
+       "afm contour: error: 'guard' is a directory; give --json a file to write the report to"},
+  };
+  for (const auto& c : cases) {
+    const auto r = run(c.tag, c.args);
+    EXPECT_EQ(r.code, c.code) << c.tag << ": " << r.err;
+    ASSERT_EQ(r.errLines().size(), 1u) << c.tag << ": " << r.err;
+    EXPECT_EQ(r.errLines()[0], c.message) << c.tag;
+  }
+  EXPECT_EQ(slurp(dir_ / "guard" / "log.csv"), log);
+  EXPECT_FALSE(fs::exists(dir_ / "guard" / "run"));
+  EXPECT_FALSE(fs::exists(dir_ / "guard" / "c.gpkg"));
+  EXPECT_FALSE(fs::exists(dir_ / "guard" / "d.gpkg"));
+  EXPECT_EQ(filesIn(dir_ / "guard"), (std::vector<std::string>{"log.csv"}));
+  // A new file beside a run's own files is an output like any other.
+  EXPECT_EQ(run("beside", "contour runs/short/tf -o runs/short/tf/contour.gpkg").code, 0);
+}
+
 TEST_F(CliConventions, ContourCompareTakesJsonAndKeepsMinusOAsADeprecatedAlias) {
   ASSERT_EQ(run("c", "contour runs/short/tf -o out/alias.gpkg").code, 0);
   auto r = run("alias", "contour-compare out/alias.gpkg --truth basin.afmtin -o out/alias.json");

@@ -300,7 +300,7 @@ TEST_F(CliCorrectNav, BadInputsAreRefusedInOneLineAndLeaveNoOutput) {
   writeText(dir_ / "zero.csv", "t,north,east,sigma_m\n0,600,1000,0\n");
   expectRefused("zero", "short -o out_zero --fixes zero.csv --no-ties", 4, "zero.csv:2: sigma_m is 0", "out_zero");
   expectRefused("param", "short -o out_param --params heading,tilt", 2, "tilt", "out_param");
-  expectRefused("self", "short -o short", 2, "is the run directory itself", "nonexistent");
+  expectRefused("self", "short -o short", 2, "the output 'short' is the input 'short' itself", "nonexistent");
 }
 
 }  // namespace

@@ -1,9 +1,15 @@
 #include "Command.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <limits>
+#include <set>
 
 #include "afm/core/AtomicFile.hpp"
 #include "afm/core/Error.hpp"
@@ -56,14 +62,89 @@ bool Command::quiet() noexcept {
 
 CLI::Option* Command::addJsonOption(CLI::App& app) {
   outputs_.push_back(&jsonPath_);
-  return app.add_option("--json", jsonPath_, "Write the JSON report to FILE instead of standard output")
-      ->type_name("FILE");
+  CLI::Option* o = app.add_option("--json", jsonPath_, "Write the JSON report to FILE instead of standard output")
+                       ->type_name("FILE");
+  outputOptions_.push_back(o);
+  return o;
 }
 
 CLI::Option* Command::addOutputOption(CLI::App& app, const std::string& flags, std::string& path,
                                       const std::string& help) {
   outputs_.push_back(&path);
-  return app.add_option(flags, path, help);
+  CLI::Option* o = app.add_option(flags, path, help);
+  outputOptions_.push_back(o);
+  return o;
+}
+
+namespace {
+
+//! Whether `a` and `b` name one file or directory (both existing), or the same path.
+bool samePath(const std::filesystem::path& a, const std::filesystem::path& b) {
+  std::error_code ec;
+  if (std::filesystem::exists(a, ec) && std::filesystem::exists(b, ec)) return std::filesystem::equivalent(a, b, ec);
+  return std::filesystem::weakly_canonical(a, ec) == std::filesystem::weakly_canonical(b, ec);
+}
+
+//! The files a run directory is made of (docs/formats.md), which no output may replace.
+bool isRunFile(const std::filesystem::path& name) {
+  static const std::set<std::string> files = {"summary.json", "mission.msn", "track.csv",    "pings.csv", "cells.csv",
+                                              "hits.csv",     "fixes.csv",   "events.jsonl", "maps"};
+  return files.count(name.string()) != 0;
+}
+
+}  // namespace
+
+void Command::checkOutputs() const {
+  namespace fs = std::filesystem;
+  if (app_ == nullptr) return;
+  std::vector<std::pair<std::string, std::string>> inputs;  // (how the input is named, its value)
+  for (const CLI::Option* opt : app_->get_options()) {
+    if (std::find(outputOptions_.begin(), outputOptions_.end(), opt) != outputOptions_.end()) continue;
+    const bool positional = opt->get_lnames().empty() && opt->get_snames().empty();
+    for (const std::string& v : opt->results()) {
+      inputs.emplace_back(positional ? "the input" : "the " + opt->get_name() + " input", v);
+    }
+  }
+  for (std::size_t i = 0; i < outputs_.size(); ++i) {
+    const std::string& out = *outputs_[i];
+    if (out.empty()) continue;
+    const fs::path op(out);
+    for (std::size_t j = i + 1; j < outputs_.size(); ++j) {
+      if (!outputs_[j]->empty() && samePath(op, *outputs_[j])) {
+        throw UsageError("the output '" + out +
+                         "' is given twice, and the second would replace the first; give each output its own path");
+      }
+    }
+    std::error_code ec;
+    for (const auto& [what, value] : inputs) {
+      const fs::path ip(value);
+      if (!fs::exists(ip, ec)) continue;
+      if (samePath(op, ip)) {
+        throw UsageError("the output '" + out + "' is " + what + " '" + value +
+                         "' itself, which writing it would replace; give the output a new path");
+      }
+      const fs::path parent = op.parent_path().empty() ? fs::path(".") : op.parent_path();
+      if (fs::is_directory(ip, ec) && fs::exists(ip / "summary.json", ec) && samePath(parent, ip) &&
+          isRunFile(op.filename())) {
+        throw UsageError("the output '" + out + "' is the file " + op.filename().string() + " of the run directory '" +
+                         value + "', " + what + ", which writing it would replace; give the output a new path");
+      }
+    }
+    if (outputs_[i] == &jsonPath_ && fs::is_directory(op, ec)) {
+      throw IoError("'" + out + "' is a directory; give --json a file to write the report to");
+    }
+    // An output afm could not write would fail only after the work, and perhaps after
+    // another output was written: the directory it goes in is tried first.
+    if (fs::is_directory(op, ec)) continue;  // a directory written into (a sweep's), or replaced whole
+    const fs::path dir = op.parent_path().empty() ? fs::path(".") : op.parent_path();
+    std::string probe = (dir / ".afm-probe-XXXXXX").string();
+    const int fd = ::mkstemp(probe.data());
+    if (fd < 0) {
+      throw IoError("cannot write in the directory '" + dir.string() + "' for '" + out + "': " + std::strerror(errno));
+    }
+    ::close(fd);
+    fs::remove(probe, ec);
+  }
 }
 
 void Command::createOutputParents() const {

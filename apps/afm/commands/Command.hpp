@@ -30,6 +30,11 @@ class Command {
   //! Creates the missing parent directories of every output given on the command line
   //! (files and run directories alike), as `mkdir -p` would. Called before run().
   void createOutputParents() const;
+  //! Refuses, before run() does any work, an output that cannot be written or would destroy
+  //! an input: one that is also an input of the command, or a file of a run directory given
+  //! as input; two outputs at one path; a --json FILE that is a directory; and an output in a
+  //! directory afm cannot write in (so the main output is not written when the report cannot be).
+  void checkOutputs() const;
   //! Whether --quiet was given: no progress bar, no warnings (errors are still printed).
   static void setQuiet(bool quiet) noexcept;
   [[nodiscard]] static bool quiet() noexcept;
@@ -59,6 +64,7 @@ class Command {
  private:
   std::string jsonPath_;
   std::vector<const std::string*> outputs_;
+  std::vector<const CLI::Option*> outputOptions_;
   const CLI::App* app_ = nullptr;
 };
 
