@@ -334,7 +334,9 @@ TEST_F(LogImportErrors, Fixes) {
   writeFile(dir_ / "fixes.csv", "t,north,east,sigma_m\n1000,15,0,0\n");
   EXPECT_EQ(error(o), "fixes.csv:2: sigma_m is 0, but should be greater than 0 (the fix's 1σ, m)");
   writeFile(dir_ / "fixes.csv", "t,lon,lat,sigma_m\n1000,15,0,2\n");
-  EXPECT_EQ(error(o), "fixes.csv:1: the header has no column 'north'");
+  EXPECT_EQ(error(o),
+            "fixes.csv:1: the header has no column 'north'; a fixes file needs t, north, east and sigma_m, and may "
+            "give kind (docs/formats.md)");
   // A good fixes file: on the run's clock, in its frame, with the navigated position before it.
   writeFile(dir_ / "fixes.csv", "t,north,east,sigma_m,kind\n1000,15.5,0.5,2,gps_launch\n1010.1,16,10,3,\n");
   importVehicleLog(dir_ / "plane.csv", dir_ / "run", o);

@@ -9,6 +9,7 @@
 #include "afm/core/Error.hpp"
 #include "afm/core/Hash.hpp"
 #include "afm/geo/Gdal.hpp"
+#include "afm/terrain/TinFile.hpp"
 
 namespace afm::analysis {
 namespace {
@@ -101,10 +102,16 @@ TEST_F(TruthCheck, AReconRecordsItsRunsTerrainHash) {
     EXPECT_EQ(geo::layerDescription(recon.string()), d) << ext;
     EXPECT_FALSE(reconTruthMismatch(recon.string(), tinPath_)) << ext;
     const fs::path otherFile = dir_ / "other.afmtin";
-    test::writeFile(otherFile, "the bytes of another TIN");
+    terrain::Tin other = tin_;
+    other.frame.originX += 1;
+    terrain::writeTin(otherFile, other);
     const auto m = reconTruthMismatch(recon.string(), otherFile);
     ASSERT_TRUE(m) << ext;
     EXPECT_EQ(*m, "its hash is " + hashFile(otherFile) + ", the run's terrain has " + hash);
+    // Bytes that are no TIN at all are said to be so, not taken for another TIN.
+    const fs::path notTin = dir_ / "not.afmtin";
+    test::writeFile(notTin, "the bytes of no TIN");
+    EXPECT_THROW((void)reconTruthMismatch(recon.string(), notTin), ParseError) << ext;
     // A truth that is a vector file is not a TIN to check.
     EXPECT_FALSE(reconTruthMismatch(recon.string(), recon)) << ext;
   }

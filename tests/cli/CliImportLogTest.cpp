@@ -247,6 +247,9 @@ TEST_F(CliImportLog, BadLogsAreRefusedInOneLineLeavingNothing) {
        "backwards; sort it by time, or split it into logs of one mission"},
       {"level", header + "0,0,0,0,1,0,1\n", "", 2,
        "afm import-log: error: --level is required; run 'afm import-log --help' for the options"},
+      {"negative", header + "0,0,0,0,1,0,1\n", "--level -5", 2,
+       "afm import-log: error: --level is -5, but should be a depth of at least 0 (m, positive down), as a mission's "
+       "detect_thresh is"},
       {"xy", "t,x,y,heading_deg,speed_mps,depth_m,altitude_m\n0,327600,4690400,0,1,0,2\n", "--level 7", 2,
        "afm import-log: error: the log gives x,y positions, whose CRS afm cannot guess; give it with --crs (for "
        "example --crs EPSG:32615)"},

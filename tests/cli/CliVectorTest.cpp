@@ -382,6 +382,22 @@ TEST_F(CliVector, CompareReprojectsTheReconAndRejectsAMissingCrs) {
               "or 2");
 }
 
+TEST_F(CliVector, CompareSaysWhatIsWrongWithAnEmptyOrTruncatedFileOrADirectory) {
+  ASSERT_EQ(runAfm(dir_, "rt", "contour run_tf -o rt.gpkg", dir_).code, 0);
+  const std::string tin = slurp(dir_ / "basin.afmtin");
+  writeText(dir_ / "cut.afmtin", tin.substr(0, 1000));
+  expectError("cut", "contour-compare rt.gpkg --truth cut.afmtin --level 7 --json c.json", 4, "c.json",
+              "afm contour-compare: error: 'cut.afmtin' is truncated: 1000 bytes of the " + std::to_string(tin.size()) +
+                  " its header announces");
+  writeText(dir_ / "empty.gpkg", "");
+  expectError("empty", "contour-compare empty.gpkg --truth basin.afmtin --level 7 --json e.json", 4, "e.json",
+              "afm contour-compare: error: 'empty.gpkg' is empty; give a vector file (.gpkg, .geojson, .shp, .kml)");
+  fs::create_directories(dir_ / "adir");
+  expectError("dir", "contour-compare adir --truth basin.afmtin --level 7 --json d.json", 3, "d.json",
+              "afm contour-compare: error: cannot open 'adir': it is a directory; give a vector file (.gpkg, "
+              ".geojson, .shp, .kml)");
+}
+
 TEST_F(CliVector, CompareRefusesAVertexThatIsNotAFiniteNumber) {
   // GDAL's text drivers read "nan" and 1e999 as coordinates; afm refuses the file, naming the
   // feature, rather than comparing with NaN distances.

@@ -201,6 +201,10 @@ nlohmann::json importVehicleLog(const fs::path& logPath, const fs::path& out, co
   // Everything is read and checked before anything is written.
   io::checkRunOutput(out);
   if (!std::isfinite(o.levelM)) throw UsageError(option("level") + " is required: the depth of the feature to map (m)");
+  if (o.levelM < 0) {
+    throw UsageError(option("level") + " is " + formatDouble(o.levelM) +
+                     ", but should be a depth of at least 0 (m, positive down), as a mission's detect_thresh is");
+  }
   if (!(o.cellM > 0) || !std::isfinite(o.cellM)) {
     throw UsageError(option("cell_size_m") + " is " + formatDouble(o.cellM) +
                      ", but should be a number greater than 0");

@@ -9,6 +9,7 @@
 #include "afm/core/Numbers.hpp"
 #include "afm/core/Option.hpp"
 #include "afm/geo/Gdal.hpp"
+#include "afm/terrain/TinFile.hpp"
 
 namespace afm::analysis {
 
@@ -80,6 +81,9 @@ std::optional<std::string> reconTruthMismatch(const std::string& reconSpec, cons
   if (want.empty()) return std::nullopt;
   const std::string have = hashFile(tinPath);
   if (have == want) return std::nullopt;
+  // A file that is no TIN at all (empty, truncated, corrupt) is said to be so, not taken for
+  // another survey's TIN.
+  (void)terrain::readTin(tinPath);
   return "its hash is " + have + ", the run's terrain has " + want;
 }
 

@@ -112,8 +112,19 @@ OpenedLayers openLayers(const std::string& spec, const std::string& what) {
   if (!std::filesystem::exists(o.file, ec)) {
     throw IoError("cannot open " + (what.empty() ? "" : what + " ") + "'" + o.file + "': no such file");
   }
+  if (std::filesystem::is_directory(o.file, ec)) {
+    throw IoError("cannot open " + (what.empty() ? "" : what + " ") + "'" + o.file +
+                  "': it is a directory; give a vector file (.gpkg, .geojson, .shp, .kml)");
+  }
+  if (std::filesystem::is_regular_file(o.file, ec) && std::filesystem::file_size(o.file, ec) == 0) {
+    throw ParseError("'" + o.file + "' is empty; give a vector file (.gpkg, .geojson, .shp, .kml)");
+  }
   o.ds.reset(GDALDataset::Open(o.file.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, nullptr, nullptr, nullptr));
-  if (!o.ds) throw IoError("cannot open '" + o.file + "' as a vector file: " + takeGdalError());
+  if (!o.ds) {
+    const std::string why = takeGdalError();
+    throw IoError("cannot open '" + o.file +
+                  "' as a vector file: " + (why.empty() ? std::string("it is in no vector format GDAL reads") : why));
+  }
   if (!layerName.empty()) {
     OGRLayer* l = o.ds->GetLayerByName(layerName.c_str());
     if (l == nullptr) {

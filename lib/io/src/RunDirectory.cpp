@@ -126,7 +126,13 @@ CsvTable readCsvNumbers(const fs::path& path, const std::set<std::string>& numer
 }
 
 std::vector<FixRow> readFixRows(const fs::path& path, const std::string& a, const std::string& b) {
-  const CsvTable f = readCsvNumbers(path, {"t", a, b, "sigma_m"}, {"t", a, b, "sigma_m"});
+  const CsvTable f = readCsvNumbers(path, {"t", a, b, "sigma_m"});
+  for (const std::string& c : {std::string("t"), a, b, std::string("sigma_m")}) {
+    if (!f.has(c)) {
+      throw ParseError(path.string() + ":1: the header has no column '" + c + "'; a fixes file needs t, " + a + ", " +
+                       b + " and sigma_m, and may give kind (docs/formats.md)");
+    }
+  }
   const auto& t = f.numbers("t");
   const auto& va = f.numbers(a);
   const auto& vb = f.numbers(b);
