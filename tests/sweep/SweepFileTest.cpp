@@ -288,6 +288,10 @@ TEST(SweepFile, ATerrainThatDoesNotExist) {
   EXPECT_EQ(m, "s.sweep:1: case 'b': the terrain '" + (f.dir.path() / "nowhere.afmtin").string() +
                    "' does not exist; give a TIN (.afmtin) written by afm import, relative to the sweep file's folder");
   EXPECT_THROW(f.parse("case: b a.msn nowhere.afmtin\n"), IoError);
+  std::filesystem::create_directories(f.dir.path() / "tins");
+  EXPECT_EQ(f.error("case: b a.msn tins\n"),
+            "s.sweep:1: case 'b': the terrain '" + (f.dir.path() / "tins").string() +
+                "' is a directory; give a TIN (.afmtin) written by afm import, relative to the sweep file's folder");
 }
 
 TEST(SweepFile, OtherFaultsAreRefusedInOneSentence) {

@@ -87,13 +87,16 @@ SweepFile parseSweepFile(const std::string& text, const std::string& source, con
       c.missionPath = fs::path(args[1]).is_absolute() ? fs::path(args[1]) : baseDir / args[1];
       c.terrainPath = fs::path(args[2]).is_absolute() ? fs::path(args[2]) : baseDir / args[2];
       std::error_code ec;
+      const auto missing = [&](const fs::path& p) {
+        return fs::is_directory(p, ec) ? std::string("' is a directory") : std::string("' does not exist");
+      };
       if (!fs::is_regular_file(c.missionPath, ec)) {
-        throw IoError(at + "case '" + c.name + "': the mission '" + c.missionPath.string() +
-                      "' does not exist; give a mission script (.msn), relative to the sweep file's folder");
+        throw IoError(at + "case '" + c.name + "': the mission '" + c.missionPath.string() + missing(c.missionPath) +
+                      "; give a mission script (.msn), relative to the sweep file's folder");
       }
       if (!fs::is_regular_file(c.terrainPath, ec)) {
-        throw IoError(at + "case '" + c.name + "': the terrain '" + c.terrainPath.string() +
-                      "' does not exist; give a TIN (.afmtin) written by afm import, relative to the sweep file's "
+        throw IoError(at + "case '" + c.name + "': the terrain '" + c.terrainPath.string() + missing(c.terrainPath) +
+                      "; give a TIN (.afmtin) written by afm import, relative to the sweep file's "
                       "folder");
       }
       c.mission = mission::loadMission(c.missionPath);
