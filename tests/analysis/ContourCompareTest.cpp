@@ -51,6 +51,30 @@ TEST(Densify, PiecesNoLongerThanTheStepWithTheirLengthsAsWeights) {
   EXPECT_DOUBLE_EQ(s[10].second, 2.5 / 3);
 }
 
+TEST(Densify, RefusesAStepThatMakesTooManyPointsBeforeCuttingAny) {
+  // 1001 m at 0.1 mm: 10 010 000 pieces, just over the limit (a step of 1e-6 m would ask for 1e9).
+  try {
+    (void)densify({segment(0, 0, 1001, 0)}, 1e-4);
+    FAIL() << "no error";
+  } catch (const UsageError& e) {
+    EXPECT_STREQ(e.what(),
+                 "densify_m is 1e-04, which would cut the 1001 m of lines into 10010000 sample points, more than the "
+                 "limit of 10000000; give a densify_m of at least 0.00011 m");
+  }
+  EXPECT_DOUBLE_EQ(densifyCount({segment(0, 0, 1001, 0)}, 1e-4), 10010000);
+  EXPECT_LE(densifyCount({segment(0, 0, 1001, 0)}, 0.00011), static_cast<double>(kMaxDensifySamples));
+  EXPECT_DOUBLE_EQ(densifyCount({segment(0, 0, 10, 0), segment(0, 5, 0, 7.5)}, 1.0), 13);
+  // A step no finite count holds is refused the same way.
+  try {
+    (void)densify({segment(0, 0, 1000, 0), segment(0, 0, 0, 3000)}, 1e-300);
+    FAIL() << "no error";
+  } catch (const UsageError& e) {
+    EXPECT_STREQ(e.what(),
+                 "densify_m is 1e-300, which would cut the 4000 m of lines into 4e+303 sample points, more than the "
+                 "limit of 10000000; give a densify_m of at least 4e-04 m");
+  }
+}
+
 TEST(SegmentIndex, AgreesWithBruteForceNearAndFar) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-50, 150);
@@ -156,6 +180,20 @@ TEST(CompareContours, RejectsEmptySetsAndBadSteps) {
   EXPECT_THROW((void)compareContours({segment(0, 0, 1, 0)}, {{{0, 0}, {0, 0}}}, o), GeometryError);
   o.densifyM = 0;
   EXPECT_THROW((void)compareContours({segment(0, 0, 1, 0)}, {segment(0, 0, 1, 0)}, o), UsageError);
+}
+
+TEST(CompareContours, RefusesAStepThatCutsBothSetsIntoTooManyPoints) {
+  // 600 m each at 0.1 mm: 6 million points a set, 12 million together, over the limit of both.
+  CompareOptions o;
+  o.densifyM = 1e-4;
+  try {
+    (void)compareContours({segment(0, 0, 600, 0)}, {segment(0, 1, 600, 1)}, o);
+    FAIL() << "no error";
+  } catch (const UsageError& e) {
+    EXPECT_STREQ(e.what(),
+                 "densify_m is 1e-04, which would cut the 1200 m of the recon and the truth into 12000000 sample "
+                 "points, more than the limit of 10000000; give a densify_m of at least 0.00012 m");
+  }
 }
 
 TEST(ClipToRect, CutsSegmentsExactlyAtTheEdges) {

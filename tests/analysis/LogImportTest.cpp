@@ -322,6 +322,25 @@ TEST_F(LogImportErrors, Options) {
   fs::remove_all(dir_ / "out");
 }
 
+TEST_F(LogImportErrors, AZoneOfTooManyMapCells) {
+  // One stray position 100 000 km out makes the track's bounding box, the default zone, far
+  // too large a grid: refused before the maps are allocated, naming the position and its time.
+  std::string log = planeLog(20);
+  log.insert(log.find("1000.2,"), "1000.1,1e8,1e8,90,1,1.5,2,x\n");
+  writeFile(dir_ / "stray.csv", log);
+  EXPECT_EQ(error(level7(), "stray.csv"),
+            "the map grid would have too many cells: the track's bounding box (north 10 to 1e+08 m, east 0 to 1e+08 "
+            "m) at a cell size of 10 m would be 9999999 rows by 10000000 columns, 99999990000000 cells, more than the "
+            "limit of 10000000; give the area to map with zone (the position farthest from the track's median, "
+            "north 1e+08 m and east 1e+08 m, is logged at t = 1000.1 s), or a cell_size_m of at least 32000 m");
+  auto o = level7();
+  o.zone = Zone{-1e5, 1e5, -1e5, 1e5};
+  EXPECT_EQ(error(o),
+            "the map grid would have too many cells: the zone (north -1e+05 to 1e+05 m, east -1e+05 to 1e+05 m) at a "
+            "cell size of 10 m would be 20000 rows by 20000 columns, 400000000 cells, more than the limit of "
+            "10000000; give a smaller zone, or a cell_size_m of at least 64 m");
+}
+
 TEST_F(LogImportErrors, Fixes) {
   auto o = level7();
   o.fixesPath = dir_ / "fixes.csv";

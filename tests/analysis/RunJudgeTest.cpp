@@ -91,5 +91,23 @@ TEST(RunJudge, ALawnmowerWithADetectThresholdIsMappedPassively) {
   EXPECT_FALSE(passiveMapSpec(tf).has_value());
 }
 
+TEST(RunJudge, ALawnmowerWhoseMapHasTooManyCellsIsRefusedAtItsLine) {
+  // Its map is made as the pings come: the grid is checked before the run, as trench_finder's is.
+  auto m = mission::loadMission(test::dataDir().parent_path() / "examples" / "lawnmower_baseline.msn");
+  mission::applyOverrides(m, {"lawnmower.north_lim=100000", "lawnmower.south_lim=-100000", "lawnmower.east_lim=100000",
+                              "lawnmower.west_lim=-100000", "lawnmower.cell_size=0.2"});
+  try {
+    (void)passiveMapSpec(m);
+    FAIL() << "no error";
+  } catch (const SimulationError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              m.source +
+                  ":54: behavior lawnmower: the map grid would have too many cells: the zone (north -1e+05 to 1e+05 m, "
+                  "east -1e+05 to 1e+05 m) at a cell size of 0.2 m would be 1000000 rows by 1000000 columns, "
+                  "1000000000000 cells, more than the limit of 10000000; give a smaller zone (north_lim, south_lim, "
+                  "east_lim and west_lim), or a cell_size of at least 64 m");
+  }
+}
+
 }  // namespace
 }  // namespace afm::analysis

@@ -176,6 +176,17 @@ TEST_F(ConeTruth, ALevelOutsideTheDataMarksNothingOrEverything) {
   }
 }
 
+TEST_F(ConeTruth, AGridOfTooManyCellsIsRefusedBeforeItsFlagsAreAllocated) {
+  // A spec made by hand, not by forZone: 2^30 rows and columns, a byte each would be an exabyte.
+  const GridSpec huge{-10, -10, 1e-8, 1 << 30, 1 << 30};
+  for (const auto mode : {TruthMode::Contour, TruthMode::Region}) {
+    EXPECT_EQ(test::messageOf([&] { (void)trueFeatureCells(*tin_, huge, level_, mode); }),
+              "the map grid would have too many cells: 1073741824 rows by 1073741824 columns, 1152921504606846976 "
+              "cells, more than the limit of 10000000");
+  }
+  EXPECT_THROW((void)trueFeatureCells(*tin_, huge, level_, TruthMode::Contour), UsageError);
+}
+
 // --- a tilted plane: straight isobaths ---------------------------------------------------
 terrain::Tin planeTin(double a, double b) {  // depth = 20 + a·east + b·north on [-10, 10]²
   std::vector<terrain::Vertex> pts;

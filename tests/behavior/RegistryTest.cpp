@@ -30,5 +30,23 @@ TEST(Registry, MakesTheMissionsBehaviorsInScriptOrderAndOnlyTrenchFinderKeepsMap
   EXPECT_EQ(bs[2]->mapKeeper(), nullptr);
 }
 
+TEST(Registry, ATrenchFinderWhoseMapHasTooManyCellsIsRefusedAtItsLineBeforeItsMapsAreMade) {
+  auto m = mission::loadMission(test::dataDir().parent_path() / "examples" / "thesis_appendix_a.msn");
+  mission::applyOverrides(
+      m, {"trench_finder.north_lim=9000000", "trench_finder.south_lim=-9000000", "trench_finder.east_lim=9000000",
+          "trench_finder.west_lim=-9000000", "trench_finder.cell_size=0.2"});
+  try {
+    (void)makeBehaviors(m, {.start = {600, 1000}, .lookaheadM = 10, .seed = 1});
+    FAIL() << "no error";
+  } catch (const SimulationError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              m.source +
+                  ":56: behavior trench_finder: the map grid would have too many cells: the zone (north -9e+06 to "
+                  "9e+06 m, east -9e+06 to 9e+06 m) at a cell size of 0.2 m would be 90000000 rows by 90000000 "
+                  "columns, 8100000000000000 cells, more than the limit of 10000000; give a smaller zone (north_lim, "
+                  "south_lim, east_lim and west_lim), or a cell_size of at least 5700 m");
+  }
+}
+
 }  // namespace
 }  // namespace afm::behavior

@@ -255,6 +255,15 @@ TEST_F(CliImportLog, BadLogsAreRefusedInOneLineLeavingNothing) {
        "example --crs EPSG:32615)"},
       {"crs", "t,lon,lat,heading_deg,speed_mps,depth_m,altitude_m\n0,-93,49,0,1,0,2\n", "--level 7 --crs EPSG:999999",
        5, ""},
+      {"stray", header + "0,0,0,0,1,0,1\n1,0,1,0,1,0,1\n2,1e8,1e8,0,1,0,1\n3,0,2,0,1,0,1\n", "--level 7", 2,
+       "afm import-log: error: the map grid would have too many cells: the track's bounding box (north 0 to 1e+08 m, "
+       "east 0 to 1e+08 m) at a cell size of 10 m would be 10000000 rows by 10000000 columns, 100000000000000 cells, "
+       "more than the limit of 10000000; give the area to map with --zone (the position farthest from the track's "
+       "median, north 1e+08 m and east 1e+08 m, is logged at t = 2 s), or a --cell-size-m of at least 32000 m"},
+      {"widezone", header + "0,0,0,0,1,0,1\n1,0,1,0,1,0,1\n", "--level 7 --zone 1e8,-1e8,1e8,-1e8", 2,
+       "afm import-log: error: the map grid would have too many cells: the --zone (north -1e+08 to 1e+08 m, east "
+       "-1e+08 to 1e+08 m) at a cell size of 10 m would be 20000000 rows by 20000000 columns, 400000000000000 "
+       "cells, more than the limit of 10000000; give a smaller --zone, or a --cell-size-m of at least 64000 m"},
       {"fix", header + "0,0,0,0,1,0,1\n20,0,20,0,1,0,1\n", "--level 7 --fixes bad_fixes.csv", 6,
        "afm import-log: error: bad_fixes.csv:3: the fix at 45 s lies outside the log's time span 0–20 s by more "
        "than its logging interval of 20 s; give fixes within it, on the log's clock"},

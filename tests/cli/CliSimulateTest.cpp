@@ -306,6 +306,50 @@ TEST_F(CliSimulate, MetricsMapARunWithoutMapsFromItsPingsAndCompareWithABaseline
   EXPECT_EQ(missing.code, 3);
   EXPECT_EQ(missing.errLines().at(0),
             "afm metrics: error: no_such_run is not a directory; give a run directory written by afm simulate");
+  // Cells so small that the zone's grid would not fit in memory: refused before it is made.
+  const auto tiny =
+      runAfm(dir_, "tinycells", "metrics run_plain --truth basin.afmtin --level 5 --cell-size-m 0.0001", dir_);
+  EXPECT_EQ(tiny.code, 2);
+  EXPECT_EQ(tiny.errLines(),
+            std::vector<std::string>{
+                "afm metrics: error: the map grid would have too many cells: the zone of lawnmower in "
+                "run_plain/mission.msn (north 500 to 800 m, east 900 to 1300 m) at a cell size of 1e-04 m would be "
+                "3000000 rows by 4000000 columns, 12000000000000 cells, more than the limit of 10000000; give a "
+                "--cell-size-m of at least 0.11 m"});
+  EXPECT_TRUE(tiny.out.empty());
+}
+
+TEST_F(CliSimulate, AZoneOfTooManyMapCellsIsRefusedBeforeTheRun) {
+  // A lawnmower that maps as it goes, and the appendix A trench_finder, each with its zone
+  // widened to 200 km and cells of 0.2 m: 10^12 cells. Exit 7 (the mission cannot be flown),
+  // naming the behavior's line, and no run directory.
+  const std::string wide =
+      " --set LIM.north_lim=100000 --set LIM.south_lim=-100000 --set LIM.east_lim=100000 --set "
+      "LIM.west_lim=-100000 --set LIM.cell_size=0.2";
+  const auto with = [&](const std::string& behavior) {
+    std::string s = wide;
+    for (auto at = s.find("LIM"); at != std::string::npos; at = s.find("LIM")) s.replace(at, 3, behavior);
+    return s;
+  };
+  const std::string grid =
+      "the map grid would have too many cells: the zone (north -1e+05 to 1e+05 m, east -1e+05 to 1e+05 m) at a cell "
+      "size of 0.2 m would be 1000000 rows by 1000000 columns, 1000000000000 cells, more than the limit of 10000000; "
+      "give a smaller zone (north_lim, south_lim, east_lim and west_lim), or a cell_size of at least 64 m";
+  std::string text = kMission;
+  text.insert(text.find("b_arg: lane_spacing(m) 10\n"), "b_arg: detect_thresh(m) 5\n");
+  const auto lm = simulateText("widelm", text, with("lawnmower"));
+  EXPECT_EQ(lm.code, 7) << lm.err;
+  ASSERT_FALSE(lm.errLines().empty());
+  EXPECT_EQ(lm.errLines().back(), "afm simulate: error: widelm.msn:7: behavior lawnmower: " + grid);
+  const std::string appendix = shellQuote((dataDir().parent_path() / "examples" / "thesis_appendix_a.msn").string());
+  const auto tf = runAfm(
+      dir_, "widetf", "simulate " + appendix + " --terrain basin.afmtin -o run_widetf" + with("trench_finder"), dir_);
+  EXPECT_EQ(tf.code, 7) << tf.err;
+  ASSERT_FALSE(tf.errLines().empty());
+  EXPECT_NE(tf.errLines().back().find("thesis_appendix_a.msn:56: behavior trench_finder: " + grid), std::string::npos)
+      << tf.err;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "run_widetf"));
+  for (const auto& f : filesIn(dir_)) EXPECT_EQ(f.find(".afmtmp-"), std::string::npos) << f;
 }
 
 }  // namespace

@@ -123,6 +123,17 @@ TEST(RunRaster, BadGridsAndCellsNameTheFileAndKey) {
   const RunDirectory run = tinyRun(dir, s);
   EXPECT_EQ(test::messageOf([&] { (void)runGrid(run); }),
             (dir / "summary.json").string() + ": mapping.rows is 0, but should be a whole number from 1 to 1000000");
+  // Each axis within its range, but together a grid no afm run has: refused before a layer
+  // of 10^12 cells is allocated.
+  s = kSummary;
+  s.replace(s.find("\"rows\": 3, \"cols\": 4"), 20, "\"rows\": 1000000, \"cols\": 1000000");
+  const RunDirectory huge = tinyRun(dir, s);
+  const std::string refusal = (dir / "summary.json").string() +
+                              ": mapping.rows × mapping.cols is 1000000 × 1000000 = 1000000000000 cells, more than "
+                              "the 10000000 of a map grid afm makes; re-run afm simulate to rewrite the run";
+  EXPECT_EQ(test::messageOf([&] { (void)runGrid(huge); }), refusal);
+  EXPECT_EQ(test::messageOf([&] { (void)runLayerGrid(huge, RunLayer::Depth); }), refusal);
+  EXPECT_THROW((void)runGrid(huge), ParseError);
   test::writeFile(dir / "summary.json", kSummary);
   test::writeFile(dir / "cells.csv", std::string(kCells) + "3,0,0,0,1,1,0,,,1\n");
   EXPECT_EQ(test::messageOf([&] { (void)runLayerGrid(openRunDirectory(dir.path()), RunLayer::Count); }),

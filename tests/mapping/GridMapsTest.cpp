@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "afm/core/Error.hpp"
 
@@ -33,6 +34,65 @@ TEST(GridSpec, ForZoneRejectsBadZones) {
   EXPECT_THROW(GridSpec::forZone(10, 10, 0, 10, 1), afm::UsageError);
   EXPECT_THROW(GridSpec::forZone(0, 10, 5, 4, 1), afm::UsageError);
   EXPECT_THROW(GridSpec::forZone(0, NAN, 0, 10, 1), afm::UsageError);
+}
+
+//! What afm::Error `f` throws, or "(no error)".
+template <typename F>
+std::string messageOf(F&& f) {
+  try {
+    f();
+  } catch (const afm::Error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(GridSpec, ForZoneRefusesAGridOfTooManyCellsAndNamesACellSizeThatFits) {
+  // A 200 km square in 10 m cells (a limit mistyped by two zeros): 20000 rows and columns,
+  // each far within an int, 400 million cells together. Refused before anything is allocated.
+  EXPECT_EQ(messageOf([] { (void)GridSpec::forZone(-1e5, 1e5, -1e5, 1e5, 10); }),
+            "the map grid would have too many cells: the zone (north -1e+05 to 1e+05 m, east -1e+05 to 1e+05 m) at a "
+            "cell size of 10 m would be 20000 rows by 20000 columns, 400000000 cells, more than the limit of "
+            "10000000; give a smaller zone, or a cell size of at least 64 m");
+  // The size it names fits, the next smaller one does not.
+  EXPECT_EQ(GridSpec::forZone(-1e5, 1e5, -1e5, 1e5, 64).cellCount(), 3125U * 3125U);
+  EXPECT_THROW((void)GridSpec::forZone(-1e5, 1e5, -1e5, 1e5, 63), afm::UsageError);
+  // Exactly the limit is a grid, a row more is not.
+  EXPECT_EQ(GridSpec::forZone(0, 1000, 0, 10000, 1).cellCount(), 10000000U);
+  EXPECT_THROW((void)GridSpec::forZone(0, 1001, 0, 10000, 1), afm::UsageError);
+  // Rows × columns beyond an int, though each axis is well within one.
+  EXPECT_THROW((void)GridSpec::forZone(0, 1e8, 0, 1e8, 1), afm::UsageError);
+  // A zone one cell high: the columns alone decide, and the size named fits.
+  EXPECT_EQ(messageOf([] { (void)GridSpec::forZone(0, 0.5, 0, 1e9, 1); }),
+            "the map grid would have too many cells: the zone (north 0 to 0.5 m, east 0 to 1e+09 m) at a cell size "
+            "of 1 m would be 1 row by 1000000000 columns, 1000000000 cells, more than the limit of 10000000; give a "
+            "smaller zone, or a cell size of at least 100 m");
+  EXPECT_EQ(GridSpec::forZone(0, 0.5, 0, 1e9, 100).cellCount(), 10000000U);
+  // A zone beyond any grid still gets a size that fits.
+  const std::string m = messageOf([] { (void)GridSpec::forZone(-1e300, 1e300, -1e300, 1e300, 1); });
+  EXPECT_NE(
+      m.find("cells, more than the limit of 10000000; give a smaller zone, or a cell size of at least 6.4e+296 m"),
+      std::string::npos)
+      << m;
+}
+
+TEST(GridSpec, TheRefusalNamesTheZoneAndCellSizeAsTheCallerSpellsThem) {
+  EXPECT_EQ(messageOf([] {
+              (void)GridSpec::forZone(0, 1400, 0, 1800, 0.01,
+                                      {"the zone of lawnmower in run/mission.msn", "", afm::option("cell_size_m"), {}});
+            }),
+            "the map grid would have too many cells: the zone of lawnmower in run/mission.msn (north 0 to 1400 m, "
+            "east 0 to 1800 m) at a cell size of 0.01 m would be 140000 rows by 180000 columns, 25200000000 cells, "
+            "more than the limit of 10000000; give a cell_size_m of at least 0.51 m");
+  EXPECT_EQ(GridSpec::forZone(0, 1400, 0, 1800, 0.51).cellCount(), 2746U * 3530U);
+  EXPECT_THROW((void)GridSpec::forZone(0, 1400, 0, 1800, 0.5), afm::UsageError);
+  const std::string m =
+      messageOf([] { (void)GridSpec::forZone(-1e5, 1e5, -1e5, 1e5, 10, afm::mapping::behaviorGridNames()); });
+  EXPECT_NE(
+      m.find("; give a smaller zone (north_lim, south_lim, east_lim and west_lim), or a cell_size of at least 64 m"),
+      std::string::npos)
+      << m;
+  EXPECT_EQ(afm::mapping::kMaxGridCells, 10000000U);
 }
 
 TEST(GridSpec, IndexCentreContains) {
@@ -186,4 +246,14 @@ TEST(GridMaps, NamedLayers) {
 TEST(GridMaps, RejectsEmptyGrid) {
   EXPECT_THROW(GridMaps(GridSpec{0, 0, 1, 0, 3}), afm::UsageError);
   EXPECT_THROW(GridMaps(GridSpec{0, 0, 0, 3, 3}), afm::UsageError);
+}
+
+TEST(GridMaps, RefusesAGridOfTooManyCellsBeforeAllocatingItsLayers) {
+  // A spec made by hand, not by forZone: 2^30 rows and columns.
+  EXPECT_EQ(messageOf([] {
+              GridMaps m(GridSpec{0, 0, 1, 1 << 30, 1 << 30});
+            }),
+            "the map grid would have too many cells: 1073741824 rows by 1073741824 columns, 1152921504606846976 "
+            "cells, more than the limit of 10000000");
+  EXPECT_THROW(GridMaps(GridSpec{0, 0, 1, 1 << 20, 1 << 20}), afm::UsageError);
 }

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "afm/core/Error.hpp"
 #include "afm/core/Numbers.hpp"
@@ -108,15 +109,97 @@ std::vector<Polyline> clipToRect(const std::vector<Polyline>& lines, const Rect&
   return out;
 }
 
+namespace {
+
+//! The pieces densify() cuts a segment of `len` > 0 into.
+double piecesOf(double len, double stepM) {
+  return std::max(1.0, std::ceil(len / stepM - 1e-9));
+}
+
+//! What densify() would make of some line sets at a step: pieces, segments of positive
+//! length, their total and longest length.
+struct DensifySize {
+  double pieces = 0;
+  std::size_t segments = 0;
+  double lengthM = 0;
+  double longestM = 0;
+};
+
+template <typename Segment>
+void forEachSegment(const std::vector<const std::vector<Polyline>*>& sets, Segment&& segment) {
+  for (const auto* lines : sets) {
+    for (const auto& line : *lines) {
+      for (std::size_t i = 1; i < line.size(); ++i) {
+        const double len = std::hypot(line[i].x - line[i - 1].x, line[i].y - line[i - 1].y);
+        if (len > 0) segment(len);
+      }
+    }
+  }
+}
+
+DensifySize densifySize(const std::vector<const std::vector<Polyline>*>& sets, double stepM) {
+  DensifySize n;
+  forEachSegment(sets, [&](double len) {
+    n.pieces += piecesOf(len, stepM);
+    ++n.segments;
+    n.lengthM += len;
+    n.longestM = std::max(n.longestM, len);
+  });
+  return n;
+}
+
+//! The smallest number of at most two significant digits that is at least x (> 0).
+double twoDigitsUp(double x) {
+  const int e = static_cast<int>(std::floor(std::log10(x))) - 1;
+  if (e >= 0) return std::ceil(x / std::pow(10.0, e)) * std::pow(10.0, e);
+  return std::ceil(x * std::pow(10.0, -e)) / std::pow(10.0, -e);
+}
+
+//! Refuses a step that cuts `sets` (named `what`) into more pieces than the limit, before any
+//! is made. The limit is kMaxDensifySamples, or one piece a segment for lines of more segments:
+//! a step of at least the longest segment always fits.
+void checkDensify(const std::vector<const std::vector<Polyline>*>& sets, double stepM, const std::string& what) {
+  const DensifySize n = densifySize(sets, stepM);
+  const double most = std::max(static_cast<double>(kMaxDensifySamples), static_cast<double>(n.segments));
+  if (!(n.pieces > most)) return;
+  const auto fits = [&](double step) { return densifySize(sets, step).pieces <= most; };
+  // The pieces only fall as the step grows: halve the interval between a step below which
+  // none fits (the given one, or length / limit) and one that fits (the longest segment).
+  double lo = std::max(stepM, n.lengthM / most);
+  double hi = std::max(n.longestM, lo);
+  for (int i = 0; i < 60 && hi > lo * (1 + 1e-6); ++i) {
+    const double mid = std::sqrt(lo) * std::sqrt(hi);
+    (fits(mid) ? hi : lo) = mid;
+  }
+  // The smallest step of two significant digits from there: at most a step or two above `lo`.
+  double fit = twoDigitsUp(lo);
+  for (int i = 0; i < 100 && !fits(fit); ++i) fit = twoDigitsUp(fit * 1.01);
+  const auto whole = [](double v) {
+    return v < 1e18 ? std::to_string(static_cast<unsigned long long>(v)) : formatDouble(v);
+  };
+  throw UsageError(option("densify_m") + " is " + formatDouble(stepM) + ", which would cut the " +
+                   formatDouble(roundMm(n.lengthM)) + " m of " + what + " into " + whole(n.pieces) +
+                   " sample points, more than the limit of " + whole(most) + "; give a " + option("densify_m") +
+                   " of at least " + formatDouble(fit) + " m");
+}
+
+}  // namespace
+
+double densifyCount(const std::vector<Polyline>& lines, double stepM) {
+  return densifySize({&lines}, stepM).pieces;
+}
+
 std::vector<std::pair<geo::XY, double>> densify(const std::vector<Polyline>& lines, double stepM) {
+  checkDensify({&lines}, stepM, "lines");
   std::vector<std::pair<geo::XY, double>> out;
+  out.reserve(static_cast<std::size_t>(densifyCount(lines, stepM)));
   for (const auto& line : lines) {
     for (std::size_t i = 1; i < line.size(); ++i) {
       const auto& a = line[i - 1];
       const auto& b = line[i];
       const double len = std::hypot(b.x - a.x, b.y - a.y);
       if (len <= 0) continue;
-      const auto pieces = static_cast<std::size_t>(std::max(1.0, std::ceil(len / stepM - 1e-9)));
+      const auto pieces = static_cast<std::size_t>(piecesOf(len, stepM));
       const double w = len / static_cast<double>(pieces);
       for (std::size_t k = 0; k < pieces; ++k) {
         const double f = (static_cast<double>(k) + 0.5) / static_cast<double>(pieces);
@@ -286,6 +369,8 @@ CompareResult compareContours(const std::vector<Polyline>& recon, const std::vec
     throw GeometryError("the reconstructed contour has no line of positive length");
   }
   if (!(truthLen > 0)) throw GeometryError("the true contour has no line of positive length");
+  // Both sets together, before either is cut (densify checks each alone).
+  checkDensify({&recon, &truth}, options.densifyM, "the recon and the truth");
   const SegmentIndex truthIdx(truth), reconIdx(recon);
   const auto rs = densify(recon, options.densifyM);
   const auto ts = densify(truth, options.densifyM);

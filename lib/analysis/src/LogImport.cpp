@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <string>
 
 #include "afm/analysis/RunJudge.hpp"
 #include "afm/core/AtomicFile.hpp"
@@ -26,6 +27,40 @@ double median(std::vector<double> v) {
   const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
   std::nth_element(v.begin(), mid, v.end());
   return *mid;
+}
+
+//! The row whose position lies farthest from the median north and east of the track.
+std::size_t farthestFromMedian(const std::vector<double>& north, const std::vector<double>& east) {
+  const double mn = median(north);
+  const double me = median(east);
+  std::size_t far = 0;
+  double most = -1;
+  for (std::size_t i = 0; i < north.size(); ++i) {
+    const double d = std::hypot(north[i] - mn, east[i] - me);
+    if (d > most) {
+      most = d;
+      far = i;
+    }
+  }
+  return far;
+}
+
+//! Row i's position as the log gives it, and its time: "north 1e+05 m and east 200 m, logged at t = 999.6 s".
+std::string loggedPosition(const io::VehicleLog& log, std::size_t i) {
+  const io::VehicleLogRow& r = log.rows[i];
+  std::string at;
+  switch (log.position) {
+    case io::LogPosition::Local:
+      at = "north " + formatDouble(r.y) + " m and east " + formatDouble(r.x) + " m";
+      break;
+    case io::LogPosition::Geographic:
+      at = "lon " + formatDouble(r.x) + " and lat " + formatDouble(r.y);
+      break;
+    case io::LogPosition::Projected:
+      at = "x " + formatDouble(r.x) + " m and y " + formatDouble(r.y) + " m";
+      break;
+  }
+  return at + ", is logged at t = " + formatDouble(r.t) + " s";
 }
 
 //! The working frame of a log and how its positions get there.
@@ -292,6 +327,7 @@ nlohmann::json importVehicleLog(const fs::path& logPath, const fs::path& out, co
   // The zone: given, or the track's bounding box in whole cells.
   Zone zone;
   std::string zoneSource;
+  mapping::GridNames gridNames{"the " + option("zone"), "a smaller " + option("zone"), option("cell_size_m"), {}};
   if (o.zone) {
     zone = *o.zone;
     zoneSource = option("zone");
@@ -303,14 +339,23 @@ nlohmann::json importVehicleLog(const fs::path& logPath, const fs::path& out, co
   } else {
     const auto [nlo, nhi] = std::minmax_element(north.begin(), north.end());
     const auto [elo, ehi] = std::minmax_element(east.begin(), east.end());
-    const double c = o.cellM;
-    zone.south = std::floor(*nlo / c) * c;
-    zone.west = std::floor(*elo / c) * c;
-    zone.north = std::max(std::ceil(*nhi / c) * c, zone.south + c);
-    zone.east = std::max(std::ceil(*ehi / c) * c, zone.west + c);
+    const auto box = [nlo = *nlo, nhi = *nhi, elo = *elo, ehi = *ehi](double c) {
+      Zone z;
+      z.south = std::floor(nlo / c) * c;
+      z.west = std::floor(elo / c) * c;
+      z.north = std::max(std::ceil(nhi / c) * c, z.south + c);
+      z.east = std::max(std::ceil(ehi / c) * c, z.west + c);
+      return z;
+    };
+    zone = box(o.cellM);
     zoneSource = "the track's bounding box, in whole cells";
+    // One stray position makes the box, and so the grid, huge: name it in the refusal.
+    gridNames.zone = "the track's bounding box";
+    gridNames.zoneFix = "the area to map with " + option("zone") + " (the position farthest from the track's median, " +
+                        loggedPosition(log, farthestFromMedian(north, east)) + ")";
+    gridNames.zoneAt = box;
   }
-  mapping::PingMapper mapper(zone, o.cellM, detect);
+  mapping::PingMapper mapper(zone, o.cellM, detect, gridNames);
 
   const std::vector<double> filtered =
       log.hasFilteredDepth ? std::vector<double>{} : filteredBottomDepths(log, o.filterWindow);

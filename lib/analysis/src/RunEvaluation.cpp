@@ -64,7 +64,10 @@ mapping::PingMap mapsFromPings(const io::RunDirectory& run, double levelM, const
   dp.type = o.detectType;
   dp.follow = o.follow;
   dp.threshM = levelM;
-  return mapping::mapPings(mapperPings(run), zone, o.cellM, dp);
+  // The zone is the mission's; only the cell size is the caller's to change.
+  const mapping::GridNames names{
+      "the zone of " + zoned->type + " in " + (run.dir / "mission.msn").string(), "", option("cell_size_m"), {}};
+  return mapping::mapPings(mapperPings(run), zone, o.cellM, dp, names);
 }
 
 }  // namespace

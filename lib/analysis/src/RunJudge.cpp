@@ -1,5 +1,7 @@
 #include "afm/analysis/RunJudge.hpp"
 
+#include <string>
+
 #include "afm/analysis/TruthCells.hpp"
 #include "afm/core/Error.hpp"
 
@@ -16,6 +18,14 @@ std::optional<PassiveMapSpec> passiveMapSpec(const mission::Mission& m) {
     s.detect.follow = mapping::parseFollowMode(b.choice("follow_mode"));
     s.zone = {b.number("south_lim"), b.number("north_lim"), b.number("west_lim"), b.number("east_lim")};
     s.cellM = b.number("cell_size");
+    // Its map is made from the pings as they come, so its grid is checked before the run,
+    // as trench_finder's is when its behavior is built (behavior::makeBehaviors).
+    try {
+      (void)mapping::GridSpec::forZone(s.zone.south, s.zone.north, s.zone.west, s.zone.east, s.cellM,
+                                       mapping::behaviorGridNames());
+    } catch (const UsageError& e) {
+      throw SimulationError(m.source + ":" + std::to_string(b.line) + ": behavior " + b.type + ": " + e.what());
+    }
     return s;
   }
   return std::nullopt;

@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "afm/core/Error.hpp"
 #include "afm/core/Numbers.hpp"
@@ -93,6 +94,13 @@ mapping::GridSpec runGrid(const RunDirectory& run) {
     if (!(v >= 1 && v <= 1e6 && std::floor(v) == v)) {
       throw ParseError(where + key + " is " + formatDouble(v) + ", but should be a whole number from 1 to 1000000");
     }
+  }
+  // No grid afm makes is larger (mapping::GridSpec::forZone): checked before a layer of it is allocated.
+  if (rows * cols > static_cast<double>(mapping::kMaxGridCells)) {
+    const auto whole = [](double v) { return std::to_string(static_cast<long long>(v)); };
+    throw ParseError(where + "rows × mapping.cols is " + whole(rows) + " × " + whole(cols) + " = " +
+                     whole(rows * cols) + " cells, more than the " + std::to_string(mapping::kMaxGridCells) +
+                     " of a map grid afm makes; re-run afm simulate to rewrite the run");
   }
   g.rows = static_cast<int>(rows);
   g.cols = static_cast<int>(cols);

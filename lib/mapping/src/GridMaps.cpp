@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <string>
 
 #include "afm/core/Error.hpp"
 #include "afm/core/Numbers.hpp"
@@ -13,20 +15,52 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-int cellsAcross(double span, double cellM) {
+//! Cells across a span: ceil(span / cellM), a quotient within 1e-9 relative of an integer
+//! counting as that integer, at least 1. A double, so that no span overflows it.
+double cellsAcross(double span, double cellM) {
   const double q = span / cellM;
   const double nearest = std::round(q);
   const double n = std::abs(q - nearest) <= 1e-9 * std::max(1.0, q) ? nearest : std::ceil(q);
-  constexpr int kMostAcross = std::numeric_limits<int>::max() / 2;  // rows + cols stay within int
-  if (n > static_cast<double>(kMostAcross)) {
-    throw UsageError("the map grid would have too many cells (" + formatDouble(q) + " across)");
-  }
-  return std::max(1, static_cast<int>(n));
+  return std::max(1.0, n);
+}
+
+double cellsOver(double height, double width, double cellM) {
+  return cellsAcross(height, cellM) * cellsAcross(width, cellM);
+}
+
+//! The smallest number of at most two significant digits that is at least x (> 0).
+double twoDigitsUp(double x) {
+  const int e = static_cast<int>(std::floor(std::log10(x))) - 1;
+  // Through a whole power of ten, so that 0.51 reads 0.51 and not 0.51000000000000001.
+  if (e >= 0) return std::ceil(x / std::pow(10.0, e)) * std::pow(10.0, e);
+  return std::ceil(x * std::pow(10.0, -e)) / std::pow(10.0, -e);
+}
+
+//! The smallest cell size of two significant digits at which the zone has at most
+//! kMaxGridCells cells: the height × width zone, or the one `zoneAt` gives at that size.
+double smallestFittingCell(double height, double width, const std::function<Zone(double)>& zoneAt) {
+  const auto most = static_cast<double>(kMaxGridCells);
+  const auto fits = [&](double cellM) {
+    if (!zoneAt) return cellsOver(height, width, cellM) <= most;
+    const Zone z = zoneAt(cellM);
+    return cellsOver(z.north - z.south, z.east - z.west, cellM) <= most;
+  };
+  // No smaller size fits: the grid covers the zone's area, and each axis has at least one cell.
+  const double lower = std::max(std::sqrt(height) * std::sqrt(width / most), std::max(height, width) / most);
+  double fit = twoDigitsUp(lower);
+  // Each step grows by 1 % at least; a few dozen reach any zone (at 4 × `lower` it fits).
+  for (int i = 0; i < 1000 && !fits(fit); ++i) fit = twoDigitsUp(fit * 1.01);
+  return fit;
+}
+
+//! A count as a whole number, or in the shortest form when it is beyond any integer type.
+std::string countText(double n) {
+  return n < 1e18 ? std::to_string(static_cast<unsigned long long>(n)) : formatDouble(n);
 }
 
 }  // namespace
 
-GridSpec GridSpec::forZone(double south, double north, double west, double east, double cellM) {
+GridSpec GridSpec::forZone(double south, double north, double west, double east, double cellM, const GridNames& names) {
   if (!std::isfinite(south) || !std::isfinite(north) || !std::isfinite(west) || !std::isfinite(east) ||
       !std::isfinite(cellM)) {
     throw UsageError("the map zone and cell size must be finite numbers");
@@ -40,12 +74,27 @@ GridSpec GridSpec::forZone(double south, double north, double west, double east,
     throw UsageError("the map zone's east limit (" + formatDouble(east) + " m) must exceed its west limit (" +
                      formatDouble(west) + " m)");
   }
+  // Checked before any layer is allocated: a zone far larger than the survey (an outlier
+  // position, a limit mistyped by a few zeros) or a tiny cell would take the memory.
+  const double rows = cellsAcross(north - south, cellM);
+  const double cols = cellsAcross(east - west, cellM);
+  if (rows * cols > static_cast<double>(kMaxGridCells)) {
+    const double fit = smallestFittingCell(north - south, east - west, names.zoneAt);
+    throw UsageError("the map grid would have too many cells: " + names.zone + " (north " + formatDouble(south) +
+                     " to " + formatDouble(north) + " m, east " + formatDouble(west) + " to " + formatDouble(east) +
+                     " m) at a cell size of " + formatDouble(cellM) + " m would be " + countText(rows) +
+                     (rows == 1 ? " row" : " rows") + " by " + countText(cols) +
+                     (cols == 1 ? " column, " : " columns, ") + countText(rows * cols) +
+                     " cells, more than the limit of " + std::to_string(kMaxGridCells) + "; give " +
+                     (names.zoneFix.empty() ? std::string() : names.zoneFix + ", or ") + "a " + names.cellSize +
+                     " of at least " + formatDouble(fit) + " m");
+  }
   GridSpec s;
   s.southM = south;
   s.westM = west;
   s.cellM = cellM;
-  s.rows = cellsAcross(north - south, cellM);
-  s.cols = cellsAcross(east - west, cellM);
+  s.rows = static_cast<int>(rows);
+  s.cols = static_cast<int>(cols);
   return s;
 }
 
@@ -69,6 +118,11 @@ Layer::Layer(std::string name, const GridSpec& spec, double fill)
 GridMaps::GridMaps(GridSpec spec) : spec_(spec) {
   if (spec_.rows <= 0 || spec_.cols <= 0 || !(spec_.cellM > 0) || !std::isfinite(spec_.cellM)) {
     throw UsageError("a map grid needs at least one row and one column and a positive cell size");
+  }
+  if (spec_.cellCount() > kMaxGridCells) {
+    throw UsageError("the map grid would have too many cells: " + std::to_string(spec_.rows) + " rows by " +
+                     std::to_string(spec_.cols) + " columns, " + std::to_string(spec_.cellCount()) +
+                     " cells, more than the limit of " + std::to_string(kMaxGridCells));
   }
   const std::size_t n = spec_.cellCount();
   visitCounts_.assign(n, 0);

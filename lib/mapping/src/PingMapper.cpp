@@ -4,9 +4,9 @@
 
 namespace afm::mapping {
 
-PingMapper::PingMapper(const Zone& zone, double cellM, const DetectParams& detect)
+PingMapper::PingMapper(const Zone& zone, double cellM, const DetectParams& detect, const GridNames& names)
     : zone_(zone),
-      out_{GridMaps(GridSpec::forZone(zone.south, zone.north, zone.west, zone.east, cellM)), {}},
+      out_{GridMaps(GridSpec::forZone(zone.south, zone.north, zone.west, zone.east, cellM, names)), {}},
       detector_(detect) {}
 
 void PingMapper::add(const PingSample& p) {
@@ -24,8 +24,9 @@ void PingMapper::add(const PingSample& p) {
   }
 }
 
-PingMap mapPings(const std::vector<PingSample>& pings, const Zone& zone, double cellM, const DetectParams& detect) {
-  PingMapper mapper(zone, cellM, detect);
+PingMap mapPings(const std::vector<PingSample>& pings, const Zone& zone, double cellM, const DetectParams& detect,
+                 const GridNames& names) {
+  PingMapper mapper(zone, cellM, detect, names);
   for (const PingSample& p : pings) mapper.add(p);
   return mapper.take();
 }

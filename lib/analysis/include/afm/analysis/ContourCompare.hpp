@@ -90,8 +90,21 @@ struct Rect {
 //! Throws UsageError when the rectangle is empty (minX >= maxX or minY >= maxY).
 std::vector<Polyline> clipToRect(const std::vector<Polyline>& lines, const Rect& rect);
 
+//! The most sample points a comparison cuts its two line sets into together (densify), or
+//! one a segment for lines of more segments than that. A sample takes about 50 bytes while
+//! the distances are measured and sorted (measured: 0.5 GB and 7 s for 9.9 million), so the
+//! limit keeps a comparison near half a gigabyte; the default step of 1 m reaches it only
+//! for 10 000 km of lines.
+inline constexpr std::size_t kMaxDensifySamples = 10'000'000;
+
+//! The number of pieces densify(lines, stepM) cuts `lines` into (a double: a tiny step may
+//! ask for more than any integer holds). Nothing is allocated.
+double densifyCount(const std::vector<Polyline>& lines, double stepM);
+
 //! Splits every segment into equal pieces no longer than `stepM` and returns each piece's
-//! midpoint with its length as weight (pairs of (point, weight)).
+//! midpoint with its length as weight (pairs of (point, weight)). Throws UsageError, before
+//! anything is allocated, when that makes more than kMaxDensifySamples pieces (and more than
+//! one a segment), naming densify_m and the smallest step that fits.
 std::vector<std::pair<geo::XY, double>> densify(const std::vector<Polyline>& lines, double stepM);
 
 //! Exact distances from points to the nearest segment of a polyline set, through a uniform
@@ -111,7 +124,9 @@ class SegmentIndex {
 };
 
 //! Compares `recon` with `truth` (both non-empty, same CRS). Throws GeometryError when either
-//! has no segment of positive length, UsageError for a non-positive densify step or tolerance.
+//! has no segment of positive length, UsageError for a non-positive densify step or tolerance,
+//! or a step that would cut both sets together into more than kMaxDensifySamples pieces (and
+//! more than one a segment), checked before either is cut.
 CompareResult compareContours(const std::vector<Polyline>& recon, const std::vector<Polyline>& truth,
                               const CompareOptions& options);
 

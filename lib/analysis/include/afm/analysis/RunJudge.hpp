@@ -30,7 +30,9 @@ struct PassiveMapSpec {
   mapping::DetectParams detect;
 };
 
-//! The passive mapping a mission asks for, if any (a lawnmower with detect_thresh).
+//! The passive mapping a mission asks for, if any (a lawnmower with detect_thresh). Throws
+//! SimulationError naming the lawnmower's line when its zone and cell size make a grid of
+//! more than mapping::kMaxGridCells cells (mapping::GridSpec::forZone).
 std::optional<PassiveMapSpec> passiveMapSpec(const mission::Mission& mission);
 
 //! The truth a run's map is judged against.

@@ -30,7 +30,8 @@ std::vector<mapping::Cell> segmentCells(const mapping::GridSpec& grid, double n0
 //! Region / RegionOutside: those plus every cell whose centre's TinTerrain depth is strictly
 //! deeper / shallower than levelM; a centre with no data (outside the hull, in a masked
 //! triangle) adds nothing. The Tin overload copies the TIN into a TinTerrain for the region
-//! modes; pass a TinTerrain to avoid that.
+//! modes; pass a TinTerrain to avoid that. Throws UsageError, before the flags are
+//! allocated, for a grid of more than mapping::kMaxGridCells cells.
 std::vector<unsigned char> trueFeatureCells(const terrain::Tin& tin, const mapping::GridSpec& grid, double levelM,
                                             TruthMode mode);
 std::vector<unsigned char> trueFeatureCells(const terrain::TinTerrain& terrain, const mapping::GridSpec& grid,

@@ -41,7 +41,8 @@ struct RunGrid {
 
 //! The run's grid from summary.json `mapping` (cell_size_m, rows, cols, south_m, west_m).
 //! Throws IoError naming the run directory when the run has no maps, ParseError naming
-//! summary.json and the key when one is missing or out of range.
+//! summary.json and the key when one is missing or out of range, or when rows × cols is more
+//! than mapping::kMaxGridCells (before anything of that size is allocated).
 mapping::GridSpec runGrid(const RunDirectory& run);
 
 //! Builds `layer` from the run's cells.csv; counts above 65534 are stored as 65534, so that

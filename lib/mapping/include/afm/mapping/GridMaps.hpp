@@ -12,6 +12,7 @@
 #include <compare>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <map>
 #include <optional>
@@ -33,6 +34,35 @@ struct Cell {
   friend auto operator<=>(const Cell&, const Cell&) = default;
 };
 
+//! The most cells a map grid may have (rows × cols), refused by GridSpec::forZone (and
+//! GridMaps) before any layer is allocated. The eight layers of GridMaps take 52 bytes a
+//! cell, and a simulation or `afm metrics` 80 to 110 bytes a cell at its peak with the
+//! candidate, path and truth cells beside them (measured: 0.8 GB for `afm simulate` with a
+//! trench_finder grid of 9.8 million cells, 1.1 GB for `afm metrics` mapping pings on 9.7
+//! million), so the limit keeps a run near 1 GB of memory, two runs of a sweep side by side
+//! on an ordinary machine. A real survey is far below it: the thesis' zone (1.4 × 1.8 km in
+//! 10 m cells) has 25 200 cells, a 10 km square in 3.2 m cells 9.8 million. It also keeps
+//! every row-major index well within an int.
+inline constexpr std::size_t kMaxGridCells = 10'000'000;
+
+//! How a refusal of too many cells names the options a grid comes from, so that it can say
+//! what to change (each may hold option marks, afm/core/Option.hpp).
+struct GridNames {
+  std::string zone = "the zone";           //!< what the zone is: "the zone of lawnmower in RUN/mission.msn"
+  std::string zoneFix = "a smaller zone";  //!< what to give instead; empty when the zone cannot be changed
+  std::string cellSize = "cell size";      //!< the cell size's key: "cell_size", option("cell_size_m")
+  //! The zone the caller would give at another cell size, when it depends on it (a box
+  //! widened to whole cells); empty when the zone is fixed. The cell size the refusal names
+  //! is one at which that zone fits.
+  std::function<Zone(double cellM)> zoneAt;
+};
+
+//! The names of the zone and cell size of a mission's mapping behavior (trench_finder, or a
+//! lawnmower given a detect_thresh), as its script gives them.
+inline GridNames behaviorGridNames() {
+  return {"the zone", "a smaller zone (north_lim, south_lim, east_lim and west_lim)", "cell_size", {}};
+}
+
 //! The geometry of a grid: its south-west corner, cell size and extent. Cell (r, c)
 //! covers north ∈ [southM + r·cellM, southM + (r+1)·cellM), east likewise from westM.
 struct GridSpec {
@@ -47,8 +77,12 @@ struct GridSpec {
   //! quotient within 1e-9 relative of an integer counts as that integer, so a 100 m zone
   //! of 0.1 m cells has 1000 rows, not 1001). The grid may overhang the zone's north and
   //! east edges by less than a cell. Throws afm::UsageError unless cellM > 0,
-  //! north > south and east > west (all finite).
-  static GridSpec forZone(double south, double north, double west, double east, double cellM);
+  //! north > south and east > west (all finite), and when the grid would have more than
+  //! kMaxGridCells cells: "the map grid would have too many cells: …", naming the zone and
+  //! the cell size as `names` says and giving the smallest cell size that fits. Nothing is
+  //! allocated, so it is also the check of a zone before the grid is made.
+  static GridSpec forZone(double south, double north, double west, double east, double cellM,
+                          const GridNames& names = {});
 
   //! North coordinate of the grid's north edge: southM + rows·cellM (m).
   [[nodiscard]] double northM() const { return southM + rows * cellM; }
@@ -106,7 +140,8 @@ class Layer {
 //! never-touched value (0, NaN or false) instead.
 class GridMaps {
  public:
-  //! Throws afm::UsageError unless spec.rows > 0, spec.cols > 0, spec.cellM > 0.
+  //! Throws afm::UsageError unless spec.rows > 0, spec.cols > 0, spec.cellM > 0 and the
+  //! grid has at most kMaxGridCells cells (checked before any layer is allocated).
   explicit GridMaps(GridSpec spec);
   [[nodiscard]] const GridSpec& spec() const { return spec_; }
 

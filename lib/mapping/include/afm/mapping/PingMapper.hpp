@@ -30,9 +30,10 @@ struct PingMap {
 //! Maps pings one at a time, as they come (mapPings' rules, below).
 class PingMapper {
  public:
-  //! Throws afm::UsageError for an empty zone or a bad cell size, and what the detector
-  //! throws for bad parameters.
-  PingMapper(const Zone& zone, double cellM, const DetectParams& detect);
+  //! Throws afm::UsageError for an empty zone, a bad cell size or a grid of too many cells
+  //! (GridSpec::forZone, whose message names the zone and cell size as `names` says), before
+  //! the maps are allocated, and what the detector throws for bad parameters.
+  PingMapper(const Zone& zone, double cellM, const DetectParams& detect, const GridNames& names = {});
   void add(const PingSample& ping);
   [[nodiscard]] const GridMaps& maps() const { return out_.maps; }
   [[nodiscard]] const std::vector<std::array<double, 2>>& hits() const { return out_.hits; }
@@ -50,8 +51,8 @@ class PingMapper {
 //! visits its cell; a ping with a return and a filtered depth adds that depth to its cell
 //! (inside the grid) and is a feature sample when the detector says so, which marks its
 //! cell when inside the zone; a ping without a return feeds nothing to the detector.
-//! Throws afm::UsageError for an empty zone or a bad cell size, and what the
-//! detector throws for bad parameters.
-PingMap mapPings(const std::vector<PingSample>& pings, const Zone& zone, double cellM, const DetectParams& detect);
+//! Throws what PingMapper's constructor throws.
+PingMap mapPings(const std::vector<PingSample>& pings, const Zone& zone, double cellM, const DetectParams& detect,
+                 const GridNames& names = {});
 
 }  // namespace afm::mapping
