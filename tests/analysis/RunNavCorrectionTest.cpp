@@ -135,12 +135,13 @@ TEST(RunNavCorrection, AFixesFileIsReadWithItsSigmaAndRefusedNamingTheLine) {
   EXPECT_EQ(f[1].position.east, 5);
   EXPECT_EQ(f[1].sigmaM, 0.5);
   EXPECT_EQ(f[1].source, "lbl");
-  test::writeFile(dir / "g.csv", "t,north,east,sigma_m\n0,1,2,3\n10,4,5,-1\n");
+  // The line named is the file's own, blank lines counted.
+  test::writeFile(dir / "g.csv", "t,north,east,sigma_m\n0,1,2,3\n\n10,4,5,-1\n");
   try {
     (void)readFixesCsv(dir / "g.csv");
     FAIL() << "a negative sigma_m was accepted";
   } catch (const ParseError& e) {
-    EXPECT_NE(std::string(e.what()).find("g.csv:3: sigma_m is -1"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("g.csv:4: sigma_m is -1"), std::string::npos) << e.what();
   }
   test::writeFile(dir / "h.csv", "t,north,sigma_m\n0,1,3\n");
   EXPECT_THROW((void)readFixesCsv(dir / "h.csv"), ParseError);

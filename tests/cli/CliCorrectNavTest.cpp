@@ -292,9 +292,11 @@ TEST_F(CliCorrectNav, TheCorrectedRunIsACompleteRunDirectory) {
 TEST_F(CliCorrectNav, BadInputsAreRefusedInOneLineAndLeaveNoOutput) {
   writeText(dir_ / "none.csv", "t,north,east,sigma_m\n");
   expectRefused("nofix", "short -o out_nofix --fixes none.csv --no-ties", 2, "none.csv holds no fix", "out_nofix");
-  writeText(dir_ / "late.csv", "t,north,east,sigma_m\n0,600,1000,3\n5000,700,1000,3\n");
+  // The line named is the file's, past a row left out (status not ok).
+  writeText(dir_ / "late.csv",
+            "t,north,east,sigma_m,status\n0,600,1000,3,ok\n100,600,1000,3,rejected\n5000,700,1000,3,ok\n");
   expectRefused("late", "short -o out_late --fixes late.csv --no-ties", 6,
-                "late.csv:3: the fix at 5000 s lies outside the mission's time span", "out_late");
+                "late.csv:4: the fix at 5000 s lies outside the mission's time span", "out_late");
   writeText(dir_ / "bad.csv", "t,north,east,sigma_m\n0,600,1000,3\n300,700\n");
   expectRefused("bad", "short -o out_bad --fixes bad.csv --no-ties", 4, "bad.csv:3:", "out_bad");
   writeText(dir_ / "zero.csv", "t,north,east,sigma_m\n0,600,1000,0\n");

@@ -231,7 +231,18 @@ nlohmann::json correctRunNavigation(const io::RunDirectory& run, const fs::path&
                      ", but should be a number greater than 0");
   }
   const NavCorrectionOptions est = estimatorOptions(options.params);
-  const std::vector<AbsoluteFix> fixes = options.fixesPath ? readFixesCsv(*options.fixesPath) : runFixes(run);
+  // A user's fixes keep their lines for messages; a row left out (status not ok) or a blank
+  // line makes the row's index no guide to them.
+  std::vector<std::size_t> fixLines;
+  std::vector<AbsoluteFix> fixes;
+  if (options.fixesPath) {
+    for (const io::FixRow& r : io::readFixRows(*options.fixesPath, "north", "east")) {
+      fixes.push_back({r.t, {r.a, r.b}, r.sigmaM, r.kind});
+      fixLines.push_back(r.line);
+    }
+  } else {
+    fixes = runFixes(run);
+  }
   const std::string fixesFrom = options.fixesPath ? options.fixesPath->string() : (run.dir / "fixes.csv").string();
   const bool useTies = options.ties && options.method == CorrectionMethod::Lsq;
   if (fixes.empty() && !useTies) {
@@ -247,7 +258,7 @@ nlohmann::json correctRunNavigation(const io::RunDirectory& run, const fs::path&
     for (std::size_t i = 0; i < fixes.size(); ++i) {
       const auto& f = fixes[i];
       if (f.timeS >= t0 && f.timeS <= t1) continue;
-      const std::string where = options.fixesPath ? fixesFrom + ":" + std::to_string(i + 2) + ": the fix"
+      const std::string where = options.fixesPath ? fixesFrom + ":" + std::to_string(fixLines[i]) + ": the fix"
                                                   : fixesFrom + ": the " + f.source + " fix";
       throw GeometryError(where + " at " + formatDouble(f.timeS) + " s lies outside the mission's time span " +
                           formatDouble(t0) + "–" + formatDouble(t1) + " s (track.csv); give fixes within it");

@@ -109,6 +109,7 @@ struct CsvReader {
         }
         num[i]->push_back(*v);
       }
+      t.lines_.push_back(lines.lineNo());
       ++t.rows_;
     }
     return t;
@@ -140,7 +141,7 @@ std::vector<FixRow> readFixRows(const fs::path& path, const std::string& a, cons
   std::vector<FixRow> out;
   for (std::size_t i = 0; i < f.rows(); ++i) {
     if (f.has("status") && trim(f.text("status")[i]) != "ok") continue;
-    const std::string where = path.string() + ":" + std::to_string(i + 2) + ": ";
+    const std::string where = path.string() + ":" + std::to_string(f.line(i)) + ": ";
     for (const auto& [name, v] : {std::pair{"t", t[i]}, {a.c_str(), va[i]}, {b.c_str(), vb[i]}, {"sigma_m", s[i]}}) {
       if (!std::isfinite(v)) throw ParseError(where + name + " is empty or not a finite number");
     }
@@ -148,7 +149,7 @@ std::vector<FixRow> readFixRows(const fs::path& path, const std::string& a, cons
       throw ParseError(where + "sigma_m is " + formatDouble(s[i]) + ", but should be greater than 0 (the fix's 1σ, m)");
     }
     const std::string kind = f.has("kind") ? std::string(trim(f.text("kind")[i])) : std::string();
-    out.push_back({t[i], va[i], vb[i], s[i], kind.empty() ? std::string("fix") : kind, i + 2});
+    out.push_back({t[i], va[i], vb[i], s[i], kind.empty() ? std::string("fix") : kind, f.line(i)});
   }
   return out;
 }

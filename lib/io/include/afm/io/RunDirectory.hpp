@@ -34,6 +34,8 @@ class CsvTable {
   [[nodiscard]] const std::vector<std::string>& text(const std::string& column) const;
   //! The file it came from.
   [[nodiscard]] const std::filesystem::path& path() const noexcept { return path_; }
+  //! The file's line of data row `row` (the header is line 1; blank lines count).
+  [[nodiscard]] std::size_t line(std::size_t row) const { return lines_.at(row); }
 
  private:
   friend struct CsvReader;
@@ -43,6 +45,7 @@ class CsvTable {
   std::map<std::string, std::vector<double>> numbers_;
   std::map<std::string, std::vector<std::string>> text_;
   std::size_t rows_ = 0;
+  std::vector<std::size_t> lines_;
 };
 
 //! Reads a comma-separated table with a header line. Columns in `textColumns` are kept as
