@@ -87,9 +87,10 @@ bool samePath(const std::filesystem::path& a, const std::filesystem::path& b) {
 
 //! The files a run directory is made of (docs/formats.md), which no output may replace.
 bool isRunFile(const std::filesystem::path& name) {
-  static const std::set<std::string> files = {"summary.json", "mission.msn", "track.csv",    "pings.csv", "cells.csv",
-                                              "hits.csv",     "fixes.csv",   "events.jsonl", "maps"};
-  return files.count(name.string()) != 0;
+  static const std::set<std::string> kRunFiles = {"summary.json", "mission.msn",  "track.csv",
+                                                  "pings.csv",    "cells.csv",    "hits.csv",
+                                                  "fixes.csv",    "events.jsonl", "maps"};
+  return kRunFiles.count(name.string()) != 0;
 }
 
 }  // namespace
