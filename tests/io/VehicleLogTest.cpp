@@ -151,6 +151,11 @@ TEST_F(VehicleLogErrors, OtherMalformedLogs) {
             "LOG:1: the header gives the position twice (north/east, lon/lat, x/y: give one pair)");
   EXPECT_EQ(error("t,north,east,heading_deg,speed_mps,depth_m,altitude_m\n0,0,0,0,1,0,-0.5\n"),
             "LOG:2: altitude_m is -0.5, but should be at least 0 m (the height above the bottom; empty for no return)");
+  // A position off the globe is refused at its line, before any projection.
+  EXPECT_EQ(error("t,lon,lat,heading_deg,speed_mps,depth_m,altitude_m\n0,-71,42,0,1,0,2\n1,42,-171,0,1,0,2\n"),
+            "LOG:3: lat is -171, but a latitude lies within -90 to 90 degrees; are the lon and lat columns swapped?");
+  EXPECT_EQ(error("t,lon,lat,heading_deg,speed_mps,depth_m,altitude_m\n0,400,42,0,1,0,2\n"),
+            "LOG:2: lon is 400, but a longitude lies within -180 to 360 degrees");
   EXPECT_EQ(messageOf([&] { readVehicleLog(dir_ / "none.csv"); }).find("cannot"), 0u);
 }
 

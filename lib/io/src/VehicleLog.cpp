@@ -158,6 +158,14 @@ VehicleLog readVehicleLog(const fs::path& path) {
       throw ParseError(where + "altitude_m is " + formatDouble(r.altitudeM) +
                        ", but should be at least 0 m (the height above the bottom; empty for no return)");
     }
+    // A longitude or latitude off the globe would fail later in the projection, far from its line.
+    if (log.position == LogPosition::Geographic && (r.y < -90 || r.y > 90)) {
+      throw ParseError(where + "lat is " + formatDouble(r.y) +
+                       ", but a latitude lies within -90 to 90 degrees; are the lon and lat columns swapped?");
+    }
+    if (log.position == LogPosition::Geographic && (r.x < -180 || r.x > 360)) {
+      throw ParseError(where + "lon is " + formatDouble(r.x) + ", but a longitude lies within -180 to 360 degrees");
+    }
     log.rows.push_back(r);
     lastLine = lines.lineNo();
   }
