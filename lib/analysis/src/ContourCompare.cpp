@@ -148,20 +148,14 @@ DensifySize densifySize(const std::vector<const std::vector<Polyline>*>& sets, d
   return n;
 }
 
-//! The smallest number of at most two significant digits that is at least x (> 0).
-double twoDigitsUp(double x) {
-  const int e = static_cast<int>(std::floor(std::log10(x))) - 1;
-  if (e >= 0) return std::ceil(x / std::pow(10.0, e)) * std::pow(10.0, e);
-  return std::ceil(x * std::pow(10.0, -e)) / std::pow(10.0, -e);
-}
-
 //! Refuses a step that cuts `sets` (named `what`) into more pieces than the limit, before any
 //! is made. The limit is kMaxDensifySamples, or one piece a segment for lines of more segments:
 //! a step of at least the longest segment always fits.
-void checkDensify(const std::vector<const std::vector<Polyline>*>& sets, double stepM, const std::string& what) {
+//! Returns the pieces the step makes when it fits.
+double checkDensify(const std::vector<const std::vector<Polyline>*>& sets, double stepM, const std::string& what) {
   const DensifySize n = densifySize(sets, stepM);
   const double most = std::max(static_cast<double>(kMaxDensifySamples), static_cast<double>(n.segments));
-  if (!(n.pieces > most)) return;
+  if (!(n.pieces > most)) return n.pieces;
   const auto fits = [&](double step) { return densifySize(sets, step).pieces <= most; };
   // The pieces only fall as the step grows: halve the interval between a step below which
   // none fits (the given one, or length / limit) and one that fits (the longest segment).
@@ -172,14 +166,11 @@ void checkDensify(const std::vector<const std::vector<Polyline>*>& sets, double 
     (fits(mid) ? hi : lo) = mid;
   }
   // The smallest step of two significant digits from there: at most a step or two above `lo`.
-  double fit = twoDigitsUp(lo);
-  for (int i = 0; i < 100 && !fits(fit); ++i) fit = twoDigitsUp(fit * 1.01);
-  const auto whole = [](double v) {
-    return v < 1e18 ? std::to_string(static_cast<unsigned long long>(v)) : formatDouble(v);
-  };
+  double fit = roundUpTwoDigits(lo);
+  for (int i = 0; i < 100 && !fits(fit); ++i) fit = roundUpTwoDigits(fit * 1.01);
   throw UsageError(option("densify_m") + " is " + formatDouble(stepM) + ", which would cut the " +
-                   formatDouble(roundMm(n.lengthM)) + " m of " + what + " into " + whole(n.pieces) +
-                   " sample points, more than the limit of " + whole(most) + "; give a " + option("densify_m") +
+                   formatDouble(roundMm(n.lengthM)) + " m of " + what + " into " + formatCount(n.pieces) +
+                   " sample points, more than the limit of " + formatCount(most) + "; give a " + option("densify_m") +
                    " of at least " + formatDouble(fit) + " m");
 }
 
@@ -190,9 +181,9 @@ double densifyCount(const std::vector<Polyline>& lines, double stepM) {
 }
 
 std::vector<std::pair<geo::XY, double>> densify(const std::vector<Polyline>& lines, double stepM) {
-  checkDensify({&lines}, stepM, "lines");
+  const double total = checkDensify({&lines}, stepM, "lines");
   std::vector<std::pair<geo::XY, double>> out;
-  out.reserve(static_cast<std::size_t>(densifyCount(lines, stepM)));
+  out.reserve(static_cast<std::size_t>(total));
   for (const auto& line : lines) {
     for (std::size_t i = 1; i < line.size(); ++i) {
       const auto& a = line[i - 1];

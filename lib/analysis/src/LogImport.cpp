@@ -301,11 +301,7 @@ nlohmann::json importVehicleLog(const fs::path& logPath, const fs::path& out, co
     for (std::size_t i = 1; i < log.rows.size(); ++i) {
       if (log.rows[i].t > log.rows[i - 1].t) steps.push_back(log.rows[i].t - log.rows[i - 1].t);
     }
-    double step = 0;
-    if (!steps.empty()) {
-      std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2), steps.end());
-      step = steps[steps.size() / 2];
-    }
+    const double step = steps.empty() ? 0.0 : median(steps);
     const double t1 = log.rows.back().t;
     for (std::size_t i = 0; i < fixes.size(); ++i) {
       auto& f = fixes[i];

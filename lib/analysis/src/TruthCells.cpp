@@ -18,16 +18,6 @@ void checkGrid(const mapping::GridSpec& grid, const char* what) {
   }
 }
 
-//! The flags of true feature cells take one byte a cell: no more cells than the maps afm makes
-//! (mapping::GridSpec::forZone), checked before they are allocated.
-void checkCellCount(const mapping::GridSpec& grid) {
-  if (grid.cellCount() > mapping::kMaxGridCells) {
-    throw UsageError("the map grid would have too many cells: " + std::to_string(grid.rows) + " rows by " +
-                     std::to_string(grid.cols) + " columns, " + std::to_string(grid.cellCount()) +
-                     " cells, more than the limit of " + std::to_string(mapping::kMaxGridCells));
-  }
-}
-
 //! Clips the parameter range [t0, t1] of p + t·d to lo ≤ p + t·d ≤ hi (one axis, Liang–Barsky).
 bool clipAxis(double p, double d, double lo, double hi, double& t0, double& t1) {
   if (d == 0) return p >= lo && p <= hi;
@@ -134,7 +124,7 @@ std::vector<mapping::Cell> segmentCells(const mapping::GridSpec& grid, double n0
 std::vector<unsigned char> trueFeatureCells(const terrain::TinTerrain& terrain, const mapping::GridSpec& grid,
                                             double levelM, TruthMode mode) {
   checkGrid(grid, "trueFeatureCells");
-  checkCellCount(grid);
+  mapping::checkCellCount(grid);  // one byte a cell, no more cells than the maps afm makes
   std::vector<unsigned char> flags = contourCells(terrain.tin(), grid, levelM);
   if (mode != TruthMode::Contour) addRegion(flags, terrain, grid, levelM, mode == TruthMode::Region);
   return flags;
@@ -143,7 +133,7 @@ std::vector<unsigned char> trueFeatureCells(const terrain::TinTerrain& terrain, 
 std::vector<unsigned char> trueFeatureCells(const terrain::Tin& tin, const mapping::GridSpec& grid, double levelM,
                                             TruthMode mode) {
   checkGrid(grid, "trueFeatureCells");
-  checkCellCount(grid);
+  mapping::checkCellCount(grid);  // one byte a cell, no more cells than the maps afm makes
   if (mode == TruthMode::Contour) return contourCells(tin, grid, levelM);
   const terrain::TinTerrain terrain(tin);
   return trueFeatureCells(terrain, grid, levelM, mode);

@@ -48,6 +48,17 @@ std::optional<long long> parseInteger(std::string_view text) {
   return v;
 }
 
+std::string formatCount(double n) {
+  return n < 1e18 ? std::to_string(static_cast<unsigned long long>(n)) : formatDouble(n);
+}
+
+double roundUpTwoDigits(double x) {
+  const int e = static_cast<int>(std::floor(std::log10(x))) - 1;
+  // Through a whole power of ten, so that 0.51 reads 0.51 and not 0.51000000000000001.
+  if (e >= 0) return std::ceil(x / std::pow(10.0, e)) * std::pow(10.0, e);
+  return std::ceil(x * std::pow(10.0, -e)) / std::pow(10.0, -e);
+}
+
 std::string formatDouble(double v) {
   std::array<char, 64> buf{};
   auto [ptr, ec] = std::to_chars(buf.data(), buf.data() + buf.size(), v);

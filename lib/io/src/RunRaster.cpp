@@ -97,9 +97,8 @@ mapping::GridSpec runGrid(const RunDirectory& run) {
   }
   // No grid afm makes is larger (mapping::GridSpec::forZone): checked before a layer of it is allocated.
   if (rows * cols > static_cast<double>(mapping::kMaxGridCells)) {
-    const auto whole = [](double v) { return std::to_string(static_cast<long long>(v)); };
-    throw ParseError(where + "rows × mapping.cols is " + whole(rows) + " × " + whole(cols) + " = " +
-                     whole(rows * cols) + " cells, more than the " + std::to_string(mapping::kMaxGridCells) +
+    throw ParseError(where + "rows × mapping.cols is " + formatCount(rows) + " × " + formatCount(cols) + " = " +
+                     formatCount(rows * cols) + " cells, more than the " + std::to_string(mapping::kMaxGridCells) +
                      " of a map grid afm makes; re-run afm simulate to rewrite the run");
   }
   g.rows = static_cast<int>(rows);

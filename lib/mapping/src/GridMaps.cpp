@@ -28,14 +28,6 @@ double cellsOver(double height, double width, double cellM) {
   return cellsAcross(height, cellM) * cellsAcross(width, cellM);
 }
 
-//! The smallest number of at most two significant digits that is at least x (> 0).
-double twoDigitsUp(double x) {
-  const int e = static_cast<int>(std::floor(std::log10(x))) - 1;
-  // Through a whole power of ten, so that 0.51 reads 0.51 and not 0.51000000000000001.
-  if (e >= 0) return std::ceil(x / std::pow(10.0, e)) * std::pow(10.0, e);
-  return std::ceil(x * std::pow(10.0, -e)) / std::pow(10.0, -e);
-}
-
 //! The smallest cell size of two significant digits at which the zone has at most
 //! kMaxGridCells cells: the height × width zone, or the one `zoneAt` gives at that size.
 double smallestFittingCell(double height, double width, const std::function<Zone(double)>& zoneAt) {
@@ -47,18 +39,21 @@ double smallestFittingCell(double height, double width, const std::function<Zone
   };
   // No smaller size fits: the grid covers the zone's area, and each axis has at least one cell.
   const double lower = std::max(std::sqrt(height) * std::sqrt(width / most), std::max(height, width) / most);
-  double fit = twoDigitsUp(lower);
+  double fit = roundUpTwoDigits(lower);
   // Each step grows by 1 % at least; a few dozen reach any zone (at 4 × `lower` it fits).
-  for (int i = 0; i < 1000 && !fits(fit); ++i) fit = twoDigitsUp(fit * 1.01);
+  for (int i = 0; i < 1000 && !fits(fit); ++i) fit = roundUpTwoDigits(fit * 1.01);
   return fit;
 }
 
-//! A count as a whole number, or in the shortest form when it is beyond any integer type.
-std::string countText(double n) {
-  return n < 1e18 ? std::to_string(static_cast<unsigned long long>(n)) : formatDouble(n);
-}
-
 }  // namespace
+
+void checkCellCount(const GridSpec& spec) {
+  if (spec.cellCount() > kMaxGridCells) {
+    throw UsageError("the map grid would have too many cells: " + std::to_string(spec.rows) + " rows by " +
+                     std::to_string(spec.cols) + " columns, " + std::to_string(spec.cellCount()) +
+                     " cells, more than the limit of " + std::to_string(kMaxGridCells));
+  }
+}
 
 GridSpec GridSpec::forZone(double south, double north, double west, double east, double cellM, const GridNames& names) {
   if (!std::isfinite(south) || !std::isfinite(north) || !std::isfinite(west) || !std::isfinite(east) ||
@@ -82,9 +77,9 @@ GridSpec GridSpec::forZone(double south, double north, double west, double east,
     const double fit = smallestFittingCell(north - south, east - west, names.zoneAt);
     throw UsageError("the map grid would have too many cells: " + names.zone + " (north " + formatDouble(south) +
                      " to " + formatDouble(north) + " m, east " + formatDouble(west) + " to " + formatDouble(east) +
-                     " m) at a cell size of " + formatDouble(cellM) + " m would be " + countText(rows) +
-                     (rows == 1 ? " row" : " rows") + " by " + countText(cols) +
-                     (cols == 1 ? " column, " : " columns, ") + countText(rows * cols) +
+                     " m) at a cell size of " + formatDouble(cellM) + " m would be " + formatCount(rows) +
+                     (rows == 1 ? " row" : " rows") + " by " + formatCount(cols) +
+                     (cols == 1 ? " column, " : " columns, ") + formatCount(rows * cols) +
                      " cells, more than the limit of " + std::to_string(kMaxGridCells) + "; give " +
                      (names.zoneFix.empty() ? std::string() : names.zoneFix + ", or ") + "a " + names.cellSize +
                      " of at least " + formatDouble(fit) + " m");
@@ -119,11 +114,7 @@ GridMaps::GridMaps(GridSpec spec) : spec_(spec) {
   if (spec_.rows <= 0 || spec_.cols <= 0 || !(spec_.cellM > 0) || !std::isfinite(spec_.cellM)) {
     throw UsageError("a map grid needs at least one row and one column and a positive cell size");
   }
-  if (spec_.cellCount() > kMaxGridCells) {
-    throw UsageError("the map grid would have too many cells: " + std::to_string(spec_.rows) + " rows by " +
-                     std::to_string(spec_.cols) + " columns, " + std::to_string(spec_.cellCount()) +
-                     " cells, more than the limit of " + std::to_string(kMaxGridCells));
-  }
+  checkCellCount(spec_);
   const std::size_t n = spec_.cellCount();
   visitCounts_.assign(n, 0);
   firstVisit_.assign(n, kNaN);

@@ -31,6 +31,14 @@ std::string formatFixed(double v, int decimals);
 //! std::to_chars. The output is the same either way.
 void appendFixed(std::string& out, double v, int decimals);
 
+//! A count as a whole number ("400000000"), or as formatDouble writes it when it is beyond
+//! the integers (1e18 and up), for messages about sizes.
+std::string formatCount(double n);
+
+//! The smallest number of at most two significant digits that is at least `x` (> 0): the
+//! size a refusal offers ("a cell size of at least 0.51 m").
+double roundUpTwoDigits(double x);
+
 //! Trims blanks (space, tab, CR, LF) from both ends.
 std::string_view trim(std::string_view s);
 

@@ -109,6 +109,10 @@ struct GridSpec {
   [[nodiscard]] Cell cellOf(int index) const { return {index / cols, index % cols}; }
 };
 
+//! Throws afm::UsageError for a grid made by hand (not by GridSpec::forZone, which names the
+//! zone) of more than kMaxGridCells cells, before anything of it is allocated.
+void checkCellCount(const GridSpec& spec);
+
 //! An extra named layer: one double per cell, row-major, initialised to `fill`.
 class Layer {
  public:
