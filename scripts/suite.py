@@ -351,7 +351,10 @@ def main():
     w("contour is many small pieces (rings, the Boston channel, Bering Strait), finding the")
     w("pieces, not following them, takes the path: on `rings` a track finds a pit only within")
     w("some 47 m of its centre, so no search meets more than about half of them in the mission's")
-    w("path ([models.md](models.md#trench_finder), \"What a search can find on `rings` at all\").\n")
+    w("path ([models.md](models.md#trench_finder), \"What a search can find on `rings` at all\").")
+    w("On Bering Strait the level lies on a flat bed: 56 % of the zone is within 0.3 m of it,")
+    w("the survey's own stated uncertainty there, so the survey does not fix where its isobath")
+    w("runs either ([models.md](models.md#trench_finder), \"What the real surveys miss\").\n")
     w("| terrain | mission path (km) | path to follow 0.9 of the contour (km) | share of the mission path |")
     w("|---|---|---|---|")
     for t in table:
