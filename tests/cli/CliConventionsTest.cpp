@@ -26,6 +26,7 @@ class CliConventions : public ::testing::Test {
                                   "--set setpoint.time=900");
     ASSERT_EQ(r.code, 0) << r.err;
   }
+  static void TearDownTestSuite() { fs::remove_all(dir_); }
   static std::string mission() {
     return shellQuote((dataDir().parent_path() / "examples" / "thesis_appendix_a.msn").string());
   }

@@ -3,7 +3,6 @@
 // target rewrites the trailing four bytes with the checksum of the rest, as a writer would,
 // and so fuzzes the header, the sizes, the CRS and the topology checks behind it. The bytes
 // go through a file in the temporary directory because readTin reads a path.
-#include <unistd.h>
 #include <zlib.h>
 
 #include <cstddef>
@@ -14,14 +13,14 @@
 #include <string>
 #include <vector>
 
+#include "FuzzScratch.hpp"
 #include "afm/core/Error.hpp"
 #include "afm/terrain/TinFile.hpp"
 
 namespace {
 
 const std::filesystem::path& scratch() {
-  static const std::filesystem::path p =
-      std::filesystem::temp_directory_path() / ("afm-fuzz-" + std::to_string(::getpid()) + ".afmtin");
+  static const std::filesystem::path p = afm::fuzz::scratchDir("fuzz_afmtin") / "input.afmtin";
   return p;
 }
 

@@ -2,22 +2,20 @@
 // `kind` read as text; t, north, east and sigma_m required. The bytes go through a file in
 // the temporary directory because the reader reads a path. A table that reads has the
 // required columns and as many values in each column as it has rows.
-#include <unistd.h>
-
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
+#include "FuzzScratch.hpp"
 #include "afm/core/Error.hpp"
 #include "afm/io/RunDirectory.hpp"
 
 namespace {
 
 const std::filesystem::path& scratch() {
-  static const std::filesystem::path p =
-      std::filesystem::temp_directory_path() / ("afm-fuzz-" + std::to_string(::getpid()) + "-fixes.csv");
+  static const std::filesystem::path p = afm::fuzz::scratchDir("fuzz_fixes") / "fixes.csv";
   return p;
 }
 

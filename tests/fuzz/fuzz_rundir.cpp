@@ -2,8 +2,6 @@
 // RunDirectory::cells). The input is three files one after another, separated by a line
 // "%%": summary.json, track.csv and cells.csv (a missing part is a missing file). They are
 // written into a folder in the temporary directory, which is then opened as a run.
-#include <unistd.h>
-
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -11,18 +9,14 @@
 #include <string>
 #include <string_view>
 
+#include "FuzzScratch.hpp"
 #include "afm/core/Error.hpp"
 #include "afm/io/RunDirectory.hpp"
 
 namespace {
 
 const std::filesystem::path& folder() {
-  static const std::filesystem::path dir = [] {
-    const auto d = std::filesystem::temp_directory_path() / ("afm-fuzz-run-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(d);
-    return d;
-  }();
-  return dir;
+  return afm::fuzz::scratchDir("fuzz_rundir");
 }
 
 }  // namespace

@@ -3,14 +3,13 @@
 // terrain, t.afmtin, so that `case:` lines naming them are reached and the mission is loaded;
 // other names are missing files. A file that reads expands to as many runs as it says, each
 // with one override per axis, and the keep list names runs it has.
-#include <unistd.h>
-
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
+#include "FuzzScratch.hpp"
 #include "afm/core/Error.hpp"
 #include "afm/sweep/SweepFile.hpp"
 
@@ -18,8 +17,7 @@ namespace {
 
 const std::filesystem::path& folder() {
   static const std::filesystem::path dir = [] {
-    const auto d = std::filesystem::temp_directory_path() / ("afm-fuzz-sweep-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(d);
+    const auto& d = afm::fuzz::scratchDir("fuzz_sweep");
     std::ofstream(d / "m.msn") << "behavior: mission_timer 1\nb_arg: time(s) 60\nbehavior: setpoint 2\n"
                                   "b_arg: heading(deg) 0\nb_arg: depth(m) 1.5\nb_arg: speed(m/s) 1\n";
     std::ofstream(d / "t.afmtin") << "not read by the sweep file reader, only hashed";

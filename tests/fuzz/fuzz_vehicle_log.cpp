@@ -6,8 +6,6 @@
 // 0 without a pitch column. And it must come back the same after writeVehicleLog (what
 // `afm export-log` writes): as many rows, the same position columns and optional columns,
 // the same pings without a return, times still in order.
-#include <unistd.h>
-
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -15,6 +13,7 @@
 #include <fstream>
 #include <string>
 
+#include "FuzzScratch.hpp"
 #include "afm/core/Error.hpp"
 #include "afm/io/VehicleLog.hpp"
 
@@ -22,9 +21,7 @@ namespace {
 
 // The log as the fuzzer gave it, or as writeVehicleLog wrote it back.
 std::filesystem::path scratch(bool written) {
-  static const std::string stem =
-      (std::filesystem::temp_directory_path() / ("afm-fuzz-" + std::to_string(::getpid()) + "-log")).string();
-  return stem + (written ? "-written.csv" : ".csv");
+  return afm::fuzz::scratchDir("fuzz_vehicle_log") / (written ? "log-written.csv" : "log.csv");
 }
 
 void check(const afm::io::VehicleLog& log) {
