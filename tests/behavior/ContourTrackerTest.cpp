@@ -320,5 +320,45 @@ TEST(ContourTracker, CrossingsInCellsJustMappedDoNotCloseTheRun) {
   EXPECT_EQ(closedAfter(990), 0U);
 }
 
+//! A run that turns onto the contour in a loop about its first crossing (crossings 4 and 8 m
+//! south of it, then north every 10 m), leaves the zone 110 m north and is taken up again
+//! from its start, southwards, at t = 1000. The cells 30 to 60 m south were mapped at
+//! t = 300, after the first run's start. Returns the north of each crossing of the
+//! reversed run at which it ended closed, over crossings at 1, 3, 5, 7 and 9 m south
+//! (in the loop's cells), then 15, 25, 35, 40, 45 and 50 m south.
+std::vector<double> reversedRunClosedAt() {
+  Track v;
+  v.cross(0, true, true);
+  v.cross(-4, false);
+  v.cross(-8, true);
+  bool toDeep = false;
+  for (double n = 10; n <= 100; n += 10, toDeep = !toDeep) v.cross(n, toDeep);
+  v.tr.leftZone(110, 50);
+  EXPECT_TRUE(v.tr.reverseTo());
+  v.running = false;  // back to the run's start along the deep side, no run meanwhile
+  for (double n = 100; n >= 0; n -= 1) v.at(n, 51, kPi);
+  for (double n = -35; n >= -60; n -= 5) v.map.markContourCell(n, 50, 300);
+  v.t = 1000;
+  v.tr.start(v.map, 0, 50, v.t, kPi, "back at the start of the last run", true);
+  v.running = true;
+  std::vector<double> closed;
+  toDeep = false;  // from the deep side
+  for (const double n : {-1.0, -3.0, -5.0, -7.0, -9.0, -15.0, -25.0, -35.0, -40.0, -45.0, -50.0}) {
+    if (v.cross(n, toDeep).end == ContourTracker::End::Closed) closed.push_back(n);
+    toDeep = !toDeep;
+  }
+  return closed;
+}
+
+TEST(ContourTracker, AReversedRunIsNotClosedByTheCellsItsOwnStartMapped) {
+  // The loop about the first run's start mapped the cells on both sides of it; going the
+  // other way from there, the first crossings fall in them. They are no sign that the
+  // contour ahead is mapped (on `trench` one seed ended such a run after 4 crossings and
+  // never mapped the rest of that line). Cells mapped at another time still close it.
+  const auto closed = reversedRunClosedAt();
+  ASSERT_FALSE(closed.empty());
+  EXPECT_DOUBLE_EQ(closed.front(), -50.0);  // the fourth crossing in the cells mapped at t = 300
+}
+
 }  // namespace
 }  // namespace afm::behavior

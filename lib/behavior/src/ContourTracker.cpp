@@ -54,6 +54,9 @@ void ContourTracker::rememberReverse() {
   const Point2 t = len > 0 ? Point2{dn / len, de / len} : tangent_;
   reverseTangent_ = Point2{-t.north, -t.east};
   reverseOrient_ = -orient_;
+  // The cells about the start: mapped from the ping that began the run (a few seconds
+  // before the run, when a search or a transit found the feature) to the crossing overdueM_ on.
+  reverseStart_ = Span{runStartT_ - 5.0, far->t + 1.0};
 }
 
 std::string ContourTracker::start(ContourMap& map, double n, double e, double t, double headingRad,
@@ -65,6 +68,8 @@ std::string ContourTracker::start(ContourMap& map, double n, double e, double t,
   sinceEdgelM_ = 0;
   haveTangent_ = false;
   runReversed_ = reversed;
+  runStartT_ = t;
+  ownStart_ = reversed ? reverseStart_ : Span{};
   anchor_ = {n, e};
   if (reversed) {
     // Resume along the known contour, the other way: no crossing yet, the sense known.
@@ -141,7 +146,12 @@ ContourTracker::Step ContourTracker::step(ContourMap& map, double t, double head
     run_.push_back(e);
     anchor_ = {e.north, e.east};
     sinceEdgelM_ = 0;
-    const bool old = map.mappedBefore(e.north, e.east, t - 120.0);
+    // A reversed run starts where the run it reverses began, whose first crossings (and the
+    // loop the vehicle may have made turning onto the contour) mapped the cells on both
+    // sides of that start: meeting them is no sign that the contour ahead is mapped.
+    const bool ownStart = ownStart_.to >= ownStart_.from && map.mappedBefore(e.north, e.east, ownStart_.to) &&
+                          !map.mappedBefore(e.north, e.east, ownStart_.from);
+    const bool old = map.mappedBefore(e.north, e.east, t - 120.0) && !ownStart;
     knownStreak_ = old ? knownStreak_ + 1 : 0;
     // The tangent: from the latest earlier edgel at least kTangentBaseM away to this one.
     haveTangent_ = false;

@@ -178,7 +178,14 @@ class ContourTracker {
   bool haveTangent_ = false;
   Point2 reverseTangent_{1, 0};  // where reverseTo_ leads: the sense to track from there
   int reverseOrient_ = 1;
-  bool runReversed_ = false;                  // the current run went back to follow a contour the other way
+  bool runReversed_ = false;  // the current run went back to follow a contour the other way
+  double runStartT_ = 0;      // when the current run began
+  //! A span of time [from, to] (s); empty while to < from.
+  struct Span {
+    double from = 0, to = -1;
+  };
+  Span reverseStart_;                         // when the run reverseTo_ returns to mapped the cells about its start
+  Span ownStart_;                             // the same, while the current run is that run taken up the other way
   std::optional<mapping::Cell> reverseCell_;  // the first cell of the run reverseTo_ returns to
   std::optional<Point2> reverseTo_;           // after the zone edge: the run's start, to follow the other way
 };
