@@ -234,6 +234,38 @@ TEST(ContourTracker, InAGapOfNoReturnsTheVehicleHeadsStraightAcrossTheContour) {
   EXPECT_FALSE(v.tr.inGap());
 }
 
+TEST(ContourTracker, ARunBegunInAHoleJoinsItsFirstCrossingToTheHolesEnds) {
+  // A hole of 55 m between crossings at north 30 and 85; a later run's first crossing, at
+  // north 57 on the pass across it, lies within the chord (40 m) of both ends: the hole's
+  // cells are marked as between successive crossings.
+  Track v;
+  v.cross(0, true, true);
+  v.cross(30, false);
+  v.cross(85, true);
+  ASSERT_EQ(v.tr.holes().size(), 1U);
+  const ContourHole hole = v.tr.holes()[0];
+  v.tr.end(false, "lost");
+  EXPECT_FALSE(v.map.featureAt(45, 50));
+  EXPECT_FALSE(v.map.featureAt(75, 50));
+  v.running = false;
+  v.cross(57, false, true);
+  v.tr.joinHole(v.map, hole, v.t);
+  for (double n = 35; n <= 80; n += 5) EXPECT_TRUE(v.map.featureAt(n, 50)) << n;
+
+  // Ends farther than the chord from the crossing stay apart: a hole of 100 m, its middle.
+  Track w;
+  w.cross(0, true, true);
+  w.cross(100, false);
+  ASSERT_EQ(w.tr.holes().size(), 1U);
+  const ContourHole wide = w.tr.holes()[0];
+  w.tr.end(false, "lost");
+  w.running = false;
+  w.cross(50, true, true);
+  w.tr.joinHole(w.map, wide, w.t);
+  EXPECT_FALSE(w.map.featureAt(25, 50));
+  EXPECT_FALSE(w.map.featureAt(75, 50));
+}
+
 TEST(ContourTracker, ARunIsLostAfterTheNoCrossingDistance) {
   Track v;
   v.cross(0, true, true);

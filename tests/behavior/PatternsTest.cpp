@@ -323,6 +323,38 @@ TEST(WagonWheel, OutAndBackAlongEachSpokeClockwiseFromNorth) {
   EXPECT_THROW(wagonWheelPath(c, 100, 0), SimulationError);
 }
 
+// ------------------------------------------------------------------------------ Segment clipping
+
+TEST(ClipSegmentToZone, KeepsThePartInsideInTheSegmentsOrder) {
+  const Zone z{0, 100, 0, 200};
+  // Inside: unchanged.
+  Path p = clipSegmentToZone({10, 20}, {90, 180}, z);
+  ASSERT_EQ(p.points().size(), 2u);
+  EXPECT_DOUBLE_EQ(p.points()[0].north, 10);
+  EXPECT_DOUBLE_EQ(p.points()[1].east, 180);
+  // Leaving through the east edge: cut there, the start kept.
+  p = clipSegmentToZone({50, 150}, {50, 250}, z);
+  ASSERT_EQ(p.points().size(), 2u);
+  EXPECT_DOUBLE_EQ(p.points()[0].east, 150);
+  EXPECT_DOUBLE_EQ(p.points()[1].east, 200);
+  // Across the zone from outside to outside, diagonally: both ends cut, in order.
+  p = clipSegmentToZone({-50, -50}, {150, 150}, z);
+  ASSERT_EQ(p.points().size(), 2u);
+  EXPECT_NEAR(p.points()[0].north, 0, 1e-12);
+  EXPECT_NEAR(p.points()[0].east, 0, 1e-12);
+  EXPECT_NEAR(p.points()[1].north, 100, 1e-12);
+  EXPECT_NEAR(p.points()[1].east, 100, 1e-12);
+  // Beside the zone, or along the line of an edge but beyond it: nothing.
+  EXPECT_TRUE(clipSegmentToZone({110, 0}, {150, 200}, z).points().empty());
+  EXPECT_TRUE(clipSegmentToZone({0, 210}, {0, 300}, z).points().empty());
+  EXPECT_TRUE(clipSegmentToZone({-10, 300}, {120, 210}, z).points().empty());
+  // Along an edge: kept (the edges belong to the zone).
+  p = clipSegmentToZone({0, -20}, {0, 50}, z);
+  ASSERT_EQ(p.points().size(), 2u);
+  EXPECT_DOUBLE_EQ(p.points()[0].east, 0);
+  EXPECT_DOUBLE_EQ(p.points()[1].east, 50);
+}
+
 // ---------------------------------------------------------------------------------- PathFollower
 
 TEST(PathFollower, HeadsForTheCarrot) {

@@ -296,7 +296,8 @@ TEST(TrenchFinder, AHoleLeftInATrackedContourIsSoughtBeforeNewRegions) {
   // The straight contour of the wall above, with a blind band 28 m wide: crossed straight
   // and looped back, two of its crossings lie more than the chord (40 m) apart, and the
   // cells between them are not marked. Once no candidate is left the hole is sought before
-  // the next unmapped region, and the contour is mapped through it.
+  // the next unmapped region: a pass straight across its middle meets the contour, and
+  // that crossing, joined to the hole's ends, marks its cells.
   TrenchFinderParams params = contourParams();
   params.zoneSweep = false;
   Sortie run(params, 200, 350);
@@ -312,7 +313,8 @@ TEST(TrenchFinder, AHoleLeftInATrackedContourIsSoughtBeforeNewRegions) {
   EXPECT_FALSE(run.saw("to the hole of"));
   run.fly(7500);  // to 4000 s
   EXPECT_TRUE(run.saw("to the hole of 43 m in the contour tracked between"));
-  EXPECT_EQ(column(200, 240), 4);  // every cell of the hole (without the seek: 3 by now)
+  EXPECT_TRUE(run.saw("across the hole, 60 m to"));  // 30 m to either side of its middle
+  EXPECT_EQ(column(200, 240), 4);                    // every cell of the hole (without the seek: 3 by now)
 }
 
 TEST(TrenchFinder, RegionModeVisitsTheCellsOfTheDeepSideOneByOne) {

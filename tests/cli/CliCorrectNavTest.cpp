@@ -179,7 +179,7 @@ TEST_F(CliCorrectNav, TheThesisCombinedErrorCaseIsEstimatedAndTheMapCorrected) {
 TEST_F(CliCorrectNav, WithMetreFixesAndTheSpeedErrorAsAnOffsetTheHeadingBiasIsWithinATenthOfADegree) {
   // The speed log's error is an offset (+5 cm/s): estimated as one, nothing is left for the
   // heading bias to absorb where the speed varies, and six fixes of σ 1 m put it within
-  // 0.1° (17 of 20 seeds in docs/results.md; this is seed 1).
+  // 0.1° (18 of 20 seeds in docs/results.md; this is seed 1).
   const auto r = correct("offset_1m", "combined_1m -o corrected_1m --no-ties --params heading,offset,current");
   EXPECT_EQ(r.at("fixes"), 6);
   EXPECT_TRUE(r.at("undetermined").empty()) << r.dump(1);
@@ -208,7 +208,7 @@ TEST_F(CliCorrectNav, LaunchAndRecoveryFixesAloneNameTheUndeterminedAndStillImpr
   // cannot, and the speed scale stays far from the −1 that would shrink the track to a point.
   const auto t = correct("lr_ties", "two_fixes -o two_fixes_ties");
   EXPECT_GT(t.at("theta").at("speed_scale").get<double>(), -0.2) << t.dump(1);
-  EXPECT_LT(contourP95("two_fixes_ties"), 10.0);
+  EXPECT_LT(contourP95("two_fixes_ties"), 0.5 * contourP95("two_fixes_corrected"));
   EXPECT_LT(t.at("navigation_error_m").at("after").at("rms").get<double>(), 10.0) << t.dump(1);
 }
 

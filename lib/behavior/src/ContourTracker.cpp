@@ -107,6 +107,16 @@ void ContourTracker::newCell(std::optional<mapping::Cell> c) {
   if (c) runCells_.push_back(*c);
 }
 
+void ContourTracker::joinHole(ContourMap& map, const ContourHole& hole, double t) {
+  if (run_.empty()) return;
+  const Edgel x = run_.front();
+  for (const Point2& end : {hole.a, hole.b}) {
+    if (std::hypot(end.north - x.north, end.east - x.east) <= p_.maxChordM) {
+      markBetween(map, Edgel{end.north, end.east, hole.t, x.toDeep, x.headingRad}, x, t);
+    }
+  }
+}
+
 void ContourTracker::markBetween(ContourMap& map, const Edgel& a, const Edgel& b, double t) {
   // Between two successive crossings the vehicle stayed on one side, so the contour joins
   // them: the cells along the chord are feature cells too (at the contour's depth), and

@@ -209,6 +209,28 @@ Path expandingBoxPath(Point2 centre, double spacingM, double maxHalfWidthM) {
   return Path(std::move(pts));
 }
 
+Path clipSegmentToZone(Point2 a, Point2 b, const Zone& zone) {
+  // Liang and Barsky: a + t·(b − a), t in [0, 1], cut by each of the four edges.
+  const double dn = b.north - a.north, de = b.east - a.east;
+  double t0 = 0, t1 = 1;
+  // The edge keeps the points with p·t ≤ q.
+  const auto keep = [&](double p, double q) {
+    if (p == 0) return q >= 0;
+    const double r = q / p;
+    if (p < 0) {
+      t0 = std::max(t0, r);
+    } else {
+      t1 = std::min(t1, r);
+    }
+    return t0 <= t1;
+  };
+  if (!keep(-dn, a.north - zone.south) || !keep(dn, zone.north - a.north) || !keep(-de, a.east - zone.west) ||
+      !keep(de, zone.east - a.east)) {
+    return Path();
+  }
+  return Path({{a.north + t0 * dn, a.east + t0 * de}, {a.north + t1 * dn, a.east + t1 * de}});
+}
+
 Path wagonWheelPath(Point2 centre, double radiusM, int spokes) {
   if (spokes < 1) throw SimulationError("wagon wheel: there must be at least one spoke");
   if (!(radiusM >= 0)) throw SimulationError("wagon wheel: the radius must not be negative");

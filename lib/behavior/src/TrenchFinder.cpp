@@ -256,7 +256,9 @@ void TrenchFinder::startSearch(Point2 centre, double radiusM, double t, std::vec
     interval = m == "spiral" ? lap / (2 * kPi) : lap;
   }
   Path path;
-  if (m == "spiral") {
+  if (holeSeek_) {
+    path = holePass_;
+  } else if (m == "spiral") {
     path = spiralPath(centre, interval, radiusM);
   } else if (m == "lawnmower") {
     const Zone box{std::max(p_.zone.south, centre.north - radiusM), std::min(p_.zone.north, centre.north + radiusM),
@@ -267,7 +269,7 @@ void TrenchFinder::startSearch(Point2 centre, double radiusM, double t, std::vec
   } else if (m == "wagon_wheel") {
     path = wagonWheelPath(centre, radiusM, 8);
   }
-  if (m == "reactive") {
+  if (m == "reactive" && !holeSeek_) {
     reactive_ = std::make_unique<ReactiveBehavior>("reactive", priority(), p_.zone, rng_);
   } else {
     path = clipToZone(path, p_.zone);
@@ -275,6 +277,14 @@ void TrenchFinder::startSearch(Point2 centre, double radiusM, double t, std::vec
     pattern_ = std::make_unique<PathFollower>(std::move(path), p_.lookaheadM);
   }
   searchRadius_ = radiusM;
+  if (holeSeek_) {
+    const Point2 end = holePass_.points().back();
+    enter(
+        TfState::Search, t,
+        why + "; across the hole, " + formatFixed(holePass_.length(), 0) + " m to " + positionText(end.north, end.east),
+        events);
+    return;
+  }
   enter(TfState::Search, t,
         why + "; " + m + " search at " + formatFixed(m == "spiral" ? 2 * kPi * interval : interval, 1) +
             " m spacing about " + positionText(centre.north, centre.east) + " out to " + formatFixed(radiusM, 0) + " m",
@@ -348,12 +358,27 @@ bool TrenchFinder::seekHole(const Perception& p, std::vector<Event>& events, dou
   if (!best) return false;
   holeSought_[*best] = 1;
   const ContourHole& h = holes[*best];
-  const double len = std::hypot(h.b.north - h.a.north, h.b.east - h.a.east);
+  const double len = std::hypot(h.b.north - h.a.north, h.b.east - h.a.east);  // > max_chord
   pattern_.reset();
   reactive_.reset();
-  transitToSeek(p, events, middle(h), std::max(p_.cellM, len / 2), true,
+  // One pass straight across the hole's chord through its middle, from the side the vehicle
+  // comes from: the contour that joins the hole's ends crosses it. It reaches half the hole's
+  // length to either side, and at least the overdue distance, past a steep wall's blind band
+  // and the depth filter's lag (a spiral out to half the hole's length, at the seek's laps,
+  // was a short arc beside the middle that seldom crossed the contour).
+  const Point2 mid = middle(h);
+  const double reach = std::max(len / 2, tracker_.overdueM());
+  Point2 across{-(h.b.east - h.a.east) / len, (h.b.north - h.a.north) / len};
+  if (across.north * (p.north - mid.north) + across.east * (p.east - mid.east) < 0) {
+    across = {-across.north, -across.east};
+  }
+  passHole_ = h;
+  holePass_ = clipSegmentToZone({mid.north + reach * across.north, mid.east + reach * across.east},
+                                {mid.north - reach * across.north, mid.east - reach * across.east}, p_.zone);
+  transitToSeek(p, events, holePass_.points().front(), reach, true,
                 "no candidate left; to the hole of " + formatFixed(len, 0) + " m in the contour tracked between " +
-                    positionText(h.a.north, h.a.east) + " and " + positionText(h.b.north, h.b.east));
+                    positionText(h.a.north, h.a.east) + " and " + positionText(h.b.north, h.b.east) +
+                    ", to cross it through its middle");
   return true;
 }
 
@@ -503,6 +528,14 @@ void TrenchFinder::startTrack(const Perception& p, std::vector<Event>& events, c
       {p.timeS, name(), "track", tracker_.start(*this, p.north, p.east, p.timeS, p.headingRad, why, reversed)});
 }
 
+void TrenchFinder::joinSoughtHole(double t) {
+  // A run begun on the way to a hole or on the pass across it: its first crossing joins
+  // the hole's ends it lies within the chord of. The seek is over either way.
+  if (!holeSeek_) return;
+  tracker_.joinHole(*this, passHole_, t);
+  holeSeek_ = false;
+}
+
 void TrenchFinder::endTrack(const Perception& p, std::vector<Event>& events, const std::string& why, bool closed) {
   const ContourTracker::Ended ended = tracker_.end(closed, why);
   for (const mapping::Cell& c : ended.around) candidates_.onFeature(c);
@@ -557,6 +590,7 @@ Request TrenchFinder::inTransit(const Perception& p, std::vector<Event>& events,
     if (tracks()) {
       tracker_.clearReverse();
       startTrack(p, events, "feature detected in transit");
+      joinSoughtHole(t);
       r = trackStep(p, events, s.newFeatureCell);
     }
     return r;
@@ -608,6 +642,7 @@ Request TrenchFinder::inSearch(const Perception& p, std::vector<Event>& events, 
     enter(TfState::Follow, t, "feature detected at " + positionText(p.north, p.east), events);
     if (tracks()) {
       startTrack(p, events, "feature detected in the search");
+      joinSoughtHole(t);
       r = trackStep(p, events, s.newFeatureCell);
     }
     return r;

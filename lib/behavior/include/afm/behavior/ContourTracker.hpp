@@ -123,6 +123,10 @@ class ContourTracker {
   //! other way. Returns the description of the run for the "track" event.
   std::string start(ContourMap& map, double n, double e, double t, double headingRad, const std::string& why,
                     bool reversed = false);
+  //! The run has just begun in `hole` (a pass across it met the contour there): joins its
+  //! first crossing to those of the hole's ends within the chord of it, as successive
+  //! crossings are joined, so the hole's cells are marked.
+  void joinHole(ContourMap& map, const ContourHole& hole, double t);
   //! A new feature cell the vehicle's own sample found at this step, in the run.
   void newCell(std::optional<mapping::Cell> c);
   //! One step of the run: the heading to steer, or why it ended. `filteredM`: the

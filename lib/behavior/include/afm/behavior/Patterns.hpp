@@ -64,6 +64,9 @@ Path lawnmowerPath(const Zone& zone, double spacingM, int axis, Point2 start);
 //! before the first leg that would take it farther than `maxHalfWidthM` from the centre
 //! north-south or east-west (only the centre when maxHalfWidthM < d).
 Path expandingBoxPath(Point2 centre, double spacingM, double maxHalfWidthM);
+//! The part of the segment from `a` to `b` inside `zone` (edges included), as a path of
+//! its two ends in the order a to b; an empty path when no part of it is inside.
+Path clipSegmentToZone(Point2 a, Point2 b, const Zone& zone);
 //! A wagon wheel: from `centre` out `radiusM` along each of `spokes` evenly spaced
 //! bearings (the first due north, then clockwise) and back: centre, tip 0, centre,
 //! tip 1, …, centre; length 2·spokes·radius.

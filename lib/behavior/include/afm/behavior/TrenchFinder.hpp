@@ -151,6 +151,7 @@ class TrenchFinder final : public Behavior, public MapKeeper, private ContourMap
   [[nodiscard]] bool tracks() const;
   void startTrack(const Perception& p, std::vector<Event>& events, const std::string& why, bool reversed = false);
   Request trackStep(const Perception& p, std::vector<Event>& events, bool newFeatureCell);
+  void joinSoughtHole(double t);
   void endTrack(const Perception& p, std::vector<Event>& events, const std::string& why, bool closed);
   // ContourMap: what the tracker sees of the maps.
   std::optional<mapping::Cell> markContourCell(double n, double e, double t) override;
@@ -170,6 +171,8 @@ class TrenchFinder final : public Behavior, public MapKeeper, private ContourMap
   double searchRadius_ = 0;
   bool seeking_ = false;          // the coming search is one of an unmapped region
   bool holeSeek_ = false;         // ... of a hole in a tracked contour: out to searchRadius_ itself
+  ContourHole passHole_;          // the hole holePass_ crosses
+  Path holePass_;                 // the hole's pass, across its chord through its middle (transitTarget_ its start)
   std::vector<char> holeSought_;  // per tracker_.holes(): sought, or found closed or outside the zone
   std::optional<mapping::Cell> target_;
   double bestDistance_ = 0, bestTime_ = 0;
