@@ -696,7 +696,7 @@ def main():
     w("    " + nob_cmd)
     w("    " + cbc_cmd + "\n")
     w("The 1 m buffer about each chord buys recall with precision: the chord between two")
-    w("crossings is uncertain by about the navigation error (1.3 m RMS here), and a contour that")
+    w("crossings is uncertain by about the navigation error (%.1f m RMS here), and a contour that" % tf["metrics"]["navigation_error_m"]["rms"])
     w("clips the corner of a cell beside the chord is only found with it.\n")
 
     # ---------------------------------------------------------------- the mapped isobath
@@ -720,7 +720,7 @@ def main():
     w("    afm contour-compare appendix_a_7m.gpkg --truth basin.afmtin --level 7 --method edgels\n")
     w("Edgels are the crossings of 7 m between successive pings, chained into lines; `grid` is")
     w("marching squares over the mean depth of the visited cells. The edgels lie within a few")
-    w("metres of the true line (the navigation error is 1.3 m RMS); the grid line is only as good")
+    w("metres of the true line (the navigation error is %.1f m RMS); the grid line is only as good" % tf["metrics"]["navigation_error_m"]["rms"])
     w("as the cells the vehicle sampled on both sides of it, and contour tracking samples a narrow")
     w("band. Completeness is the share of the true line with a mapped line within T of it.\n")
     figs = os.path.join(ROOT, "docs", "figures")
