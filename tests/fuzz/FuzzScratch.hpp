@@ -7,34 +7,14 @@
 
 #include <filesystem>
 #include <string>
-#include <system_error>
+
+#include "../support/TempFolder.hpp"
 
 namespace afm::fuzz {
 
-class ScratchDir {
- public:
-  explicit ScratchDir(const std::string& target)
-      : path_(std::filesystem::temp_directory_path() / ("afm-" + target + "-" + std::to_string(::getpid()))) {
-    std::filesystem::create_directories(path_);
-  }
-  ~ScratchDir() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-  ScratchDir(const ScratchDir&) = delete;
-  ScratchDir& operator=(const ScratchDir&) = delete;
-  ScratchDir(ScratchDir&&) = delete;
-  ScratchDir& operator=(ScratchDir&&) = delete;
-
-  [[nodiscard]] const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
-
 //! The target's folder, made on the first call (TARGET names it: afm-TARGET-PID).
 inline const std::filesystem::path& scratchDir(const std::string& target) {
-  static const ScratchDir dir(target);
+  static const test::TempFolder dir("afm-" + target + "-" + std::to_string(::getpid()));
   return dir.path();
 }
 

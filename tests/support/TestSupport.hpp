@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "TempFolder.hpp"
 #include "afm/core/Error.hpp"
 
 namespace afm::test {
@@ -40,35 +41,30 @@ inline std::string messageOf(const std::function<void()>& f) {
 /// A fresh, empty directory named after the running test, removed at the end.
 class ScratchDir {
  public:
-  ScratchDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string(info->test_suite_name()) + "." + info->name();
-    for (auto& c : name) {
-      if (c == '/') c = '_';
-    }
-    // The process id keeps two test runs on one machine (two build trees) apart.
-    path_ = std::filesystem::temp_directory_path() / ("afm-test-" + std::to_string(::getpid()) + "-" + name);
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~ScratchDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  ScratchDir(const ScratchDir&) = delete;
-  ScratchDir& operator=(const ScratchDir&) = delete;
-  [[nodiscard]] const std::filesystem::path& path() const { return path_; }
-  [[nodiscard]] std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
+  // The process id keeps two test runs on one machine (two build trees) apart.
+  ScratchDir() : folder_("afm-test-" + std::to_string(::getpid()) + "-" + testName()) {}
+  [[nodiscard]] const std::filesystem::path& path() const { return folder_.path(); }
+  [[nodiscard]] std::filesystem::path operator/(const std::string& name) const { return folder_.path() / name; }
   /// The names of the files in the directory, sorted.
   [[nodiscard]] std::vector<std::string> files() const {
     std::vector<std::string> names;
-    for (const auto& e : std::filesystem::directory_iterator(path_)) names.push_back(e.path().filename().string());
+    for (const auto& e : std::filesystem::directory_iterator(folder_.path())) {
+      names.push_back(e.path().filename().string());
+    }
     std::sort(names.begin(), names.end());
     return names;
   }
 
  private:
-  std::filesystem::path path_;
+  static std::string testName() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    std::string name = std::string(info->test_suite_name()) + "." + info->name();
+    for (auto& c : name) {
+      if (c == '/') c = '_';
+    }
+    return name;
+  }
+  TempFolder folder_;
 };
 
 }  // namespace afm::test

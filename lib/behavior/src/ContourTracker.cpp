@@ -69,7 +69,6 @@ std::string ContourTracker::start(ContourMap& map, double n, double e, double t,
   haveTangent_ = false;
   runReversed_ = reversed;
   runStartT_ = t;
-  ownStart_ = reversed ? reverseStart_ : Span{};
   anchor_ = {n, e};
   if (reversed) {
     // Resume along the known contour, the other way: no crossing yet, the sense known.
@@ -159,8 +158,9 @@ ContourTracker::Step ContourTracker::step(ContourMap& map, double t, double head
     // A reversed run starts where the run it reverses began, whose first crossings (and the
     // loop the vehicle may have made turning onto the contour) mapped the cells on both
     // sides of that start: meeting them is no sign that the contour ahead is mapped.
-    const bool ownStart = ownStart_.to >= ownStart_.from && map.mappedBefore(e.north, e.east, ownStart_.to) &&
-                          !map.mappedBefore(e.north, e.east, ownStart_.from);
+    // (leftZone never remembers a reversed run, so reverseStart_ is still its own start's.)
+    const bool ownStart = runReversed_ && map.mappedBefore(e.north, e.east, reverseStart_.to) &&
+                          !map.mappedBefore(e.north, e.east, reverseStart_.from);
     const bool old = map.mappedBefore(e.north, e.east, t - 120.0) && !ownStart;
     knownStreak_ = old ? knownStreak_ + 1 : 0;
     // The tangent: from the latest earlier edgel at least kTangentBaseM away to this one.

@@ -184,12 +184,11 @@ class ContourTracker {
   int reverseOrient_ = 1;
   bool runReversed_ = false;  // the current run went back to follow a contour the other way
   double runStartT_ = 0;      // when the current run began
-  //! A span of time [from, to] (s); empty while to < from.
+  //! A span of time [from, to] (s).
   struct Span {
-    double from = 0, to = -1;
+    double from = 0, to = 0;
   };
-  Span reverseStart_;                         // when the run reverseTo_ returns to mapped the cells about its start
-  Span ownStart_;                             // the same, while the current run is that run taken up the other way
+  Span reverseStart_;  // when the run reverseTo_ returns to (a reversed run: its own) mapped the cells about its start
   std::optional<mapping::Cell> reverseCell_;  // the first cell of the run reverseTo_ returns to
   std::optional<Point2> reverseTo_;           // after the zone edge: the run's start, to follow the other way
 };
