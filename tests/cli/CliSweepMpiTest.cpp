@@ -86,5 +86,20 @@ TEST_F(CliSweepMpi, ABadSweepFileIsOneErrorFromRankZero) {
   EXPECT_FALSE(fs::exists(dir_.path() / "bad"));
 }
 
+TEST_F(CliSweepMpi, AnOutputRankZeroRefusesIsOneErrorFromRankZero) {
+  // The sweep file reads on every rank; rank 0 refuses the output when it starts the sweep.
+  fs::create_directories(dir_.path() / "taken");
+  writeText(dir_.path() / "taken" / "notes.txt", "not a sweep\n");
+  const auto r = mpirun(3, "sweep s.sweep -o taken", "taken");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.out, "");
+  const std::string expected = "afm sweep: error: -o taken holds files but no sweep journal";
+  const auto first = r.err.find(expected);
+  ASSERT_NE(first, std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find(expected, first + 1), std::string::npos) << "more than one rank reported it: " << r.err;
+  EXPECT_EQ(read("taken/notes.txt"), "not a sweep\n");
+  EXPECT_FALSE(fs::exists(dir_.path() / "taken" / "journal.jsonl"));
+}
+
 }  // namespace
 }  // namespace afm::test

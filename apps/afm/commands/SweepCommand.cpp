@@ -3,6 +3,7 @@
 #include <atomic>
 #include <csignal>
 #include <iostream>
+#include <optional>
 
 #include "afm/core/Error.hpp"
 #include "afm/core/Progress.hpp"
@@ -30,19 +31,22 @@ void SweepCommand::setup(CLI::App& app) {
 
 int SweepCommand::run() {
   // Under mpirun or srun (a build with AFM_WITH_MPI), rank 0 speaks for the sweep; the other
-  // ranks fly runs and say nothing, not even the errors rank 0 reports.
+  // ranks fly runs and say nothing, not even the errors rank 0 reports. They end quietly when
+  // rank 0 fails, so that the launcher does not end the job before rank 0 has said why.
   const sweep::MpiWorld world;
+  const std::optional<sweep::SweepFile> loaded = sweep::loadSweepFileOnRanks(sweepFile_, world);
   if (world.rank() != 0) {
+    if (!loaded) return 0;
     try {
       sweep::SweepOptions o;
       o.outDir = output_;
-      sweep::runSweepMpi(sweep::loadSweepFile(sweepFile_), o, world);
+      sweep::runSweepMpi(*loaded, o, world);
     } catch (const Error& e) {
       return static_cast<int>(e.code());
     }
     return 0;
   }
-  const sweep::SweepFile file = sweep::loadSweepFile(sweepFile_);
+  const sweep::SweepFile& file = *loaded;
   Progress bar("sweep", file.runs(), true);
   sweep::SweepOptions o;
   o.outDir = output_;

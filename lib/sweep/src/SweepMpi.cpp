@@ -5,8 +5,10 @@
 
 #include <cstdlib>
 #include <exception>
+#include <optional>
 
 #include "SweepSession.hpp"
+#include "afm/core/Error.hpp"
 #include "afm/sweep/Sweep.hpp"
 
 namespace afm::sweep {
@@ -44,13 +46,47 @@ bool MpiWorld::built() noexcept {
   return true;
 }
 
+namespace {
+
+// Rank 0's exit code (0: it went on) from `status` on rank 0, on every rank.
+int rootStatus(int status) {
+  MPI_Bcast(&status, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  return status;
+}
+
+int exitCodeOf(const std::exception_ptr& e) {
+  try {
+    std::rethrow_exception(e);
+  } catch (const Error& error) {
+    return static_cast<int>(error.code());
+  } catch (...) {
+    return static_cast<int>(ExitCode::Internal);
+  }
+}
+
+}  // namespace
+
+std::optional<SweepFile> loadSweepFileOnRanks(const std::filesystem::path& path, const MpiWorld& world) {
+  if (world.size() < 2) return loadSweepFile(path);
+  std::optional<SweepFile> file;
+  std::exception_ptr failed;
+  try {
+    file = loadSweepFile(path);
+  } catch (...) {
+    failed = std::current_exception();
+  }
+  const int root = rootStatus(failed ? exitCodeOf(failed) : 0);
+  if (world.rank() == 0 && failed) std::rethrow_exception(failed);
+  if (root != 0) return std::nullopt;
+  if (failed) std::rethrow_exception(failed);
+  return file;
+}
+
 SweepOutcome runSweepMpi(const SweepFile& file, const SweepOptions& options, const MpiWorld& world) {
   if (world.size() < 2) return runSweep(file, options);
 
   if (world.rank() != 0) {
-    int status = 0;
-    MPI_Bcast(&status, 1, MPI_INT, 0, MPI_COMM_WORLD);
-    if (status != 0) throw Error("rank 0 could not start the sweep", static_cast<ExitCode>(status));
+    if (rootStatus(0) != 0) return {};  // rank 0 reports why
     const auto runs = expandSweep(file);
     const Terrains terrains = loadTerrains(file);
     std::string row;  // the last run's journal line; empty: the first request
@@ -84,7 +120,7 @@ SweepOutcome runSweepMpi(const SweepFile& file, const SweepOptions& options, con
     status = static_cast<int>(ExitCode::Internal);
     failed = std::current_exception();
   }
-  MPI_Bcast(&status, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  rootStatus(status);
   if (failed) std::rethrow_exception(failed);
 
   const auto& pending = session->pending();

@@ -9,6 +9,10 @@ bool MpiWorld::built() noexcept {
   return false;
 }
 
+std::optional<SweepFile> loadSweepFileOnRanks(const std::filesystem::path& path, const MpiWorld&) {
+  return loadSweepFile(path);
+}
+
 SweepOutcome runSweepMpi(const SweepFile& file, const SweepOptions& options, const MpiWorld&) {
   return runSweep(file, options);
 }

@@ -85,9 +85,16 @@ class MpiWorld {
 //! output, reads the terrains and the journal, hands out the runs one at a time and writes
 //! each row it gets back to the journal, then the tables; every other rank reads the
 //! terrains once and flies the runs it is given, one at a time (`options.jobs` is not used).
-//! The outcome is rank 0's; the other ranks return an empty one, and throw an afm::Error
-//! with rank 0's exit code when rank 0 could not start the sweep.
+//! The outcome is rank 0's; the other ranks return an empty one, also when rank 0 could not
+//! start the sweep (rank 0 throws that error, and only rank 0 should report it).
 SweepOutcome runSweepMpi(const SweepFile& file, const SweepOptions& options, const MpiWorld& world);
+
+//! loadSweepFile on every rank of `world`, with rank 0 speaking for all: rank 0 throws its
+//! error; another rank returns nothing when rank 0 failed, so that it can end quietly while
+//! rank 0 reports (a rank that ends with an error first makes the launcher end the job, and
+//! rank 0 with it, perhaps before it has said why), and throws its own error only when rank 0
+//! read the file. One process: loadSweepFile.
+std::optional<SweepFile> loadSweepFileOnRanks(const std::filesystem::path& path, const MpiWorld& world);
 
 //! The table (runs.csv) of `rows` (one per run, in run order): run, case, the axes, seed, the
 //! metric columns in name order (the union over the rows), error.
