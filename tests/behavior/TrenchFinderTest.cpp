@@ -297,9 +297,11 @@ TEST(TrenchFinder, AHoleLeftInATrackedContourIsSoughtBeforeNewRegions) {
   // and looped back, two of its crossings lie more than the chord (40 m) apart, and the
   // cells between them are not marked. Once no candidate is left the hole is sought before
   // the next unmapped region: a pass straight across its middle meets the contour, and
-  // that crossing, joined to the hole's ends, marks its cells.
+  // that crossing, joined to the hole's ends, marks its cells. (Without the seek beside the
+  // feature, which the next test flies: it would go to the deep water east of the wall first.)
   TrenchFinderParams params = contourParams();
   params.zoneSweep = false;
+  params.seekBeside = false;
   Sortie run(params, 200, 350);
   overAWall(run, 0.2, 14.0);
   const auto column = [&](double n0, double n1) {
@@ -315,6 +317,42 @@ TEST(TrenchFinder, AHoleLeftInATrackedContourIsSoughtBeforeNewRegions) {
   EXPECT_TRUE(run.saw("to the hole of 43 m in the contour tracked between"));
   EXPECT_TRUE(run.saw("across the hole, 60 m to"));  // 30 m to either side of its middle
   EXPECT_EQ(column(200, 240), 4);                    // every cell of the hole (without the seek: 3 by now)
+}
+
+TEST(TrenchFinder, OnceOnlySmallRegionsAreLeftTheWaterBesideTheFeatureIsSoughtFirst) {
+  // The blind wall of the test above: the first search's spiral leaves no circle in the zone
+  // 100 m (two seek spacings) in radius, and the runs on the wall are lost. The seek then
+  // goes to unvisited water bordered by the feature's side, the deep water east of the wall,
+  // out to the zone's edge, not to the largest circle inside the zone.
+  TrenchFinderParams params = contourParams();
+  params.zoneSweep = false;
+  Sortie run(params, 200, 350);
+  overAWall(run, 0.2, 14.0);
+  std::size_t seen = 0;
+  std::vector<Point2> targets;
+  for (int k = 0; k < 40 && targets.size() < 3; ++k) {
+    run.fly(500);
+    for (; seen < run.events.size(); ++seen) {
+      const std::string& d = run.events[seen].detail;
+      if (d.find("to the largest unmapped region beside the feature at (") == std::string::npos) continue;
+      double n = 0, e = 0;
+      ASSERT_EQ(std::sscanf(d.c_str() + d.find(" at (") + 5, "%lf, %lf", &n, &e), 2) << d;
+      targets.push_back({n, e});
+    }
+  }
+  ASSERT_GE(targets.size(), 3U);
+  // The first two in the deep water; the third on the zone's southern edge west of the wall,
+  // a circle whose border is still mostly deep water.
+  EXPECT_GT(targets[0].east, 505);
+  EXPECT_GT(targets[1].east, 505);
+  EXPECT_FALSE(run.saw("to the largest unmapped region at ("));
+  // Off, the same sortie seeks the largest circles, on either side of the wall.
+  params.seekBeside = false;
+  Sortie plain(params, 200, 350);
+  overAWall(plain, 0.2, 14.0);
+  plain.fly(20000);
+  EXPECT_TRUE(plain.saw("to the largest unmapped region at ("));
+  EXPECT_FALSE(plain.saw("beside the feature"));
 }
 
 TEST(TrenchFinder, RegionModeVisitsTheCellsOfTheDeepSideOneByOne) {

@@ -9,9 +9,11 @@
 
 using afm::mapping::Cell;
 using afm::mapping::Circle;
+using afm::mapping::FeatureSide;
 using afm::mapping::GridMaps;
 using afm::mapping::GridSpec;
 using afm::mapping::largestUnmappedRegion;
+using afm::mapping::largestUnmappedRegionBesideFeature;
 
 namespace {
 
@@ -161,4 +163,60 @@ TEST(Unmapped, LargeGridHasTheExpectedRegion) {
   // track; the first column 50 cells clear of the column-37 sites is 87.
   EXPECT_EQ(got->cell, (Cell{50, 87}));
   EXPECT_DOUBLE_EQ(got->radiusM, 500);
+}
+
+namespace {
+
+// A 10×10 grid of 10 m cells: columns 0..5 visited, 3 m deep in columns 0..2 and 9 m deep
+// in columns 3..5, and rows 0..3 of columns 6..9 visited, 3 m deep; free: the 6×4 block of
+// rows 4..9, columns 6..9, along the north and east edges.
+GridMaps besideMap() {
+  GridMaps m(GridSpec{0, 0, 10, 10, 10});
+  for (int r = 0; r < 10; ++r) {
+    for (int c = 0; c < 10; ++c) {
+      if (c >= 6 && r >= 4) continue;
+      m.visit({r, c}, 0);
+      m.addDepth({r, c}, c >= 3 && c <= 5 ? 9.0 : 3.0);
+    }
+  }
+  return m;
+}
+
+}  // namespace
+
+TEST(UnmappedBesideFeature, TheEdgeDoesNotBoundTheCircleAndItsBorderIsOnTheFeaturesSide) {
+  const GridMaps m = besideMap();
+  // Inside the grid the largest circle is 2 cells: (6, 7), 2 from column 5, 2.5 from the edge.
+  ASSERT_TRUE(largestUnmappedRegion(m).has_value());
+  EXPECT_DOUBLE_EQ(largestUnmappedRegion(m)->radiusM, 20);
+  // Beside a feature deeper than 7 m, bounded by the visited cells alone: (7, 9), (8, 9) and
+  // (9, 9) lie 4 cells from column 5 and at least 4 from row 3; the first row-major is
+  // (7, 9). Its border (within 5.5 cells) holds more 9 m water (columns 4 and 5) than 3 m
+  // water (rows 2 and 3 of columns 6..9).
+  const auto deep = largestUnmappedRegionBesideFeature(m, FeatureSide{7, true});
+  ASSERT_TRUE(deep.has_value());
+  EXPECT_EQ(deep->cell, (Cell{7, 9}));
+  EXPECT_DOUBLE_EQ(deep->radiusM, 40);
+  EXPECT_DOUBLE_EQ(deep->north, 75);
+  EXPECT_DOUBLE_EQ(deep->east, 95);
+}
+
+TEST(UnmappedBesideFeature, NoCircleBordersTheOtherSideOrUnknownDepths) {
+  const GridMaps m = besideMap();
+  // Shallower than 1 m: no visited water is, so no circle qualifies.
+  EXPECT_FALSE(largestUnmappedRegionBesideFeature(m, FeatureSide{1, false}).has_value());
+  // Deeper than 10 m: none either.
+  EXPECT_FALSE(largestUnmappedRegionBesideFeature(m, FeatureSide{10, true}).has_value());
+  // Visited but no depth (no return): nothing to judge the border by.
+  GridMaps blind(GridSpec{0, 0, 10, 6, 6});
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 6; ++r) blind.visit({r, c}, 0);
+  EXPECT_FALSE(largestUnmappedRegionBesideFeature(blind, FeatureSide{7, true}).has_value());
+  // An excluded centre is not tried again.
+  const auto first = largestUnmappedRegionBesideFeature(m, FeatureSide{7, true});
+  ASSERT_TRUE(first.has_value());
+  const auto next = largestUnmappedRegionBesideFeature(m, FeatureSide{7, true}, {first->cell});
+  ASSERT_TRUE(next.has_value());
+  EXPECT_NE(next->cell, first->cell);
+  EXPECT_LT(next->radiusM, first->radiusM);
 }

@@ -122,6 +122,7 @@ const std::map<std::string, BehaviorFactory, std::less<>>& behaviorRegistry() {
          tp.hysteresisM = b.number("track_hysteresis");
          tp.seekSpacingM = b.number("seek_spacing");
          tp.seekRadiusFraction = b.number("seek_radius");
+         tp.seekBeside = b.number("seek_beside") != 0;
          tp.zoneSweep = b.number("search_sweep") != 0;
          tp.sweepShare = b.number("sweep_share");
          tp.missionTimeS = ctx.missionTimeS;

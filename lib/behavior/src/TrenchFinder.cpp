@@ -79,6 +79,12 @@ double seekSpacing(double seekSpacingM, double radiusM) {
   return std::max(seekSpacingM, radiusM / 2);
 }
 
+std::optional<mapping::FeatureSide> featureSide(const mapping::DetectParams& detect) {
+  using mapping::DetectType;
+  if (detect.type == DetectType::Slope || detect.type == DetectType::DepthRange) return std::nullopt;
+  return mapping::FeatureSide{detect.threshM, detect.follow != mapping::FollowMode::RegionOutside};
+}
+
 Point2 defaultSearchStart(const Zone& z) {
   const double height = z.north - z.south, width = z.east - z.west;
   if (width >= height) return {z.south + height / 2, z.west + height / 2};  // east-west zone
@@ -295,7 +301,20 @@ void TrenchFinder::seekNewFeatures(const Perception& p, std::vector<Event>& even
   // The zone sweep goes on until the first feature is found; then the largest unmapped
   // regions are sought.
   if (p_.zoneSweep && maps_.featureCellCount() == 0 && resumeSweep(p, events, "no candidate left")) return;
-  const auto circle = mapping::largestUnmappedRegion(maps_, searched_);
+  auto circle = mapping::largestUnmappedRegion(maps_, searched_);
+  // Once no circle in the zone is two seek laps in radius, the regions seeking new
+  // features are small and the rest of the feature found is sought first: unvisited water
+  // bordered by water on the feature's side, along the zone's edge too, where no circle
+  // inside the zone is large (a strip between a line followed and the edge).
+  bool beside = false;
+  if (p_.seekBeside && circle && circle->radiusM < 2 * p_.seekSpacingM && maps_.featureCellCount() > 0) {
+    if (const auto side = featureSide(p_.detect)) {
+      if (auto b = mapping::largestUnmappedRegionBesideFeature(maps_, *side, searched_)) {
+        circle = b;
+        beside = true;
+      }
+    }
+  }
   // The rest of a contour tracked before, its holes, when one is nearer than that region.
   const double regionM = circle && circle->radiusM >= p_.cellM
                              ? std::hypot(circle->north - p.north, circle->east - p.east)
@@ -310,7 +329,8 @@ void TrenchFinder::seekNewFeatures(const Perception& p, std::vector<Event>& even
   }
   searched_.push_back(circle->cell);
   transitToSeek(p, events, {circle->north, circle->east}, circle->radiusM, false,
-                "no candidate left; to the largest unmapped region at " + positionText(circle->north, circle->east) +
+                std::string("no candidate left; to the largest unmapped region ") +
+                    (beside ? "beside the feature " : "") + "at " + positionText(circle->north, circle->east) +
                     ", radius " + formatFixed(circle->radiusM, 0) + " m");
 }
 

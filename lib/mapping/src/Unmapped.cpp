@@ -54,6 +54,18 @@ void transform1d(const long long* f, long long* d, int n, std::vector<int>& v, s
   }
 }
 
+// The cells no circle may hold: visited, or in `alsoExcluded` (those outside the grid ignored).
+std::vector<unsigned char> blockedCells(const GridMaps& maps, const std::vector<Cell>& alsoExcluded) {
+  const GridSpec& spec = maps.spec();
+  const std::vector<int>& visits = maps.visitCounts();
+  std::vector<unsigned char> site(visits.size());
+  for (std::size_t i = 0; i < visits.size(); ++i) site[i] = visits[i] > 0 ? 1 : 0;
+  for (const Cell& c : alsoExcluded) {
+    if (spec.contains(c)) site[static_cast<std::size_t>(spec.index(c))] = 1;
+  }
+  return site;
+}
+
 }  // namespace
 
 std::vector<long long> squaredDistanceTransform(const std::vector<unsigned char>& site, int rows, int cols) {
@@ -93,12 +105,7 @@ std::vector<long long> squaredDistanceTransform(const std::vector<unsigned char>
 
 std::optional<Circle> largestUnmappedRegion(const GridMaps& maps, const std::vector<Cell>& alsoExcluded) {
   const GridSpec& spec = maps.spec();
-  const std::vector<int>& visits = maps.visitCounts();
-  std::vector<unsigned char> site(visits.size());
-  for (std::size_t i = 0; i < visits.size(); ++i) site[i] = visits[i] > 0 ? 1 : 0;
-  for (const Cell& c : alsoExcluded) {
-    if (spec.contains(c)) site[static_cast<std::size_t>(spec.index(c))] = 1;
-  }
+  const std::vector<unsigned char> site = blockedCells(maps, alsoExcluded);
   const std::vector<long long> d2 = squaredDistanceTransform(site, spec.rows, spec.cols);
 
   std::optional<Circle> best;
@@ -120,6 +127,43 @@ std::optional<Circle> largestUnmappedRegion(const GridMaps& maps, const std::vec
     }
   }
   return best;
+}
+
+std::optional<Circle> largestUnmappedRegionBesideFeature(const GridMaps& maps, const FeatureSide& side,
+                                                         const std::vector<Cell>& alsoExcluded) {
+  const GridSpec& spec = maps.spec();
+  const std::vector<unsigned char> site = blockedCells(maps, alsoExcluded);
+  const std::vector<long long> d2 = squaredDistanceTransform(site, spec.rows, spec.cols);
+  // Every free cell by its radius, largest first, row-major among equals; the first whose
+  // border holds the feature's side wins, so the border is scanned only for those tried.
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < site.size(); ++i) {
+    if (site[i] == 0 && d2[i] > 0) order.push_back(i);
+  }
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return d2[a] > d2[b]; });
+  const std::vector<double>& depth = maps.meanDepths();
+  for (const std::size_t i : order) {
+    const int r = static_cast<int>(i / static_cast<std::size_t>(spec.cols));
+    const int c = static_cast<int>(i % static_cast<std::size_t>(spec.cols));
+    const double radius = std::sqrt(static_cast<double>(d2[i]));
+    const double border = radius + 1.5;
+    const int reach = static_cast<int>(std::ceil(border));
+    int onSide = 0, known = 0;
+    for (int rr = std::max(0, r - reach); rr <= std::min(spec.rows - 1, r + reach); ++rr) {
+      for (int cc = std::max(0, c - reach); cc <= std::min(spec.cols - 1, c + reach); ++cc) {
+        if (std::hypot(rr - r, cc - c) > border) continue;
+        const double d = depth[static_cast<std::size_t>(spec.index({rr, cc}))];
+        if (!std::isfinite(d)) continue;
+        ++known;
+        if (side.holds(d)) ++onSide;
+      }
+    }
+    if (known > 0 && 2 * onSide >= known) {
+      const Point2 p = spec.centre({r, c});
+      return Circle{p.north, p.east, radius * spec.cellM, Cell{r, c}};
+    }
+  }
+  return std::nullopt;
 }
 
 }  // namespace afm::mapping

@@ -279,6 +279,9 @@ constexpr std::array kTrenchFinderArgs = {
       "coarser)"},
     K{"seek_radius", "0-1", R, 0.25, 0.01, 1, true,
       "searches of unmapped regions: the share of the region's radius searched before the next region"},
+    K{"seek_beside", "bool", B, 1, 0, 1, true,
+      "once no unmapped region inside the zone is two seek_spacing in radius, seek first the largest unvisited water "
+      "bordered by water on the feature's side of the level, out to the zone's edge; 0: the largest region always"},
     K{"search_sweep", "bool", B, 1, 0, 1, true,
       "the first search sweeps the whole zone in lanes, coarse to fine, the nearest unvisited lane first, until a "
       "feature is found; 0: the search_mode pattern about the search start"},

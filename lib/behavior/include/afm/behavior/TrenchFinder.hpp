@@ -21,6 +21,7 @@
 #include "afm/mapping/Detector.hpp"
 #include "afm/mapping/GridMaps.hpp"
 #include "afm/mapping/Ranking.hpp"
+#include "afm/mapping/Unmapped.hpp"
 
 namespace afm::behavior {
 
@@ -60,9 +61,12 @@ struct TrenchFinderParams {
   //! The searches of unmapped regions for new features: their least lane or lap spacing
   //! (seekSpacing()), and the share of the region's radius they cover before the next
   //! largest region is tried (coarse to fine: a large region is crossed and sampled before
-  //! it is combed).
+  //! it is combed). With `seekBeside`, once no region inside the zone is two seek spacings
+  //! in radius, the largest region beside the feature
+  //! (mapping::largestUnmappedRegionBesideFeature) is sought first, when there is one.
   double seekSpacingM = 50;
   double seekRadiusFraction = 0.25;
+  bool seekBeside = true;
   //! The zone sweep (coarse to fine), the first search: lanes across the whole zone, the
   //! unvisited part of the lane nearest the vehicle first, until a feature is found. The
   //! first (coarsest) set of lanes is spaced so that it takes `sweepShare` of the
@@ -90,6 +94,11 @@ double sweepFirstSpacing(const Zone& zone, double share, double missionTimeS, do
 //! spacing, or half that radius when coarser. A large region is sampled in two laps before
 //! the next is tried, not combed at the seek spacing (coarse to fine).
 double seekSpacing(double seekSpacingM, double radiusM);
+
+//! The side of its level that a mission's feature lies on: deeper than detect_thresh, or
+//! shallower with follow_mode region_outside; nullopt for a slope or a depth range, which
+//! have no one side.
+std::optional<mapping::FeatureSide> featureSide(const mapping::DetectParams& detect);
 
 //! The internal states of figure 3-20.
 enum class TfState { Initialize, Delay, Transit, Survey, Search, Follow, Waypoint, Boundary };

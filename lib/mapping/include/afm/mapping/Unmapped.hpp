@@ -34,6 +34,25 @@ struct Circle {
 //! O(rows·cols): a 200×200 grid takes well under a millisecond.
 std::optional<Circle> largestUnmappedRegion(const GridMaps& maps, const std::vector<Cell>& alsoExcluded = {});
 
+//! The side of a level that holds the feature sought: deeper than `levelM` (a trench, the
+//! region inside a depth contour), or shallower.
+struct FeatureSide {
+  double levelM = 0;
+  bool deeper = true;
+  [[nodiscard]] bool holds(double depthM) const { return deeper ? depthM > levelM : depthM < levelM; }
+};
+
+//! The largest unmapped region beside the feature: the largest circle centred on an
+//! unvisited cell not in `alsoExcluded`, its radius the distance to the nearest centre of a
+//! visited or excluded cell alone (the grid's edge does not bound it: a strip along the
+//! zone's edge counts as far as it reaches inward), whose border lies on the feature's side:
+//! of the cells with a mean depth within a cell and a half beyond the radius of its centre,
+//! at least half hold `side`. Ties to the first row-major, as largestUnmappedRegion.
+//! nullopt when no circle qualifies (none borders mapped depths on that side). Time
+//! O(rows·cols·log) plus the border scans of the circles tried, largest first.
+std::optional<Circle> largestUnmappedRegionBesideFeature(const GridMaps& maps, const FeatureSide& side,
+                                                         const std::vector<Cell>& alsoExcluded = {});
+
 //! The squared Euclidean distance transform of a rows×cols row-major mask, in cell units:
 //! for every cell, the squared distance to the nearest cell with site[i] != 0, or −1 when
 //! there is no site at all. Exposed for testing; O(rows·cols).
