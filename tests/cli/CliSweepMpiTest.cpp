@@ -9,6 +9,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
+//! Whether `message` is in `err` exactly once: rank 0 reported it, and no other rank did.
+::testing::AssertionResult reportedOnce(const std::string& err, const std::string& message) {
+  const auto first = err.find(message);
+  if (first == std::string::npos) return ::testing::AssertionFailure() << "not reported: " << err;
+  if (err.find(message, first + 1) != std::string::npos) {
+    return ::testing::AssertionFailure() << "more than one rank reported it: " << err;
+  }
+  return ::testing::AssertionSuccess();
+}
+
 class CliSweepMpi : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -79,10 +89,7 @@ TEST_F(CliSweepMpi, ABadSweepFileIsOneErrorFromRankZero) {
   const auto r = mpirun(2, "sweep bad.sweep -o bad", "bad");
   EXPECT_EQ(r.code, 4);
   EXPECT_EQ(r.out, "");
-  const std::string expected = "afm sweep: error: bad.sweep:2: 'axes' is not a sweep key";
-  const auto first = r.err.find(expected);
-  ASSERT_NE(first, std::string::npos) << r.err;
-  EXPECT_EQ(r.err.find(expected, first + 1), std::string::npos) << "more than one rank reported it: " << r.err;
+  EXPECT_TRUE(reportedOnce(r.err, "afm sweep: error: bad.sweep:2: 'axes' is not a sweep key"));
   EXPECT_FALSE(fs::exists(dir_.path() / "bad"));
 }
 
@@ -93,10 +100,7 @@ TEST_F(CliSweepMpi, AnOutputRankZeroRefusesIsOneErrorFromRankZero) {
   const auto r = mpirun(3, "sweep s.sweep -o taken", "taken");
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.out, "");
-  const std::string expected = "afm sweep: error: -o taken holds files but no sweep journal";
-  const auto first = r.err.find(expected);
-  ASSERT_NE(first, std::string::npos) << r.err;
-  EXPECT_EQ(r.err.find(expected, first + 1), std::string::npos) << "more than one rank reported it: " << r.err;
+  EXPECT_TRUE(reportedOnce(r.err, "afm sweep: error: -o taken holds files but no sweep journal"));
   EXPECT_EQ(read("taken/notes.txt"), "not a sweep\n");
   EXPECT_FALSE(fs::exists(dir_.path() / "taken" / "journal.jsonl"));
 }
