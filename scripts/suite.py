@@ -149,6 +149,7 @@ def run_one(afm, job):
         res["error"] = m.get("contour_unavailable", "no contour")
         return res
     res.update({"completeness": c["completeness"], "p95_m": c["p95_m"], "recon_p95_m": c["recon_to_truth_p95_m"],
+                "recon_off_share": c["recon_off_truth_share"],
                 "truth_length_m": c["truth_length_in_zone_m"],
                 "path_to_target_m": c["reached"]["path_m"] if c["reached"] else None,
                 "curve": c["curve"]})
@@ -174,6 +175,10 @@ def fmt_share(x):
 
 def fmt_km(m):
     return "never" if m is None else "%.1f" % (m / 1000.0)
+
+
+def fmt_percent(x):
+    return "—" if x is None else "%.0f %%" % (100 * x)
 
 
 def fmt_m(m):
@@ -268,6 +273,7 @@ def main():
             "tf_median": median(comp), "tf_worst": min(comp) if comp else None,
             "tf_p95": median_path([x["p95_m"] for x in tf]),  # a run that mapped nothing: infinite
             "tf_recon_p95": median_path([x["recon_p95_m"] for x in tf]),
+            "tf_recon_off": median([x["recon_off_share"] for x in tf if x["recon_off_share"] is not None]),
             "tf_path": median_path([x["path_to_target_m"] for x in tf]),
             "tf_reached": sum(1 for x in tf if x["path_to_target_m"] is not None),
             "tf_recall_sensed": median([x["recall_sensed"] for x in tf]),
@@ -311,7 +317,10 @@ def main():
     w("    scripts/suite.py --seeds %d --lawnmower-seeds %d\n" % (a.seeds, a.lawnmower_seeds))
     w("Columns: the true isobath's length inside the zone; trench_finder's zone-clipped")
     w("completeness (median and worst over the seeds), the median p95 distance of both")
-    w("directions (\"—\" when most runs mapped no line in the zone) and of the recon to the truth alone; the median true path flown when its completeness first reached 0.9 (\"never\"")
+    w("directions (\"—\" when most runs mapped no line in the zone) and of the recon to the truth alone,")
+    w("judged where the survey has data (the truth has no isobath in a survey's holes and beyond")
+    w("its edges), and the median share of the recon that lies off the data and is not judged;")
+    w("the median true path flown when its completeness first reached 0.9 (\"never\"")
     w("when most seeds did not; how many did in brackets); the same for the surveyor's lawnmower,")
     w("whose lanes are spaced so that it combs the whole zone in the mission time (spacing in")
     w("metres; median over %d seeds), its soundings contoured through their TIN, and the shortest" % a.lawnmower_seeds)
@@ -319,14 +328,15 @@ def main():
     w("lawnmower tried (%s of that spacing, seed 1); and the median completeness of the" %
       ", ".join(["1×"] + ["%g×" % f for f in OTHER_SPACINGS]))
     w("thesis-faithful cell-by-cell follow (`contour_tracking 0`). Path in km.\n")
-    w("| terrain | level (m) | contour in zone (m) | tf median | tf worst | tf p95 (m) | tf recon p95 (m) | tf path to 0.9 | "
+    w("| terrain | level (m) | contour in zone (m) | tf median | tf worst | tf p95 (m) | tf recon p95 (m) | tf recon off the data | tf path to 0.9 | "
       "lawnmower spacing (m) | lawnmower median | lawnmower path to 0.9 | best lawnmower path to 0.9 | "
       "cell-by-cell median |")
-    w("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    w("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for t in table:
-        w("| %s (%s) | %s | %s | %s | %s | %s | %s | %s (%d/%d) | %.0f | %s | %s | %s | %s |" % (
+        w("| %s (%s) | %s | %s | %s | %s | %s | %s | %s | %s (%d/%d) | %.0f | %s | %s | %s | %s |" % (
             t["name"], t["what"], t["level"], "—" if t["length"] is None else "%.0f" % t["length"],
             fmt_share(t["tf_median"]), fmt_share(t["tf_worst"]), fmt_m(t["tf_p95"]), fmt_m(t["tf_recon_p95"]),
+            fmt_percent(t["tf_recon_off"]),
             fmt_km(t["tf_path"]),
             t["tf_reached"], t["runs"], t["lm_spacing"], fmt_share(t["lm_median"]), fmt_km(t["lm_path"]),
             fmt_km(t["lm_best_path"]), fmt_share(t["cbc_median"])))
@@ -342,8 +352,16 @@ def main():
     w("The p95 of both directions is the stricter reading: the truth's distances to the recon")
     w("count too, so below a completeness of about 0.95 the unmapped rest decides it. Read as")
     w("the acceptance words it (the recon lies within 5.35 m of the truth: the recon's distances")
-    w("alone), %d of %d meet it%s.\n" % (len(literal), len(table),
-                                     (": " + ", ".join(t["name"] for t in literal)) if literal else ""))
+    w("alone), %d of %d meet it%s." % (len(literal), len(table),
+                                   (": " + ", ".join(t["name"] for t in literal)) if literal else ""))
+    # The path part: half the best lawnmower's path to 0.9, or a lawnmower that never gets there.
+    whole = [t for t in literal if t["tf_path"] is not None
+             and (t["lm_best_path"] is None or t["tf_path"] <= 0.5 * t["lm_best_path"])]
+    short = [t["name"] for t in literal if t not in whole]
+    w("With the path part too, %d of %d meet the whole acceptance in that reading%s.\n" % (
+        len(whole), len(table),
+        ("; %s, whose path to 0.9 is more than half the best lawnmower's, %s not" % (
+            ", ".join(short), "does" if len(short) == 1 else "do")) if short else ""))
     w("What the mission time allows: the path the mission flies (time × speed) against the path")
     w("a tracker needs only to follow 90 % of the contour in the zone, crossing it at the")
     w("tracking angle of 45° (0.9 × length / cos 45°), before any search for it. Where that")

@@ -164,7 +164,7 @@ TEST(CompareContours, SignedDisplacementFromTheTruthDepth) {
   EXPECT_EQ(r.offData, 10U);
   EXPECT_DOUBLE_EQ(r.shoal.meanM, 2.0);
   EXPECT_DOUBLE_EQ(r.deep.p95M, 3.0);
-  EXPECT_DOUBLE_EQ(r.shoal.share, 40.0 / 110.0);
+  EXPECT_DOUBLE_EQ(r.shoal.share, 40.0 / 100.0);  // of the recon on the truth's data
   EXPECT_EQ(r.shoalViolations, 40U);
   EXPECT_DOUBLE_EQ(r.shoalViolationLengthM, 40.0);
   o.toleranceM = 2.5;
@@ -172,6 +172,45 @@ TEST(CompareContours, SignedDisplacementFromTheTruthDepth) {
   const auto j = toJson(r);
   EXPECT_EQ(j["signed"]["unsafe_side"], "shoal");
   EXPECT_EQ(j["signed"]["shoal_violations"], 40);
+}
+
+TEST(CompareContours, TheReconOffTheTruthsDataIsNotJudged) {
+  // The truth has depths only up to y = 10 (a survey's edge); a 10 m piece of the recon at
+  // y = 20 lies beyond it, 20 m from the true line that ends there.
+  CompareOptions o;
+  o.levelM = 7;
+  o.toleranceM = 2.5;
+  const std::vector<Polyline> recon = {segment(0, -2, 40, -2), segment(0, 3, 60, 3), segment(0, 20, 10, 20)};
+  const std::vector<Polyline> truth = {segment(0, 0, 100, 0)};
+  // Without the truth's depths every piece is judged: the far one sets the largest distance.
+  const auto all = compareContours(recon, truth, o);
+  EXPECT_DOUBLE_EQ(all.reconToTruth.lengthM, 110.0);
+  EXPECT_DOUBLE_EQ(all.reconToTruth.withinShare, 40.0 / 110.0);
+  EXPECT_DOUBLE_EQ(all.reconToTruth.maxM, 20.0);
+  EXPECT_EQ(all.offData, 0U);
+  EXPECT_TRUE(toJson(all)["recon_off_truth"].is_null());
+
+  o.truthDepth = [](double /*x*/, double y) -> std::optional<double> {
+    if (y > 10) return std::nullopt;
+    return 7 + y;
+  };
+  const auto r = compareContours(recon, truth, o);
+  EXPECT_DOUBLE_EQ(r.reconToTruth.lengthM, 100.0);
+  EXPECT_EQ(r.reconToTruth.samples, 100U);
+  EXPECT_DOUBLE_EQ(r.reconToTruth.withinShare, 0.4);  // correctness of the judged 100 m
+  EXPECT_DOUBLE_EQ(r.reconToTruth.maxM, 3.0);         // the far piece's ends are not judged either
+  EXPECT_DOUBLE_EQ(r.reconToTruth.p95M, 3.0);
+  EXPECT_EQ(r.offData, 10U);
+  EXPECT_DOUBLE_EQ(r.offTruthLengthM, 10.0);
+  EXPECT_DOUBLE_EQ(r.offTruthShare, 10.0 / 110.0);
+  // The truth's distances to the recon are the same either way.
+  EXPECT_DOUBLE_EQ(r.truthToRecon.p95M, all.truthToRecon.p95M);
+  EXPECT_DOUBLE_EQ(r.truthToRecon.withinShare, all.truthToRecon.withinShare);
+  const auto j = toJson(r);
+  EXPECT_EQ(j["recon_off_truth"]["samples"], 10);
+  EXPECT_DOUBLE_EQ(j["recon_off_truth"]["length_m"].get<double>(), 10.0);
+  EXPECT_DOUBLE_EQ(j["recon_off_truth"]["share"].get<double>(), 0.090909);
+  EXPECT_DOUBLE_EQ(j["correctness"].get<double>(), 0.4);
 }
 
 TEST(CompareContours, RejectsEmptySetsAndBadSteps) {

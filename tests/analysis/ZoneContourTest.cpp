@@ -69,5 +69,30 @@ TEST(PingContour, NamesOfTheMethods) {
   }
 }
 
+TEST(CompareInZone, TheReconIsJudgedWhereTheTruthHasData) {
+  // Six lanes map the 5 m isobath east = 50 from north 0 to 50; the survey behind the truth
+  // ends at north 30, where its isobath ends too. The recon's 20 m beyond lie 0 to 20 m from
+  // that end: judged against nothing, they are counted apart once the truth's depths are known.
+  const Rect zone{0, -10, 100, 60};
+  const std::vector<Polyline> truth = {{{50, -10}, {50, 30}}};
+  ZoneContourOptions o;
+  const auto all = compareInZone(lanesOverAPlane(6), truth, zone, 5.0, 30.0, o);
+  EXPECT_NEAR(all.reconLengthM, 50.0, 1e-9);
+  EXPECT_GT(all.result.reconToTruth.p95M, 15.0);
+  EXPECT_EQ(all.result.offData, 0U);
+
+  o.truthDepth = [](double x, double y) -> std::optional<double> {
+    if (y > 30) return std::nullopt;
+    return x / 10.0;
+  };
+  const auto judged = compareInZone(lanesOverAPlane(6), truth, zone, 5.0, 30.0, o);
+  EXPECT_NEAR(judged.result.reconToTruth.lengthM, 30.0, 1e-9);
+  EXPECT_NEAR(judged.result.reconToTruth.p95M, 0.0, 1e-9);
+  EXPECT_DOUBLE_EQ(judged.result.reconToTruth.withinShare, 1.0);
+  EXPECT_NEAR(judged.result.offTruthShare, 0.4, 1e-9);
+  // Completeness is the truth's and does not change.
+  EXPECT_DOUBLE_EQ(judged.result.truthToRecon.withinShare, all.result.truthToRecon.withinShare);
+}
+
 }  // namespace
 }  // namespace afm::analysis

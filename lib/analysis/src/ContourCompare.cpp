@@ -370,13 +370,36 @@ CompareResult compareContours(const std::vector<Polyline>& recon, const std::vec
   for (std::size_t i = 0; i < ts.size(); ++i) td[i] = reconIdx.distance(ts[i].first.x, ts[i].first.y);
 
   CompareResult r;
-  r.reconToTruth = stats(rs, rd, options.toleranceM);
+  // With a true surface, each recon sample's true depth: the recon is judged where it has one.
+  std::vector<std::optional<double>> rdepth;
+  if (options.truthDepth) {
+    rdepth.reserve(rs.size());
+    for (const auto& [p, w] : rs) rdepth.push_back(options.truthDepth(p.x, p.y));
+  }
+  auto onData = [&](double x, double y) { return !options.truthDepth || options.truthDepth(x, y).has_value(); };
+  if (options.truthDepth) {
+    std::vector<std::pair<geo::XY, double>> judged;
+    std::vector<double> judgedD;
+    for (std::size_t i = 0; i < rs.size(); ++i) {
+      if (rdepth[i]) {
+        judged.push_back(rs[i]);
+        judgedD.push_back(rd[i]);
+      } else {
+        ++r.offData;
+        r.offTruthLengthM += rs[i].second;
+      }
+    }
+    r.reconToTruth = stats(judged, judgedD, options.toleranceM);
+    r.offTruthShare = reconLen > 0 ? r.offTruthLengthM / (r.offTruthLengthM + r.reconToTruth.lengthM) : 0;
+  } else {
+    r.reconToTruth = stats(rs, rd, options.toleranceM);
+  }
   r.truthToRecon = stats(ts, td, options.toleranceM);
   // Line ends are not midpoints of a piece: let them count for the largest distance too.
   for (const auto& l : recon) {
     if (l.empty()) continue;
     for (const auto& p : {l.front(), l.back()})
-      r.reconToTruth.maxM = std::max(r.reconToTruth.maxM, truthIdx.distance(p.x, p.y));
+      if (onData(p.x, p.y)) r.reconToTruth.maxM = std::max(r.reconToTruth.maxM, truthIdx.distance(p.x, p.y));
   }
   for (const auto& l : truth) {
     if (l.empty()) continue;
@@ -390,11 +413,8 @@ CompareResult compareContours(const std::vector<Polyline>& recon, const std::vec
     r.signedAvailable = true;
     std::vector<std::pair<double, double>> shoal, deep;
     for (std::size_t i = 0; i < rs.size(); ++i) {
-      const auto depth = options.truthDepth(rs[i].first.x, rs[i].first.y);
-      if (!depth) {
-        ++r.offData;
-        continue;
-      }
+      const auto& depth = rdepth[i];
+      if (!depth) continue;
       if (*depth < options.levelM) {
         shoal.emplace_back(rd[i], rs[i].second);
         if (rd[i] > options.toleranceM) {
@@ -445,6 +465,12 @@ nlohmann::json toJson(const CompareResult& r) {
   j["completeness"] = s6(r.truthToRecon.withinShare);
   j["correctness"] = s6(r.reconToTruth.withinShare);
   j["length_ratio"] = s6(r.lengthRatio);
+  if (r.signedAvailable) {
+    j["recon_off_truth"] = {
+        {"samples", r.offData}, {"length_m", roundMm(r.offTruthLengthM)}, {"share", s6(r.offTruthShare)}};
+  } else {
+    j["recon_off_truth"] = nullptr;
+  }
   if (r.signedAvailable) {
     j["signed"] = {{"unsafe_side", "shoal"},
                    {"shoal", toJson(r.shoal)},

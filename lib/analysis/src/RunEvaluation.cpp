@@ -150,7 +150,7 @@ nlohmann::json evaluateRun(const io::RunDirectory& run, const terrain::TinTerrai
   try {
     ZoneContourOptions zo;
     zo.from = options.contourFrom;
-    j["contour"] = zoneContourMetrics(run, truth.tin(), *level, zo);
+    j["contour"] = zoneContourMetrics(run, truth, *level, zo);
   } catch (const Error& e) {
     if (e.code() != ExitCode::Usage && e.code() != ExitCode::Geometry) throw;
     j["contour"] = nullptr;

@@ -80,6 +80,7 @@ ZoneComparison compareInZone(const std::vector<PingSample>& pings, const std::ve
   co.toleranceM = s44HorizontalUncertaintyM(o.order, levelM);
   co.densifyM = o.densifyM;
   co.allowEmptyRecon = true;
+  co.truthDepth = o.truthDepth;
   auto recon = clipToRect(pingContour(pings, levelM, o.from, maxGapM, 1.0, o.maxPairGapM), zone);
   ZoneComparison z;
   z.result = compareContours(recon, truthLines, co);
@@ -87,7 +88,7 @@ ZoneComparison compareInZone(const std::vector<PingSample>& pings, const std::ve
   return z;
 }
 
-nlohmann::json zoneContourMetrics(const io::RunDirectory& run, const terrain::Tin& truth, double levelM,
+nlohmann::json zoneContourMetrics(const io::RunDirectory& run, const terrain::TinTerrain& truth, double levelM,
                                   const ZoneContourOptions& o) {
   const auto zone = runZone(run);
   if (!zone) {
@@ -95,7 +96,7 @@ nlohmann::json zoneContourMetrics(const io::RunDirectory& run, const terrain::Ti
                      " has no zone (no behavior with north_lim, south_lim, east_lim and west_lim, no map grid)");
   }
   const Rect rect{zone->west, zone->south, zone->east, zone->north};
-  const std::vector<Polyline> truthLines = truthIsobathInZone(truth, levelM, rect);
+  const std::vector<Polyline> truthLines = truthIsobathInZone(truth.tin(), levelM, rect);
   if (truthLines.empty()) {
     throw GeometryError("the true isobath at " + formatDouble(levelM) + " m does not enter the zone of " +
                         run.dir.string() + " (N " + formatDouble(zone->north) + ", S " + formatDouble(zone->south) +
@@ -109,11 +110,20 @@ nlohmann::json zoneContourMetrics(const io::RunDirectory& run, const terrain::Ti
   const auto pings = validPings(run);
   const double toleranceM = s44HorizontalUncertaintyM(o.order, levelM);
 
-  auto judge = [&](double tEnd) {
+  // The completeness checkpoints need only the truth's distances to the recon; the recon's
+  // to the truth, judged where the truth has data, are reported for the whole run alone.
+  auto judge = [&](double tEnd, bool whole = false) {
     const auto end =
         std::upper_bound(pings.begin(), pings.end(), tEnd, [](double t, const PingSample& p) { return t < p.t; });
     const std::vector<PingSample> prefix(pings.begin(), end);
-    auto z = compareInZone(prefix, truthLines, rect, levelM, maxGapM, edgelOptions);
+    ZoneContourOptions zo = edgelOptions;
+    if (whole) {
+      // The samples come along the lines, so each walk starts from the last one's triangle.
+      zo.truthDepth = [&truth, hint = terrain::TerrainHint{}](double x, double y) mutable {
+        return truth.depthAt(y, x, hint);
+      };
+    }
+    auto z = compareInZone(prefix, truthLines, rect, levelM, maxGapM, zo);
     return std::pair{z.result, z.reconLengthM};
   };
 
@@ -132,7 +142,7 @@ nlohmann::json zoneContourMetrics(const io::RunDirectory& run, const terrain::Ti
   };
   const double tMax = tt.empty() ? 0.0 : tt.back();
 
-  const auto [full, reconLen] = judge(std::numeric_limits<double>::infinity());
+  const auto [full, reconLen] = judge(std::numeric_limits<double>::infinity(), true);
   nlohmann::json j;
   j["method"] = contourFromName(o.from);
   j["level_m"] = levelM;
@@ -154,6 +164,7 @@ nlohmann::json zoneContourMetrics(const io::RunDirectory& run, const terrain::Ti
   j["p95_m"] = finite(p95);
   j["truth_to_recon_p95_m"] = finite(full.truthToRecon.p95M);
   j["recon_to_truth_p95_m"] = full.reconToTruth.samples > 0 ? finite(full.reconToTruth.p95M) : nlohmann::json();
+  j["recon_off_truth_share"] = reconLen > 0 ? nlohmann::json(roundDecimals(full.offTruthShare, 6)) : nlohmann::json();
 
   const std::size_t n = std::max<std::size_t>(1, o.curvePoints);
   nlohmann::json curve = nlohmann::json::array();

@@ -59,6 +59,9 @@ struct CompareOptions {
   double toleranceM = 5;  //!< T (m)
   double densifyM = 1;    //!< longest piece between samples (m), > 0
   //! The true depth at a map point, when the truth is a surface (a TIN); nullopt off the data.
+  //! When given, the recon is judged only where the truth has data: its samples off the data
+  //! (a survey's holes and edges, where no true isobath can be drawn) are left out of
+  //! `reconToTruth` and counted apart (CompareResult::offData, offTruthLengthM).
   std::function<std::optional<double>(double x, double y)> truthDepth;
   //! Accept a recon without any line (a zone the vehicle never mapped): completeness 0, the
   //! recon-to-truth figures empty and the truth-to-recon distances infinite.
@@ -66,14 +69,18 @@ struct CompareOptions {
 };
 
 struct CompareResult {
-  DistanceStats reconToTruth;  //!< withinShare = correctness
+  DistanceStats reconToTruth;  //!< withinShare = correctness; with a truth depth, of the recon on the truth's data
   DistanceStats truthToRecon;  //!< withinShare = completeness
   double hausdorffM = 0;       //!< max of both directions' maxM
   double lengthRatio = 0;      //!< recon length / truth length
   bool signedAvailable = false;
-  SideStats shoal;  //!< recon samples in water shallower than the level (claims depth that is not there: unsafe)
-  SideStats deep;   //!< recon samples in water at least as deep as the level (safe)
-  std::size_t offData = 0;           //!< recon samples where the truth has no depth
+  //! Recon samples in water shallower than the level (claims depth that is not there: unsafe);
+  //! `share` is of the recon on the truth's data, as for `deep`.
+  SideStats shoal;
+  SideStats deep;                    //!< recon samples in water at least as deep as the level (safe)
+  std::size_t offData = 0;           //!< recon samples where the truth has no depth (not judged)
+  double offTruthLengthM = 0;        //!< their length
+  double offTruthShare = 0;          //!< of the whole recon's length
   std::size_t shoalViolations = 0;   //!< shoal-side samples farther than T from the truth
   double shoalViolationLengthM = 0;  //!< their length
 };
@@ -123,7 +130,8 @@ class SegmentIndex {
   std::unique_ptr<Impl> impl_;
 };
 
-//! Compares `recon` with `truth` (both non-empty, same CRS). Throws GeometryError when either
+//! Compares `recon` with `truth` (both non-empty, same CRS); with `options.truthDepth`, the
+//! recon only where the truth has data (see CompareOptions::truthDepth). Throws GeometryError when either
 //! has no segment of positive length, UsageError for a non-positive densify step or tolerance,
 //! or a step that would cut both sets together into more than kMaxDensifySamples pieces (and
 //! more than one a segment), checked before either is cut.
@@ -131,7 +139,8 @@ CompareResult compareContours(const std::vector<Polyline>& recon, const std::vec
                               const CompareOptions& options);
 
 //! The result as JSON (metres rounded to mm, shares to 1e-6): recon_to_truth, truth_to_recon,
-//! hausdorff_m, completeness, correctness, length_ratio, signed (or signed_unavailable).
+//! hausdorff_m, completeness, correctness, length_ratio, recon_off_truth (samples, length_m,
+//! share; null without a truth depth), signed (or signed_unavailable).
 nlohmann::json toJson(const CompareResult& result);
 
 //! A set of contour lines read from a file, in the file's CRS.

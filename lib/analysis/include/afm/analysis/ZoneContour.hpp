@@ -3,6 +3,7 @@
 //! chart of that zone: the reconstructed contour and the truth's isobath both clipped to the
 //! zone, compared at an IHO S-44 tolerance, and the completeness against the path flown.
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "afm/analysis/ContourRecon.hpp"
 #include "afm/io/RunDirectory.hpp"
 #include "afm/mapping/GridMaps.hpp"
+#include "afm/terrain/Terrain.hpp"
 #include "afm/terrain/Tin.hpp"
 
 namespace afm::analysis {
@@ -42,6 +44,9 @@ struct ZoneContourOptions {
   double target = 0.9;           //!< the completeness whose path is reported
   //! Edgels: the longest pair of pings an edgel lies between; default: the link (`maxGapM`).
   std::optional<double> maxPairGapM;
+  //! The true depth in the local frame (x = east, y = north), nullopt off the truth's data:
+  //! when given, the recon is judged only where the truth has data (CompareOptions::truthDepth).
+  std::function<std::optional<double>(double x, double y)> truthDepth;
 };
 
 //! The truth TIN's isobath at `levelM` in the local frame (x = east, y = north), clipped to `zone`.
@@ -61,15 +66,17 @@ ZoneComparison compareInZone(const std::vector<PingSample>& pings, const std::ve
 
 //! The run's isobath at `levelM` (from its valid pings, as `options.from` says; edgels chained
 //! with links up to defaultEdgelLinkM() from pairs up to defaultEdgelPairM()) and the truth TIN's isobath, both in the
-//! local frame and clipped to the run's zone (runZone), compared with compareContours.
-//! Returns JSON: method, level_m, tolerance_m, tolerance_source, zone (north_m … west_m,
-//! source), truth_length_in_zone_m, recon_length_in_zone_m, completeness, correctness,
-//! p95_m (the larger of the two directions), truth_to_recon_p95_m, recon_to_truth_p95_m,
+//! local frame and clipped to the run's zone (runZone), compared with compareContours; the
+//! recon is judged where the truth has data (the TIN's depth), its share off the data
+//! counted apart. Returns JSON: method, level_m, tolerance_m, tolerance_source, zone (north_m
+//! … west_m, source), truth_length_in_zone_m, recon_length_in_zone_m, completeness,
+//! correctness, p95_m (the larger of the two directions), truth_to_recon_p95_m,
+//! recon_to_truth_p95_m, recon_off_truth_share (null without a recon in the zone),
 //! curve ([path_m, t_s, completeness] at `curvePoints` equal steps of mission time) and
 //! reached (for `target`: path_m and t_s of the first time the completeness reaches it,
 //! refined by bisection between checkpoints, or null). Throws UsageError when the run has
 //! no zone, GeometryError when the true isobath does not enter it.
-nlohmann::json zoneContourMetrics(const io::RunDirectory& run, const terrain::Tin& truth, double levelM,
+nlohmann::json zoneContourMetrics(const io::RunDirectory& run, const terrain::TinTerrain& truth, double levelM,
                                   const ZoneContourOptions& options);
 
 //! The run's feature cells split by where they came from: `sensed` (the detector fired on
