@@ -315,6 +315,29 @@ TEST(CompareContours, AnEmptyReconInTheZoneIsNotComplete) {
   const auto j = toJson(r);
   EXPECT_DOUBLE_EQ(j["completeness"].get<double>(), 0.0);
   EXPECT_TRUE(nlohmann::json::parse(j.dump())["truth_to_recon"]["p95_m"].is_null());
+  EXPECT_EQ(j["recon_to_truth"]["samples"], 0);
+  EXPECT_TRUE(j["recon_to_truth"]["p95_m"].is_null());
+  EXPECT_TRUE(j["correctness"].is_null());
+}
+
+TEST(CompareContours, AReconWhollyOffTheTruthsDataHasNoDistancesToIt) {
+  CompareOptions o;
+  o.truthDepth = [](double /*x*/, double y) -> std::optional<double> {
+    if (y > 10) return std::nullopt;
+    return 7 + y;
+  };
+  const auto r = compareContours({segment(0, 20, 10, 20)}, {segment(0, 0, 100, 0)}, o);
+  EXPECT_EQ(r.reconToTruth.samples, 0U);
+  EXPECT_DOUBLE_EQ(r.offTruthShare, 1.0);
+  EXPECT_DOUBLE_EQ(r.hausdorffM, r.truthToRecon.maxM);
+  const auto j = toJson(r);
+  EXPECT_TRUE(j["recon_to_truth"]["p95_m"].is_null());
+  EXPECT_TRUE(j["correctness"].is_null());
+  EXPECT_DOUBLE_EQ(j["recon_off_truth"]["share"].get<double>(), 1.0);
+  // The truth's distances are judged as ever: all of it lies 20 m or more from the recon.
+  EXPECT_DOUBLE_EQ(j["completeness"].get<double>(), 0.0);
+  EXPECT_NEAR(j["truth_to_recon"]["p95_m"].get<double>(), r.truthToRecon.p95M, 1e-3);
+  EXPECT_GE(r.truthToRecon.p95M, 20.0);
 }
 
 TEST(ZoneSpec, FourNumbersOrARunDirectory) {

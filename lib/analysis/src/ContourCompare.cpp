@@ -438,6 +438,16 @@ double s6(double v) {
 }
 
 nlohmann::json toJson(const DistanceStats& s) {
+  if (s.samples == 0) {
+    // Nothing judged (no recon in the zone, or none on the truth's data): no distances.
+    return {{"samples", 0},
+            {"length_m", 0.0},
+            {"mean_m", nullptr},
+            {"median_m", nullptr},
+            {"p95_m", nullptr},
+            {"max_m", nullptr},
+            {"within_tolerance_share", nullptr}};
+  }
   return {{"samples", s.samples},
           {"length_m", roundMm(s.lengthM)},
           {"mean_m", roundMm(s.meanM)},
@@ -463,7 +473,7 @@ nlohmann::json toJson(const CompareResult& r) {
   j["truth_to_recon"] = toJson(r.truthToRecon);
   j["hausdorff_m"] = roundMm(r.hausdorffM);
   j["completeness"] = s6(r.truthToRecon.withinShare);
-  j["correctness"] = s6(r.reconToTruth.withinShare);
+  j["correctness"] = r.reconToTruth.samples > 0 ? nlohmann::json(s6(r.reconToTruth.withinShare)) : nlohmann::json();
   j["length_ratio"] = s6(r.lengthRatio);
   if (r.signedAvailable) {
     j["recon_off_truth"] = {

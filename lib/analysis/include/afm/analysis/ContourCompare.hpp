@@ -138,7 +138,8 @@ class SegmentIndex {
 CompareResult compareContours(const std::vector<Polyline>& recon, const std::vector<Polyline>& truth,
                               const CompareOptions& options);
 
-//! The result as JSON (metres rounded to mm, shares to 1e-6): recon_to_truth, truth_to_recon,
+//! The result as JSON (metres rounded to mm, shares to 1e-6; a direction without samples has
+//! null distances, and correctness is null without recon samples): recon_to_truth, truth_to_recon,
 //! hausdorff_m, completeness, correctness, length_ratio, recon_off_truth (samples, length_m,
 //! share; null without a truth depth), signed (or signed_unavailable).
 nlohmann::json toJson(const CompareResult& result);
