@@ -478,10 +478,6 @@ nlohmann::json toJson(const CompareResult& r) {
   if (r.signedAvailable) {
     j["recon_off_truth"] = {
         {"samples", r.offData}, {"length_m", roundMm(r.offTruthLengthM)}, {"share", s6(r.offTruthShare)}};
-  } else {
-    j["recon_off_truth"] = nullptr;
-  }
-  if (r.signedAvailable) {
     j["signed"] = {{"unsafe_side", "shoal"},
                    {"shoal", toJson(r.shoal)},
                    {"deep", toJson(r.deep)},
@@ -489,6 +485,7 @@ nlohmann::json toJson(const CompareResult& r) {
                    {"shoal_violations", r.shoalViolations},
                    {"shoal_violation_length_m", roundMm(r.shoalViolationLengthM)}};
   } else {
+    j["recon_off_truth"] = nullptr;
     j["signed"] = nullptr;
     j["signed_unavailable"] =
         "the truth is a vector file without depths, so the side of the truth each recon point lies on is unknown; "
