@@ -389,7 +389,7 @@ def correct_nav_section(w):
     noises = (3, 1, 0.5)
     models = (("scale", "heading,scale,current"), ("offset", "heading,offset,current"),
               ("scale and offset", "heading,scale,offset,current"))
-    study = {}  # (model, σ) -> (δψ list, speed error list, current misfit list)
+    study = {}  # (model, σ) -> (δψ list, speed error list, current misfit list, δψ 1σ list)
     for noise in noises:
         for seed in range(1, seeds + 1):
             name = "comb_fix%g_seed%d" % (noise, seed)
@@ -401,8 +401,9 @@ def correct_nav_section(w):
                 r = correct_nav(name, name + "_c", "--no-ties", "--params", params)
                 shutil.rmtree(run_dir(name + "_c"))
                 th = r["theta"]
-                hs, es, cs = study.setdefault((label, noise), ([], [], []))
+                hs, es, cs, ss = study.setdefault((label, noise), ([], [], [], []))
                 hs.append(th["heading_bias_deg"])
+                ss.append(math.degrees(param(r, "heading bias")["sigma"]))
                 # The speed error at the mission's mean logged speed, as a share of it.
                 es.append((th["speed_scale"] * u + th["speed_offset_mps"] + speed_bias) / u)
                 cs.append(max(abs(param(r, "current north")["value"] - cur_n),
@@ -439,6 +440,46 @@ def correct_nav_section(w):
     w("    afm simulate examples/tf_combined.msn --terrain basin.afmtin -o runs/fixS --seed S --set gps_surface_every=7200 --set gps_noise=0.5")
     w("    afm correct-nav runs/fixS -o runs/fixS_c --no-ties --params heading,offset,current")
     w("    (S = 1 to %d; and the same with gps_noise 3 and 1, and --params heading,scale,current and heading,scale,offset,current)\n" % seeds)
+
+    # Or more fixes from the plain receiver: the surfacing interval, fixes of σ 3 m, the
+    # speed error as an offset (the 2 h row is the study's above).
+    intervals = (7200, 3600, 1800, 900)
+    often = {7200: (study[("offset", 3)][0], study[("offset", 3)][1], study[("offset", 3)][3], fixes)}
+    for every in intervals[1:]:
+        hs, es, sig = [], [], []
+        nfix = 0
+        for seed in range(1, seeds + 1):
+            name = "comb_every%d_seed%d" % (every, seed)
+            afm("simulate", mission, "--terrain", BASIN, "-o", run_dir(name), "--seed", str(seed),
+                "--set", "gps_surface_every=%d" % every)
+            with open(os.path.join(run_dir(name), "track.csv")) as f:
+                u = statistics.mean(float(r["speed_log_mps"]) for r in csv.DictReader(f) if float(r["speed_log_mps"]) > 0.1)
+            r = correct_nav(name, name + "_c", "--no-ties", "--params", "heading,offset,current")
+            shutil.rmtree(run_dir(name + "_c"))
+            shutil.rmtree(run_dir(name))
+            th = r["theta"]
+            hs.append(th["heading_bias_deg"])
+            es.append((th["speed_offset_mps"] + speed_bias) / u)
+            sig.append(math.degrees(param(r, "heading bias")["sigma"]))
+            nfix = r["fixes"]
+        often[every] = (hs, es, sig, nfix)
+    often_rows = [["%g h" % (every / 3600.0) if every >= 3600 else "%d min" % (every // 60), str(often[every][3]),
+                   "%.2f°" % statistics.stdev(often[every][0]),
+                   "%.2f°" % statistics.median(often[every][2]),
+                   "%d of %d" % (within(often[every][0], true_heading, 0.1), seeds),
+                   "%d of %d" % (within(often[every][1], 0, 0.005), seeds)] for every in intervals]
+    n15, n1m = within(often[900][0], true_heading, 0.1), within(study[("offset", 1)][0], true_heading, 0.1)
+    w("Or more fixes from the plain receiver (σ 3 m, `heading,offset,current`, the same %d seeds):" % seeds)
+    w("surfacing every hour, half hour or quarter hour instead of every 2 h. The solver's 1σ of")
+    w("δψ falls from %.2f° with %d fixes to %.2f° with %d; surfacing every 15 min puts δψ within" % (
+        statistics.median(often[7200][2]), often[7200][3], statistics.median(often[900][2]), often[900][3]))
+    w("0.1° in %s runs of %s, against %s for fixes of σ 1 m every 2 h." % (words(n15), words(seeds), words(n1m)))
+    w("")
+    w(table(["surfacing", "fixes", "δψ sd", "δψ median 1σ", "δψ within 0.1°", "speed within 0.5 %"], often_rows))
+    w("")
+    w("    afm simulate examples/tf_combined.msn --terrain basin.afmtin -o runs/everyS --seed S --set gps_surface_every=900")
+    w("    afm correct-nav runs/everyS -o runs/everyS_c --no-ties --params heading,offset,current")
+    w("    (S = 1 to %d; and the same every 3600 and 1800 s)\n" % seeds)
 
     lr, lrt = rep["lr_lsq"], rep["lr_ties"]
     lr_fixes = lr["fixes"]
