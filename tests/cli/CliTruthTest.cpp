@@ -126,5 +126,51 @@ TEST_F(CliTruth, ContourCompareRefusesAnotherTinForARunsReconAndWarnsWhenAllowed
   EXPECT_TRUE(r.err.empty()) << r.err;
 }
 
+TEST_F(CliTruth, TheReconIsJudgedWhereTheTruthHasData) {
+  // A plane deepening north (7 m at local north 0) with a hole 40 m square on the isobath, at
+  // local east 20 to 60: a survey's gap. A lawnmower's lanes cross the level; over the hole
+  // they get no return, and the crossing bridged across it lies where the truth has no depth.
+  const fs::path d = dir_ / "hole";
+  fs::create_directories(d);
+  std::string xyz;
+  for (int i = 0; i <= 100; ++i) {
+    for (int j = 0; j <= 100; ++j) {
+      const int n = 2 * i, e = 2 * j;
+      if (n > 80 && n < 120 && e > 120 && e < 160) continue;
+      xyz += std::to_string(330000 + e) + "," + std::to_string(4690000 + n) + "," + std::to_string(2 + n / 20.0) + "\n";
+    }
+  }
+  writeText(d / "plane.xyz", xyz);
+  writeText(d / "m.msn",
+            "P_state: one\nsensor: real_x(m) -90\nsensor: real_y(m) -90\n"
+            "behavior: mission_timer 1\nb_arg: time(s) 3000\n"
+            "behavior: lawnmower 2\nb_arg: north_lim(m) 90\nb_arg: south_lim(m) -90\nb_arg: east_lim(m) 90\n"
+            "b_arg: west_lim(m) -90\nb_arg: lane_spacing(m) 10\nb_arg: detect_thresh(m) 7\n"
+            "behavior: setpoint 3\nb_arg: depth(m) 1.5\nb_arg: speed(m/s) 1.0\n");
+  auto r = runAfm(d, "hi", "import plane.xyz --s-srs EPSG:32619 --max-edge-m 5 -o plane.afmtin", d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = runAfm(d, "hs", "simulate m.msn --terrain plane.afmtin -o run", d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = runAfm(d, "hm", "metrics run --truth plane.afmtin", d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto c = nlohmann::json::parse(r.out)["metrics"]["contour"];
+  ASSERT_TRUE(c.is_object()) << r.out;
+  // The hole holds 40 m of the recon's some 140 m in the zone; the rest lies on the truth.
+  const double off = c["recon_off_truth_share"].get<double>();
+  EXPECT_GT(off, 0.15);
+  EXPECT_LT(off, 0.35);
+  EXPECT_LT(c["recon_to_truth_p95_m"].get<double>(), 3.0);
+  EXPECT_DOUBLE_EQ(c["correctness"].get<double>(), 1.0);
+  // afm contour-compare judges the same recon the same way.
+  r = runAfm(d, "hc", "contour run -o recon.gpkg", d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = runAfm(d, "hcc", "contour-compare recon.gpkg --truth plane.afmtin --zone run", d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["recon_off_truth"]["share"].get<double>(), off, 1e-6);
+  EXPECT_NEAR(j["recon_to_truth"]["p95_m"].get<double>(), c["recon_to_truth_p95_m"].get<double>(), 1e-3);
+  EXPECT_GT(j["recon_off_truth"]["samples"].get<int>(), 20);
+}
+
 }  // namespace
 }  // namespace afm::test
