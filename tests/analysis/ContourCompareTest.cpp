@@ -334,6 +334,9 @@ TEST(CompareContours, AReconWhollyOffTheTruthsDataHasNoDistancesToIt) {
   EXPECT_TRUE(j["recon_to_truth"]["p95_m"].is_null());
   EXPECT_TRUE(j["correctness"].is_null());
   EXPECT_DOUBLE_EQ(j["recon_off_truth"]["share"].get<double>(), 1.0);
+  EXPECT_EQ(j["signed"]["shoal"]["samples"], 0);
+  EXPECT_TRUE(j["signed"]["shoal"]["p95_m"].is_null());
+  EXPECT_TRUE(j["signed"]["deep"]["mean_m"].is_null());
   // The truth's distances are judged as ever: all of it lies 20 m or more from the recon.
   EXPECT_DOUBLE_EQ(j["completeness"].get<double>(), 0.0);
   EXPECT_NEAR(j["truth_to_recon"]["p95_m"].get<double>(), r.truthToRecon.p95M, 1e-3);

@@ -458,6 +458,10 @@ nlohmann::json toJson(const DistanceStats& s) {
 }
 
 nlohmann::json toJson(const SideStats& s) {
+  if (s.samples == 0) {
+    // No recon on this side: its share is 0 and it has no distances.
+    return {{"samples", 0}, {"length_m", 0.0}, {"share", 0.0}, {"mean_m", nullptr}, {"p95_m", nullptr}};
+  }
   return {{"samples", s.samples},
           {"length_m", roundMm(s.lengthM)},
           {"share", s6(s.share)},
