@@ -133,6 +133,12 @@ def mission_value(name, key):
     return None
 
 
+def mean_log_speed(name):
+    """The mean speed-log reading of a run while under way (above 0.1 m/s), m/s."""
+    with open(os.path.join(run_dir(name), "track.csv")) as f:
+        return statistics.mean(float(r["speed_log_mps"]) for r in csv.DictReader(f) if float(r["speed_log_mps"]) > 0.1)
+
+
 def correct_nav(src, dst, *args):
     """afm correct-nav runs/SRC -o runs/DST ARGS; returns its JSON report."""
     report = os.path.join(OUT, "correct_nav_" + dst + ".json")
@@ -395,8 +401,7 @@ def correct_nav_section(w):
             name = "comb_fix%g_seed%d" % (noise, seed)
             afm("simulate", mission, "--terrain", BASIN, "-o", run_dir(name), "--seed", str(seed), "--set", gps,
                 "--set", "gps_noise=%g" % noise)
-            with open(os.path.join(run_dir(name), "track.csv")) as f:
-                u = statistics.mean(float(r["speed_log_mps"]) for r in csv.DictReader(f) if float(r["speed_log_mps"]) > 0.1)
+            u = mean_log_speed(name)
             for label, params in models:
                 r = correct_nav(name, name + "_c", "--no-ties", "--params", params)
                 shutil.rmtree(run_dir(name + "_c"))
@@ -452,8 +457,7 @@ def correct_nav_section(w):
             name = "comb_every%d_seed%d" % (every, seed)
             afm("simulate", mission, "--terrain", BASIN, "-o", run_dir(name), "--seed", str(seed),
                 "--set", "gps_surface_every=%d" % every)
-            with open(os.path.join(run_dir(name), "track.csv")) as f:
-                u = statistics.mean(float(r["speed_log_mps"]) for r in csv.DictReader(f) if float(r["speed_log_mps"]) > 0.1)
+            u = mean_log_speed(name)
             r = correct_nav(name, name + "_c", "--no-ties", "--params", "heading,offset,current")
             shutil.rmtree(run_dir(name + "_c"))
             shutil.rmtree(run_dir(name))

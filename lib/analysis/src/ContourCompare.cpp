@@ -390,7 +390,8 @@ CompareResult compareContours(const std::vector<Polyline>& recon, const std::vec
       }
     }
     r.reconToTruth = stats(judged, judgedD, options.toleranceM);
-    r.offTruthShare = reconLen > 0 ? r.offTruthLengthM / (r.offTruthLengthM + r.reconToTruth.lengthM) : 0;
+    const double sampledM = r.offTruthLengthM + r.reconToTruth.lengthM;
+    r.offTruthShare = sampledM > 0 ? r.offTruthLengthM / sampledM : 0;
   } else {
     r.reconToTruth = stats(rs, rd, options.toleranceM);
   }
