@@ -29,11 +29,18 @@ double headingAt(double t, int n) {
   return std::clamp(t - n / 2.0, 0.0, 100.0) * 0.9 * kDeg;
 }
 
-//! A run of `n` seconds at 1.2 m/s: north, a turn, east. The truth, the readings the
-//! navigator had, one row a second, and its dead-reckoned track, integrated every 0.05 s as a
-//! navigator does; and GPS fixes with σ 0.5 m at launch, half-way and at the end, exactly on
-//! the truth.
-void writeBiasedRun(const fs::path& dir, int n) {
+//! The pitch at `t` of a run that dives: 20° nose down for its first quarter, levelling
+//! out over 50 s; level throughout unless `dives`.
+double pitchAt(double t, int n, bool dives) {
+  return dives ? -20 * kDeg * std::clamp((n / 4.0 - t) / 50.0, 0.0, 1.0) : 0.0;
+}
+
+//! A run of `n` seconds at 1.2 m/s along the hull: north, a turn, east. The truth, the
+//! readings the navigator had, one row a second, and its dead-reckoned track, integrated
+//! every 0.05 s as a navigator does, the speed projected onto the horizontal with the
+//! pitch; and GPS fixes with σ 0.5 m at launch, half-way and at the end, exactly on the
+//! truth.
+void writeBiasedRun(const fs::path& dir, int n, bool dives = false) {
   io::RunWriter w(dir, "P_state: one\nbehavior: mission_timer 1\nb_arg: time(s) " + std::to_string(n) + "\n");
   double tn = 0, te = 0, nn = 0, ne = 0;
   for (int i = 0; i <= n; ++i) {
@@ -44,6 +51,7 @@ void writeBiasedRun(const fs::path& dir, int n) {
     r.north = tn;
     r.east = te;
     r.headingDeg = psi / kDeg;
+    r.pitchDeg = pitchAt(i, n, dives) / kDeg;
     r.speedMps = u;
     r.navNorth = nn;
     r.navEast = ne;
@@ -68,10 +76,11 @@ void writeBiasedRun(const fs::path& dir, int n) {
     // Both advance by one second: the truth along ψ, the navigator along its readings.
     for (int k = 0; k < 20; ++k) {
       const double h = headingAt(i + (k + 0.5) * 0.05, n);
-      tn += u * std::cos(h) * 0.05;
-      te += u * std::sin(h) * 0.05;
-      nn += u / (1 + kScale) * std::cos(h - kHeadingBiasDeg * kDeg) * 0.05;
-      ne += u / (1 + kScale) * std::sin(h - kHeadingBiasDeg * kDeg) * 0.05;
+      const double c = std::cos(pitchAt(i + (k + 0.5) * 0.05, n, dives));
+      tn += u * c * std::cos(h) * 0.05;
+      te += u * c * std::sin(h) * 0.05;
+      nn += u * c / (1 + kScale) * std::cos(h - kHeadingBiasDeg * kDeg) * 0.05;
+      ne += u * c / (1 + kScale) * std::sin(h - kHeadingBiasDeg * kDeg) * 0.05;
     }
   }
   io::RunSummary s;
@@ -104,6 +113,23 @@ TEST(RunNavCorrection, RecoversAKnownHeadingBiasAndScaleAndPutsTheTrackOnTheTrut
   EXPECT_LT(worst, 1.0);
   EXPECT_LT(report.at("navigation_error_m").at("after").at("max").get<double>(), 1.0);
   EXPECT_GT(report.at("navigation_error_m").at("before").at("max").get<double>(), 40.0);
+}
+
+TEST(RunNavCorrection, ADiveIsReintegratedOverTheHorizontalAsTheNavigatorDidIt) {
+  // The first quarter at 20° nose down: along the hull the log runs 6 % faster than over
+  // the ground there. Re-integrated without the pitch, the scale would take up part of it
+  // and the fixes would not be met.
+  test::ScratchDir dir;
+  writeBiasedRun(dir / "run", 2000, true);
+  const auto run = io::openRunDirectory(dir / "run");
+  RunCorrectionOptions o;
+  o.ties = false;
+  o.params = {"heading", "scale"};
+  const auto report = correctRunNavigation(run, dir / "out", o);
+  EXPECT_NEAR(report.at("theta").at("heading_bias_deg").get<double>(), kHeadingBiasDeg, 1e-3);
+  EXPECT_NEAR(report.at("theta").at("speed_scale").get<double>(), kScale, 1e-4);
+  EXPECT_LT(report.at("residuals").at("after").at("fix_rms_m").get<double>(), 0.1);
+  EXPECT_LT(report.at("navigation_error_m").at("after").at("max").get<double>(), 1.0);
 }
 
 TEST(RunNavCorrection, TooFewFixesLeaveParametersUndeterminedHeldAtZeroAndNamed) {

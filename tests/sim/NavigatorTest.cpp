@@ -72,6 +72,13 @@ TEST(Navigator, DeadReckoningFollowsTheCompassAndGrowsTheVariance) {
   EXPECT_NEAR(nav.sigmaM(), std::sqrt(2 * (13 + 0.04 * 20)), 1e-12);
 }
 
+TEST(Navigator, DeadReckoningProjectsTheSpeedWithThePitch) {
+  Navigator nav(0, 0, NavigatorParams{});
+  for (int i = 0; i < 100; ++i) nav.deadReckon(1.0, degToRad(90), 1.5, degToRad(-25));  // diving east
+  EXPECT_NEAR(nav.north(), 0, 1e-9);
+  EXPECT_NEAR(nav.east(), 150 * std::cos(degToRad(25)), 1e-9);
+}
+
 TEST(Navigator, AGpsFixReplacesTheEstimate) {
   Navigator nav(0, 0, NavigatorParams{});
   nav.deadReckon(100, 0, 1);

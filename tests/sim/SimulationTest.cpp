@@ -117,6 +117,24 @@ TEST(DeadReckoning, SpeedScaleGivesAlongTrackErrorInProportionToTheSpeed) {
   EXPECT_NEAR(last.navNorth - last.north, 0.0, 0.5);
 }
 
+TEST(DeadReckoning, ADiveIsNavigatedOverTheHorizontal) {
+  // From 2 m down to 18 m over the 20 m flat bottom, at up to 25° nose down: the speed log
+  // reads the speed along the hull, and the navigator projects it with the pitch, as the
+  // vehicle moves. Without the projection the estimate ran ahead by the dive's path times
+  // 1 − cos(pitch), about 3.5 m here.
+  std::string dive = kLeg;
+  dive.replace(dive.find("depth(m) 2\n"), 11, "depth(m) 18\n");
+  const RunResult run = fly(dive);
+  double maxPitch = 0, maxError = 0;
+  for (const auto& row : run.track) {
+    maxPitch = std::max(maxPitch, std::abs(radToDeg(row.pitchRad)));
+    maxError = std::max(maxError, std::hypot(row.north - row.navNorth, row.east - row.navEast));
+  }
+  EXPECT_GT(maxPitch, 20.0);
+  EXPECT_NEAR(run.track.back().depth, 18.0, 0.5);
+  EXPECT_LT(maxError, 0.05);
+}
+
 const std::string kLbl =
     "sensor: real_lbl_timing_noise(mSec) 3\nsensor: u_lbl_beacon_number(#) 4\n"
     "sensor: u_lbl_1north(m) 500\nsensor: u_lbl_1east(m) 500\nsensor: u_lbl_1depth(m) 10\n"

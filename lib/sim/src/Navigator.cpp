@@ -39,9 +39,10 @@ double Navigator::sigmaM() const {
   return std::sqrt(cov_[0] + cov_[2]);
 }
 
-void Navigator::deadReckon(double dt, double compassHeadingRad, double speedLogMps) {
-  north_ += speedLogMps * std::cos(compassHeadingRad) * dt;
-  east_ += speedLogMps * std::sin(compassHeadingRad) * dt;
+void Navigator::deadReckon(double dt, double compassHeadingRad, double speedLogMps, double pitchRad) {
+  const double horizontal = speedLogMps * std::cos(pitchRad);
+  north_ += horizontal * std::cos(compassHeadingRad) * dt;
+  east_ += horizontal * std::sin(compassHeadingRad) * dt;
   const double q = p_.driftMps * p_.driftMps * dt;
   cov_[0] += q;
   cov_[2] += q;

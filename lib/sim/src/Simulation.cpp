@@ -228,6 +228,7 @@ class Flight {
     gpsFix(s);
     const double compass = measureCompass(s.headingRad);
     const double speedLog = measureSpeed(vehicle_.surgeMps());
+    const double pitch = s.pitchRad;  // read with the compass; `s` moves on with advance()
     p.north = nav_.north();
     p.east = nav_.east();
     p.depthM = depthMeas;
@@ -251,7 +252,11 @@ class Flight {
 
     advance(d, bottomHere);
     clock.lap(tm.dynamics);
-    nav_.deadReckon(c_.dtS, compass, speedLog);
+    // The attitude sensor's pitch (taken as exact: a few tenths of a degree change the
+    // horizontal speed by parts in ten thousand) turns the speed along the hull into the
+    // speed over the horizontal, as the vehicle itself moves; a dive at 25° would otherwise
+    // put the navigated track 10 % of the dive's path ahead (8 m over a 40 m dive).
+    nav_.deadReckon(c_.dtS, compass, speedLog, pitch);
     navPathLength_ += std::abs(speedLog) * c_.dtS;  // the path the vehicle believes it flew, without fix jumps
     clock.lap(tm.navigation);
     ++k_;

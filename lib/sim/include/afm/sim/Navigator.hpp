@@ -28,8 +28,9 @@ struct NavigatorParams {
 class Navigator {
  public:
   Navigator(double north, double east, NavigatorParams params);
-  //! Dead reckoning over dt with the measured heading (rad) and speed through the water (m/s).
-  void deadReckon(double dt, double compassHeadingRad, double speedLogMps);
+  //! Dead reckoning over dt with the measured heading (rad), speed through the water (m/s)
+  //! and pitch (rad): the speed along the hull, projected onto the horizontal.
+  void deadReckon(double dt, double compassHeadingRad, double speedLogMps, double pitchRad = 0);
   //! Solves an LBL fix from travel times and, unless gated, blends it into the estimate.
   LblFix lblUpdate(const std::vector<double>& travelTimesS, double measuredDepthM);
   //! A surface GPS fix with standard deviation sigma per axis replaces the estimate.
