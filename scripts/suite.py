@@ -372,7 +372,12 @@ def main():
     w("path ([models.md](models.md#trench_finder), \"What a search can find on `rings` at all\").")
     w("On Bering Strait the level lies on a flat bed: 56 % of the zone is within 0.3 m of it,")
     w("the survey's own stated uncertainty there, so the survey does not fix where its isobath")
-    w("runs either ([models.md](models.md#trench_finder), \"What the real surveys miss\").\n")
+    w("runs either ([models.md](models.md#trench_finder), \"What the real surveys miss\").")
+    w("On Admiralty Inlet about 200 m of the 1 103 m run along the zone's northern edge on a")
+    w("wall of 14 to 25°, steeper than the altimeter's 10° half cone from the isobath up to the")
+    w("survey's data edge 8 to 24 m beyond it: its shoal side gives no return, so no crossing")
+    w("of the level can be made there, and an altimeter maps at most about 0.82 of that")
+    w("contour (models.md, the same section).\n")
     w("| terrain | mission path (km) | path to follow 0.9 of the contour (km) | share of the mission path |")
     w("|---|---|---|---|")
     for t in table:
