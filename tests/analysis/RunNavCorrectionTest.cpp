@@ -88,14 +88,19 @@ void writeBiasedRun(const fs::path& dir, int n, bool dives = false) {
   w.finish(s, nullptr, "", {});
 }
 
-TEST(RunNavCorrection, RecoversAKnownHeadingBiasAndScaleAndPutsTheTrackOnTheTruth) {
-  test::ScratchDir dir;
-  writeBiasedRun(dir / "run", 2000);
-  const auto run = io::openRunDirectory(dir / "run");
+//! The biased run of 2000 s written to dir/run, corrected into dir/out from its fixes alone
+//! for the heading bias and the speed scale: the report.
+nlohmann::json correctHeadingAndScale(const fs::path& dir, bool dives) {
+  writeBiasedRun(dir / "run", 2000, dives);
   RunCorrectionOptions o;
   o.ties = false;
   o.params = {"heading", "scale"};
-  const auto report = correctRunNavigation(run, dir / "out", o);
+  return correctRunNavigation(io::openRunDirectory(dir / "run"), dir / "out", o);
+}
+
+TEST(RunNavCorrection, RecoversAKnownHeadingBiasAndScaleAndPutsTheTrackOnTheTruth) {
+  test::ScratchDir dir;
+  const auto report = correctHeadingAndScale(dir.path(), false);
   // The log holds one reading a second (to 0.0001°), so the recovery is close, not exact.
   EXPECT_NEAR(report.at("theta").at("heading_bias_deg").get<double>(), kHeadingBiasDeg, 1e-3);
   EXPECT_NEAR(report.at("theta").at("speed_scale").get<double>(), kScale, 1e-4);
@@ -120,12 +125,7 @@ TEST(RunNavCorrection, ADiveIsReintegratedOverTheHorizontalAsTheNavigatorDidIt) 
   // the ground there. Re-integrated without the pitch, the scale would take up part of it
   // and the fixes would not be met.
   test::ScratchDir dir;
-  writeBiasedRun(dir / "run", 2000, true);
-  const auto run = io::openRunDirectory(dir / "run");
-  RunCorrectionOptions o;
-  o.ties = false;
-  o.params = {"heading", "scale"};
-  const auto report = correctRunNavigation(run, dir / "out", o);
+  const auto report = correctHeadingAndScale(dir.path(), true);
   EXPECT_NEAR(report.at("theta").at("heading_bias_deg").get<double>(), kHeadingBiasDeg, 1e-3);
   EXPECT_NEAR(report.at("theta").at("speed_scale").get<double>(), kScale, 1e-4);
   EXPECT_LT(report.at("residuals").at("after").at("fix_rms_m").get<double>(), 0.1);

@@ -48,26 +48,27 @@ NavigationLog runNavigationLog(const io::RunDirectory& run) {
   const auto& speed = column(track, "speed_log_mps", kReadings);
   const auto& nn = track.numbers("nav_north");
   const auto& ne = track.numbers("nav_east");
-  // The navigator projects the speed log onto the horizontal with the pitch (a run without
-  // the column is taken as level).
-  static const std::vector<double> kLevel;
-  const auto& pitch = track.has("pitch_deg") ? track.numbers("pitch_deg") : kLevel;
-  const auto horizontal = [&](std::size_t i) {
-    const double p = pitch.empty() || !std::isfinite(pitch[i]) ? 0.0 : degToRad(pitch[i]);
-    return speed[i] * std::cos(p);
-  };
-  NavigationLog log;
   const std::size_t n = track.rows();
+  // The navigator projects the speed log onto the horizontal with the pitch (a run without
+  // the column, or with it empty, is taken as level).
+  std::vector<double> horizontal(speed);
+  if (track.has("pitch_deg")) {
+    const auto& pitch = track.numbers("pitch_deg");
+    for (std::size_t i = 0; i < n; ++i) {
+      if (std::isfinite(pitch[i])) horizontal[i] *= std::cos(degToRad(pitch[i]));
+    }
+  }
+  NavigationLog log;
   log.samples.resize(n);
   log.navigated.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const double a = degToRad(compass[i]);
-    double h = a, u = horizontal(i);
+    double h = a, u = horizontal[i];
     if (i + 1 < n) {
       // The navigator integrates every step: over a row's second the mean of its and the next reading.
       const double b = degToRad(compass[i + 1]);
       h = std::atan2(std::sin(a) + std::sin(b), std::cos(a) + std::cos(b));
-      u = 0.5 * (horizontal(i) + horizontal(i + 1));
+      u = 0.5 * (horizontal[i] + horizontal[i + 1]);
     }
     log.samples[i] = {t[i], h, u};
     log.navigated[i] = {nn[i], ne[i]};
