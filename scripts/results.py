@@ -209,9 +209,16 @@ def correct_nav_section(w):
     mission = "examples/tf_combined.msn"
     runs = {}  # name -> (correct-nav report or None, recon_to_truth)
     simulate("comb", mission, gps)
+    simulate("comb1m", mission, gps, "gps_noise=1")
     simulate("comb_noslip", mission, gps, "vehicle_sideslip=0")
     simulate("lr", mission)
     asked = ["--params", "heading,scale,current"]
+    # The metre-class receiver's run, its speed-log error estimated as the offset it is.
+    asked1m = ["--params", "heading,offset,current"]
+    runs["comb1m"] = (None, zone_compare("comb1m"))
+    runs["comb1m_lsq"] = (correct_nav("comb1m", "comb1m_lsq", "--no-ties", *asked1m), None)
+    runs["comb1m_lin"] = (correct_nav("comb1m", "comb1m_lin", "--method", "linear"), None)
+    runs["comb1m_ties"] = (correct_nav("comb1m", "comb1m_ties", *asked1m), None)
     for src in ("comb", "comb_noslip"):
         runs[src] = (None, zone_compare(src))
         runs[src + "_lsq"] = (correct_nav(src, src + "_lsq", "--no-ties", *asked), None)
@@ -263,8 +270,13 @@ def correct_nav_section(w):
             th = r["theta"]
             hb = param(r, "heading bias")
             cells[0] = estimate(r, "heading bias", minus("%.2f°" % th["heading_bias_deg"]), "%.2f°" % math.degrees(hb["sigma"]))
-            ks = param(r, "speed scale")
-            cells[1] = estimate(r, "speed scale", minus("%.2f %%" % (100 * th["speed_scale"])), "%.2f %%" % (100 * ks["sigma"]))
+            ks, kb = param(r, "speed scale"), param(r, "speed offset")
+            if kb["estimated"] and not ks["estimated"]:
+                cells[1] = estimate(r, "speed offset", "b " + minus("%.2f cm/s" % (100 * th["speed_offset_mps"])),
+                                    "%.2f cm/s" % (100 * kb["sigma"]))
+            else:
+                cells[1] = estimate(r, "speed scale", "k " + minus("%.2f %%" % (100 * th["speed_scale"])),
+                                    "%.2f %%" % (100 * ks["sigma"]))
             cn, ce = param(r, "current north"), param(r, "current east")
             if cn["undetermined"] and ce["undetermined"]:
                 cells[2] = "held: undetermined"
@@ -276,12 +288,18 @@ def correct_nav_section(w):
         return [label] + cells + [nav(name), "%.1f m, %.1f m" % (c["median_m"], c["p95_m"])]
 
     ties = rep["comb_ties"]
-    rows = [row("as flown (navigator reset at each fix)", "comb"),
-            row("`--method lsq --no-ties`", "comb_lsq"),
-            row("`--method linear`", "comb_lin"),
-            row("`--method lsq` with relocation ties (%d ties from %d passes, σ 5 m)" % (ties["ties"], ties["contour_passes"]), "comb_ties"),
-            row("the same with `--tie-sigma-m 1`", "comb_ties1"),
-            row("the same mission with `vehicle_sideslip=0`, as flown", "comb_noslip"),
+    ties1m = rep["comb1m_ties"]
+    rows = [row("fixes of σ 1 m, as flown (navigator reset at each fix)", "comb1m"),
+            row("… `--method lsq --no-ties --params heading,offset,current`", "comb1m_lsq"),
+            row("… `--method linear`", "comb1m_lin"),
+            row("… `--method lsq` with relocation ties (%d ties from %d passes, σ 5 m)" % (
+                ties1m["ties"], ties1m["contour_passes"]), "comb1m_ties"),
+            row("fixes of σ 3 m, as flown", "comb"),
+            row("… `--method lsq --no-ties --params heading,scale,current`", "comb_lsq"),
+            row("… `--method linear`", "comb_lin"),
+            row("… `--method lsq` with relocation ties (%d ties from %d passes, σ 5 m)" % (ties["ties"], ties["contour_passes"]), "comb_ties"),
+            row("… the same with `--tie-sigma-m 1`", "comb_ties1"),
+            row("fixes of σ 3 m, `vehicle_sideslip=0`, as flown", "comb_noslip"),
             row("… `--method lsq --no-ties`", "comb_noslip_lsq"),
             row("… `--method linear`", "comb_noslip_lin"),
             row("… `--method lsq` with relocation ties", "comb_noslip_ties")]
@@ -293,19 +311,28 @@ def correct_nav_section(w):
         minus("%+.0f" % (100 * speed_bias)), minus("%.1f" % (100 * cur_n)), minus("%.1f" % (100 * cur_e)), minutes // 60, minutes % 60))
     w("reckoning), flown with a GPS fix at launch, every %s (`gps_surface_every`: the vehicle" % ("%g h" % (surface_every / 3600)))
     w("surfaces, takes the fix, which resets its navigator, and dives again) and at recovery:")
-    w("%s fixes with σ %s. `afm correct-nav` estimates θ from the %s fixes and the sensors'" % (
-        words(fixes), " to ".join("%g m" % s for s in sigmas), words(fixes)))
-    w("readings, and rebuilds the map from the corrected pings; `afm contour-compare --zone`")
-    w("judges the mapped 7 m isobath (edgels) against the truth inside the zone. At a nearly")
-    w("constant speed the speed-log offset and scale cannot be told apart, so the scale is")
-    w("asked for (`--params heading,scale,current`); the log's %s cm/s at a mean reading of" % minus("%+.0f" % (100 * speed_bias)))
-    w("%.2f m/s is a scale k = %s = %s. The true heading bias is" % (
+    w("%s fixes, from a differential or SBAS receiver (σ 1 m, `--set gps_noise=1`), as a vehicle" % words(fixes))
+    w("that surveys for a chart carries, or from a plain one (σ %s, afm's default `gps_noise`)." % (
+        " to ".join("%g m" % s for s in sigmas)))
+    w("`afm correct-nav` estimates θ from the %s fixes and the sensors' readings, and rebuilds" % words(fixes))
+    w("the map from the corrected pings; `afm contour-compare --zone` judges the mapped 7 m")
+    w("isobath (edgels) against the truth inside the zone. The log's error is an offset, %s cm/s" % (
+        minus("%+.0f" % (100 * speed_bias))))
+    w("(b = %s cm/s corrects it), and the metre-class run asks for it as one" % minus("%+.0f" % (-100 * speed_bias)))
+    w("(`--params heading,offset,current`). At a nearly constant speed an offset and a scale can")
+    w("hardly be told apart, and the plain receiver's rows ask for the scale: the log's %s cm/s" % (
+        minus("%+.0f" % (100 * speed_bias))))
+    w("at a mean reading of %.2f m/s is a scale k = %s = %s. The true heading bias is" % (
         log_speed, minus("−%.2f/%.2f" % (speed_bias, log_speed)), minus("%.2f %%" % (100 * true_k))))
     w("%s (the compass reads %.1f° %s).\n" % (deg(true_heading, 1), abs(compass), "low" if compass < 0 else "high"))
-    w(table(["run", "δψ ± 1σ", "k ± 1σ", "current N, E ± 1σ (cm/s)", "nav. error RMS, max",
+    w(table(["run", "δψ ± 1σ", "speed-log error ± 1σ", "current N, E ± 1σ (cm/s)", "nav. error RMS, max",
              "mapped 7 m isobath to the truth: median, p95"], rows))
     w("")
     w("    afm import data/synthetic/charles_basin.xyz -o basin.afmtin")
+    w("    afm simulate %s --terrain basin.afmtin -o runs/comb1m --set %s --set gps_noise=1" % (mission, gps))
+    w("    afm correct-nav runs/comb1m -o runs/comb1m_lsq --no-ties --params heading,offset,current --json lsq1m.json")
+    w("    afm correct-nav runs/comb1m -o runs/comb1m_lin --method linear --json linear1m.json")
+    w("    afm correct-nav runs/comb1m -o runs/comb1m_ties --params heading,offset,current --json ties1m.json")
     w("    afm simulate %s --terrain basin.afmtin -o runs/comb --set %s" % (mission, gps))
     w("    afm correct-nav runs/comb -o runs/comb_lsq --no-ties --params heading,scale,current --json lsq.json")
     w("    afm correct-nav runs/comb -o runs/comb_lin --method linear --json linear.json")
@@ -313,20 +340,38 @@ def correct_nav_section(w):
     w("    afm correct-nav runs/comb -o runs/comb_ties1 --params heading,scale,current --tie-sigma-m 1 --json ties1.json")
     w("    afm contour runs/comb_lsq -o comb_lsq.gpkg")
     w("    afm contour-compare comb_lsq.gpkg --truth basin.afmtin --level 7 --zone runs/comb_lsq")
-    w("    (the same for runs/comb, runs/comb_lin, runs/comb_ties; and with --set vehicle_sideslip=0)\n")
+    w("    (the same for every run above; and with --set vehicle_sideslip=0)\n")
     figs = os.path.join(ROOT, "docs", "figures")
     os.makedirs(figs, exist_ok=True)
-    afm("plot", run_dir("comb_lsq"), "--kind", "correction", "--truth", BASIN, "-o", os.path.join(figs, "correct_nav_combined.png"))
+    afm("plot", run_dir("comb1m_lsq"), "--kind", "correction", "--truth", BASIN, "-o", os.path.join(figs, "correct_nav_combined.png"))
     w("![The combined case: the navigated track as flown (orange) and corrected (red) over the true one (black)](figures/correct_nav_combined.png)\n")
-    w("    afm plot runs/comb_lsq --kind correction --truth basin.afmtin -o correct_nav_combined.png\n")
+    w("    afm plot runs/comb1m_lsq --kind correction --truth basin.afmtin -o correct_nav_combined.png\n")
+
+    m1 = rep["comb1m_lsq"]
+    u1 = mean_log_speed("comb1m")
+    b_off = abs(m1["theta"]["speed_offset_mps"] + speed_bias)
+    c_off1 = max(abs(param(m1, "current north")["value"] - cur_n), abs(param(m1, "current east")["value"] - cur_e))
+    w("With the metre-class fixes and the log's error asked for as the offset it is, the heading")
+    w("bias comes out %.2f° from the truth (1σ %.2f°), the speed offset %.2f cm/s from it (%.1f %% of" % (
+        abs(m1["theta"]["heading_bias_deg"] - true_heading), math.degrees(param(m1, "heading bias")["sigma"]),
+        100 * b_off, 100 * b_off / u1))
+    w("the mean logged speed), the current within %s cm/s, and the corrected map's isobath lies within" % (
+        sig1(max(100 * c_off1, 0.001))))
+    w("%.1f m (p95) of the truth, against %.0f m as flown; the linear method leaves %.0f m. The" % (
+        cc["comb1m_lsq"]["p95_m"], cc["comb1m"]["p95_m"], cc["comb1m_lin"]["p95_m"]))
+    w("test `CliCorrectNav.WithMetreFixesAndTheSpeedErrorAsAnOffsetTheHeadingBiasIsWithinATenthOfADegree`")
+    w("(tests/cli) checks this case: δψ within 0.1°, the offset within 0.5 cm/s, the current")
+    w("within 0.5 cm/s and the map corrected. How often another seed's fixes put δψ within 0.1°")
+    w("is in the study of the fixes' σ below (`heading,offset,current` at 1 m).\n")
 
     lsq, lsq0 = rep["comb_lsq"], rep["comb_noslip_lsq"]
+    w("With the plain receiver's fixes of σ 3 m and the scale asked for,")
     k_off = abs(lsq["theta"]["speed_scale"] - true_k)
     c_off = max(abs(param(lsq, "current north")["value"] - cur_n), abs(param(lsq, "current east")["value"] - cur_e))
     h_off = lsq["theta"]["heading_bias_deg"] - true_heading
     h_off0 = lsq0["theta"]["heading_bias_deg"] - true_heading
     h_sig = sorted(math.degrees(param(r, "heading bias")["sigma"]) for r in (lsq, lsq0))
-    w("The estimate recovers the speed-log error to %.1f %% and the current to %.2f cm/s, and" % (100 * k_off, 100 * c_off))
+    w("the estimate recovers the speed-log error to %.1f %% and the current to %.2f cm/s, and" % (100 * k_off, 100 * c_off))
     w("the corrected map's isobath lies within %.1f m (p95) of the truth where the flown one" % cc["comb_lsq"]["p95_m"])
     w("was %.0f m off; the linear method, which moves each stretch between fixes by a straight" % cc["comb"]["p95_m"])
     w("ramp, leaves %.0f m. The heading bias comes out %.2f° %s with the vehicle's default" % (
@@ -582,7 +627,7 @@ def correct_nav_section(w):
     w("current of %.0f cm/s (%s N, %s E), a GPS fix every hour (%s fixes) and the vehicle's" % (
         100 * math.hypot(s_cn, s_ce), minus("%.1f" % (100 * s_cn)), minus("%.1f" % (100 * s_ce)), words(srep["strong_lsq"]["fixes"])))
     w("default side-slip. The true heading bias is %s.\n" % deg(-mission_value("strong", "compass_bias_noise"), 1))
-    w(table(["run", "δψ ± 1σ", "k ± 1σ", "current N, E ± 1σ (cm/s)", "nav. error RMS, max",
+    w(table(["run", "δψ ± 1σ", "speed-log error ± 1σ", "current N, E ± 1σ (cm/s)", "nav. error RMS, max",
              "mapped 7 m isobath to the truth: median, p95"], srows))
     w("")
     w("    afm simulate %s --terrain basin.afmtin -o runs/strong %s" % (mission, " ".join("--set " + x for x in strong_sets)))
