@@ -6,12 +6,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <numbers>
 #include <sstream>
 
 #include "TestSupport.hpp"
+#include "afm/analysis/RunNavCorrection.hpp"
 #include "afm/analysis/RunProducts.hpp"
 #include "afm/core/AtomicFile.hpp"
 #include "afm/core/Error.hpp"
@@ -199,6 +201,61 @@ TEST(LogImport, ProjectedLogLandsWhereItsLocalTwinDoes) {
   EXPECT_EQ(messageOf([&] { (void)runVehicleLog(io::openRunDirectory(dir / "plain"), ll); }),
             "the run " + (dir / "plain").string() +
                 " has no CRS, so its positions cannot be given as longitude and latitude; export them as north,east");
+}
+
+//! A vehicle's log of 2000 s that dives at 20° nose down over its first quarter, levelling out
+//! over 50 s, at 1.2 m/s along the hull: north, a turn of 90° half-way, then east, its compass
+//! reading 0.8° low. The logged position is its own navigator's, dead-reckoned over the
+//! horizontal; the fixes, at launch, half-way and at the end, lie on the truth. With `pitch`
+//! the log carries the attitude sensor's pitch.
+void writeDivingLog(const fs::path& log, const fs::path& fixes, bool pitch) {
+  constexpr double kDeg = std::numbers::pi / 180;
+  constexpr int kN = 2000;
+  const auto headingAt = [](double t) { return std::clamp(t - kN / 2.0, 0.0, 100.0) * 0.9 * kDeg; };
+  const auto pitchAt = [](double t) { return -20 * kDeg * std::clamp((kN / 4.0 - t) / 50.0, 0.0, 1.0); };
+  std::ofstream o(log), f(fixes);
+  o.precision(10);
+  f.precision(10);
+  o << "t,north,east,heading_deg,speed_mps,depth_m,altitude_m" << (pitch ? ",pitch_deg" : "") << "\n";
+  f << "t,north,east,sigma_m\n";
+  double tn = 0, te = 0, nn = 0, ne = 0;
+  for (int i = 0; i <= kN; ++i) {
+    o << i << "," << nn << "," << ne << "," << headingAt(i) / kDeg - 0.8 + (i < kN / 2 ? 360 : 0) << ",1.2,1.5,5";
+    if (pitch) o << "," << pitchAt(i) / kDeg;
+    o << "\n";
+    if (i == 0 || i == kN / 2 || i == kN) f << i << "," << tn << "," << te << ",0.5\n";
+    for (int k = 0; k < 20; ++k) {  // both advance by one second, every 0.05 s
+      const double h = headingAt(i + (k + 0.5) * 0.05), u = 1.2 * std::cos(pitchAt(i + (k + 0.5) * 0.05)) * 0.05;
+      tn += u * std::cos(h);
+      te += u * std::sin(h);
+      nn += u * std::cos(h - 0.8 * kDeg);
+      ne += u * std::sin(h - 0.8 * kDeg);
+    }
+  }
+}
+
+TEST(LogImport, ALoggedPitchReachesCorrectNavAsTheNavigatorUsedIt) {
+  ScratchDir dir;
+  LogImportOptions o;
+  o.levelM = 7;
+  RunCorrectionOptions c;
+  c.ties = false;
+  c.params = {"heading", "scale"};
+  // The pitch logged: the re-integrated log follows the vehicle's navigator over the dive,
+  // and the fixes give the compass's 0.8° with no speed scale.
+  writeDivingLog(dir / "dive.csv", dir / "fixes.csv", true);
+  o.fixesPath = dir / "fixes.csv";
+  importVehicleLog(dir / "dive.csv", dir / "run", o);
+  const auto r = correctRunNavigation(io::openRunDirectory(dir / "run"), dir / "out", c);
+  EXPECT_NEAR(r.at("theta").at("heading_bias_deg").get<double>(), 0.8, 2e-3);
+  EXPECT_NEAR(r.at("theta").at("speed_scale").get<double>(), 0.0, 2e-4);
+  EXPECT_LT(r.at("residuals").at("after").at("fix_rms_m").get<double>(), 0.1);
+  // Without the column the log is re-integrated as level: 6 % too far over the dive, which
+  // no heading bias and scale put back on the fixes.
+  writeDivingLog(dir / "level.csv", dir / "fixes.csv", false);
+  importVehicleLog(dir / "level.csv", dir / "level", o);
+  const auto l = correctRunNavigation(io::openRunDirectory(dir / "level"), dir / "level_out", c);
+  EXPECT_GT(l.at("residuals").at("after").at("fix_rms_m").get<double>(), 1.0);
 }
 
 //! The Lake 227 soundings (latitude, longitude, negative depth) as a boat's log: one sounding a

@@ -369,7 +369,10 @@ nlohmann::json importVehicleLog(const fs::path& logPath, const fs::path& out, co
     const double heading = wrap360(r.headingDeg);
     io::TrackRecord tr;
     tr.t = time[i];
-    tr.north = tr.east = tr.depth = tr.headingDeg = tr.pitchDeg = tr.speedMps = std::nan("");
+    tr.north = tr.east = tr.depth = tr.headingDeg = tr.speedMps = std::nan("");
+    // The attitude sensor's pitch, as a simulated run's track holds it: afm correct-nav
+    // projects the logged speed onto the horizontal with it. Without the column, level.
+    tr.pitchDeg = log.hasPitch ? r.pitchDeg : std::nan("");
     tr.navNorth = north[i];
     tr.navEast = east[i];
     tr.navHeadingDeg = heading;
