@@ -357,8 +357,12 @@ def correct_nav_section(w):
         100 * b_off, 100 * b_off / u1))
     w("the mean logged speed), the current within %s cm/s, and the corrected map's isobath lies within" % (
         sig1(max(100 * c_off1, 0.001))))
-    w("%.1f m (p95) of the truth, against %.0f m as flown; the linear method leaves %.0f m. The" % (
+    w("%.1f m (p95) of the truth, against %.0f m as flown; the linear method leaves %.0f m." % (
         cc["comb1m_lsq"]["p95_m"], cc["comb1m"]["p95_m"], cc["comb1m_lin"]["p95_m"]))
+    w("As flown, each surfacing's fix reset the navigator; dead-reckoned from launch alone, with")
+    w("no fix applied, the log misses the later fixes by %.0f m RMS, and its map would be hundreds" % (
+        m1["residuals"]["before"]["fix_rms_m"]))
+    w("of metres off, as the same mission without surfacings is below. The")
     w("test `CliCorrectNav.WithMetreFixesAndTheSpeedErrorAsAnOffsetTheHeadingBiasIsWithinATenthOfADegree`")
     w("(tests/cli) checks this case: δψ within 0.1°, the offset within 0.5 cm/s, the current")
     w("within 0.5 cm/s and the map corrected. How often another seed's fixes put δψ within 0.1°")
