@@ -179,7 +179,7 @@ TEST_F(CliPlot, BadInputsGiveOneLineAndNoFile) {
   r = plotExpectingFailure("notrack", "run_notrack -o fig.png", 3);
   EXPECT_EQ(r.errLines().at(0),
             "afm plot: error: the run directory run_notrack has no track.csv; give a complete run directory written by "
-            "afm simulate");
+            "afm simulate or afm import-log");
   r = plotExpectingFailure("nomaps", "run_nomaps --kind maps -o fig.png", 3);
   EXPECT_NE(r.err.find("the run directory run_nomaps has no maps"), std::string::npos) << r.err;
   (void)plotExpectingFailure("corrupt", "run --truth corrupt.afmtin -o fig.png", 4);

@@ -305,7 +305,8 @@ TEST_F(CliSimulate, MetricsMapARunWithoutMapsFromItsPingsAndCompareWithABaseline
   const auto missing = runAfm(dir_, "missing", "metrics no_such_run --truth basin.afmtin --level 5", dir_);
   EXPECT_EQ(missing.code, 3);
   EXPECT_EQ(missing.errLines().at(0),
-            "afm metrics: error: no_such_run is not a directory; give a run directory written by afm simulate");
+            "afm metrics: error: no_such_run is not a directory; give a run directory written by afm simulate or afm "
+            "import-log");
   // Cells so small that the zone's grid would not fit in memory: refused before it is made.
   const auto tiny =
       runAfm(dir_, "tinycells", "metrics run_plain --truth basin.afmtin --level 5 --cell-size-m 0.0001", dir_);

@@ -217,7 +217,7 @@ TEST_F(CliVector, ContourErrorsAreOneLineAndLeaveNoFile) {
   }
   expectError("missing", "contour run_broken -o m.gpkg", 3, "m.gpkg",
               "afm contour: error: the run directory run_broken has no pings.csv; give a complete run directory "
-              "written by afm simulate");
+              "written by afm simulate or afm import-log");
   expectError("missingx", "export-vector run_broken -o m.gpkg", 3, "m.gpkg");
   expectError("levels", "contour run_tf --levels 6,7 -o l.gpkg", 2, "l.gpkg");
 }

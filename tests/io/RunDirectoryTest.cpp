@@ -107,7 +107,7 @@ TEST(RunDirectory, OpensTheSummaryAndFrame) {
   EXPECT_FALSE(run.hasMaps());
   EXPECT_EQ(test::messageOf([&] { (void)run.pings(); }),
             "the run directory " + dir.path().string() +
-                " has no pings.csv; give a complete run directory written by afm simulate");
+                " has no pings.csv; give a complete run directory written by afm simulate or afm import-log");
 }
 
 TEST(RunDirectory, ReadsTheFrameCrsInTheReportShapeAndTheOlderOne) {

@@ -12,7 +12,8 @@
 namespace afm::cli {
 
 void ContourCommand::setup(CLI::App& app) {
-  app.add_option("input", input_, "A TIN file (.afmtin) or a run directory of afm simulate")->required();
+  app.add_option("input", input_, "A TIN file (.afmtin) or a run directory (afm simulate -o or afm import-log -o)")
+      ->required();
   addOutputOption(app, "-o,--output", output_, "The isobaths to write (.gpkg or .geojson)")->required();
   app.add_option("--levels", levels_, "Depths of the isobaths (m), comma-separated")->delimiter(',');
   app.add_option("--interval", interval_, "Also every multiple of this depth interval (m) inside the data")

@@ -6,7 +6,9 @@
 namespace afm::cli {
 
 void CorrectNavCommand::setup(CLI::App& app) {
-  app.add_option("run", runDir_, "The run directory to correct (afm simulate -o)")->required();
+  app.add_option("run", runDir_,
+                 "The run directory to correct (afm simulate -o, or afm import-log -o for a vehicle's log)")
+      ->required();
   addOutputOption(app, "-o,--output", output_, "The corrected run directory to write (a new directory)")->required();
   app.add_option("--fixes", fixes_, "A fixes CSV (t, north, east, sigma_m) instead of the run's fixes.csv");
   app.add_flag("--no-ties", noTies_, "Use the absolute fixes only, no relocation ties between contour passes");

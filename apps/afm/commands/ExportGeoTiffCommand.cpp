@@ -29,7 +29,8 @@ void requireTiffExtension(const std::string& path) {
 }  // namespace
 
 void ExportGeoTiffCommand::setup(CLI::App& app) {
-  app.add_option("input", input_, "A run directory (afm simulate -o) or a TIN file (.afmtin)")->required();
+  app.add_option("input", input_, "A run directory (afm simulate -o or afm import-log -o) or a TIN file (.afmtin)")
+      ->required();
   addOutputOption(app, "-o,--output", output_, "The GeoTIFF to write (.tif or .tiff)")->required();
   app.add_option("--layer", layer_, "Run directories: the layer, one of " + io::runLayerNames());
   cellSizeOption_ = app.add_option("--cell-size-m", cellSizeM_, "TIN files: the side of a pixel (m), > 0");

@@ -6,7 +6,7 @@
 namespace afm::cli {
 
 void ExportVectorCommand::setup(CLI::App& app) {
-  app.add_option("input", input_, "A run directory written by afm simulate")->required();
+  app.add_option("input", input_, "A run directory (afm simulate -o or afm import-log -o)")->required();
   addOutputOption(app, "-o,--output", output_, "The file to write: .gpkg, .geojson or .kml")->required();
   app.add_option("--level", level_, "Depth of the edgels (m); default: the run's feature level");
   auto* pings = app.add_flag("--pings", pings_, "Write the pings layer (default: yes, except to a .kml)");

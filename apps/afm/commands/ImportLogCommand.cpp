@@ -66,7 +66,7 @@ int ImportLogCommand::run() {
 }
 
 void ExportLogCommand::setup(CLI::App& app) {
-  app.add_option("run", runDir_, "The run directory (afm simulate -o)")->required();
+  app.add_option("run", runDir_, "The run directory (afm simulate -o or afm import-log -o)")->required();
   addOutputOption(app, "-o,--output", output_, "The vehicle log to write (CSV)")->required();
   app.add_option("--positions", positions_, "north,east (the local frame) or lon,lat (WGS 84)")
       ->check(oneOfCheck({"north,east", "lon,lat"}))

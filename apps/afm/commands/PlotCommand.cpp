@@ -39,7 +39,7 @@ std::vector<unsigned char> truthCells(const io::RunDirectory& run, const terrain
 }  // namespace
 
 void PlotCommand::setup(CLI::App& app) {
-  app.add_option("input", input_, "A run directory (afm simulate -o)")->required();
+  app.add_option("input", input_, "A run directory (afm simulate -o or afm import-log -o)")->required();
   addOutputOption(app, "-o,--output", output_, "The figure to write: .png, .svg or .pdf")->required();
   app.add_option("--truth", truth_, "The TIN the run flew over (.afmtin), for the isobaths");
   app.add_flag("--allow-other-truth", allowOtherTruth_,
@@ -62,7 +62,8 @@ int PlotCommand::run() {
   opts.heightPx = heightPx_;
   if (levelOption_->count() > 0) opts.levelM = level_;
   if (!std::filesystem::is_directory(input_)) {
-    throw UsageError("'" + input_ + "' is not a directory; afm plot draws a run directory written by afm simulate");
+    throw UsageError("'" + input_ +
+                     "' is not a directory; afm plot draws a run directory written by afm simulate or afm import-log");
   }
   const io::RunDirectory run = io::openRunDirectory(input_);
   std::optional<terrain::Tin> truth;

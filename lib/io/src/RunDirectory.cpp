@@ -159,7 +159,7 @@ fs::path RunDirectory::file(const std::string& name) const {
   std::error_code ec;
   if (!fs::is_regular_file(p, ec)) {
     throw IoError("the run directory " + dir.string() + " has no " + name +
-                  "; give a complete run directory written by afm simulate");
+                  "; give a complete run directory written by afm simulate or afm import-log");
   }
   return p;
 }
@@ -344,7 +344,7 @@ std::vector<CellRecord> RunDirectory::cells() const {
 RunDirectory openRunDirectory(const fs::path& dir) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) {
-    throw IoError(dir.string() + " is not a directory; give a run directory written by afm simulate");
+    throw IoError(dir.string() + " is not a directory; give a run directory written by afm simulate or afm import-log");
   }
   RunDirectory run;
   run.dir = dir;
