@@ -220,7 +220,9 @@ void writeDivingLog(const fs::path& log, const fs::path& fixes, bool pitch) {
   f << "t,north,east,sigma_m\n";
   double tn = 0, te = 0, nn = 0, ne = 0;
   for (int i = 0; i <= kN; ++i) {
-    o << i << "," << nn << "," << ne << "," << headingAt(i) / kDeg - 0.8 + (i < kN / 2 ? 360 : 0) << ",1.2,1.5,5";
+    double compass = headingAt(i) / kDeg - 0.8;
+    if (compass < 0) compass += 360;
+    o << i << "," << nn << "," << ne << "," << compass << ",1.2,1.5,5";
     if (pitch) o << "," << pitchAt(i) / kDeg;
     o << "\n";
     if (i == 0 || i == kN / 2 || i == kN) f << i << "," << tn << "," << te << ",0.5\n";
