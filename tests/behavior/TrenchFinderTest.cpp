@@ -355,6 +355,50 @@ TEST(TrenchFinder, OnceOnlySmallRegionsAreLeftTheWaterBesideTheFeatureIsSoughtFi
   EXPECT_FALSE(plain.saw("beside the feature"));
 }
 
+//! A channel 150 m wide across the zone: its 7 m contours are the lines east = 450 and
+//! east = 600, deeper between them; the vehicle turns at most 1.4° a step.
+void overAChannel(Sortie& run) {
+  run.maxTurnRadPerStep = degToRad(1.4);
+  run.depthAt = [](double, double e) {
+    return std::clamp(std::min(7.0 + (e - 450.0) * 0.05, 7.0 - (e - 600.0) * 0.05), 4.0, 10.0);
+  };
+}
+
+//! When the first feature cell east of 550 m (the channel's far edge) was mapped, or infinity.
+double farEdgeFoundS(const TrenchFinder& tf) {
+  const auto& maps = tf.maps();
+  double first = std::numeric_limits<double>::infinity();
+  for (int r = 0; r < maps.spec().rows; ++r) {
+    for (int c = 0; c < maps.spec().cols; ++c) {
+      if (maps.isFeature({r, c}) && maps.spec().centre({r, c}).east > 550)
+        first = std::min(first, maps.firstFeatureS({r, c}));
+    }
+  }
+  return first;
+}
+
+TEST(TrenchFinder, AfterALineFollowedOutOfTheZoneItsFarSideIsCrossedForTheFeaturesOtherLines) {
+  // The search begins beside the channel's western edge, which is followed out of the zone
+  // to the north and to the south. Then one pass from the line's middle straight across the
+  // deep water meets the eastern edge; the western line's own crossings on the way start no run.
+  TrenchFinderParams params = contourParams();
+  params.zoneSweep = false;
+  params.searchStart = Point2{200, 430};
+  Sortie run(params, 200, 430);
+  overAChannel(run);
+  run.fly(20000);  // 4000 s
+  ASSERT_TRUE(run.saw("across the feature's side from the middle of the line followed out of the zone"));
+  const double with = farEdgeFoundS(run.tf);
+  EXPECT_LT(with, 4000);
+  // Without the pass the same sortie meets the far edge later, if at all.
+  params.acrossPass = false;
+  Sortie plain(params, 200, 430);
+  overAChannel(plain);
+  plain.fly(20000);
+  EXPECT_FALSE(plain.saw("across the feature's side"));
+  EXPECT_GT(farEdgeFoundS(plain.tf), with + 300) << with;
+}
+
 TEST(TrenchFinder, RegionModeVisitsTheCellsOfTheDeepSideOneByOne) {
   // Region mode: the feature is the water deeper than 7 m, east of the line east = 505.
   // Candidates are visited cell by cell (no contour tracking), and every mapped cell holds

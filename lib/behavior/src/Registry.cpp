@@ -123,6 +123,7 @@ const std::map<std::string, BehaviorFactory, std::less<>>& behaviorRegistry() {
          tp.seekSpacingM = b.number("seek_spacing");
          tp.seekRadiusFraction = b.number("seek_radius");
          tp.seekBeside = b.number("seek_beside") != 0;
+         tp.acrossPass = b.number("across_pass") != 0;
          tp.zoneSweep = b.number("search_sweep") != 0;
          tp.sweepShare = b.number("sweep_share");
          tp.missionTimeS = ctx.missionTimeS;

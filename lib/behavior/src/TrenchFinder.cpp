@@ -556,12 +556,84 @@ void TrenchFinder::joinSoughtHole(double t) {
   holeSeek_ = false;
 }
 
+bool TrenchFinder::onPass() const {
+  return state_ == TfState::Transit && passTarget_ && passTarget_->north == transitTarget_.north &&
+         passTarget_->east == transitTarget_.east;
+}
+
+bool TrenchFinder::passAcross(const Perception& p, std::vector<Event>& events, const std::vector<Edgel>& line) {
+  const auto side = featureSide(p_.detect);
+  if (!side || line.size() < 3) return false;
+  // A line long enough that its chord gives its direction: longer than a hole may be.
+  const Edgel& a = line.front();
+  const Edgel& b = line.back();
+  const double span = std::hypot(b.north - a.north, b.east - a.east);
+  if (span < tracker_.holeMaxM()) return false;
+  // The line's middle, halfway along its crossings.
+  std::vector<double> along(line.size(), 0.0);
+  for (std::size_t i = 1; i < line.size(); ++i)
+    along[i] = along[i - 1] + std::hypot(line[i].north - line[i - 1].north, line[i].east - line[i - 1].east);
+  const auto k =
+      static_cast<std::size_t>(std::lower_bound(along.begin(), along.end(), along.back() / 2) - along.begin());
+  const Point2 mid{line[k].north, line[k].east};
+  for (const Point2& q : passedFrom_) {
+    if (std::hypot(q.north - mid.north, q.east - mid.east) < tracker_.holeMaxM()) return false;
+  }
+  // Across the chord, towards the feature's side: each crossing's heading went into the deep
+  // side or out of it.
+  Point2 n{-(b.east - a.east) / span, (b.north - a.north) / span};
+  double deepward = 0;
+  for (const Edgel& e : line) {
+    const double across = std::cos(e.headingRad) * n.north + std::sin(e.headingRad) * n.east;
+    deepward += e.toDeep ? across : -across;
+  }
+  if ((deepward < 0) == side->deeper) n = {-n.north, -n.east};
+  // To the zone's edge, unless a feature cell lies on the way (the far side is mapped) or
+  // the vehicle has been over most of it.
+  int cells = 0, unvisited = 0;
+  std::optional<mapping::Cell> last;
+  Point2 end = mid;
+  for (double s = 2 * p_.cellM;; s += p_.cellM / 2) {
+    const Point2 q{mid.north + s * n.north, mid.east + s * n.east};
+    const auto c = maps_.spec().cellAt(q.north, q.east);
+    if (!c || !p_.zone.contains(q.north, q.east)) break;
+    if (maps_.isFeature(*c)) return false;
+    if (!last || !(*c == *last)) {
+      ++cells;
+      unvisited += maps_.visited(*c) ? 0 : 1;
+      last = c;
+    }
+    end = q;
+  }
+  if (cells < 3 || 2 * unvisited < cells) return false;
+  passedFrom_.push_back(mid);
+  passTarget_ = end;
+  passLine_ = line;
+  lane_.reset();
+  laneSpan_.reset();
+  target_.reset();
+  seeking_ = false;
+  holeSeek_ = false;
+  pattern_.reset();
+  reactive_.reset();
+  transitTarget_ = end;
+  enter(TfState::Transit, p.timeS,
+        "across the feature's side from the middle of the line followed out of the zone, " +
+            positionText(mid.north, mid.east) + ", to " + positionText(end.north, end.east),
+        events);
+  return true;
+}
+
 void TrenchFinder::endTrack(const Perception& p, std::vector<Event>& events, const std::string& why, bool closed) {
   const ContourTracker::Ended ended = tracker_.end(closed, why);
   for (const mapping::Cell& c : ended.around) candidates_.onFeature(c);
   events.push_back({p.timeS, name(), "track_end", ended.text});
   // (A run that reaches the zone's edge does not end here: step() sends it back to where
   // it began.)
+  if (passDue_) {
+    passDue_ = false;
+    if (passAcross(p, events, leftLine_)) return;
+  }
   if (!candidates_.empty() && chooseWaypoint(p, events)) {
     enter(TfState::Waypoint, p.timeS, why + "; " + std::to_string(candidates_.size()) + " candidates", events);
   } else {
@@ -603,9 +675,14 @@ Request TrenchFinder::inTransit(const Perception& p, std::vector<Event>& events,
   Request r;
   const double t = p.timeS;
   const bool inside = p_.zone.contains(p.north, p.east);
-  if (tracks() ? (s.newFeatureCell && inside) : (s.featureSample && inside)) {
+  // On the pass across, a crossing of the line it started from is that line, not a new one.
+  const bool ownLine = onPass() && std::any_of(passLine_.begin(), passLine_.end(), [&](const Edgel& e) {
+                         return std::hypot(e.north - p.north, e.east - p.east) < tracker_.lostM();
+                       });
+  if (!ownLine && (tracks() ? (s.newFeatureCell && inside) : (s.featureSample && inside))) {
     followHeading_ = p.headingRad;
     followMisses_ = 0;
+    passTarget_.reset();
     enter(TfState::Follow, t, "feature detected in transit at " + positionText(p.north, p.east), events);
     if (tracks()) {
       tracker_.clearReverse();
@@ -616,6 +693,15 @@ Request TrenchFinder::inTransit(const Perception& p, std::vector<Event>& events,
     return r;
   }
   if (std::hypot(transitTarget_.north - p.north, transitTarget_.east - p.east) < std::max(p_.cellM, p_.lookaheadM)) {
+    if (onPass()) {
+      passTarget_.reset();
+      if (!candidates_.empty() && chooseWaypoint(p, events)) {
+        enter(TfState::Waypoint, t, "across the feature's side without a crossing", events);
+      } else {
+        seekNewFeatures(p, events);
+      }
+      return r;
+    }
     if (tracker_.reverseTo()) {
       // Back where the last run began: track from here the other way.
       tracker_.clearReverse();
@@ -777,6 +863,10 @@ Request TrenchFinder::inBoundary(const Perception& p, std::vector<Event>& events
             events);
       return r;
     }
+    if (passDue_) {
+      passDue_ = false;
+      if (passAcross(p, events, leftLine_)) return r;
+    }
     if (!candidates_.empty() && chooseWaypoint(p, events)) {
       enter(TfState::Waypoint, t, "back inside the zone", events);
     } else if (beforeBoundary_ == TfState::Search && (pattern_ || reactive_)) {
@@ -813,7 +903,13 @@ Request TrenchFinder::step(const Perception& p, std::vector<Event>& events) {
     }
   }
   if ((state_ == TfState::Follow || state_ == TfState::Waypoint || state_ == TfState::Search) && !inside) {
-    if (state_ == TfState::Follow && tracks()) tracker_.leftZone(p.north, p.east);
+    if (state_ == TfState::Follow && tracks()) {
+      if (p_.acrossPass && tracker_.run().size() >= 3) {
+        leftLine_ = tracker_.run();
+        passDue_ = true;
+      }
+      tracker_.leftZone(p.north, p.east);
+    }
     beforeBoundary_ = state_;
     enter(TfState::Boundary, t, "left the zone at " + positionText(p.north, p.east), events);
   }

@@ -282,6 +282,10 @@ constexpr std::array kTrenchFinderArgs = {
     K{"seek_beside", "bool", B, 1, 0, 1, true,
       "once no unmapped region inside the zone is two seek_spacing in radius, seek first the largest unvisited water "
       "bordered by water on the feature's side of the level, out to the zone's edge; 0: the largest region always"},
+    K{"across_pass", "bool", B, 1, 0, 1, true,
+      "after a contour line followed out of the zone (and back the other way), one pass straight across the "
+      "feature's side from the line's middle to the zone's edge, for the feature's other lines (a channel's far "
+      "edge); the line's own crossings start no run on it; 0: none"},
     K{"search_sweep", "bool", B, 1, 0, 1, true,
       "the first search sweeps the whole zone in lanes, coarse to fine, the nearest unvisited lane first, until a "
       "feature is found; 0: the search_mode pattern about the search start"},

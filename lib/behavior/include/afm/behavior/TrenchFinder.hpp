@@ -67,6 +67,11 @@ struct TrenchFinderParams {
   double seekSpacingM = 50;
   double seekRadiusFraction = 0.25;
   bool seekBeside = true;
+  //! After a contour line followed out of the zone (and back the other way), one pass
+  //! straight across the feature's side from the middle of the line, to the zone's edge: the
+  //! feature's other lines (a channel's far edge, a trench's other wall) lie across it. The
+  //! line's own crossings, within the lost distance of the run, start no run on the pass.
+  bool acrossPass = true;
   //! The zone sweep (coarse to fine), the first search: lanes across the whole zone, the
   //! unvisited part of the lane nearest the vehicle first, until a feature is found. The
   //! first (coarsest) set of lanes is spaced so that it takes `sweepShare` of the
@@ -162,6 +167,9 @@ class TrenchFinder final : public Behavior, public MapKeeper, private ContourMap
   Request trackStep(const Perception& p, std::vector<Event>& events, bool newFeatureCell);
   void joinSoughtHole(double t);
   void endTrack(const Perception& p, std::vector<Event>& events, const std::string& why, bool closed);
+  //! The pass across the feature's side from the middle of `line`, a run that left the zone
+  //! (TrenchFinderParams::acrossPass); false when it is not flown.
+  bool passAcross(const Perception& p, std::vector<Event>& events, const std::vector<Edgel>& line);
   // ContourMap: what the tracker sees of the maps.
   std::optional<mapping::Cell> markContourCell(double n, double e, double t) override;
   [[nodiscard]] bool mappedBefore(double n, double e, double t) const override;
@@ -229,6 +237,13 @@ class TrenchFinder final : public Behavior, public MapKeeper, private ContourMap
   };
   std::optional<Interrupted> interrupted_;
   std::vector<Point2> cuesSearched_;  // where near misses were searched
+  // The pass across the feature's side after a line left the zone.
+  std::vector<Edgel> leftLine_;       // the crossings of the last run that left the zone
+  bool passDue_ = false;              // ... not passed across from yet
+  std::vector<Point2> passedFrom_;    // the middles of the lines passed across from
+  std::optional<Point2> passTarget_;  // the far end of the pass being flown
+  std::vector<Edgel> passLine_;       // the line it started from, whose crossings start no run
+  [[nodiscard]] bool onPass() const;  // in transit on the pass
   //! Follows the depth's distance to the level along a search pattern or a transit; at a
   //! near miss (docs/models.md, "Near misses") starts the spiral about it and returns true.
   bool nearMiss(const Perception& p, std::vector<Event>& events);
