@@ -2,10 +2,11 @@
 //! trench_finder, the adaptive feature mapper of thesis §3.7–3.8: a feature map and a
 //! visitation map over the search zone, candidate cells next to known feature cells,
 //! ranked and visited in turn; a coarse-to-fine sweep of the whole zone until a feature
-//! is found; then, whenever no candidate is left, the nearest hole in a contour tracked
-//! before, or search patterns at the centre of the largest unmapped region. It asks for
-//! heading only (depth and speed are left to other behaviors, as in appendix A). It sees
-//! only the navigated position and the filtered bottom depth.
+//! is found; after a contour line followed out of the zone, one pass across the feature's
+//! side for its other lines; then, whenever no candidate is left, the nearest hole in a
+//! contour tracked before, or search patterns at the centre of the largest unmapped
+//! region. It asks for heading only (depth and speed are left to other behaviors, as in
+//! appendix A). It sees only the navigated position and the filtered bottom depth.
 
 #include <array>
 #include <memory>
