@@ -675,11 +675,14 @@ Request TrenchFinder::inTransit(const Perception& p, std::vector<Event>& events,
   Request r;
   const double t = p.timeS;
   const bool inside = p_.zone.contains(p.north, p.east);
-  // On the pass across, a crossing of the line it started from is that line, not a new one.
-  const bool ownLine = onPass() && std::any_of(passLine_.begin(), passLine_.end(), [&](const Edgel& e) {
-                         return std::hypot(e.north - p.north, e.east - p.east) < tracker_.lostM();
-                       });
-  if (!ownLine && (tracks() ? (s.newFeatureCell && inside) : (s.featureSample && inside))) {
+  // On the pass across, a crossing of the line it started from is that line, not a new one
+  // (looked up only when a feature turns up, not at every step of the transit).
+  const auto ownLine = [&] {
+    return onPass() && std::any_of(passLine_.begin(), passLine_.end(), [&](const Edgel& e) {
+             return std::hypot(e.north - p.north, e.east - p.east) < tracker_.lostM();
+           });
+  };
+  if ((tracks() ? (s.newFeatureCell && inside) : (s.featureSample && inside)) && !ownLine()) {
     followHeading_ = p.headingRad;
     followMisses_ = 0;
     passTarget_.reset();
