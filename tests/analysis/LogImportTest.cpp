@@ -158,6 +158,94 @@ TEST(LogImport, ExportedRunImportsBackToTheSameMaps) {
   EXPECT_EQ(readFile(dir / "a" / "hits.csv"), readFile(dir / "b" / "hits.csv"));
 }
 
+//! planeLog's vehicle in water whose surface stands 0.5 + (t − 1000)/400 m above the chart
+//! datum: each altitude is the datum's depth plus that height, less the vehicle's depth.
+std::string tidalPlaneLog() {
+  std::ostringstream s;
+  s << "t,north,east,heading_deg,speed_mps,depth_m,altitude_m\n";
+  for (int i = 0; i <= 2000; ++i) {
+    const double t = 1000 + i * 0.2, east = i * 0.2;
+    const double height = 0.5 + (t - 1000) / 400;
+    s << t << ",15," << east << ",90,1,1.5," << 4 + 0.01 * east + height - 1.5 << "\n";
+  }
+  return s.str();
+}
+
+TEST(LogImport, ATideFileReducesEveryDepthToTheChartDatum) {
+  ScratchDir dir;
+  writeFile(dir / "tidal.csv", tidalPlaneLog());
+  // Heights every 210 s, on the log's clock, with a gauge's own column beside them.
+  writeFile(dir / "tide.csv", "t,height_m,gauge\n990,0.475,a\n1200,1,a\n1410,1.525,a\n");
+  LogImportOptions o;
+  o.levelM = 7;
+  o.filterWindow = 1;
+  // As observed, the water's height moves the 7 m line to east 200 m (4 + 0.01 e + 0.5 + e/400 = 7).
+  importVehicleLog(dir / "tidal.csv", dir / "observed", o);
+  const auto observed = findEdgels(validPings(io::openRunDirectory(dir / "observed")), 7, 30);
+  ASSERT_EQ(observed.size(), 1u);
+  EXPECT_NEAR(observed[0].east, 200, 1e-6);
+  // Reduced to the datum, it is the datum's 7 m line, east 300 m.
+  o.tidePath = dir / "tide.csv";
+  const auto report = importVehicleLog(dir / "tidal.csv", dir / "reduced", o);
+  EXPECT_EQ(report.at("tide").at("rows"), 3);
+  EXPECT_DOUBLE_EQ(report.at("tide").at("height_min_m").get<double>(), 0.5);
+  EXPECT_DOUBLE_EQ(report.at("tide").at("height_max_m").get<double>(), 1.5);
+  const auto run = io::openRunDirectory(dir / "reduced");
+  const auto edgels = findEdgels(validPings(run), 7, 30);
+  ASSERT_EQ(edgels.size(), 1u);
+  EXPECT_NEAR(edgels[0].east, 300, 1e-6);
+  EXPECT_EQ(run.summary.at("imported").at("tide"), (dir / "tide.csv").string());
+  EXPECT_TRUE(io::openRunDirectory(dir / "observed").summary.at("imported").at("tide").is_null());
+  // Ping 1000 (t = 1200 s, east 200 m, height 1 m): the vehicle 0.5 m and the bottom 6 m below
+  // the datum; the depth sensor's reading stays as logged in track.csv, and so does the altitude.
+  const auto pings = run.pings();
+  EXPECT_NEAR(pings.numbers("depth")[1000], 0.5, 1e-9);
+  EXPECT_NEAR(pings.numbers("bottom_depth_m")[1000], 6, 5e-4);
+  EXPECT_NEAR(pings.numbers("filtered_depth_m")[1000], 6, 5e-4);
+  const auto track = run.track();
+  EXPECT_DOUBLE_EQ(track.numbers("depth_sensor_m")[1000], 1.5);
+  EXPECT_NEAR(track.numbers("altitude_m")[1000], 5.5, 1e-9);
+  EXPECT_NEAR(track.numbers("bottom_depth_m")[1000], 6, 5e-4);
+  // The feature cells are the datum's: east 298 to 302 m, as PlaneLogMapsItsKnownIsobath's.
+  std::vector<int> cols;
+  for (const auto& cell : run.cells()) {
+    if (cell.featureCount > 0) cols.push_back(cell.col);
+  }
+  EXPECT_EQ(cols, (std::vector<int>{29, 30}));
+  // Exported, the log is reduced already: imported without a tide file, the same depths (to
+  // the millimetre the files keep) and the same feature cells.
+  exportVehicleLog(run, dir / "reduced.csv", {});
+  LogImportOptions again = o;
+  again.tidePath.reset();
+  importVehicleLog(dir / "reduced.csv", dir / "again", again);
+  const auto back = io::openRunDirectory(dir / "again");
+  const auto& b0 = pings.numbers("bottom_depth_m");
+  const auto& b1 = back.pings().numbers("bottom_depth_m");
+  ASSERT_EQ(b0.size(), b1.size());
+  for (std::size_t i = 0; i < b0.size(); ++i) EXPECT_NEAR(b0[i], b1[i], 1.5e-3) << i;
+  std::vector<int> backCols;
+  for (const auto& cell : back.cells()) {
+    if (cell.featureCount > 0) backCols.push_back(cell.col);
+  }
+  EXPECT_EQ(backCols, cols);
+}
+
+TEST(LogImport, TheVehiclesOwnFilteredDepthIsReducedByTheTideToo) {
+  ScratchDir dir;
+  std::string log = "t,north,east,heading_deg,speed_mps,depth_m,altitude_m,filtered_depth_m\n";
+  log += "0,0,0,90,1,1,5,6.5\n10,0,10,90,1,1,5,6.4\n";
+  writeFile(dir / "own.csv", log);
+  writeFile(dir / "tide.csv", "t,height_m\n0,2\n10,3\n");
+  LogImportOptions o;
+  o.levelM = 5;
+  o.tidePath = dir / "tide.csv";
+  importVehicleLog(dir / "own.csv", dir / "run", o);
+  const auto pings = io::openRunDirectory(dir / "run").pings();
+  EXPECT_NEAR(pings.numbers("filtered_depth_m")[0], 4.5, 5e-4);
+  EXPECT_NEAR(pings.numbers("filtered_depth_m")[1], 3.4, 5e-4);
+  EXPECT_NEAR(pings.numbers("bottom_depth_m")[1], 3, 5e-4);
+}
+
 TEST(LogImport, ProjectedLogLandsWhereItsLocalTwinDoes) {
   ScratchDir dir;
   // The plane log in UTM 19N coordinates about the basin's origin, and as north,east with that
@@ -427,6 +515,31 @@ TEST_F(LogImportErrors, Fixes) {
   EXPECT_DOUBLE_EQ(f.numbers("north")[1], 16);
   EXPECT_DOUBLE_EQ(f.numbers("prior_east")[1], 10.1);
   EXPECT_DOUBLE_EQ(f.numbers("sigma_m")[1], 3);
+}
+
+TEST_F(LogImportErrors, Tide) {
+  auto o = level7();
+  o.tidePath = dir_ / "tide.csv";
+  // The log runs from t = 1000 to 1020 s.
+  writeFile(dir_ / "tide.csv", "t,height_m\n1000,1\n1010,1.2\n");
+  EXPECT_EQ(error(o),
+            "tide.csv: its heights span t = 1000 to 1010 s, but the log plane.csv runs from t = 1000 to 1020 s; "
+            "give heights over the whole log, on the log's clock");
+  writeFile(dir_ / "tide.csv", "t,height\n1000,1\n1030,1.2\n");
+  EXPECT_EQ(error(o),
+            "tide.csv:1: the header has no column 'height_m'; a tide file needs t (s, the log's clock) and height_m "
+            "(m above the chart datum) (docs/formats.md)");
+  writeFile(dir_ / "tide.csv", "t,height_m\n1000,1\n1030,\n");
+  EXPECT_EQ(error(o), "tide.csv:3: height_m is empty or not a finite number");
+  writeFile(dir_ / "tide.csv", "t,height_m\n1000,1\n1000,1.1\n1030,1.2\n");
+  EXPECT_EQ(error(o),
+            "tide.csv:3: t is 1000 s, but should be later than the row before (1000 s): heights in time order, one "
+            "per time");
+  writeFile(dir_ / "tide.csv", "t,height_m\n1000,1\n");
+  EXPECT_EQ(error(o), "tide.csv has 1 row of heights, but a tide file needs at least two, spanning the log's time");
+  writeFile(dir_ / "tide.csv", "t,height_m\n1000,1\n1030,x\n");
+  EXPECT_EQ(error(o), "tide.csv:3: column 'height_m' is 'x', which is not a number");
+  EXPECT_FALSE(fs::exists(dir_ / "run"));
 }
 
 TEST_F(LogImportErrors, AFixWithinOneLoggingIntervalOfTheEndIsTakenThereWithItsSigmaGrown) {

@@ -5,6 +5,7 @@
 // boat's log give the lake's 5 m isobath; and bad logs are refused in one line, leaving nothing.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <fstream>
@@ -115,6 +116,66 @@ TEST_F(CliImportLog, SimulatedRunExportedAndImportedGivesTheSameProducts) {
   EXPECT_EQ(summary.at("imported").at("positions"), "north,east");
   EXPECT_EQ(summary.at("imported").at("filter"), "log");
   EXPECT_EQ(summary.at("frame").at("crs").at("code"), "EPSG:32619");
+}
+
+TEST_F(CliImportLog, ATidalLogReducedByItsGaugeGivesTheDatumsContour) {
+  // The lawnmower's log as if flown on a rising and falling sea: the water stands h(t) above
+  // the datum (a semi-diurnal tide, 1.5 ± 1.2 m), the vehicle holds its depth below the
+  // surface, so every altitude and its own filtered depth are h deeper. The gauge reads h
+  // every 6 minutes.
+  const double period = 44712, pi = std::numbers::pi;
+  const auto h = [&](double t) { return 1.5 + 1.2 * std::sin(2 * pi * t / period); };
+  const auto rows = csv(dir_ / "lm.csv");
+  const auto col = [&](const std::string& name) {
+    const auto it = std::find(rows[0].begin(), rows[0].end(), name);
+    EXPECT_NE(it, rows[0].end()) << name;
+    return static_cast<std::size_t>(it - rows[0].begin());
+  };
+  const std::size_t ct = col("t"), ca = col("altitude_m"), cf = col("filtered_depth_m");
+  std::ostringstream tidal;
+  tidal.precision(12);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    std::vector<std::string> f = rows[i];
+    if (i > 0) {
+      const double t = std::stod(f[ct]);
+      for (std::size_t k : {ca, cf}) {
+        if (!f[k].empty()) {
+          std::ostringstream v;
+          v.precision(12);
+          v << std::stod(f[k]) + h(t);
+          f[k] = v.str();
+        }
+      }
+    }
+    for (std::size_t k = 0; k < f.size(); ++k) tidal << (k ? "," : "") << f[k];
+    tidal << "\n";
+  }
+  writeText(dir_ / "tidal.csv", tidal.str());
+  std::ostringstream gauge;
+  gauge.precision(12);
+  gauge << "t,height_m\n";
+  for (double t = 0; t <= 3960; t += 360) gauge << t << "," << h(t) << "\n";
+  writeText(dir_ / "gauge.csv", gauge.str());
+  const std::string common = std::string(" --level 7 --zone ") + kZone + kFrame;
+  auto r = run("tidal", "import-log tidal.csv" + common + " -o tidal_observed");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(json(r).at("tide").is_null());
+  r = run("tidal_reduced", "import-log tidal.csv" + common + " --tide gauge.csv -o tidal_reduced");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(json(r).at("tide").at("rows"), 12);
+  EXPECT_GT(json(r).at("tide").at("height_max_m").get<double>(), 1.5);
+  // As observed, the 7 m line lies shoalward of the datum's by the tide's height over the
+  // slope; reduced, it is the simulated run's own, the cells too (depths to the millimetre).
+  EXPECT_GT(contourDistance("lm", "tidal_observed"), 10.0);
+  EXPECT_LT(contourDistance("lm", "tidal_reduced"), 0.5);
+  const auto a = csv(dir_ / "lm" / "cells.csv"), b = csv(dir_ / "tidal_reduced" / "cells.csv");
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 1; i < a.size(); ++i) {
+    ASSERT_EQ(a[i][9].empty(), b[i][9].empty()) << i;
+    if (!a[i][9].empty()) {
+      EXPECT_NEAR(std::stod(a[i][9]), std::stod(b[i][9]), 2e-3) << "cells.csv line " << i + 1;
+    }
+  }
 }
 
 TEST_F(CliImportLog, GeographicLogAndOwnFilterGiveTheSameProducts) {
@@ -267,8 +328,15 @@ TEST_F(CliImportLog, BadLogsAreRefusedInOneLineLeavingNothing) {
       {"fix", header + "0,0,0,0,1,0,1\n20,0,20,0,1,0,1\n", "--level 7 --fixes bad_fixes.csv", 6,
        "afm import-log: error: bad_fixes.csv:3: the fix at 45 s lies outside the log's time span 0–20 s by more "
        "than its logging interval of 20 s; give fixes within it, on the log's clock"},
+      {"tide", header + "0,0,0,0,1,0,1\n20,0,20,0,1,0,1\n", "--level 7 --tide tide_short.csv", 6,
+       "afm import-log: error: tide_short.csv: its heights span t = 0 to 10 s, but the log bad_tide.csv runs from "
+       "t = 0 to 20 s; give heights over the whole log, on the log's clock"},
+      {"tidefile", header + "0,0,0,0,1,0,1\n20,0,20,0,1,0,1\n", "--level 7 --tide tide_empty.csv", 4,
+       "afm import-log: error: tide_empty.csv:3: height_m is empty or not a finite number"},
   };
   writeText(dir_ / "bad_fixes.csv", "t,north,east,sigma_m\n0,0,0,3\n45,0,45,3\n");
+  writeText(dir_ / "tide_short.csv", "t,height_m\n0,1\n10,1.5\n");
+  writeText(dir_ / "tide_empty.csv", "t,height_m\n0,1\n20,\n");
   for (const auto& c : cases) {
     const std::string log = "bad_" + c.tag + ".csv";
     writeText(dir_ / log, c.log);

@@ -22,6 +22,9 @@ void ImportLogCommand::setup(CLI::App& app) {
                  "Projected working CRS for lon,lat or x,y (default: that of x,y, or the UTM zone)");
   app.add_option("--origin", origin_, "Local origin X,Y in the working CRS (default: the track's centre, rounded)");
   app.add_option("--fixes", fixes_, "Absolute fixes: a CSV of t, the position as the log gives it, sigma_m");
+  app.add_option(
+      "--tide", tide_,
+      "Tide heights: a CSV of t and height_m (m above the chart datum); the depths are reduced to the datum");
   app.add_option("--detect-type", detectType_, "What counts as a feature (trench_finder's detect_type)")
       ->check(oneOfCheck({"contour", "depth", "slope", "contour_or_slope", "depth_and_slope"}))
       ->capture_default_str();
@@ -45,6 +48,7 @@ int ImportLogCommand::run() {
   o.crs = crs_;
   o.targetCrs = targetCrs_;
   if (fixes_) o.fixesPath = *fixes_;
+  if (tide_) o.tidePath = *tide_;
   o.detectType = detectType_;
   o.followMode = followMode_;
   o.deadBandM = deadBandM_;

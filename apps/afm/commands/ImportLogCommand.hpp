@@ -17,7 +17,7 @@ class ImportLogCommand final : public Command {
 
  private:
   std::string log_, output_, origin_, zone_, detectType_ = "contour", followMode_ = "contour";
-  std::optional<std::string> crs_, targetCrs_, fixes_;
+  std::optional<std::string> crs_, targetCrs_, fixes_, tide_;
   double levelM_ = 0, cellM_ = 10, deadBandM_ = 0.02;
   int filterWindow_ = 5;
 };

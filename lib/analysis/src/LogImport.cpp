@@ -206,7 +206,7 @@ std::string missionScript(const fs::path& logPath, double durationS, const Zone&
 
 }  // namespace
 
-std::vector<double> filteredBottomDepths(const io::VehicleLog& log, int window) {
+std::vector<double> filteredBottomDepths(const io::VehicleLog& log, int window, const std::vector<double>& reduceM) {
   if (window < 1) {
     throw UsageError(option("filter_window") + " is " + std::to_string(window) +
                      ", but should be a whole number of at least 1");
@@ -218,7 +218,7 @@ std::vector<double> filteredBottomDepths(const io::VehicleLog& log, int window) 
   for (std::size_t i = 0; i < log.rows.size(); ++i) {
     const auto& r = log.rows[i];
     if (std::isfinite(r.altitudeM)) {
-      ring[next] = r.depthM + r.altitudeM;
+      ring[next] = r.depthM + r.altitudeM - (reduceM.empty() ? 0.0 : reduceM[i]);
       next = (next + 1) % w;
       count = std::min(count + 1, w);
     }
@@ -283,6 +283,35 @@ nlohmann::json importVehicleLog(const fs::path& logPath, const fs::path& out, co
     north[i] = lf.toWorking ? lf.frame.toNorth(y[i]) : y[i];
   }
   const double duration = time.back();
+
+  // The tide: the water's height above the chart datum at each row, which every depth loses.
+  std::vector<double> tideM;
+  nlohmann::json tideReport;
+  if (o.tidePath) {
+    const std::vector<io::TideRow> tide = io::readTideRows(*o.tidePath);
+    const double first = log.rows.front().t, last = log.rows.back().t;
+    if (first < tide.front().t || last > tide.back().t) {
+      throw GeometryError(o.tidePath->string() + ": its heights span t = " + formatDouble(tide.front().t) + " to " +
+                          formatDouble(tide.back().t) + " s, but the log " + logPath.string() +
+                          " runs from t = " + formatDouble(first) + " to " + formatDouble(last) +
+                          " s; give heights over the whole log, on the log's clock");
+    }
+    tideM.resize(n);
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double t = log.rows[i].t;
+      while (k + 2 < tide.size() && tide[k + 1].t < t) ++k;
+      const io::TideRow& a = tide[k];
+      const io::TideRow& b = tide[k + 1];
+      tideM[i] = a.heightM + (t - a.t) / (b.t - a.t) * (b.heightM - a.heightM);
+    }
+    const auto [lo, hi] = std::minmax_element(tideM.begin(), tideM.end());
+    tideReport = {{"file", o.tidePath->string()},
+                  {"rows", tide.size()},
+                  {"height_min_m", roundDecimals(*lo, 3)},
+                  {"height_max_m", roundDecimals(*hi, 3)}};
+  }
+  const auto reduce = [&](std::size_t i) { return tideM.empty() ? 0.0 : tideM[i]; };
 
   // The fixes, on the run's clock and in its frame.
   std::vector<ImportFix> fixes;
@@ -354,7 +383,7 @@ nlohmann::json importVehicleLog(const fs::path& logPath, const fs::path& out, co
   mapping::PingMapper mapper(zone, o.cellM, detect, gridNames);
 
   const std::vector<double> filtered =
-      log.hasFilteredDepth ? std::vector<double>{} : filteredBottomDepths(log, o.filterWindow);
+      log.hasFilteredDepth ? std::vector<double>{} : filteredBottomDepths(log, o.filterWindow, tideM);
 
   io::RunWriter w(out, missionScript(logPath, duration, zone, o.cellM, detect));
   double pathM = 0;
@@ -364,8 +393,11 @@ nlohmann::json importVehicleLog(const fs::path& logPath, const fs::path& out, co
     if (i > 0) pathM += std::hypot(north[i] - north[i - 1], east[i] - east[i - 1]);
     const bool ret = std::isfinite(r.altitudeM);
     returns += ret ? 1 : 0;
-    const double bottom = ret ? r.depthM + r.altitudeM : std::nan("");
-    const double fd = log.hasFilteredDepth ? r.filteredDepthM : filtered[i];
+    // Below the chart datum with a tide file: the vehicle's depth and the bottom's less the
+    // water's height (the depth sensor's reading stays as logged in track.csv).
+    const double depth = r.depthM - reduce(i);
+    const double bottom = ret ? depth + r.altitudeM : std::nan("");
+    const double fd = log.hasFilteredDepth ? r.filteredDepthM - reduce(i) : filtered[i];
     const double heading = wrap360(r.headingDeg);
     io::TrackRecord tr;
     tr.t = time[i];
@@ -385,7 +417,7 @@ nlohmann::json importVehicleLog(const fs::path& logPath, const fs::path& out, co
     tr.depthSensorM = r.depthM;
     w.track(tr);
     const double slant = ret ? r.altitudeM / std::cos(degToRad(r.pitchDeg)) : std::nan("");
-    w.ping({time[i], std::nan(""), std::nan(""), north[i], east[i], r.depthM, r.pitchDeg, ret ? "valid" : "no_return",
+    w.ping({time[i], std::nan(""), std::nan(""), north[i], east[i], depth, r.pitchDeg, ret ? "valid" : "no_return",
             slant, bottom, fd});
     mapper.add({time[i], north[i], east[i], bottom, fd});
   }
@@ -418,6 +450,7 @@ nlohmann::json importVehicleLog(const fs::path& logPath, const fs::path& out, co
   imp.logHash = s.missionHash;
   imp.positions = io::logPositionColumns(log.position);
   imp.fixesPath = o.fixesPath ? o.fixesPath->string() : std::string();
+  imp.tidePath = o.tidePath ? o.tidePath->string() : std::string();
   imp.rows = n;
   imp.timeOffsetS = t0;
   imp.filter = log.hasFilteredDepth
@@ -444,6 +477,7 @@ nlohmann::json importVehicleLog(const fs::path& logPath, const fs::path& out, co
   report["time_offset_s"] = t0;
   report["path_length_m"] = pathM;
   report["filter"] = imp.filter;
+  report["tide"] = tideReport;
   report["crs"] = geo::crsJson(lf.frame.crs);
   report["origin"] = {{"x", lf.frame.originX}, {"y", lf.frame.originY}, {"source", lf.originSource}};
   report["zone"] = {{"north_m", zone.north},

@@ -154,6 +154,36 @@ std::vector<FixRow> readFixRows(const fs::path& path, const std::string& a, cons
   return out;
 }
 
+std::vector<TideRow> readTideRows(const fs::path& path) {
+  const CsvTable f = readCsvNumbers(path, {"t", "height_m"});
+  for (const char* c : {"t", "height_m"}) {
+    if (!f.has(c)) {
+      throw ParseError(path.string() + ":1: the header has no column '" + c +
+                       "'; a tide file needs t (s, the log's clock) and height_m (m above the chart datum) "
+                       "(docs/formats.md)");
+    }
+  }
+  const auto& t = f.numbers("t");
+  const auto& h = f.numbers("height_m");
+  std::vector<TideRow> out;
+  for (std::size_t i = 0; i < f.rows(); ++i) {
+    const std::string where = path.string() + ":" + std::to_string(f.line(i)) + ": ";
+    for (const auto& [name, v] : {std::pair{"t", t[i]}, {"height_m", h[i]}}) {
+      if (!std::isfinite(v)) throw ParseError(where + name + " is empty or not a finite number");
+    }
+    if (!out.empty() && !(t[i] > out.back().t)) {
+      throw ParseError(where + "t is " + formatDouble(t[i]) + " s, but should be later than the row before (" +
+                       formatDouble(out.back().t) + " s): heights in time order, one per time");
+    }
+    out.push_back({t[i], h[i], f.line(i)});
+  }
+  if (out.size() < 2) {
+    throw ParseError(path.string() + " has " + std::to_string(out.size()) + (out.size() == 1 ? " row" : " rows") +
+                     " of heights, but a tide file needs at least two, spanning the log's time");
+  }
+  return out;
+}
+
 fs::path RunDirectory::file(const std::string& name) const {
   fs::path p = dir / name;
   std::error_code ec;

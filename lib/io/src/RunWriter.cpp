@@ -310,7 +310,7 @@ nlohmann::json summaryJson(const RunSummary& s) {
         {"log", i.logPath},         {"log_hash", i.logHash},
         {"positions", i.positions}, {"fixes", i.fixesPath.empty() ? nlohmann::json() : nlohmann::json(i.fixesPath)},
         {"rows", i.rows},           {"time_offset_s", i.timeOffsetS},
-        {"filter", i.filter}};
+        {"filter", i.filter},       {"tide", i.tidePath.empty() ? nlohmann::json() : nlohmann::json(i.tidePath)}};
   }
   return j;
 }
@@ -324,6 +324,7 @@ std::optional<ImportedLog> importedLog(const nlohmann::json& s) {
   i.logHash = str("log_hash");
   i.positions = str("positions");
   i.fixesPath = str("fixes");
+  i.tidePath = str("tide");
   i.filter = str("filter");
   if (j.contains("rows") && j["rows"].is_number_unsigned()) i.rows = j["rows"].get<std::size_t>();
   if (j.contains("time_offset_s") && j["time_offset_s"].is_number()) i.timeOffsetS = j["time_offset_s"].get<double>();

@@ -31,6 +31,10 @@ struct LogImportOptions {
   //! An optional fixes CSV: t (the log's clock), the position as the log gives it (north,east,
   //! lon,lat or x,y, in the same CRS) and sigma_m; an optional text column kind.
   std::optional<std::filesystem::path> fixesPath;
+  //! An optional tide CSV: t (the log's clock) and height_m, the water surface above the chart
+  //! datum. Every bottom depth is reduced to the datum by the height at its time (linear
+  //! between rows); the heights must span the log.
+  std::optional<std::filesystem::path> tidePath;
   double levelM = std::numeric_limits<double>::quiet_NaN();  //!< the feature's depth (m), required
   double cellM = 10;                                         //!< map cell size (m)
   std::optional<Zone> zone;            //!< local frame; default: the track's bounding box in whole cells
@@ -43,9 +47,11 @@ struct LogImportOptions {
 };
 
 //! The moving-window filter of the bottom depth over a log's pings: after each ping the mean of
-//! the last `window` bottom depths (depth_m + altitude_m) of pings with a return, NaN before the
-//! first; as afm simulate filters. Throws UsageError for a window below 1.
-std::vector<double> filteredBottomDepths(const io::VehicleLog& log, int window);
+//! the last `window` bottom depths (depth_m + altitude_m, less `reduceM` of that row when given:
+//! the tide's height) of pings with a return, NaN before the first; as afm simulate filters.
+//! Throws UsageError for a window below 1.
+std::vector<double> filteredBottomDepths(const io::VehicleLog& log, int window,
+                                         const std::vector<double>& reduceM = {});
 
 //! Reads the log at `logPath` and writes the run directory `out` (io::checkRunOutput rules):
 //! track.csv (one row per log row, the logged position as the navigated one, no truth),
@@ -53,12 +59,14 @@ std::vector<double> filteredBottomDepths(const io::VehicleLog& log, int window);
 //! file's, status ok), an empty events.jsonl, a mission.msn holding the mapping as a
 //! trench_finder (zone, cells, detector) under a mission_timer of the log's length, the maps,
 //! cells.csv and hits.csv, and summary.json with `imported`. Times become seconds since the
-//! log's first row. Returns the report (rows, pings, returns, duration, CRS, origin and where it
-//! came from, zone and where it came from, mapping). Throws what readVehicleLog throws;
+//! log's first row; with a tide file, every bottom depth (track.csv, pings.csv, the maps) is
+//! below the chart datum. Returns the report (rows, pings, returns, duration, CRS, origin and
+//! where it came from, zone and where it came from, tide, mapping). Throws what readVehicleLog throws;
 //! UsageError for bad options (no or non-finite level, a cell size ≤ 0, an empty zone, a
 //! geographic working CRS, an unknown detect type or follow mode); CrsError for a CRS that
-//! cannot be read or applied; ParseError for a malformed fixes file; GeometryError for a fix
-//! outside the log's time span or a track of one point and no zone. Nothing is written unless
+//! cannot be read or applied; ParseError for a malformed fixes or tide file; GeometryError for
+//! a fix outside the log's time span, tide heights that do not span it, or a track of one
+//! point and no zone. Nothing is written unless
 //! everything succeeds.
 nlohmann::json importVehicleLog(const std::filesystem::path& logPath, const std::filesystem::path& out,
                                 const LogImportOptions& options);
@@ -71,8 +79,11 @@ struct LogExportOptions {
 //! The pings of `run` as a vehicle log: t, the navigated position (local, or WGS 84 longitude and
 //! latitude from the run's CRS), the compass heading and speed-log speed of track.csv
 //! interpolated to the ping, depth_m, altitude_m (bottom_depth_m − depth where the ping has a
-//! bottom depth), pitch_deg and, with `filteredDepth`, filtered_depth_m. Throws UsageError for
-//! Geographic on a run without a CRS, IoError/ParseError for missing or malformed files.
+//! bottom depth), pitch_deg and, with `filteredDepth`, filtered_depth_m.
+//! The pings of a run imported with a tide file hold depths below the chart datum, so the log
+//! written is reduced already: imported again without a tide file, it gives the same maps.
+//! Throws UsageError for Geographic on a run without a CRS, IoError/ParseError for missing or
+//! malformed files.
 io::VehicleLog runVehicleLog(const io::RunDirectory& run, const LogExportOptions& options);
 
 //! runVehicleLog written to `out` atomically; returns the report (rows, returns, positions).

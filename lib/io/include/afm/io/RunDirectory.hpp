@@ -78,6 +78,20 @@ struct FixRow {
 //! σ that is not above 0.
 std::vector<FixRow> readFixRows(const std::filesystem::path& path, const std::string& a, const std::string& b);
 
+//! One row of a tide file: the height of the water above the chart datum at a time.
+struct TideRow {
+  double t = 0;          //!< s, on the vehicle log's clock
+  double heightM = 0;    //!< the water surface above the chart datum (m, positive up)
+  std::size_t line = 0;  //!< the file's line, for messages
+};
+
+//! A tide CSV (docs/formats.md, "Tide"): `t` and `height_m`; every other column is text and
+//! ignored, so a tide gauge's export with its own columns beside them is such a file. Throws
+//! afm::ParseError naming the file and line for a missing column, a value that is empty or
+//! not finite, or a time not later than the row before, and naming the file for fewer than
+//! two rows.
+std::vector<TideRow> readTideRows(const std::filesystem::path& path);
+
 //! A run directory opened for reading: summary.json parsed, the frame rebuilt from it.
 struct RunDirectory {
   std::filesystem::path dir;

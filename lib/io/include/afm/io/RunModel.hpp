@@ -120,6 +120,7 @@ struct ImportedLog {
   std::string logPath, logHash;  //!< the log as given, and its FNV-1a 64 hash
   std::string positions;         //!< how the log gave its positions: "north,east", "lon,lat" or "x,y"
   std::string fixesPath;         //!< the fixes file, "" when none
+  std::string tidePath;          //!< the tide file the depths were reduced with, "" when none
   std::size_t rows = 0;          //!< rows of the log
   double timeOffsetS = 0;        //!< the log's time at the run's t = 0
   std::string filter;            //!< "log" (the log's filtered_depth_m) or "moving window of N pings"
