@@ -160,6 +160,27 @@ def median(xs):
     return statistics.median(xs) if xs else None
 
 
+# The checkpoints of the completeness-against-path table: shares of the mission's time.
+CURVE_SHARES = (0.25, 0.5, 0.75, 1.0)
+
+
+def curve_medians(runs):
+    """The median completeness and true path (km) of `runs` at each of CURVE_SHARES of the
+    mission's time, from the curve of `afm metrics` (checkpoints at equal steps of time)."""
+    out = []
+    for share in CURVE_SHARES:
+        cs, ps = [], []
+        for x in runs:
+            curve = x.get("curve") or []
+            if not curve:
+                continue
+            k = max(0, min(len(curve) - 1, int(round(share * len(curve))) - 1))
+            ps.append(curve[k][0] / 1000.0)
+            cs.append(curve[k][2])
+        out.append((median(ps), median(cs)) if cs else (None, None))
+    return out
+
+
 def median_path(values):
     """The median path to the target over all runs, a run that never got there counting as infinite."""
     vals = sorted(math.inf if v is None else v for v in values)
@@ -283,6 +304,7 @@ def main():
             "lm_median": median([x["completeness"] for x in lm]),
             "lm_path": median_path([x["path_to_target_m"] for x in lm]),
             "lm_best_path": min(best_lm) if best_lm else None,
+            "tf_curve": curve_medians(tf), "lm_curve": curve_medians(lm),
         })
 
     # Figures of three terrains: seed 1 of trench_finder over its truth.
@@ -388,6 +410,23 @@ def main():
             continue
         follow_km = 0.9 * t["length"] / math.cos(math.radians(45.0)) / 1000.0
         w("| %s | %.1f | %.1f | %.0f %% |" % (t["name"], path_km, follow_km, 100.0 * follow_km / path_km))
+    w("")
+    w("Completeness against path: the zone-clipped completeness at a quarter, half, three")
+    w("quarters and the whole of the mission's time, with the true path flown by then (km),")
+    w("medians over the seeds, for trench_finder and the surveyor's lawnmower (its soundings")
+    w("contoured through their TIN at each checkpoint). The checkpoints are those of the")
+    w("`contour` block's `curve` of `afm metrics`.\n")
+    head = " | ".join("%d %%" % round(100 * f) for f in CURVE_SHARES)
+    w("| terrain | vehicle | " + head + " |")
+    w("|---|---|" + "---|" * len(CURVE_SHARES))
+
+    def cell(point):
+        path_km, c = point
+        return "—" if c is None else "%.2f (%.1f km)" % (c, path_km)
+
+    for t in table:
+        for label, key in (("trench_finder", "tf_curve"), ("lawnmower", "lm_curve")):
+            w("| %s | %s | %s |" % (t["name"], label, " | ".join(cell(p) for p in t[key])))
     w("")
     w("Feature cells, counted apart by where they came from (`afm metrics` `cells_by_source`,")
     w("medians over the seeds): the cells whose true feature trench_finder sensed with its own")
