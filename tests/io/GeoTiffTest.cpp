@@ -295,5 +295,26 @@ TEST(GeoTiff, RejectsMismatchedValuesAndBadNodata) {
   EXPECT_TRUE(dir.files().empty());
 }
 
+TEST(GeoTiff, ARunsDepthLayerNamesWhatItsDepthsAreBelow) {
+  const geo::Crs utm = geo::Crs::fromUserText("EPSG:32619", "test");
+  const geo::Crs mllw = geo::Crs::fromUserText("EPSG:32619+5866", "test");
+  const std::string what = "mean filtered bottom depth per cell";
+  // A simulated run: the TIN's datum, as depthBandDescription says.
+  EXPECT_EQ(runDepthBandDescription(what, utm, std::nullopt), depthBandDescription(what, utm));
+  EXPECT_EQ(runDepthBandDescription(what, mllw, std::nullopt), what + ", metres, positive down, below MLLW");
+  // A vehicle's log without a tide file: below the surface as sounded, whatever the CRS names.
+  ImportedLog log;
+  log.logPath = "log.csv";
+  for (const geo::Crs& crs : {utm, mllw}) {
+    EXPECT_EQ(runDepthBandDescription(what, crs, log),
+              what + " below the water surface when sounded (not reduced to a datum), metres, positive down");
+  }
+  // Reduced by a tide file: below its datum, named when the CRS names it.
+  log.tidePath = "gauge.csv";
+  EXPECT_EQ(runDepthBandDescription(what, utm, log),
+            what + " below the chart datum of the tide heights, metres, positive down");
+  EXPECT_EQ(runDepthBandDescription(what, mllw, log), what + ", metres, positive down, below MLLW");
+}
+
 }  // namespace
 }  // namespace afm::io

@@ -156,7 +156,8 @@ RunGrid runLayerGrid(const RunDirectory& run, RunLayer layer) {
       out.meta.description = "feature samples per cell (a count; 0 = visited, not a feature cell)";
       break;
     case RunLayer::FeatureDepth:
-      out.meta.description = depthBandDescription("mean depth of the feature samples per cell", run.frame.crs);
+      out.meta.description = runDepthBandDescription("mean depth of the feature samples per cell", run.frame.crs,
+                                                     importedLog(run.summary));
       out.meta.unit = "metre";
       break;
     case RunLayer::Visitation:
@@ -166,7 +167,8 @@ RunGrid runLayerGrid(const RunDirectory& run, RunLayer layer) {
       out.meta.description = "pings per cell (a count)";
       break;
     case RunLayer::Depth:
-      out.meta.description = depthBandDescription("mean filtered bottom depth per cell", run.frame.crs);
+      out.meta.description =
+          runDepthBandDescription("mean filtered bottom depth per cell", run.frame.crs, importedLog(run.summary));
       out.meta.unit = "metre";
       break;
     case RunLayer::FirstVisit:

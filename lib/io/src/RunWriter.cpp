@@ -245,9 +245,9 @@ nlohmann::json RunWriter::finish(RunSummary& summary, const mapping::GridMaps* m
     tif("feature", asDouble(maps->featureCounts()), RasterType::UInt16, 65535, "feature samples per cell",
         "feature samples per cell (a count)", "");
     tif("feature_depth", maps->featureMeanDepths(), RasterType::Float32, -9999, "mean depth of the feature samples (m)",
-        depthBandDescription("mean depth of the feature samples per cell", crs), "metre");
+        runDepthBandDescription("mean depth of the feature samples per cell", crs, summary.imported), "metre");
     tif("depth", maps->meanDepths(), RasterType::Float32, -9999, "mean filtered bottom depth (m)",
-        depthBandDescription("mean filtered bottom depth per cell", crs), "metre");
+        runDepthBandDescription("mean filtered bottom depth per cell", crs, summary.imported), "metre");
     tif("first_visit", maps->firstVisitTimes(), RasterType::Float32, -9999, "time of the first visit (s)",
         "time of the first visit, seconds since launch", "s");
     Csv cells;
