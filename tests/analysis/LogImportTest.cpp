@@ -220,7 +220,8 @@ TEST(LogImport, ATideFileReducesEveryDepthToTheChartDatum) {
   importVehicleLog(dir / "reduced.csv", dir / "again", again);
   const auto back = io::openRunDirectory(dir / "again");
   const auto& b0 = pings.numbers("bottom_depth_m");
-  const auto& b1 = back.pings().numbers("bottom_depth_m");
+  const auto backPings = back.pings();
+  const auto& b1 = backPings.numbers("bottom_depth_m");
   ASSERT_EQ(b0.size(), b1.size());
   for (std::size_t i = 0; i < b0.size(); ++i) EXPECT_NEAR(b0[i], b1[i], 1.5e-3) << i;
   std::vector<int> backCols;
