@@ -11,7 +11,7 @@ isobath inside the zone at the IHO S-44 order 1a tolerance, its p95 distance, an
 flown when the completeness first reached 0.9.
 
     scripts/suite.py [--afm build/apps/afm/afm] [--seeds 10] [--jobs 2] [--out build/suite]
-                     [--only NAME,...] [--doc docs/suite.md] [--figures docs/figures]
+                     [--only NAME,...] [--doc docs/suite.md] [--figures docs/figures] [--layouts 5]
 
 Only afm commands and options of this tree are used. A seed changes every noise source of a
 run; the suite's missions all have altimeter range noise (u_bottom_noise 0.05 m), and the
@@ -113,6 +113,27 @@ class Afm:
         if r.returncode != 0:
             raise RuntimeError("afm " + " ".join(args) + " failed (exit %d): %s" % (r.returncode, r.stderr.strip()))
         return r.stdout
+
+
+# The terrains drawn by `afm synth`'s seed, and the synth kind that draws them: their suite
+# TIN is one draw, so they are also flown over other draws (the basin's seed changes its floor
+# and trench widths, the rings' seed places its pits; the other synthetic terrains are the same
+# in every seed: features' pits are placed, and the trench, ridge, steep walls and pit are
+# analytic).
+LAYOUT_KINDS = {"basin": "basin", "rings": "rings"}
+
+
+def build_layout_tin(afm, name, kind, layout, out):
+    """The TIN of `afm synth --kind KIND --seed LAYOUT`, built once into `out`."""
+    tin = os.path.join(out, "%s_layout%d.afmtin" % (name, layout))
+    if os.path.exists(tin):
+        return tin
+    xyz = os.path.join(out, "%s_layout%d.xyz" % (name, layout))
+    tmp = tin + ".part.afmtin"
+    afm("synth", "--kind", kind, "--seed", str(layout), "-o", xyz)
+    afm("import", xyz, "-o", tmp)
+    os.replace(tmp, tin)
+    return tin
 
 
 def build_tin(afm, row, out):
@@ -217,6 +238,8 @@ def main():
     ap.add_argument("--doc", default=os.path.join(ROOT, "docs", "suite.md"))
     ap.add_argument("--figures", default=os.path.join(ROOT, "docs", "figures"))
     ap.add_argument("--figure-terrains", default="trench,rings,portsmouth")
+    ap.add_argument("--layouts", type=int, default=5,
+                    help="other draws (afm synth seeds 2..N+1) of the basin and rings, flown over --seeds seeds")
     a = ap.parse_args()
     afm = Afm(os.path.abspath(a.afm))
     os.makedirs(a.out, exist_ok=True)
@@ -229,6 +252,12 @@ def main():
     tins = {}
     for r in rows:
         tins[r["name"]] = build_tin(afm, r, a.out)
+    layout_tins = {}
+    for r in rows:
+        if r["name"] in LAYOUT_KINDS:
+            for layout in range(2, a.layouts + 2):
+                layout_tins[(r["name"], layout)] = build_layout_tin(afm, r["name"], LAYOUT_KINDS[r["name"]], layout,
+                                                                    a.out)
     print("TINs ready after %.0f s" % (time.time() - started), file=sys.stderr)
 
     jobs = []
@@ -257,6 +286,14 @@ def main():
             jobs.append({"tin": tins[name], "seed": 1, "terrain": name, "key": (name, "lm_x%g" % factor),
                          "mission": os.path.join(base, "lawnmower_x%g.msn" % factor),
                          "dir": os.path.join(base, "lm_x%g_1" % factor), "contour_from": "tin"})
+
+    for (name, layout), tin in sorted(layout_tins.items()):
+        msn = os.path.join(SUITE, [r for r in rows if r["name"] == name][0]["mission"])
+        base = os.path.join(a.out, "runs", "%s_layout%d" % (name, layout))
+        os.makedirs(base, exist_ok=True)
+        for seed in range(1, a.seeds + 1):
+            jobs.append({"tin": tin, "seed": seed, "terrain": name, "key": (name, "layout%d" % layout),
+                         "mission": msn, "dir": os.path.join(base, "tf_%d" % seed), "contour_from": "edgels"})
 
     results = {}
     failures = []
@@ -428,6 +465,26 @@ def main():
         for label, key in (("trench_finder", "tf_curve"), ("lawnmower", "lm_curve")):
             w("| %s | %s | %s |" % (t["name"], label, " | ".join(cell(p) for p in t[key])))
     w("")
+    layout_rows = []
+    for (name, layout) in sorted(layout_tins):
+        comp = [x["completeness"] for x in results.get((name, "layout%d" % layout), []) if "completeness" in x]
+        if comp:
+            layout_rows.append((name, layout, median(comp), min(comp), len(comp)))
+    if layout_rows:
+        w("Other draws of the synthetic terrains: the basin and `rings` are one draw each of")
+        w("`afm synth`'s generator (`--seed`; the suite's basin is the bundled `charles_basin.xyz`,")
+        w("seed 1, and its `rings` seed 1), so trench_finder flies other draws too, with the same")
+        w("mission and every tuning argument at its default: `afm synth --kind KIND --seed L -o XYZ`,")
+        w("then `afm import XYZ -o TIN`. The basin's seed changes its floor and the width of its")
+        w("trenches, not their course; the rings' seed places its sixteen pits anew. Completeness")
+        w("inside the zone, median and worst over the seeds. The other synthetic terrains are the")
+        w("same in every seed (`features`' pits are placed; the trench, ridge, walls and pit are")
+        w("analytic).\n")
+        w("| terrain | layout (synth seed) | median | worst | runs |")
+        w("|---|---|---|---|---|")
+        for name, layout, med, worst, n in layout_rows:
+            w("| %s | %d | %.2f | %.2f | %d |" % (name, layout, med, worst, n))
+        w("")
     w("Feature cells, counted apart by where they came from (`afm metrics` `cells_by_source`,")
     w("medians over the seeds): the cells whose true feature trench_finder sensed with its own")
     w("pings, and those its contour tracking filled in between crossings.\n")
