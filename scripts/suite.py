@@ -124,16 +124,11 @@ LAYOUT_KINDS = {"basin": "basin", "rings": "rings"}
 
 
 def build_layout_tin(afm, name, kind, layout, out):
-    """The TIN of `afm synth --kind KIND --seed LAYOUT`, built once into `out`."""
-    tin = os.path.join(out, "%s_layout%d.afmtin" % (name, layout))
-    if os.path.exists(tin):
-        return tin
-    xyz = os.path.join(out, "%s_layout%d.xyz" % (name, layout))
-    tmp = tin + ".part.afmtin"
-    afm("synth", "--kind", kind, "--seed", str(layout), "-o", xyz)
-    afm("import", xyz, "-o", tmp)
-    os.replace(tmp, tin)
-    return tin
+    """The TIN of `afm synth --kind KIND --seed LAYOUT`, built once into `out` by build_tin."""
+    base = "%s_layout%d" % (name, layout)
+    return build_tin(afm, {"name": base, "tin": base + ".afmtin",
+                           "recipe": "afm synth --kind %s --seed %d -o XYZ && afm import XYZ -o TIN" % (kind, layout)},
+                     out)
 
 
 def build_tin(afm, row, out):

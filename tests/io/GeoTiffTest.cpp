@@ -13,6 +13,7 @@
 #include "TestSupport.hpp"
 #include "afm/core/Error.hpp"
 #include "afm/geo/Gdal.hpp"
+#include "afm/io/RunModel.hpp"
 
 namespace afm::io {
 namespace {

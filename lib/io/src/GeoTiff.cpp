@@ -133,16 +133,6 @@ std::string depthBandDescription(const std::string& what, const geo::Crs& crs) {
   return what + ", metres, positive down, below " + datum;
 }
 
-std::string runDepthBandDescription(const std::string& what, const geo::Crs& crs,
-                                    const std::optional<ImportedLog>& imported) {
-  if (!imported) return depthBandDescription(what, crs);
-  if (imported->tidePath.empty()) {
-    return what + " below the water surface when sounded (not reduced to a datum), metres, positive down";
-  }
-  if (crs.verticalName().empty()) return what + " below the chart datum of the tide heights, metres, positive down";
-  return depthBandDescription(what, crs);
-}
-
 void writeGridGeoTiff(const std::filesystem::path& path, const mapping::GridSpec& grid,
                       const std::vector<double>& values, const geo::LocalFrame& frame, const RasterMeta& meta) {
   if (grid.rows <= 0 || grid.cols <= 0 || !(grid.cellM > 0)) {

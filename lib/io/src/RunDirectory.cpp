@@ -175,7 +175,7 @@ std::vector<TideRow> readTideRows(const fs::path& path) {
       throw ParseError(where + "t is " + formatDouble(t[i]) + " s, but should be later than the row before (" +
                        formatDouble(out.back().t) + " s): heights in time order, one per time");
     }
-    out.push_back({t[i], h[i], f.line(i)});
+    out.push_back({t[i], h[i]});
   }
   if (out.size() < 2) {
     throw ParseError(path.string() + " has " + std::to_string(out.size()) + (out.size() == 1 ? " row" : " rows") +

@@ -331,6 +331,16 @@ std::optional<ImportedLog> importedLog(const nlohmann::json& s) {
   return i;
 }
 
+std::string runDepthBandDescription(const std::string& what, const geo::Crs& crs,
+                                    const std::optional<ImportedLog>& imported) {
+  if (!imported) return depthBandDescription(what, crs);
+  if (imported->tidePath.empty()) {
+    return what + " below the water surface when sounded (not reduced to a datum), metres, positive down";
+  }
+  if (crs.verticalName().empty()) return what + " below the chart datum of the tide heights, metres, positive down";
+  return depthBandDescription(what, crs);
+}
+
 double RunBehavior::number(std::string_view name) const {
   const auto it = numbers.find(name);
   return it == numbers.end() ? std::nan("") : it->second;

@@ -3,12 +3,10 @@
 
 #include <filesystem>
 #include <map>
-#include <optional>
 #include <string>
 #include <vector>
 
 #include "afm/geo/Crs.hpp"
-#include "afm/io/RunModel.hpp"
 #include "afm/mapping/GridMaps.hpp"
 
 namespace afm::io {
@@ -35,15 +33,6 @@ struct RasterMeta {
 //! `crs` is compound with a vertical datum (its name without " depth"), else "WHAT below the
 //! survey's datum, metres, positive down".
 std::string depthBandDescription(const std::string& what, const geo::Crs& crs);
-
-//! depthBandDescription for a run's depth layer, but for a run made by afm import-log from a
-//! vehicle's log (`imported`): without a tide file its depths are below the water surface when
-//! each was sounded, "WHAT below the water surface when sounded (not reduced to a datum), metres,
-//! positive down"; with one they are below the datum the tide heights refer to, `crs`'s vertical
-//! datum when it names one, else "WHAT below the chart datum of the tide heights, metres,
-//! positive down".
-std::string runDepthBandDescription(const std::string& what, const geo::Crs& crs,
-                                    const std::optional<ImportedLog>& imported);
 
 //! Writes `values` (one per cell, row-major, row 0 = south: the GridMaps layout) as a
 //! single-band GeoTIFF in `frame`'s projected CRS, compound with its vertical datum when it

@@ -80,9 +80,8 @@ std::vector<FixRow> readFixRows(const std::filesystem::path& path, const std::st
 
 //! One row of a tide file: the height of the water above the chart datum at a time.
 struct TideRow {
-  double t = 0;          //!< s, on the vehicle log's clock
-  double heightM = 0;    //!< the water surface above the chart datum (m, positive up)
-  std::size_t line = 0;  //!< the file's line, for messages
+  double t = 0;        //!< s, on the vehicle log's clock
+  double heightM = 0;  //!< the water surface above the chart datum (m, positive up)
 };
 
 //! A tide CSV (docs/formats.md, "Tide"): `t` and `height_m`; every other column is text and

@@ -150,6 +150,15 @@ nlohmann::json summaryJson(const RunSummary& summary);
 //! summary.json `imported` read back; nullopt for a simulated run.
 std::optional<ImportedLog> importedLog(const nlohmann::json& summary);
 
+//! GeoTiff.hpp's depthBandDescription for a run's depth layer, but for a run made by afm import-log from a
+//! vehicle's log (`imported`): without a tide file its depths are below the water surface when
+//! each was sounded, "WHAT below the water surface when sounded (not reduced to a datum), metres,
+//! positive down"; with one they are below the datum the tide heights refer to, `crs`'s vertical
+//! datum when it names one, else "WHAT below the chart datum of the tide heights, metres,
+//! positive down".
+std::string runDepthBandDescription(const std::string& what, const geo::Crs& crs,
+                                    const std::optional<ImportedLog>& imported);
+
 //! The feature level of a summary.json (metrics.feature.level_m), when it has one.
 std::optional<double> featureLevel(const nlohmann::json& summary);
 //! The feature mode of a summary.json (metrics.feature.mode), when it has one.
